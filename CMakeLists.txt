@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(DiveSim VERSION 0.1.0 DESCRIPTION "Adaptive depth control simulator for the INFANTE AUV" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DIVESIM_RENDER "Offscreen rendering with OSMesa (render command, plots, videos)" ON)
+option(DIVESIM_GUI "Interactive window with GLFW (gui command); needs DIVESIM_RENDER" ON)
+option(DIVESIM_TESTS "Build the GoogleTest suite" ON)
+option(DIVESIM_BENCH "Build the Google Benchmark programs under tests/bench" ON)
+option(DIVESIM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+if(DIVESIM_GUI AND NOT DIVESIM_RENDER)
+  message(FATAL_ERROR "DIVESIM_GUI=ON needs DIVESIM_RENDER=ON (the window uses the same renderer)")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(DivesimWarnings)
+include(DivesimDependencies)
+
+# Where the executable finds assets/ and shaders/ when run from the build tree (see engine/sim/paths.hpp).
+set(DIVESIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(engine)
+add_subdirectory(app)
+
+if(DIVESIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY assets shaders DESTINATION share/divesim)

@@ -1,0 +1,27 @@
+# Every dependency comes from Debian 12 packages (scripts/setup-debian.sh installs them).
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(tomlplusplus 3 REQUIRED CONFIG)
+find_package(CLI11 2 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+# Bullet: the double-precision build (pkg-config adds -DBT_USE_DOUBLE_PRECISION); CMake's FindBullet
+# would silently pick the float libraries.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+
+if(DIVESIM_RENDER)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+  find_program(GLAD_EXECUTABLE glad REQUIRED)
+endif()
+if(DIVESIM_GUI)
+  find_package(glfw3 3.3 REQUIRED CONFIG)
+endif()
+if(DIVESIM_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(DIVESIM_BENCH)
+  find_package(benchmark REQUIRED CONFIG)
+endif()

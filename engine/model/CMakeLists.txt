@@ -1,0 +1,6 @@
+add_library(divesim_model STATIC
+  hydrodynamics.cpp
+  kinematics.cpp
+  linearization.cpp)
+target_include_directories(divesim_model PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(divesim_model PUBLIC Eigen3::Eigen PRIVATE divesim_warnings)
