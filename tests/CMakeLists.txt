@@ -12,7 +12,7 @@ function(divesim_gtest name)
     PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}" TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}")
 endfunction()
 
-foreach(dir unit/model unit/physics unit/control unit/sim unit/render scenario snapshot gui)
+foreach(dir unit/model unit/physics unit/control unit/sim unit/env unit/render scenario snapshot gui)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

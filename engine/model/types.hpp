@@ -31,6 +31,9 @@ struct ActuatorState {
 struct Flow {
   Vec3 current_ned = Vec3::Zero();        // current velocity in NED [m/s]
   Vec3 current_accel_ned = Vec3::Zero();  // its time derivative in NED [m/s^2] (added-mass inertia)
+  // Equivalent rotation of the water about the CG in the body frame [rad/s]: the along-hull gradient
+  // of wave orbital velocities seen by the strip model (angular part of nu_c). Zero for uniform currents.
+  Vec3 rotation_body = Vec3::Zero();
   Vec6 external_wrench = Vec6::Zero();    // extra body-frame wrench [N, N m] (wave excitation etc.)
 };
 
