@@ -34,7 +34,10 @@ struct Flow {
   // Equivalent rotation of the water about the CG in the body frame [rad/s]: the along-hull gradient
   // of wave orbital velocities seen by the strip model (angular part of nu_c). Zero for uniform currents.
   Vec3 rotation_body = Vec3::Zero();
-  Vec6 external_wrench = Vec6::Zero();    // extra body-frame wrench [N, N m] (wave excitation etc.)
+  // Extra body-frame wrench [N, N m]: wave excitation (Froude-Krylov and added-mass inertia of the
+  // orbital acceleration). Wave accelerations go here only, never into current_accel_ned, so the
+  // added-mass inertia of the water is not counted twice.
+  Vec6 external_wrench = Vec6::Zero();
 };
 
 }  // namespace divesim::model

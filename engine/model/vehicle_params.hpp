@@ -16,11 +16,13 @@ enum class CoriolisForm {
   // Z_uw, Z_uq, M_uw, M_uq, Y_uv, ... are totals (Munk moment inside); the u-linear part of
   // C_A(nu_r) nu_r is not added again. Healey/Silvestre form; the default.
   Totals,
-  // The full C_A(nu_r) nu_r is added and the coefficients are the viscous-only parts
-  // (M_uw,v = M_uw - (X_udot - Z_wdot)... ). Produces the same forces as Totals for the same vehicle.
+  // The full C_A(nu_r) nu_r is added and the hull lift uses the viscous-only parts of the totals
+  // (M_uw,v = M_uw - (X_udot - Z_wdot), Z_uq,v = Z_uq + X_udot, ...), derived by Hydrodynamics from the
+  // same totals. Produces the same forces as Totals; it exists to make that equivalence testable.
   FullAddedMass,
 };
 
+// Always the totals (model.md §1.4), whichever CoriolisForm is chosen.
 struct HydroCoefficients {
   // Added mass [kg, kg m, kg m^2] (Table A.2; Z_qdot = M_wdot symmetrised, model.md §1.3).
   double X_udot = 0, Y_vdot = 0, Y_rdot = 0, Z_wdot = 0, Z_qdot = 0;
