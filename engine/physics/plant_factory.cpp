@@ -1,0 +1,31 @@
+#include "physics/plant_factory.hpp"
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+#include "physics/bullet_plant.hpp"
+#include "physics/rk4_plant.hpp"
+
+namespace divesim::physics {
+namespace {
+
+constexpr std::array<std::string_view, 2> kKinds = {"bullet", "rk4"};
+
+}  // namespace
+
+std::span<const std::string_view> plant_kinds() { return kKinds; }
+
+std::unique_ptr<Plant> make_plant(std::string_view kind, const model::VehicleParams& params,
+                                  const PlantOptions& options) {
+  if (kind == "bullet") return std::make_unique<BulletPlant>(params, options);
+  if (kind == "rk4") return std::make_unique<Rk4Plant>(params);
+  std::string valid;
+  for (const std::string_view k : kKinds) {
+    if (!valid.empty()) valid += ", ";
+    valid += k;
+  }
+  throw std::invalid_argument("unknown plant kind '" + std::string(kind) + "' (valid kinds: " + valid + ")");
+}
+
+}  // namespace divesim::physics

@@ -1,0 +1,13 @@
+# Physics: Bullet configuration, force module vs RK4, contacts, open-loop directions.
+divesim_gtest(test_physics
+  SOURCES
+    test_bullet_world.cpp
+    test_compensated_wrench.cpp
+    test_free_spin.cpp
+    test_plant_agreement.cpp
+    test_open_loop.cpp
+    test_seabed.cpp
+    test_plant_factory.cpp
+  LIBS divesim_physics PkgConfig::BULLET
+  LABELS unit physics)
+target_include_directories(test_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
