@@ -1,0 +1,17 @@
+# Currents, waves, sensors, estimators and model uncertainty: pure maths on Eigen and the standard
+# library (no toml++, no Bullet), deterministic from a seeded generator passed in.
+add_library(divesim_env STATIC
+  random.cpp
+  gauss_markov.cpp
+  current.cpp
+  wave_spectrum.cpp
+  wave_field.cpp
+  hull_strips.cpp
+  environment.cpp
+  sensors.cpp
+  depth_estimators.cpp
+  pitch_estimators.cpp
+  state_estimator.cpp
+  uncertainty.cpp)
+target_include_directories(divesim_env PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(divesim_env PUBLIC divesim_model Eigen3::Eigen PRIVATE divesim_warnings)

@@ -1,0 +1,82 @@
+#include "sim/env/wave_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace divesim::env {
+
+namespace {
+double phase_of(const WaveComponent& c, double x, double y, double t) {
+  return c.wavenumber * (x * std::cos(c.direction) + y * std::sin(c.direction)) - c.omega * t + c.phase;
+}
+}  // namespace
+
+WaveComponent regular_wave(double amplitude, double period, double direction, double phase, double gravity) {
+  if (!(amplitude >= 0.0) || !std::isfinite(amplitude))
+    throw std::invalid_argument("regular wave: amplitude must be finite and >= 0 m");
+  if (!(period > 0.0) || !std::isfinite(period)) throw std::invalid_argument("regular wave: period must be > 0 s");
+  if (!(gravity > 0.0)) throw std::invalid_argument("regular wave: gravity must be > 0");
+  const double omega = 2.0 * std::numbers::pi / period;
+  return {amplitude, omega, omega * omega / gravity, direction, phase};
+}
+
+void validate(const IrregularSeaParams& p) {
+  validate(p.spectrum);
+  if (p.components < 1 || p.components > 10000)
+    throw std::invalid_argument("irregular sea: components must be in [1, 10000], got " +
+                                std::to_string(p.components));
+  if (!(p.omega_min_factor > 0.0 && p.omega_max_factor > p.omega_min_factor))
+    throw std::invalid_argument("irregular sea: need 0 < omega_min_factor < omega_max_factor");
+  if (!std::isfinite(p.direction)) throw std::invalid_argument("irregular sea: direction must be finite");
+}
+
+std::vector<WaveComponent> sample_components(const WaveSpectrum& spectrum, const IrregularSeaParams& p,
+                                             Rng& rng, double gravity) {
+  validate(p);
+  const double lo = p.omega_min_factor * spectrum.peak_frequency();
+  const double hi = p.omega_max_factor * spectrum.peak_frequency();
+  const double dw = (hi - lo) / p.components;
+  std::vector<WaveComponent> out;
+  out.reserve(static_cast<std::size_t>(p.components));
+  for (int i = 0; i < p.components; ++i) {
+    const double omega = lo + (i + uniform01(rng)) * dw;
+    const double phase = 2.0 * std::numbers::pi * uniform01(rng);
+    out.push_back({std::sqrt(2.0 * spectrum.density(omega) * dw), omega, omega * omega / gravity, p.direction, phase});
+  }
+  return out;
+}
+
+WaveField::WaveField(std::vector<WaveComponent> components) : components_(std::move(components)) {}
+
+double WaveField::elevation(double x, double y, double t) const {
+  double zeta = 0.0;
+  for (const WaveComponent& c : components_) zeta += c.amplitude * std::cos(phase_of(c, x, y, t));
+  return zeta;
+}
+
+WaterMotion WaveField::motion(const model::Vec3& p, double t) const {
+  WaterMotion m;
+  const double depth = std::max(p.z(), 0.0);
+  for (const WaveComponent& c : components_) {
+    const double chi = phase_of(c, p.x(), p.y(), t);
+    const double decay = std::exp(-c.wavenumber * depth);
+    const double v = c.amplitude * c.omega * decay;   // velocity amplitude
+    const double acc = v * c.omega;                   // acceleration amplitude
+    const double cb = std::cos(c.direction), sb = std::sin(c.direction);
+    const double cc = std::cos(chi), sc = std::sin(chi);
+    m.velocity_ned += model::Vec3(v * cc * cb, v * cc * sb, -v * sc);
+    m.acceleration_ned += model::Vec3(acc * sc * cb, acc * sc * sb, acc * cc);
+  }
+  return m;
+}
+
+double WaveField::variance() const {
+  double v = 0.0;
+  for (const WaveComponent& c : components_) v += 0.5 * c.amplitude * c.amplitude;
+  return v;
+}
+
+}  // namespace divesim::env
