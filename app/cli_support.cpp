@@ -1,0 +1,46 @@
+#include "app/cli_support.hpp"
+
+#include <iostream>
+
+#include "sim/atomic_file.hpp"
+#include "sim/input_error.hpp"
+#include "sim/paths.hpp"
+
+namespace divesim::app {
+
+int run_cli(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+    return kExitOk;
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "divesim: " << e.what() << "\n(see divesim --help)\n";
+    return kExitBadInput;
+  } catch (const Exit& e) {
+    return e.status();
+  } catch (const sim::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const sim::OutputError& e) {
+    std::cerr << "divesim: " << e.what() << "\n";
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "divesim: internal error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+std::filesystem::path resolve_scenario(const std::string& argument) {
+  const std::filesystem::path p(argument);
+  std::error_code ec;
+  if (std::filesystem::exists(p, ec) || argument.find('/') != std::string::npos) return p;
+  const std::string file = p.has_extension() ? argument : argument + ".toml";
+  try {
+    return sim::data_path("assets/scenarios/" + file);
+  } catch (const std::runtime_error&) {
+    return p;  // not a shipped name either: let the loader say the file does not exist
+  }
+}
+
+}  // namespace divesim::app

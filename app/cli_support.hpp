@@ -1,0 +1,39 @@
+// What the commands share: exit statuses, how errors become messages, where scenarios are found.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace divesim::app {
+
+// The process exit statuses (documented in `divesim --help`).
+enum ExitStatus : int {
+  kExitOk = 0,
+  kExitFailure = 1,     // could not finish the work (I/O error while writing, internal error)
+  kExitBadInput = 2,    // bad command line, scenario, vehicle or output directory: nothing was run
+  kExitIncomplete = 3,  // the simulation stopped early (non-finite state); partial outputs written
+};
+
+// Thrown by a command to end the process with a status after it has printed its own message.
+class Exit : public std::exception {
+ public:
+  explicit Exit(int status) : status_(status) {}
+  int status() const { return status_; }
+  const char* what() const noexcept override { return "divesim: exit"; }
+
+ private:
+  int status_;
+};
+
+// Parses argv and runs the chosen command, turning every error into a message on stderr and an
+// exit status: CLI errors and sim::InputError -> 2, sim::OutputError and others -> 1.
+int run_cli(CLI::App& app, int argc, char** argv);
+
+// A scenario argument as a path, or as the name of a shipped scenario ("default" ->
+// assets/scenarios/default.toml) when no such file exists and it contains no '/'.
+std::filesystem::path resolve_scenario(const std::string& argument);
+
+}  // namespace divesim::app

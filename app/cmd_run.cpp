@@ -1,0 +1,109 @@
+// divesim run SCENARIO -o DIR: simulate, write DIR/telemetry.csv and DIR/scenario.toml (the
+// resolved input, for provenance), print a summary. Bad input fails before anything is written.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/cli_support.hpp"
+#include "app/commands.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/number_format.hpp"
+#include "sim/run_summary.hpp"
+#include "sim/scenario_file.hpp"
+#include "sim/simulation.hpp"
+#include "sim/telemetry_csv.hpp"
+
+namespace divesim::app {
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string output;
+  bool quiet = false;
+};
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string signed_fixed(double v, int decimals) { return (v >= 0 ? "+" : "") + fixed(v, decimals); }
+
+void print_summary(const sim::Scenario& sc, const sim::Simulation& sim, const sim::RunSummary& r, double wall_s,
+                   const std::filesystem::path& dir) {
+  const auto& p = sc.physics;
+  const std::int64_t physics_steps = sim.control_tick() * p.physics_steps_per_control;
+  std::cout << "scenario   " << sc.name << " (" << p.plant << " plant; physics " << sim::format_number(1.0 / p.step)
+            << " Hz, control " << sim::format_number(p.control_rate) << " Hz, output " << sim::format_number(p.output_rate)
+            << " Hz)\n";
+  std::cout << "simulated  " << sim::format_number(r.t_end) << " s of " << sim::format_number(sc.duration) << " s: "
+            << sim.control_tick() << " control ticks, " << physics_steps << " physics steps; wall " << fixed(wall_s, 3)
+            << " s";
+  if (wall_s > 0) std::cout << " (" << fixed(r.t_end / wall_s, 0) << "x real time)";
+  std::cout << "\n";
+  std::cout << "depth      " << fixed(r.start_depth, 3) << " -> " << fixed(r.final_depth, 3) << " m (change "
+            << signed_fixed(r.depth_change, 3) << " m); dz/dt over the last quarter " << signed_fixed(r.late_depth_rate, 4)
+            << " m/s\n";
+  std::cout << "pitch      final " << fixed(sim::rad_to_deg(r.final_pitch), 2) << " deg, min "
+            << fixed(sim::rad_to_deg(r.min_pitch), 2) << " deg, max " << fixed(sim::rad_to_deg(r.max_pitch), 2) << " deg\n";
+  std::cout << "speed      final u " << fixed(r.final_speed, 3) << " m/s\n";
+  std::cout << "outputs    " << (dir / "telemetry.csv").string() << " (" << r.samples << " samples), "
+            << (dir / "scenario.toml").string() << "\n";
+}
+
+void run(const RunOptions& opt) {
+  // Everything that can be wrong with the input is found before anything is created.
+  const sim::Scenario scenario = sim::load_scenario(resolve_scenario(opt.scenario));
+  const std::filesystem::path dir(opt.output);
+  try {
+    sim::ensure_writable_directory(dir);
+  } catch (const sim::OutputError& e) {
+    std::cerr << "divesim run: " << e.what() << "\n";
+    throw Exit(kExitBadInput);
+  }
+
+  sim::Simulation simulation(scenario);
+  const bool show_progress = !opt.quiet && ::isatty(STDERR_FILENO);
+  int last_percent = -1;
+  const auto start = std::chrono::steady_clock::now();
+  const sim::RunStatus status = simulation.run([&](const sim::Progress& p) {
+    if (!show_progress) return;
+    const int percent = static_cast<int>(100 * p.control_tick / std::max<std::int64_t>(1, p.control_ticks));
+    if (percent == last_percent) return;
+    last_percent = percent;
+    std::fprintf(stderr, "\r%s: %3d %%  t = %s / %s s", scenario.name.c_str(), percent, fixed(p.t, 1).c_str(),
+                 sim::format_number(p.duration).c_str());
+    if (percent == 100) std::fputc('\n', stderr);
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (show_progress && status != sim::RunStatus::Finished) std::fputc('\n', stderr);
+
+  const sim::Telemetry& telemetry = simulation.telemetry();
+  sim::write_telemetry_csv(telemetry, dir / "telemetry.csv");
+  sim::write_atomically(dir / "scenario.toml", sim::scenario_to_toml(scenario));
+  print_summary(scenario, simulation, sim::summarize(telemetry), wall, dir);
+
+  if (status == sim::RunStatus::Failed) {
+    std::cerr << "divesim run: the simulation stopped early: " << telemetry.stop_reason
+              << "\n(telemetry.csv holds the samples up to then and is marked complete: false)\n";
+    throw Exit(kExitIncomplete);
+  }
+}
+
+}  // namespace
+
+void register_run(CLI::App& app) {
+  auto opt = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Simulate a scenario; write DIR/telemetry.csv and DIR/scenario.toml");
+  cmd->add_option("scenario", opt->scenario, "scenario file, or the name of a shipped one (see `divesim scenarios`)")
+      ->required();
+  cmd->add_option("-o,--output", opt->output, "output directory (created if missing)")->required();
+  cmd->add_flag("-q,--quiet", opt->quiet, "no progress display on stderr");
+  cmd->callback([opt] { run(*opt); });
+}
+
+}  // namespace divesim::app

@@ -1,0 +1,11 @@
+// Every divesim subcommand registers itself on the top-level CLI11 app; main.cpp calls each one.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace divesim::app {
+
+void register_run(CLI::App& app);        // divesim run SCENARIO -o DIR
+void register_scenarios(CLI::App& app);  // divesim scenarios
+
+}  // namespace divesim::app

@@ -1,0 +1,17 @@
+// divesim: the command-line front end. Wiring only; each command lives in its own cmd_*.cpp.
+#include <string>
+
+#include "app/cli_support.hpp"
+#include "app/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "DiveSim: adaptive depth control of the INFANTE AUV.\n"
+      "Exit status: 0 ok, 1 failure while working, 2 bad input (nothing run), 3 simulation stopped early.",
+      "divesim"};
+  app.set_version_flag("--version", std::string("divesim ") + DIVESIM_VERSION);
+  app.require_subcommand(1);
+  divesim::app::register_run(app);
+  divesim::app::register_scenarios(app);
+  return divesim::app::run_cli(app, argc, argv);
+}

@@ -1,0 +1,11 @@
+# The divesim executable (build/<preset>/app/divesim). A new command is one file in this list and
+# one register_<command>(app) line in main.cpp.
+add_executable(divesim
+  main.cpp
+  cli_support.cpp
+  cmd_run.cpp
+  cmd_scenarios.cpp
+)
+target_include_directories(divesim PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(divesim PRIVATE DIVESIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(divesim PRIVATE divesim_sim CLI11::CLI11 divesim_warnings)

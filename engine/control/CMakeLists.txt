@@ -1,0 +1,27 @@
+# Controllers and the actuator model: Eigen and the standard library only (design.md §3), plus
+# fuzzylite (kept out of the public headers) for the fuzzy rule base.
+add_library(divesim_control STATIC
+  actuator.cpp
+  backstepping.cpp
+  backstepping_adaptive.cpp
+  cascade.cpp
+  data_files.cpp
+  fuzzy_depth.cpp
+  lyapunov.cpp
+  mrac_lyapunov.cpp
+  mrac_mit.cpp
+  name_lookup.cpp
+  parameter_table.cpp
+  pitch_command_limit.cpp
+  pitch_model.cpp
+  pitch_pid.cpp
+  pitch_pid_law.cpp
+  pid_depth.cpp
+  registry.cpp
+  second_order_filter.cpp
+  speed_hold.cpp
+  speed_schedule.cpp
+)
+target_include_directories(divesim_control PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+target_compile_definitions(divesim_control PRIVATE DIVESIM_SOURCE_DIR="${DIVESIM_SOURCE_DIR}")
+target_link_libraries(divesim_control PUBLIC Eigen3::Eigen PRIVATE PkgConfig::FUZZYLITE divesim_warnings)

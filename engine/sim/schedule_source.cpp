@@ -1,0 +1,25 @@
+#include "sim/schedule_source.hpp"
+
+#include <algorithm>
+
+namespace divesim::sim {
+
+ScheduleSource::ScheduleSource(std::vector<ScheduleEntry> schedule) : schedule_(std::move(schedule)) {
+  std::stable_sort(schedule_.begin(), schedule_.end(),
+                   [](const ScheduleEntry& a, const ScheduleEntry& b) { return a.control_tick < b.control_tick; });
+}
+
+Command ScheduleSource::at_tick(std::int64_t tick) const {
+  Command c;
+  for (const ScheduleEntry& e : schedule_) {
+    if (e.control_tick > tick) break;
+    if (e.stern) c.actuators.stern = *e.stern;
+    if (e.rudder) c.actuators.rudder = *e.rudder;
+    if (e.thrust) c.actuators.thrust = *e.thrust;
+  }
+  return c;
+}
+
+Command ScheduleSource::update(const ControlInput& in) { return at_tick(in.tick); }
+
+}  // namespace divesim::sim

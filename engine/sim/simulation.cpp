@@ -1,0 +1,161 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/plant_diverged.hpp"
+#include "physics/plant_factory.hpp"
+#include "sim/number_format.hpp"
+
+namespace divesim::sim {
+namespace {
+
+physics::PlantOptions plant_options(const PhysicsConfig& p) {
+  physics::PlantOptions o;
+  o.seabed = p.seabed;
+  o.seabed_depth = p.seabed_depth;
+  return o;
+}
+
+bool finite(const model::RigidState& s) { return s.eta.allFinite() && s.nu.allFinite(); }
+
+std::string describe(const model::Vec6& v) {
+  std::string text = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (i) text += ", ";
+    text += format_number(v[i]);
+  }
+  text += "]";
+  return text;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario) : Simulation(scenario, make_command_source(scenario)) {}
+
+Simulation::Simulation(const Scenario& scenario, std::unique_ptr<CommandSource> source)
+    : scenario_(scenario),
+      plant_(physics::make_plant(scenario.physics.plant, scenario.vehicle.params, plant_options(scenario.physics))),
+      actuators_(scenario.actuators.limits),
+      source_(std::move(source)) {
+  reset();
+}
+
+Simulation::~Simulation() = default;
+
+double Simulation::time() const { return static_cast<double>(physics_tick_) * scenario_.physics.step; }
+
+void Simulation::reset() {
+  physics_tick_ = 0;
+  control_tick_ = 0;
+  status_ = RunStatus::Running;
+  state_ = scenario_.initial.state;
+  plant_->reset(state_);
+  source_->reset();
+  actuators_.reset();
+
+  telemetry_ = Telemetry{};
+  telemetry_.scenario = scenario_.name;
+  telemetry_.controller = source_->name();
+  telemetry_.gains = source_->gains();
+  telemetry_.signal_names = source_->signal_names();
+  telemetry_.samples.reserve(
+      static_cast<std::size_t>(scenario_.control_ticks / scenario_.physics.control_ticks_per_output + 1));
+
+  issue_command();
+  // Thrust has no dynamics of its own: it is in force from t = 0, so the first sample shows it.
+  // The fins start at rest and move at their rate limit.
+  actuators_.reset({0.0, 0.0, command_.actuators.thrust});
+  current_.thrust = actuators_.thrust().thrust();
+  record();
+}
+
+void Simulation::issue_command() {
+  ControlInput in;
+  in.tick = control_tick_;
+  in.t = time();
+  in.dt = scenario_.control_period();
+  in.state = state_;
+  in.feedback = actuators_.feedback();
+  command_ = source_->update(in);
+
+  const model::Vec6& eta = state_.eta;
+  const model::Vec6& nu = state_.nu;
+  Sample& s = current_;
+  s.t = in.t;
+  s.x = eta[0], s.y = eta[1], s.z = eta[2];
+  s.roll = eta[3], s.pitch = eta[4], s.yaw = eta[5];
+  s.u = nu[0], s.v = nu[1], s.w = nu[2], s.p = nu[3], s.q = nu[4], s.r = nu[5];
+  s.stern_cmd = command_.actuators.stern;
+  s.rudder_cmd = command_.actuators.rudder;
+  s.thrust_cmd = command_.actuators.thrust;
+  const model::ActuatorState applied = actuators_.state();
+  s.stern = applied.stern;
+  s.rudder = applied.rudder;
+  s.thrust = applied.thrust;
+  s.depth_ref = command_.depth_ref;
+  s.pitch_cmd = command_.pitch_cmd;
+  s.speed_ref = command_.speed_ref;
+  s.signals.resize(telemetry_.signal_names.size());
+  source_->signal_values(s.signals);
+}
+
+void Simulation::record() { telemetry_.samples.push_back(current_); }
+
+void Simulation::fail(const std::string& why) {
+  status_ = RunStatus::Failed;
+  telemetry_.complete = false;
+  telemetry_.stop_reason = why;
+}
+
+bool Simulation::step_physics() {
+  const double dt = scenario_.physics.step;
+  // The actuators reach their end-of-tick position first, so a new command acts without a tick of delay.
+  const model::ActuatorState applied = actuators_.step(command_.actuators, dt);
+  const model::Flow flow = flow_ ? flow_(time(), state_) : model::Flow{};
+  const double t_next = static_cast<double>(physics_tick_ + 1) * dt;
+  try {
+    plant_->step(applied, flow, dt);
+  } catch (const physics::PlantDiverged& e) {
+    fail("non-finite state at t = " + format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
+         "): " + e.what() + "; last finite eta = " + describe(state_.eta) + ", nu = " + describe(state_.nu));
+    return false;
+  }
+  const model::RigidState next = plant_->state();
+  if (!finite(next)) {
+    fail("non-finite state at t = " + format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
+         "): eta = " + describe(next.eta) + ", nu = " + describe(next.nu) + "; last finite eta = " + describe(state_.eta) +
+         ", nu = " + describe(state_.nu));
+    return false;
+  }
+  state_ = next;
+  ++physics_tick_;
+  return true;
+}
+
+RunStatus Simulation::advance() {
+  if (status_ != RunStatus::Running) return status_;
+  for (std::int64_t i = 0; i < scenario_.physics.physics_steps_per_control; ++i) {
+    if (!step_physics()) return status_;
+  }
+  ++control_tick_;
+  issue_command();
+  if (control_tick_ % scenario_.physics.control_ticks_per_output == 0) record();
+  if (control_tick_ >= scenario_.control_ticks) status_ = RunStatus::Finished;
+  return status_;
+}
+
+RunStatus Simulation::run(const std::function<void(const Progress&)>& progress) {
+  const std::int64_t total = scenario_.control_ticks;
+  const std::int64_t every = std::max<std::int64_t>(1, total / 100);
+  auto report = [&] {
+    if (progress) progress({control_tick_, total, time(), scenario_.duration});
+  };
+  while (status_ == RunStatus::Running) {
+    advance();
+    if (control_tick_ % every == 0 || status_ != RunStatus::Running) report();
+  }
+  return status_;
+}
+
+}  // namespace divesim::sim

@@ -1,0 +1,95 @@
+// The simulation loop (design.md §2): a Scenario becomes a plant (physics::make_plant), the
+// actuators and a command source; stepping records Telemetry. Fixed steps and exact tick counts:
+// time is always physics_tick * step, never a running sum.
+//
+//   physics    every step_s:               actuators advance toward the command, plant advances
+//   control    every physics_steps_per_control physics steps: the command source is asked again
+//   telemetry  every control_ticks_per_output control ticks (and at t = 0): one Sample
+//
+// Usable step by step (GUI, renderer: reset(), advance(), current()) or in one go (run()).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "control/actuator.hpp"
+#include "model/types.hpp"
+#include "physics/plant.hpp"
+#include "sim/command_source.hpp"
+#include "sim/scenario.hpp"
+#include "sim/telemetry.hpp"
+
+namespace divesim::sim {
+
+enum class RunStatus {
+  Running,   // more control ticks to go
+  Finished,  // reached the scenario's duration
+  Failed,    // stopped early: the state became non-finite (Telemetry::stop_reason says when and why)
+};
+
+struct Progress {
+  std::int64_t control_tick = 0, control_ticks = 0;
+  double t = 0, duration = 0;  // [s]
+};
+
+// The water around the hull at time t (currents, waves); still water when none is set.
+using FlowSource = std::function<model::Flow(double t, const model::RigidState& state)>;
+
+class Simulation {
+ public:
+  // The command source the scenario asks for (sim::make_command_source).
+  explicit Simulation(const Scenario& scenario);
+  // A given command source (tests, the GUI's live controller).
+  Simulation(const Scenario& scenario, std::unique_ptr<CommandSource> source);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Back to t = 0: initial state, actuators at rest (thrust at its first command), source reset,
+  // telemetry cleared and its first sample recorded.
+  void reset();
+  // One control tick: the physics steps under the current command, then the next command.
+  RunStatus advance();
+  // Advance to the end (or the first failure); progress is called about every 1 % and at the end.
+  RunStatus run(const std::function<void(const Progress&)>& progress = {});
+
+  RunStatus status() const { return status_; }
+  // The state now, with the command in force from now on and the actuators' applied positions.
+  const Sample& current() const { return current_; }
+  double time() const;
+  std::int64_t control_tick() const { return control_tick_; }
+  std::int64_t control_ticks() const { return scenario_.control_ticks; }
+  const Telemetry& telemetry() const { return telemetry_; }
+  Telemetry take_telemetry() { return std::move(telemetry_); }
+
+  const Scenario& scenario() const { return scenario_; }
+  const model::RigidState& state() const { return state_; }
+  const control::ActuatorSet& actuators() const { return actuators_; }
+  CommandSource& command_source() { return *source_; }
+  // Set before reset() or between ticks; takes effect from the next physics step.
+  void set_flow_source(FlowSource flow) { flow_ = std::move(flow); }
+
+ private:
+  void issue_command();  // asks the source at the current control tick and refreshes current_
+  void record();
+  bool step_physics();   // one physics tick; false (and status_ = Failed) on a non-finite state
+  void fail(const std::string& why);
+
+  Scenario scenario_;
+  std::unique_ptr<physics::Plant> plant_;
+  control::ActuatorSet actuators_;
+  std::unique_ptr<CommandSource> source_;
+  FlowSource flow_;
+
+  std::int64_t physics_tick_ = 0;
+  std::int64_t control_tick_ = 0;
+  model::RigidState state_;
+  Command command_;
+  Sample current_;
+  Telemetry telemetry_;
+  RunStatus status_ = RunStatus::Running;
+};
+
+}  // namespace divesim::sim
