@@ -56,8 +56,8 @@ WaveLoads strip_wave_loads(const HullStations& hull, const StripCoefficients& c,
   for (std::size_t i = 0; i < hull.x.size(); ++i) {
     const double xi = hull.x[i];
     const model::Vec3 p = cg + xi * axis;
-    if (p.z() <= -waves.elevation(p.x(), p.y(), t)) continue;  // dry station
     const WaterMotion m = waves.motion(p, t);
+    if (p.z() <= -m.elevation) continue;  // dry station
     const model::Vec3 vel = r.transpose() * m.velocity_ned;
     const model::Vec3 acc = r.transpose() * m.acceleration_ned;
 

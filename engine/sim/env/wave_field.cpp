@@ -8,11 +8,6 @@
 
 namespace divesim::env {
 
-namespace {
-double phase_of(const WaveComponent& c, double x, double y, double t) {
-  return c.wavenumber * (x * std::cos(c.direction) + y * std::sin(c.direction)) - c.omega * t + c.phase;
-}
-}  // namespace
 
 WaveComponent regular_wave(double amplitude, double period, double direction, double phase, double gravity) {
   if (!(amplitude >= 0.0) || !std::isfinite(amplitude))
@@ -49,26 +44,35 @@ std::vector<WaveComponent> sample_components(const WaveSpectrum& spectrum, const
   return out;
 }
 
-WaveField::WaveField(std::vector<WaveComponent> components) : components_(std::move(components)) {}
+WaveField::WaveField(std::vector<WaveComponent> components) : components_(std::move(components)) {
+  directions_.reserve(components_.size());
+  for (const WaveComponent& c : components_) directions_.push_back({std::cos(c.direction), std::sin(c.direction)});
+}
 
 double WaveField::elevation(double x, double y, double t) const {
   double zeta = 0.0;
-  for (const WaveComponent& c : components_) zeta += c.amplitude * std::cos(phase_of(c, x, y, t));
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const WaveComponent& c = components_[i];
+    const double chi = c.wavenumber * (x * directions_[i].c + y * directions_[i].s) - c.omega * t + c.phase;
+    zeta += c.amplitude * std::cos(chi);
+  }
   return zeta;
 }
 
 WaterMotion WaveField::motion(const model::Vec3& p, double t) const {
   WaterMotion m;
   const double depth = std::max(p.z(), 0.0);
-  for (const WaveComponent& c : components_) {
-    const double chi = phase_of(c, p.x(), p.y(), t);
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const WaveComponent& c = components_[i];
+    const double cb = directions_[i].c, sb = directions_[i].s;
+    const double chi = c.wavenumber * (p.x() * cb + p.y() * sb) - c.omega * t + c.phase;
     const double decay = std::exp(-c.wavenumber * depth);
     const double v = c.amplitude * c.omega * decay;   // velocity amplitude
     const double acc = v * c.omega;                   // acceleration amplitude
-    const double cb = std::cos(c.direction), sb = std::sin(c.direction);
     const double cc = std::cos(chi), sc = std::sin(chi);
     m.velocity_ned += model::Vec3(v * cc * cb, v * cc * sb, -v * sc);
     m.acceleration_ned += model::Vec3(acc * sc * cb, acc * sc * sb, acc * cc);
+    m.elevation += c.amplitude * cc;
   }
   return m;
 }

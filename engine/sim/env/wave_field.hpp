@@ -50,6 +50,7 @@ std::vector<WaveComponent> sample_components(const WaveSpectrum& spectrum, const
 struct WaterMotion {
   model::Vec3 velocity_ned = model::Vec3::Zero();      // orbital velocity [m/s]
   model::Vec3 acceleration_ned = model::Vec3::Zero();  // its local time derivative [m/s^2]
+  double elevation = 0.0;  // zeta above the point's (x, y) [m], from the same phases (one pass)
 };
 
 class WaveField {
@@ -61,14 +62,20 @@ class WaveField {
   bool empty() const { return components_.empty(); }
 
   double elevation(double x, double y, double t) const;  // zeta [m], positive up
-  // Orbital motion at a point below the surface. Above the mean level (z < 0, under a crest) the
+  // Orbital motion at a point below the surface, and the elevation above it. Above the mean level (z < 0, under a crest) the
   // attenuation is held at its z = 0 value (constant extrapolation) instead of growing as e^{-kz}.
   WaterMotion motion(const model::Vec3& p_ned, double t) const;
   // Elevation variance sum a_i^2 / 2 [m^2] (= m0 of the sampled sea).
   double variance() const;
 
  private:
+  // Per component, precomputed once: the direction's cosine and sine (the hot loop then needs one
+  // sin/cos pair and one exp per component and point).
+  struct Direction {
+    double c, s;
+  };
   std::vector<WaveComponent> components_;
+  std::vector<Direction> directions_;
 };
 
 }  // namespace divesim::env

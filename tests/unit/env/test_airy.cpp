@@ -40,6 +40,7 @@ TEST(Airy, ElevationVelocityAndAccelerationFollowTheFormulas) {
       EXPECT_NEAR(m.acceleration_ned.x(), ah * std::cos(beta), 1e-12);
       EXPECT_NEAR(m.acceleration_ned.y(), ah * std::sin(beta), 1e-12);
       EXPECT_NEAR(m.acceleration_ned.z(), a * w * w * e * std::cos(chi), 1e-12);
+      EXPECT_NEAR(m.elevation, a * std::cos(chi), 1e-12);
     }
   }
 }
