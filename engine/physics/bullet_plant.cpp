@@ -20,6 +20,9 @@ struct BulletPlant::Impl {
   // Inputs held over the tick, read by the callback.
   model::ActuatorState act;
   model::Flow flow;
+  // The hull's state as of the end of the last tick (or reset): the force module's input for the
+  // next tick and what state() returns, extracted from Bullet once per tick.
+  model::RigidState current;
   std::uint64_t ticks = 0;
   bool wrench_finite = true;
   model::Vec6 last_acceleration = model::Vec6::Zero();
@@ -30,7 +33,7 @@ struct BulletPlant::Impl {
     btRigidBody& hull = self->world.hull();
     // stepSimulation clears forces only after all its substeps; start every tick from zero.
     hull.clearForces();
-    const model::RigidState s = self->world.state();
+    const model::RigidState& s = self->current;  // nothing moves the hull between ticks
     const model::Vec6 nu_dot = self->hydro.acceleration(s.eta, s.nu, self->act, self->flow);
     const WorldWrench wrench =
         compensated_wrench(self->world.body_to_world(), s.nu, nu_dot, self->world.mass(), self->world.inertia());
@@ -59,6 +62,7 @@ void BulletPlant::reset(const model::RigidState& initial) {
     throw std::invalid_argument("BulletPlant::reset: initial state is not finite");
   }
   impl_->world.set_state(initial);
+  impl_->current = impl_->world.state();
   impl_->ticks = 0;
   impl_->wrench_finite = true;
   impl_->last_acceleration.setZero();
@@ -68,10 +72,6 @@ void BulletPlant::step(const model::ActuatorState& act, const model::Flow& flow,
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     throw std::invalid_argument("BulletPlant::step: dt must be positive and finite, got " + std::to_string(dt));
   }
-  const model::Vec6 nu_start = impl_->world.state().nu;
-  const btTransform pose_start = impl_->world.hull().getCenterOfMassTransform();
-  const btVector3 v_start = impl_->world.hull().getLinearVelocity();
-  const btVector3 w_start = impl_->world.hull().getAngularVelocity();
   impl_->act = act;
   impl_->flow = flow;
   const int ticks = impl_->world.world().stepSimulation(dt, 0);
@@ -81,19 +81,18 @@ void BulletPlant::step(const model::ActuatorState& act, const model::Flow& flow,
   }
   if (!impl_->wrench_finite) {
     // Undo the force-free tick so the caller sees the last state the model could evaluate.
-    btRigidBody& hull = impl_->world.hull();
-    hull.setCenterOfMassTransform(pose_start);
-    hull.setLinearVelocity(v_start);
-    hull.setAngularVelocity(w_start);
+    impl_->world.set_state(impl_->current);
     impl_->wrench_finite = true;
     --impl_->ticks;
-    throw PlantDiverged("BulletPlant::step: the force module returned a non-finite wrench at t = " +
-                             std::to_string(static_cast<double>(impl_->ticks) * dt) + " s");
+    throw PlantDiverged("BulletPlant::step: the force module returned a non-finite wrench after " +
+                        std::to_string(impl_->ticks) + " ticks");
   }
-  impl_->last_acceleration = (impl_->world.state().nu - nu_start) / dt;
+  const model::Vec6 nu_start = impl_->current.nu;
+  impl_->current = impl_->world.state();
+  impl_->last_acceleration = (impl_->current.nu - nu_start) / dt;
 }
 
-model::RigidState BulletPlant::state() const { return impl_->world.state(); }
+model::RigidState BulletPlant::state() const { return impl_->current; }
 
 model::Vec6 BulletPlant::last_acceleration() const { return impl_->last_acceleration; }
 
@@ -110,6 +109,7 @@ BulletDiagnostics BulletPlant::diagnostics() const {
   d.angular_damping = hull.getAngularDamping();
   d.gravity = eigen_vector(impl_->world.world().getGravity());
   d.seabed_contact_points = impl_->world.seabed_contact_points();
+  d.broadphase_pairs = impl_->world.world().getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs();
   return d;
 }
 

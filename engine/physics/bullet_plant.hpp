@@ -24,6 +24,7 @@ struct BulletDiagnostics {
   double linear_damping = -1, angular_damping = -1;
   model::Vec3 gravity = model::Vec3::Constant(-1);
   int seabed_contact_points = 0;  // hull-seabed contact points after the last tick
+  int broadphase_pairs = 0;       // pairs Bullet runs the narrowphase on (1 only near the seabed)
 };
 
 class BulletPlant final : public Plant {

@@ -50,7 +50,21 @@ btRigidBody::btRigidBodyConstructionInfo hull_info(double mass, const model::Vec
   return info;
 }
 
+// Hull speeds are a few m/s, i.e. centimetres per tick; the pair is formed well before contact.
+constexpr double kSeabedPairMargin = 0.5;  // [m]
+
 }  // namespace
+
+// NED: the plane's normal points up (-z); Bullet's plane n.x = c is solid on the -n side, so with
+// c = -depth everything deeper than the seabed is rock.
+SeabedShape::SeabedShape(double depth, double pair_margin)
+    : btStaticPlaneShape(btVector3(0, 0, -1), -depth), top_(depth - pair_margin) {}
+
+void SeabedShape::getAabb(const btTransform& /*t: the seabed body is never moved*/, btVector3& aabb_min,
+                          btVector3& aabb_max) const {
+  aabb_min = btVector3(-BT_LARGE_FLOAT, -BT_LARGE_FLOAT, top_);
+  aabb_max = btVector3(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
+}
 
 HullWorld::HullWorld(double mass, const model::Vec3& inertia, const PlantOptions& options)
     : mass_(checked_mass(mass)),
@@ -65,16 +79,21 @@ HullWorld::HullWorld(double mass, const model::Vec3& inertia, const PlantOptions
   // Fossen's C_RB(nu) nu (inside the model's nu_dot) already holds omega x (I omega).
   hull_.setFlags(hull_.getFlags() & ~(BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
                                       BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY));
+  // No continuous collision: at a few m/s the hull moves centimetres per tick, and the half-space
+  // seabed catches any penetration. Without CCD the broadphase box is the current pose only, which
+  // is what LeanDynamicsWorld's skipped interpolation pass relies on.
+  hull_.setCcdMotionThreshold(0.0);
+  world_.getDispatchInfo().m_useContinuous = false;
   // A vehicle drifting slowly at constant depth must never be frozen by Bullet's sleeping logic.
   hull_.setActivationState(DISABLE_DEACTIVATION);
   hull_.setSleepingThresholds(0.0, 0.0);
   world_.addRigidBody(&hull_);
+  // The seabed never moves: refresh only the hull's bounding box each tick.
+  world_.setForceUpdateAllAabbs(false);
 
   if (options.seabed) {
     if (!std::isfinite(options.seabed_depth)) throw std::invalid_argument("seabed_depth must be finite");
-    // NED: the plane's normal points up (-z); Bullet's plane n.x = c is solid on the -n side, so
-    // with c = -depth everything deeper than the seabed is rock.
-    seabed_shape_.emplace(btVector3(0, 0, -1), -options.seabed_depth);
+    seabed_shape_.emplace(options.seabed_depth, kSeabedPairMargin);
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, &*seabed_shape_);
     info.m_friction = options.seabed_friction;
     info.m_restitution = options.seabed_restitution;
@@ -119,6 +138,14 @@ model::RigidState HullWorld::state() const {
   s.nu.head<3>() = r.transpose() * eigen_vector(hull_.getLinearVelocity());
   s.nu.tail<3>() = r.transpose() * eigen_vector(hull_.getAngularVelocity());
   return s;
+}
+
+model::Vec6 HullWorld::body_velocity() const {
+  const model::Mat3 r = eigen_matrix(hull_.getCenterOfMassTransform().getBasis());
+  model::Vec6 nu;
+  nu.head<3>() = r.transpose() * eigen_vector(hull_.getLinearVelocity());
+  nu.tail<3>() = r.transpose() * eigen_vector(hull_.getAngularVelocity());
+  return nu;
 }
 
 int HullWorld::seabed_contact_points() const {

@@ -13,6 +13,34 @@
 
 namespace divesim::physics {
 
+// The seabed: Bullet's half-space plane (contacts are exact at any penetration), but with the
+// bounding box of the rock below it instead of the whole space. Bullet's static plane reports an
+// infinite box, so the broadphase pairs it with the hull every tick and runs the box-plane
+// narrowphase even 150 m above the bottom (a fifth of a bare tick); with this box the pair exists
+// only when the hull comes within pair_margin of the bottom.
+class SeabedShape final : public btStaticPlaneShape {
+ public:
+  SeabedShape(double depth, double pair_margin);
+  void getAabb(const btTransform& t, btVector3& aabb_min, btVector3& aabb_max) const override;
+
+ private:
+  double top_;  // NED z above which nothing can touch the seabed [m]
+};
+
+// btDiscreteDynamicsWorld without two per-tick passes this world never needs, each of which
+// integrates the transform once more (sin, cos, matrix -> quaternion, and pow for damping):
+// the damping/interpolation pass (damping is zero and no body has a motion state) and the CCD
+// predictive contacts (no body has a CCD threshold). The integration itself (integrateTransforms)
+// and the contact pipeline are Bullet's own. Callgrind, one hull tick: 5650 -> 4250 instructions.
+class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+
+ protected:
+  void predictUnconstraintMotion(btScalar /*dt*/) override {}
+  void createPredictiveContacts(btScalar /*dt*/) override {}
+};
+
 class HullWorld {
  public:
   // mass [kg] and principal inertia [kg m^2] of the carrier body; throws std::runtime_error when
@@ -33,6 +61,8 @@ class HullWorld {
   // Teleports the hull (pose and body velocities), drops old contacts and pending forces.
   void set_state(const model::RigidState& s);
   model::RigidState state() const;
+  // Body-frame velocity nu only (cheaper than state(): no Euler angles).
+  model::Vec6 body_velocity() const;
   model::Mat3 body_to_world() const;
   // Contact points between hull and seabed found by the last tick (0 when clear of the bottom).
   int seabed_contact_points() const;
@@ -44,10 +74,10 @@ class HullWorld {
   btCollisionDispatcher dispatcher_;
   btDbvtBroadphase broadphase_;
   btSequentialImpulseConstraintSolver solver_;
-  btDiscreteDynamicsWorld world_;
+  LeanDynamicsWorld world_;
   btBoxShape hull_shape_;
   btRigidBody hull_;
-  std::optional<btStaticPlaneShape> seabed_shape_;
+  std::optional<SeabedShape> seabed_shape_;
   std::optional<btRigidBody> seabed_;
 };
 

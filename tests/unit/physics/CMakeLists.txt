@@ -9,5 +9,5 @@ divesim_gtest(test_physics
     test_seabed.cpp
     test_plant_factory.cpp
   LIBS divesim_physics PkgConfig::BULLET
-  LABELS unit physics)
+  LABELS unit)
 target_include_directories(test_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

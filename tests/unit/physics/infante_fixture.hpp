@@ -4,14 +4,18 @@
 // exists.
 #pragma once
 
+#include <string>
+
 #include "model/vehicle_params.hpp"
 
 namespace divesim::physics::testing {
 
 inline model::VehicleParams infante_set_b() {
   model::VehicleParams p;
-  p.name = "INFANTE (physics test fixture)";
-  p.linear_set = "B";
+  // Move-assigned: GCC 12 at -O3 flags assigning a literal to a std::string member with a bogus
+  // -Wrestrict (GCC bug 105329).
+  p.name = std::string("INFANTE (physics test fixture)");
+  p.linear_set = std::string("B");
   p.mass = 2234.5;
   p.inertia = model::Vec3(700.0, 1700.0, 2000.0);
   p.r_G = model::Vec3::Zero();
@@ -76,7 +80,7 @@ inline model::VehicleParams infante_set_b() {
 // the CG): a free rigid body, for the torque-free tests.
 inline model::VehicleParams rigid_body_only() {
   model::VehicleParams p = infante_set_b();
-  p.name = "INFANTE rigid body in vacuum";
+  p.name = std::string("INFANTE rigid body in vacuum");
   p.hydro = model::HydroCoefficients{};
   p.r_B = p.r_G;
   p.delta_weight = 0.0;

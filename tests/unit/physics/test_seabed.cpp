@@ -63,6 +63,22 @@ TEST(Seabed, HeavyVehicleComesToRestOnTheBottom) {
   EXPECT_LT(l.end.nu.norm(), 1e-3) << "at rest";
 }
 
+TEST(Seabed, NarrowphaseRunsOnlyNearTheBottom) {
+  // The seabed's bounding box is the rock below it (hull_world.hpp), so mid-water ticks carry no
+  // hull-seabed pair; the landing test above shows the pair, and the contact, appear when needed.
+  BulletPlant plant(heavy(500.0), PlantOptions{});
+  model::RigidState s0;
+  s0.eta(2) = 150.0;
+  plant.reset(s0);
+  plant.step({}, {}, kDt);
+  EXPECT_EQ(plant.diagnostics().broadphase_pairs, 0);
+  s0.eta(2) = 199.8;  // lowest point 10 cm below the seabed
+  plant.reset(s0);
+  plant.step({}, {}, kDt);
+  EXPECT_EQ(plant.diagnostics().broadphase_pairs, 1);
+  EXPECT_GT(plant.diagnostics().seabed_contact_points, 0);
+}
+
 TEST(Seabed, PoweredDiveIntoTheBottomDoesNotTunnelOrBlowUp) {
   // Full stern plane and 100 N from 1.5 m/s: the nose ploughs into the seabed and the hull keeps
   // pushing for minutes.
