@@ -1,0 +1,269 @@
+#include "render/chart.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "render/ticks.hpp"
+
+namespace divesim::render {
+namespace {
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool valid() const { return lo <= hi; }
+};
+
+AxisTicks axis_ticks(const ChartAxis& axis, Range data) {
+  if (!data.valid()) data = {0.0, 1.0};
+  double lo = axis.min.value_or(data.lo);
+  double hi = axis.max.value_or(data.hi);
+  if (!axis.min || !axis.max) {  // a little air around the data
+    const double pad = 0.04 * (hi - lo);
+    if (!axis.min) lo -= pad;
+    if (!axis.max) hi += pad;
+  }
+  AxisTicks ticks = nice_ticks(lo, hi, axis.ticks);
+  // Fixed limits stay exactly where they were asked for; only ticks inside them are kept.
+  if (axis.min || axis.max) {
+    if (axis.min) ticks.lo = *axis.min;
+    if (axis.max) ticks.hi = *axis.max;
+    std::erase_if(ticks.values, [&](double v) {
+      return v < ticks.lo - 1e-9 * ticks.step || v > ticks.hi + 1e-9 * ticks.step;
+    });
+  }
+  return ticks;
+}
+
+// Keeps at most two points (min and max) per pixel column so long records stay cheap and spikes survive.
+std::vector<ImVec2> decimate(const ChartFrame& f, const ChartSeries& s) {
+  std::vector<ImVec2> out;
+  const std::size_t n = std::min(s.x.size(), s.y.size());
+  out.reserve(std::min<std::size_t>(n, 4096));
+  int column = std::numeric_limits<int>::min();
+  ImVec2 lo, hi;
+  std::size_t lo_i = 0, hi_i = 0;
+  auto flush = [&] {
+    if (column == std::numeric_limits<int>::min()) return;
+    if (lo_i <= hi_i) {
+      out.push_back(lo);
+      if (hi_i != lo_i) out.push_back(hi);
+    } else {
+      out.push_back(hi);
+      out.push_back(lo);
+    }
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+    const ImVec2 p = f.to_screen(s.x[i], s.y[i]);
+    const int c = static_cast<int>(std::floor(p.x));
+    if (c != column) {
+      flush();
+      column = c;
+      lo = hi = p;
+      lo_i = hi_i = i;
+    } else {
+      if (p.y < lo.y) { lo = p; lo_i = i; }
+      if (p.y > hi.y) { hi = p; hi_i = i; }
+    }
+  }
+  flush();
+  return out;
+}
+
+void add_polyline(ImDrawList* list, const std::vector<ImVec2>& points, ImU32 colour, float thickness) {
+  // Chunks keep each call well inside ImGui's 16-bit index range.
+  constexpr std::size_t kChunk = 1500;
+  for (std::size_t start = 0; start + 1 < points.size(); start += kChunk - 1) {
+    const std::size_t count = std::min(kChunk, points.size() - start);
+    list->AddPolyline(points.data() + start, static_cast<int>(count), colour, ImDrawFlags_None, thickness);
+  }
+}
+
+void add_dashed_polyline(ImDrawList* list, const std::vector<ImVec2>& points, ImU32 colour, float thickness) {
+  const float dash = 5.0F * thickness + 4.0F;
+  const float gap = 0.6F * dash;
+  float phase = 0.0F;  // distance along the current dash or gap
+  bool drawing = true;
+  std::vector<ImVec2> run;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    ImVec2 a = points[i];
+    const ImVec2 b = points[i + 1];
+    float remaining = std::hypot(b.x - a.x, b.y - a.y);
+    if (drawing && run.empty()) run.push_back(a);
+    while (remaining > 0.0F) {
+      const float left = (drawing ? dash : gap) - phase;
+      if (remaining < left) {
+        phase += remaining;
+        if (drawing) run.push_back(b);
+        break;
+      }
+      const float s = left / remaining;
+      a = ImVec2(a.x + (b.x - a.x) * s, a.y + (b.y - a.y) * s);
+      remaining -= left;
+      phase = 0.0F;
+      if (drawing) {
+        run.push_back(a);
+        add_polyline(list, run, colour, thickness);
+        run.clear();
+      } else {
+        run.push_back(a);
+      }
+      drawing = !drawing;
+    }
+  }
+  if (drawing && run.size() > 1) add_polyline(list, run, colour, thickness);
+}
+
+ImFont* or_default(ImFont* font) { return font != nullptr ? font : ImGui::GetFont(); }
+
+}  // namespace
+
+ImVec2 ChartFrame::to_screen(double x, double y) const {
+  const double sx = (x - x_lo) / (x_hi - x_lo);
+  double sy = (y - y_lo) / (y_hi - y_lo);
+  if (!y_inverted) sy = 1.0 - sy;
+  return ImVec2(plot_min.x + static_cast<float>(sx) * (plot_max.x - plot_min.x),
+                plot_min.y + static_cast<float>(sy) * (plot_max.y - plot_min.y));
+}
+
+void add_vertical_text(ImDrawList* list, ImFont* font, ImVec2 centre, ImU32 colour, const std::string& text) {
+  font = or_default(font);
+  const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9F, 0.0F, text.c_str());
+  // ImGui drops glyphs outside the clip rectangle before we get to turn them, so lay the text out where
+  // it surely fits (from the clip rectangle's left edge), then turn it about its own centre and move it.
+  const ImVec2 origin(list->GetClipRectMin().x + 1.0F, centre.y - 0.5F * size.y);
+  const ImVec2 own_centre(origin.x + 0.5F * size.x, centre.y);
+  const int first = list->VtxBuffer.Size;
+  list->AddText(font, font->FontSize, origin, colour, text.c_str());
+  for (int i = first; i < list->VtxBuffer.Size; ++i) {  // turn 90 degrees counter-clockwise (screen y down)
+    ImVec2& p = list->VtxBuffer[i].pos;
+    const float dx = p.x - own_centre.x;
+    const float dy = p.y - own_centre.y;
+    p = ImVec2(centre.x + dy, centre.y - dx);
+  }
+}
+
+ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec& spec, const ChartStyle& style) {
+  ImFont* title_font = or_default(style.title_font);
+  ImFont* label_font = or_default(style.label_font);
+  ImFont* tick_font = or_default(style.tick_font);
+  Range xr, yr;
+  for (const auto& s : spec.series) {
+    for (double v : s.x) xr.add(v);
+    for (double v : s.y) yr.add(v);
+  }
+  const AxisTicks xt = axis_ticks(spec.x, xr);
+  const AxisTicks yt = axis_ticks(spec.y, yr);
+
+  // Margins from what has to fit: y tick labels and label on the left, x ticks and label below, title above.
+  float widest_y_tick = 0.0F;
+  for (double v : yt.values) {
+    const auto text = format_tick(v, yt.step);
+    widest_y_tick = std::max(widest_y_tick, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, text.c_str()).x);
+  }
+  const float pad = style.padding;
+  const float left = pad + (spec.y.label.empty() ? 0.0F : label_font->FontSize + pad * 0.6F) + widest_y_tick +
+                     style.tick_length + 4.0F;
+  const float bottom = pad + tick_font->FontSize + style.tick_length + 4.0F +
+                       (spec.x.label.empty() ? 0.0F : label_font->FontSize + pad * 0.4F);
+  const float top = pad + (spec.title.empty() ? 0.0F : title_font->FontSize + pad * 0.6F);
+  const float right = pad + 0.5F * tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, "0000").x;
+
+  list->AddRectFilled(min, max, style.background, style.rounding);
+  ChartFrame f{ImVec2(min.x + left, min.y + top), ImVec2(max.x - right, max.y - bottom), xt.lo, xt.hi, yt.lo,
+               yt.hi, spec.y.inverted};
+  list->AddRectFilled(f.plot_min, f.plot_max, style.plot_background);
+
+  if (!spec.title.empty()) {
+    const ImVec2 size = title_font->CalcTextSizeA(title_font->FontSize, 1e9F, 0.0F, spec.title.c_str());
+    list->AddText(title_font, title_font->FontSize,
+                  ImVec2(0.5F * (f.plot_min.x + f.plot_max.x - size.x), min.y + pad), style.text, spec.title.c_str());
+  }
+  // Grid and ticks.
+  for (double v : xt.values) {
+    const float x = f.to_screen(v, yt.lo).x;
+    list->AddLine(ImVec2(x, f.plot_min.y), ImVec2(x, f.plot_max.y), style.grid, 1.0F);
+    list->AddLine(ImVec2(x, f.plot_max.y), ImVec2(x, f.plot_max.y + style.tick_length), style.frame, 1.0F);
+    const auto text = format_tick(v, xt.step);
+    const ImVec2 size = tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, text.c_str());
+    list->AddText(tick_font, tick_font->FontSize, ImVec2(x - 0.5F * size.x, f.plot_max.y + style.tick_length + 3.0F),
+                  style.text, text.c_str());
+  }
+  for (double v : yt.values) {
+    const float y = f.to_screen(xt.lo, v).y;
+    list->AddLine(ImVec2(f.plot_min.x, y), ImVec2(f.plot_max.x, y), style.grid, 1.0F);
+    list->AddLine(ImVec2(f.plot_min.x - style.tick_length, y), ImVec2(f.plot_min.x, y), style.frame, 1.0F);
+    const auto text = format_tick(v, yt.step);
+    const ImVec2 size = tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, text.c_str());
+    list->AddText(tick_font, tick_font->FontSize,
+                  ImVec2(f.plot_min.x - style.tick_length - 4.0F - size.x, y - 0.5F * size.y), style.text,
+                  text.c_str());
+  }
+  if (!spec.x.label.empty()) {
+    const ImVec2 size = label_font->CalcTextSizeA(label_font->FontSize, 1e9F, 0.0F, spec.x.label.c_str());
+    list->AddText(label_font, label_font->FontSize,
+                  ImVec2(0.5F * (f.plot_min.x + f.plot_max.x - size.x), max.y - pad - label_font->FontSize),
+                  style.text, spec.x.label.c_str());
+  }
+  if (!spec.y.label.empty()) {
+    add_vertical_text(list, label_font, ImVec2(min.x + pad + 0.5F * label_font->FontSize,
+                                               0.5F * (f.plot_min.y + f.plot_max.y)),
+                      style.text, spec.y.label);
+  }
+  // Data, clipped to the plot area.
+  list->PushClipRect(f.plot_min, f.plot_max, true);
+  for (const auto& s : spec.series) {
+    const auto points = decimate(f, s);
+    if (s.dashed) {
+      add_dashed_polyline(list, points, s.colour, s.thickness);
+    } else {
+      add_polyline(list, points, s.colour, s.thickness);
+    }
+  }
+  list->PopClipRect();
+  list->AddRect(f.plot_min, f.plot_max, style.frame, 0.0F, ImDrawFlags_None, 1.0F);
+
+  // Legend in the top-right corner of the plot.
+  std::vector<const ChartSeries*> labelled;
+  for (const auto& s : spec.series) {
+    if (!s.label.empty()) labelled.push_back(&s);
+  }
+  if (spec.legend && !labelled.empty()) {
+    const float line = tick_font->FontSize * 1.35F;
+    const float swatch = tick_font->FontSize * 2.0F;
+    float widest = 0.0F;
+    for (const auto* s : labelled) {
+      widest = std::max(widest, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, s->label.c_str()).x);
+    }
+    const float box_w = swatch + widest + 3.0F * pad * 0.6F;
+    const float box_h = line * static_cast<float>(labelled.size()) + pad * 0.6F;
+    const ImVec2 box_max(f.plot_max.x - pad * 0.6F, f.plot_min.y + pad * 0.6F + box_h);
+    const ImVec2 box_min(box_max.x - box_w, f.plot_min.y + pad * 0.6F);
+    list->AddRectFilled(box_min, box_max, style.legend_background, 3.0F);
+    list->AddRect(box_min, box_max, style.grid, 3.0F);
+    float y = box_min.y + pad * 0.3F;
+    for (const auto* s : labelled) {
+      const float mid = y + 0.5F * line;
+      const ImVec2 a(box_min.x + pad * 0.6F, mid);
+      const ImVec2 b(a.x + swatch, mid);
+      if (s->dashed) {
+        add_dashed_polyline(list, {a, b}, s->colour, s->thickness);
+      } else {
+        list->AddLine(a, b, s->colour, s->thickness);
+      }
+      list->AddText(tick_font, tick_font->FontSize, ImVec2(b.x + pad * 0.6F, mid - 0.5F * tick_font->FontSize),
+                    style.text, s->label.c_str());
+      y += line;
+    }
+  }
+  return f;
+}
+
+}  // namespace divesim::render

@@ -1,0 +1,64 @@
+// Line charts drawn onto an ImGui draw list: axes with nice ticks and numbers, grid, units, legend, title,
+// solid or dashed series, optional inverted y (depth grows downward). The HUD's strip charts and the
+// PNG figures are the same code at different sizes.
+#pragma once
+
+#include <imgui.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace divesim::render {
+
+struct ChartSeries {
+  std::vector<double> x, y;
+  ImU32 colour = IM_COL32(40, 90, 200, 255);
+  float thickness = 2.0F;
+  bool dashed = false;
+  std::string label;
+};
+
+struct ChartAxis {
+  std::string label;                 // with unit, e.g. "depth z [m]"
+  std::optional<double> min, max;    // fixed limits; unset: from the data, widened to whole ticks
+  bool inverted = false;             // larger values downward (depth)
+  int ticks = 6;                     // about this many intervals
+};
+
+struct ChartSpec {
+  std::string title;
+  ChartAxis x, y;
+  std::vector<ChartSeries> series;
+  bool legend = true;
+};
+
+struct ChartStyle {
+  ImFont* title_font = nullptr;
+  ImFont* label_font = nullptr;
+  ImFont* tick_font = nullptr;
+  ImU32 background = IM_COL32(255, 255, 255, 255);
+  ImU32 plot_background = IM_COL32(255, 255, 255, 255);
+  ImU32 frame = IM_COL32(30, 30, 30, 255);
+  ImU32 grid = IM_COL32(220, 222, 228, 255);
+  ImU32 text = IM_COL32(20, 20, 20, 255);
+  ImU32 legend_background = IM_COL32(255, 255, 255, 230);
+  float padding = 12.0F;      // around everything [px]
+  float tick_length = 6.0F;   // [px]
+  float rounding = 0.0F;      // background corner radius [px]
+};
+
+// The rectangle the data occupies, for callers that annotate it (markers, current-value dots).
+struct ChartFrame {
+  ImVec2 plot_min, plot_max;
+  double x_lo, x_hi, y_lo, y_hi;
+  bool y_inverted;
+  ImVec2 to_screen(double x, double y) const;
+};
+
+ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec& spec, const ChartStyle& style);
+
+// Text turned 90 degrees counter-clockwise (for y-axis labels), centred on `centre`.
+void add_vertical_text(ImDrawList* list, ImFont* font, ImVec2 centre, ImU32 colour, const std::string& text);
+
+}  // namespace divesim::render

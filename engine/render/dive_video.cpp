@@ -1,0 +1,80 @@
+#include "render/dive_video.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "render/png_sequence.hpp"
+#include "render/progress.hpp"
+
+namespace divesim::render {
+
+double default_video_speed(double span_s) { return std::max(1.0, span_s / 50.0); }
+
+std::size_t frame_count(double span_s, double speed, double fps) {
+  return static_cast<std::size_t>(std::floor(span_s * fps / speed + 1e-9)) + 1U;
+}
+
+DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVideoJob& job) {
+  if (telemetry.samples.empty()) throw std::invalid_argument("telemetry has no samples to render");
+  DiveVideoResult result;
+  result.t0 = std::max(job.t0.value_or(telemetry.samples.front().t), telemetry.samples.front().t);
+  result.t1 = std::min(job.t1.value_or(telemetry.samples.back().t), telemetry.samples.back().t);
+  if (!(result.t1 > result.t0)) {
+    throw std::invalid_argument("empty time span: t0 = " + std::to_string(result.t0) +
+                                " s, t1 = " + std::to_string(result.t1) + " s");
+  }
+  if (!(job.fps > 0.0)) throw std::invalid_argument("fps must be positive");
+  result.speed = job.speed > 0.0 ? job.speed : default_video_speed(result.t1 - result.t0);
+  result.frames = frame_count(result.t1 - result.t0, result.speed, job.fps);
+  result.video_seconds = static_cast<double>(result.frames) / job.fps;
+
+  const Timeline timeline(telemetry, result.speed);
+  CameraSettings camera;
+  camera.mode = job.camera;
+  camera.tripod = tripod_for(timeline.at(result.t0));
+  // The orbit turns once every 20 s of video whatever the playback speed.
+  camera.orbit_period_s = 20.0 * result.speed;
+
+  std::vector<std::unique_ptr<FrameSink>> sinks;
+  std::filesystem::path frames_dir = job.frames_dir;
+  if (!job.video.empty()) {
+    try {
+      sinks.push_back(std::make_unique<VideoWriter>(job.video, job.frame.width, job.frame.height, job.fps,
+                                                    job.encoding));
+      result.video_written = true;
+    } catch (const EncoderUnavailable& e) {
+      if (frames_dir.empty()) frames_dir = job.video.parent_path() / "frames";
+      std::fprintf(stderr, "divesim: %s\ndivesim: writing PNG frames to %s instead of %s\n", e.what(),
+                   frames_dir.c_str(), job.video.c_str());
+    }
+  }
+  if (!frames_dir.empty()) {
+    sinks.push_back(std::make_unique<PngSequence>(frames_dir, job.frame.width, job.frame.height));
+    result.frames_written = true;
+    result.frames_dir = frames_dir;
+  }
+  if (sinks.empty()) throw std::invalid_argument("nothing to write: neither a video nor a frames directory");
+
+  FrameRenderer renderer(job.frame);
+  std::vector<std::uint8_t> rgb;
+  Progress progress("rendering", result.frames);
+  const auto dt = static_cast<float>(1.0 / job.fps);
+  for (std::size_t k = 0; k < result.frames; ++k) {
+    const double video_time = static_cast<double>(k) / job.fps;
+    const double t = std::min(result.t0 + video_time * result.speed, result.t1);
+    renderer.render(timeline, t, camera, video_time, dt);
+    renderer.read_rgb(rgb);
+    for (auto& sink : sinks) sink->write(rgb);
+    if (job.progress) progress.update(k + 1);
+  }
+  for (auto& sink : sinks) sink->finish();
+  if (job.progress) progress.finish();
+  result.wall_s = progress.elapsed_s();
+  return result;
+}
+
+}  // namespace divesim::render

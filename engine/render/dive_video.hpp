@@ -1,0 +1,52 @@
+// Renders a span of a recorded dive into an MP4 (and/or PNG frames): frames at fixed video times, each
+// the interpolated telemetry at t0 + k * speed / fps, rendered on this thread while the sinks' threads
+// encode and write. Needs a current GL context with the loader filled.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+
+#include "render/camera.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/video_writer.hpp"
+#include "sim/telemetry.hpp"
+
+namespace divesim::render {
+
+struct DiveVideoJob {
+  std::filesystem::path video;       // MP4 to write; empty: none
+  std::filesystem::path frames_dir;  // PNG frames; empty: none (used as the fallback when ffmpeg is missing)
+  FrameSettings frame;
+  double fps = 30.0;
+  double speed = 0.0;                // sim seconds per video second; <= 0: default_video_speed(span)
+  std::optional<double> t0, t1;      // span of sim time [s]; default: the whole run
+  CameraMode camera = CameraMode::chase;
+  VideoEncoding encoding;
+  bool progress = true;              // progress bar on stderr
+};
+
+struct DiveVideoResult {
+  std::size_t frames = 0;
+  double speed = 1.0;
+  double t0 = 0.0, t1 = 0.0;
+  double video_seconds = 0.0;
+  bool video_written = false;
+  bool frames_written = false;
+  std::filesystem::path frames_dir;  // where PNG frames went (also set after an ffmpeg fallback)
+  double wall_s = 0.0;
+};
+
+// Sim seconds per video second so a dive of span_s lasts about 50 s of video (a 600 s dive plays 12x,
+// anything up to 50 s plays in real time).
+double default_video_speed(double span_s);
+
+// Number of frames for a span: both ends are shown.
+std::size_t frame_count(double span_s, double speed, double fps);
+
+// Throws std::invalid_argument on a bad span, sim::OutputError when output fails (no partial video is
+// left under its final name). When ffmpeg cannot be started it says so on stderr and writes PNG frames
+// to `frames_dir` (or video's directory / "frames") instead.
+DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVideoJob& job);
+
+}  // namespace divesim::render

@@ -1,0 +1,50 @@
+// One frame of the dive: scene, then HUD, into an offscreen framebuffer that can be read back (video,
+// PNG, tests) or shown in a window. The single code path for OSMesa and GLFW.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "render/camera.hpp"
+#include "render/framebuffer.hpp"
+#include "render/hud.hpp"
+#include "render/scene_renderer.hpp"
+#include "render/timeline.hpp"
+
+namespace divesim::render {
+
+struct FrameSettings {
+  int width = 1280, height = 720;
+  int msaa = 0;  // samples; 0 or 1: none
+  SceneOptions scene;
+  HudOptions hud;
+  bool draw_hud = true;  // false: the scene and its ruler labels only
+};
+
+class FrameRenderer {
+ public:
+  // Needs a current GL context with the loader filled (load_gl).
+  explicit FrameRenderer(const FrameSettings& settings);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // Renders the state at time t seen by the given camera. dt: video seconds per frame (animation and
+  // ImGui clock). animation_time_s drives the caustics and ripples (video time, so they look the same at
+  // any playback speed).
+  void render(const Timeline& timeline, double t, const CameraSettings& camera, double animation_time_s,
+              float dt, const HudOptions* hud_override = nullptr);
+  void read_rgb(std::vector<std::uint8_t>& rgb) const;
+  const Framebuffer& framebuffer() const { return framebuffer_; }
+  const FrameSettings& settings() const { return settings_; }
+  std::size_t vehicle_triangles() const { return scene_.vehicle_triangles(); }
+
+ private:
+  FrameSettings settings_;
+  Framebuffer framebuffer_;
+  SceneRenderer scene_;
+  Hud hud_;
+};
+
+}  // namespace divesim::render

@@ -1,0 +1,25 @@
+// Where rendered frames go: an MP4 through ffmpeg, or a numbered PNG sequence. Each sink writes on its own
+// thread so rendering (GL) and output (encode, compress, disk) overlap.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace divesim::render {
+
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  FrameSink() = default;
+  FrameSink(const FrameSink&) = delete;
+  FrameSink& operator=(const FrameSink&) = delete;
+
+  // Queues one frame (width*height*3 RGB bytes, top row first); waits only when the queue is full.
+  // Throws when the output has already failed.
+  virtual void write(const std::vector<std::uint8_t>& rgb) = 0;
+  // Flushes everything and publishes the output under its final name. Throws on any failure, leaving no
+  // partial output under the final name.
+  virtual void finish() = 0;
+};
+
+}  // namespace divesim::render

@@ -1,0 +1,39 @@
+// The offscreen target every frame is drawn into: an RGBA8 + depth framebuffer object, optionally
+// multisampled (then resolved into a single-sample one). MSAA costs 2.5-3x on llvmpipe (platform.md §4),
+// so it is off by default and an option for stills and short videos.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace divesim::render {
+
+class Framebuffer {
+ public:
+  // samples <= 1: no MSAA. Throws std::runtime_error when the framebuffer is incomplete.
+  Framebuffer(int width, int height, int samples);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  // Binds the (multisampled) draw target and sets the viewport to the whole frame.
+  void bind_for_drawing() const;
+  // Resolves MSAA into the single-sample buffer (no-op without MSAA) and leaves that one bound.
+  void resolve() const;
+  // Reads the resolved frame as tightly packed RGB rows, top row first (GL returns bottom-up rows).
+  void read_rgb(std::vector<std::uint8_t>& rgb) const;
+  // Copies the resolved frame to another framebuffer (0: a window's back buffer).
+  void blit_to(unsigned target, int target_width, int target_height) const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int samples() const { return samples_; }
+
+ private:
+  int width_, height_, samples_;
+  unsigned resolved_fbo_ = 0, resolved_color_ = 0, resolved_depth_ = 0;
+  unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
+  mutable std::vector<std::uint8_t> bottom_up_;
+};
+
+}  // namespace divesim::render

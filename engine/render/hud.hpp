@@ -1,0 +1,39 @@
+// The heads-up display drawn with Dear ImGui into each frame: time, depth and reference, pitch and its
+// command, stern plane (commanded and applied), speed, heave rate and thrust; the controller's name, gains
+// and internal signals (from Telemetry); strip charts of depth and pitch. Also prints the depth ruler's
+// labels that the scene returns. Everything is drawn with draw lists from the current state only, so the
+// first frame already looks like every other one (ImGui windows take a frame to size themselves).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "render/scene_renderer.hpp"
+#include "render/timeline.hpp"
+
+namespace divesim::render {
+
+struct HudOptions {
+  bool panels = true;           // the text panels
+  bool charts = true;           // the strip charts
+  double chart_window_s = 120;  // sim seconds shown by the strip charts
+};
+
+class Hud {
+ public:
+  // Font sizes scale with the frame height (15 px at 720p).
+  explicit Hud(int frame_height);
+  ~Hud();
+  Hud(const Hud&) = delete;
+  Hud& operator=(const Hud&) = delete;
+
+  // Draws into the bound framebuffer. dt: video seconds per frame (ImGui's clock; nothing depends on it).
+  void draw(const Timeline& timeline, const sim::Sample& now, const std::vector<ScreenLabel>& labels,
+            const HudOptions& options, int width, int height, float dt);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace divesim::render

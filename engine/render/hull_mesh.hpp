@@ -1,0 +1,40 @@
+// The project's own INFANTE-like vehicle, generated in code (no mesh file to keep in sync): a box-like
+// twin hull about 4.5 x 1.1 x 0.6 m joined by a deck, two stern planes and two rudders on hinges, and two
+// three-bladed propellers. Parts are separate meshes so the renderer can turn each about its own hinge.
+// The whole model stays under 5k triangles because llvmpipe pays about 1 us per triangle (platform.md §4).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "render/mesh.hpp"
+
+namespace divesim::render {
+
+enum class PartMotion {
+  fixed,       // the hull body
+  stern_plane, // turns about +y by the applied stern angle (positive: trailing edge down -> dive)
+  rudder,      // turns about +z by the applied rudder angle (positive: trailing edge to port -> turn to port)
+  propeller,   // spins about +x with the propeller phase
+};
+
+struct VehiclePart {
+  Mesh mesh;                 // in body axes, metres
+  Eigen::Vector3f pivot;     // hinge or shaft point in body axes [m]
+  PartMotion motion = PartMotion::fixed;
+  float spin_sign = 1.0F;    // propellers counter-rotate so the roll torque cancels
+};
+
+struct VehicleGeometry {
+  float length_m = 4.5F;
+  float beam_m = 1.1F;
+  float height_m = 0.6F;
+};
+
+// Colours the tests look for: the hull body's albedo is this saturated yellow (the colour of the real
+// vehicle's fairing), distinct from every water, seabed and HUD colour.
+Eigen::Vector3f hull_albedo();
+
+std::vector<VehiclePart> make_infante_model(const VehicleGeometry& geometry = {});
+
+}  // namespace divesim::render

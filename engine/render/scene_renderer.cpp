@@ -1,0 +1,249 @@
+#include "render/scene_renderer.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "render/gl.hpp"
+#include "render/hull_mesh.hpp"
+#include "render/line_batch.hpp"
+#include "render/mesh_buffer.hpp"
+#include "render/shader_program.hpp"
+#include "render/texture.hpp"
+#include "render/transforms.hpp"
+#include "sim/paths.hpp"
+
+namespace divesim::render {
+namespace {
+
+using Eigen::Vector3d;
+using Eigen::Vector4f;
+
+const Vector4f kTrailColour(0.60F, 0.95F, 1.00F, 0.85F);
+// Reference marks in a red-magenta no lighting or fog can turn into the hull's yellow.
+const Vector4f kReferenceColour(1.00F, 0.27F, 0.47F, 0.95F);
+const Vector4f kRulerColour(0.92F, 0.96F, 1.00F, 0.80F);
+const Vector4f kVehicleMarkColour(0.70F, 1.00F, 1.00F, 1.00F);  // the trail's colour: where the vehicle is
+constexpr std::size_t kMaxTrailPoints = 2000;
+constexpr double kQuadHalfSize = 400.0;  // [m]; fog hides the edges long before
+constexpr double kSeabedTile = 9.0;      // texture repeat [m]
+
+struct DrawnPart {
+  MeshBuffer buffer;
+  Eigen::Vector3f pivot;
+  PartMotion motion;
+  float spin_sign;
+};
+
+Eigen::Matrix4f part_transform(const DrawnPart& part, const sim::Sample& s, double propeller_angle) {
+  Eigen::Affine3f hinge = Eigen::Affine3f::Identity();
+  float angle = 0.0F;
+  Eigen::Vector3f axis = Eigen::Vector3f::UnitX();
+  switch (part.motion) {
+    case PartMotion::fixed: return Eigen::Matrix4f::Identity();
+    case PartMotion::stern_plane: angle = static_cast<float>(s.stern); axis = Eigen::Vector3f::UnitY(); break;
+    case PartMotion::rudder: angle = static_cast<float>(s.rudder); axis = Eigen::Vector3f::UnitZ(); break;
+    case PartMotion::propeller:
+      angle = static_cast<float>(std::fmod(propeller_angle, 2.0 * 3.141592653589793)) * part.spin_sign;
+      break;
+  }
+  hinge.translate(part.pivot);
+  hinge.rotate(Eigen::AngleAxisf(angle, axis));
+  hinge.translate(-part.pivot);
+  return hinge.matrix();
+}
+
+}  // namespace
+
+struct SceneRenderer::Impl {
+  SceneOptions options;
+  ShaderProgram lit{{"lit.vert"}, {"water.glsl", "lit.frag"}};
+  ShaderProgram seabed{{"quad.vert"}, {"water.glsl", "seabed.frag"}};
+  ShaderProgram surface{{"quad.vert"}, {"water.glsl", "surface.frag"}};
+  ShaderProgram plane{{"quad.vert"}, {"water.glsl", "reference_plane.frag"}};
+  ShaderProgram background{{"background.vert"}, {"water.glsl", "background.frag"}};
+  ShaderProgram line{{"line.vert"}, {"water.glsl", "line.frag"}};
+  Texture seabed_texture{sim::data_path("assets/textures/seabed.png")};
+  std::vector<DrawnPart> parts;
+  LineBatch lines;
+  unsigned quad_vao = 0, quad_vbo = 0, empty_vao = 0;
+
+  explicit Impl(const SceneOptions& o) : options(o) {
+    for (auto& part : make_infante_model()) {
+      parts.push_back({MeshBuffer(part.mesh), part.pivot, part.motion, part.spin_sign});
+    }
+    const float corners[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+    glGenVertexArrays(1, &quad_vao);
+    glGenBuffers(1, &quad_vbo);
+    glBindVertexArray(quad_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(corners), corners, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    glGenVertexArrays(1, &empty_vao);  // core profile needs a VAO bound even for attribute-less draws
+    glBindVertexArray(0);
+  }
+  ~Impl() {
+    glDeleteBuffers(1, &quad_vbo);
+    glDeleteVertexArrays(1, &quad_vao);
+    glDeleteVertexArrays(1, &empty_vao);
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  static void common_uniforms(const ShaderProgram& p, const Eigen::Matrix4f& vp, const Eigen::Vector3f& eye,
+                              float time) {
+    p.use();
+    p.set("u_view_projection", vp);
+    p.set("u_camera_pos", eye);
+    p.set("u_time", time);
+  }
+
+  void draw_quad(const ShaderProgram& p, const Vector3d& centre) const {
+    p.set("u_centre", Eigen::Vector3f(centre.cast<float>()));
+    p.set("u_half_size", static_cast<float>(kQuadHalfSize));
+    glBindVertexArray(quad_vao);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  }
+
+  double seabed_depth(const Timeline& timeline) const {
+    if (options.seabed_depth_m > 0.0) return options.seabed_depth_m;
+    return std::max(25.0, timeline.max_depth() + 12.0);
+  }
+};
+
+SceneRenderer::SceneRenderer(const SceneOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+SceneRenderer::~SceneRenderer() = default;
+
+std::size_t SceneRenderer::vehicle_triangles() const {
+  std::size_t n = 0;
+  for (const auto& part : impl_->parts) n += part.buffer.triangle_count();
+  return n;
+}
+
+std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
+  Impl& m = *impl_;
+  const sim::Sample& s = in.now;
+  const Vector3d p(s.x, s.y, s.z);
+  const double aspect = static_cast<double>(in.width) / static_cast<double>(in.height);
+  const Eigen::Matrix4f view = look_at(in.camera.eye, in.camera.target, in.camera.up);
+  const Eigen::Matrix4f projection = perspective(in.camera.fov_y, aspect, 0.1, 900.0);
+  const Eigen::Matrix4f vp = projection * view;
+  const Eigen::Vector3f eye = in.camera.eye.cast<float>();
+  const auto time = static_cast<float>(in.animation_time_s);
+  const double seabed_z = m.seabed_depth(*in.timeline);
+
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glClear(GL_DEPTH_BUFFER_BIT);
+
+  // Open water (no depth write) behind everything.
+  glDisable(GL_DEPTH_TEST);
+  m.background.use();
+  m.background.set("u_inverse_view_projection", Eigen::Matrix4f(vp.inverse()));
+  m.background.set("u_camera_pos", eye);
+  m.background.set("u_time", time);
+  glBindVertexArray(m.empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+
+  Impl::common_uniforms(m.seabed, vp, eye, time);
+  m.seabed.set("u_tile_m", static_cast<float>(kSeabedTile));
+  m.seabed.set("u_texture", 0);
+  m.seabed_texture.bind(0);
+  m.draw_quad(m.seabed, Vector3d(p.x(), p.y(), seabed_z));
+
+  Impl::common_uniforms(m.surface, vp, eye, time);
+  m.draw_quad(m.surface, Vector3d(p.x(), p.y(), 0.0));
+
+  // The vehicle: body pose, then each part about its hinge.
+  Eigen::Matrix4f body = Eigen::Matrix4f::Identity();
+  body.block<3, 3>(0, 0) = body_to_ned(s.roll, s.pitch, s.yaw).cast<float>();
+  body.block<3, 1>(0, 3) = p.cast<float>();
+  Impl::common_uniforms(m.lit, vp, eye, time);
+  for (const auto& part : m.parts) {
+    if (!m.options.vehicle) break;
+    m.lit.set("u_model", Eigen::Matrix4f(body * part_transform(part, s, in.propeller_angle)));
+    part.buffer.draw();
+  }
+
+  // Lines: trail, reference line, ruler.
+  std::vector<ScreenLabel> labels;
+  m.lines.clear();
+  const auto& samples = in.timeline->telemetry().samples;
+  if (m.options.trail) {
+    const std::size_t stride = std::max<std::size_t>(1, samples.size() / kMaxTrailPoints);
+    const std::size_t last = in.timeline->index_at(s.t);
+    std::vector<Vector3d> trail;
+    for (std::size_t i = 0; i <= last; i += stride) trail.emplace_back(samples[i].x, samples[i].y, samples[i].z);
+    trail.push_back(p);
+    m.lines.add_polyline(trail, kTrailColour, 3.0F);
+  }
+  const Vector3d forward = (in.camera.target - in.camera.eye).normalized();
+  const Vector3d right = forward.cross(in.camera.up).normalized();
+  const double distance = (in.camera.target - in.camera.eye).norm();
+  const bool has_reference = m.options.reference && std::isfinite(s.depth_ref);
+  if (has_reference) {
+    // Across the view at the reference depth through the vehicle's position: in the side view it is the
+    // reference line of the thesis' plots; from other cameras a level mark below (or above) the vehicle.
+    Vector3d across = right;
+    across.z() = 0.0;
+    if (across.norm() > 1e-6) {
+      across.normalize();
+      const Vector3d on_ref(p.x(), p.y(), s.depth_ref);
+      m.lines.add_segment(on_ref - 60.0 * across, on_ref + 60.0 * across, kReferenceColour, 3.0F);
+    }
+  }
+  if (m.options.ruler) {
+    // A vertical ruler at the vehicle's distance, toward the left of the view, with 1 m and 5 m ticks.
+    const double half_width = distance * std::tan(0.5 * in.camera.fov_y) * aspect;
+    Vector3d base = in.camera.target - 0.72 * half_width * right;
+    base.z() = 0.0;
+    const double tick = 0.012 * distance;
+    m.lines.add_segment(base, base + Vector3d(0, 0, seabed_z), kRulerColour, 2.0F);
+    for (int d = 1; d <= static_cast<int>(seabed_z); ++d) {
+      const bool major = d % 5 == 0;
+      const Vector3d at = base + Vector3d(0, 0, d);
+      m.lines.add_segment(at, at + (major ? 2.5 : 1.2) * tick * right, kRulerColour, major ? 2.0F : 1.5F);
+      if (!major) continue;
+      const Vector3d label_at = at + 3.0 * tick * right;
+      const Eigen::Vector4f clip = vp * Eigen::Vector4f(label_at.cast<float>().homogeneous());
+      // Past the visibility of the water the ruler has faded into the fog: so do its numbers.
+      if (clip.w() <= 0.1F || (label_at - in.camera.eye).norm() > 70.0) continue;
+      const Eigen::Vector2f ndc = clip.head<2>() / clip.w();
+      if (ndc.cwiseAbs().maxCoeff() > 0.98F) continue;
+      char text[16];
+      std::snprintf(text, sizeof(text), "%d m", d);
+      labels.push_back({Eigen::Vector2f((0.5F + 0.5F * ndc.x()) * static_cast<float>(in.width),
+                                        (0.5F - 0.5F * ndc.y()) * static_cast<float>(in.height)),
+                        text, kRulerColour});
+    }
+    const Vector3d mark(base.x(), base.y(), p.z());
+    m.lines.add_segment(mark - 2.0 * tick * right, mark + 4.0 * tick * right, kVehicleMarkColour, 3.0F);
+    if (has_reference) {
+      const Vector3d ref(base.x(), base.y(), s.depth_ref);
+      m.lines.add_segment(ref - 2.0 * tick * right, ref + 4.0 * tick * right, kReferenceColour, 3.0F);
+    }
+  }
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  Impl::common_uniforms(m.line, vp, eye, time);
+  m.line.set("u_viewport", Eigen::Vector2f(static_cast<float>(in.width), static_cast<float>(in.height)));
+  m.lines.draw();
+
+  // Translucent reference plane last, without depth writes, so what is behind it still shows.
+  if (has_reference) {
+    glDepthMask(GL_FALSE);
+    Impl::common_uniforms(m.plane, vp, eye, time);
+    m.plane.set("u_colour", Vector4f(1.0F, 0.35F, 0.55F, 0.12F));
+    m.draw_quad(m.plane, Vector3d(p.x(), p.y(), s.depth_ref));
+    glDepthMask(GL_TRUE);
+  }
+  glDisable(GL_BLEND);
+  glBindVertexArray(0);
+  return labels;
+}
+
+}  // namespace divesim::render

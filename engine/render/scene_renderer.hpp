@@ -1,0 +1,56 @@
+// Draws the underwater scene for one state: open water, textured seabed, the surface from below, the
+// vehicle with its moving fins and propellers, the trajectory trail, the depth reference (a translucent
+// plane plus a line, so it reads in the side view too) and a depth ruler. Its tick labels are returned as
+// screen positions for the overlay pass to print.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/camera.hpp"
+#include "render/timeline.hpp"
+
+namespace divesim::render {
+
+struct SceneOptions {
+  double seabed_depth_m = 0.0;  // <= 0: 12 m below the deepest point of the run (at least 25 m)
+  bool trail = true;
+  bool reference = true;
+  bool ruler = true;
+  bool vehicle = true;  // off only to check what the scene looks like without it (tests)
+};
+
+struct SceneInput {
+  const Timeline* timeline = nullptr;
+  sim::Sample now;              // the interpolated state to draw
+  double propeller_angle = 0.0; // [rad]
+  CameraPose camera;
+  double animation_time_s = 0.0;  // drives caustics and ripples
+  int width = 0, height = 0;      // [px]
+};
+
+struct ScreenLabel {
+  Eigen::Vector2f pixel;  // top-left origin, like ImGui
+  std::string text;
+  Eigen::Vector4f colour;
+};
+
+class SceneRenderer {
+ public:
+  explicit SceneRenderer(const SceneOptions& options);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  // Draws into the bound framebuffer (its viewport already set) and returns the ruler's labels.
+  std::vector<ScreenLabel> draw(const SceneInput& input);
+  std::size_t vehicle_triangles() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace divesim::render

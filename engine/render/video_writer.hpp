@@ -1,0 +1,71 @@
+// Streams RGB frames into Debian's ffmpeg (libx264, yuv420p) through a pipe, from a writer thread with a
+// small bounded queue, so the GL thread renders the next frame while x264 encodes this one. ffmpeg writes a
+// temporary file beside the target, renamed on success; on any failure (ffmpeg missing, killed, bad exit
+// status, unwritable directory) the temporary is removed and nothing appears under the final name.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "render/frame_queue.hpp"
+#include "render/frame_sink.hpp"
+
+namespace divesim::sim {
+class AtomicFile;
+}
+
+namespace divesim::render {
+
+// ffmpeg is not installed (or not runnable): the caller can fall back to PNG frames.
+class EncoderUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct VideoEncoding {
+  std::string ffmpeg = "ffmpeg";     // program name (searched in PATH) or path
+  std::string preset = "veryfast";   // x264 preset; see README "Rendering speed" for the choice
+  int crf = 20;                      // x264 constant rate factor (lower: better, bigger)
+  // x264 threads, pinned: the same input gives the same bytes only for the same thread count (platform.md §6).
+  int threads = 2;
+};
+
+class VideoWriter final : public FrameSink {
+ public:
+  // Starts ffmpeg. Throws EncoderUnavailable when it cannot be started, std::invalid_argument for odd sizes
+  // (yuv420p needs even ones) or a non-positive fps.
+  VideoWriter(std::filesystem::path target, int width, int height, double fps, const VideoEncoding& encoding = {});
+  ~VideoWriter() override;  // without finish(): stops ffmpeg and removes the temporary
+
+  void write(const std::vector<std::uint8_t>& rgb) override;
+  void finish() override;
+
+  int encoder_pid() const { return pid_; }  // for tests that kill the encoder
+  std::size_t frames_written() const { return frames_; }
+
+ private:
+  void writer_loop();
+  void abort_encoder();
+  std::string wait_for_encoder();  // empty when ffmpeg exited 0, else why not
+
+  std::filesystem::path target_;
+  std::unique_ptr<sim::AtomicFile> temp_;
+  std::size_t frame_bytes_;
+  FrameQueue queue_;
+  int pid_ = -1;
+  int stdin_fd_ = -1;
+  int stderr_fd_ = -1;
+  std::string encoder_log_;
+  std::thread writer_, log_reader_;
+  std::atomic<bool> failed_{false};
+  std::string failure_;
+  std::size_t frames_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace divesim::render

@@ -1,0 +1,58 @@
+#include "image_analysis.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+namespace divesim::render::testing {
+
+bool is_hull_colour(const std::uint8_t* p) {
+  const int r = p[0], g = p[1], b = p[2];
+  // Yellow, not orange: green close to red (the reference markers are orange, g ~ 0.5 r).
+  return r > 70 && g > 0.62 * r && r - b > 0.45 * r && g - b > 0.30 * g;
+}
+
+MaskShape hull_shape(const Image& image) {
+  MaskShape m;
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (!is_hull_colour(image.at(x, y))) continue;
+      const double px = x, py = image.height - 1 - y;  // y up
+      ++m.pixels;
+      sx += px;
+      sy += py;
+      sxx += px * px;
+      syy += py * py;
+      sxy += px * py;
+    }
+  }
+  if (m.pixels == 0) return m;
+  const auto n = static_cast<double>(m.pixels);
+  m.centroid_x = sx / n;
+  m.centroid_y = sy / n;
+  const double cxx = sxx / n - m.centroid_x * m.centroid_x;
+  const double cyy = syy / n - m.centroid_y * m.centroid_y;
+  const double cxy = sxy / n - m.centroid_x * m.centroid_y;
+  m.axis_angle_deg = 0.5 * std::atan2(2.0 * cxy, cxx - cyy) * 180.0 / std::numbers::pi;
+  return m;
+}
+
+std::size_t differing_pixels(const Image& a, const Image& b, int x0, int y0, int x1, int y1, int tolerance) {
+  std::size_t count = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const auto* p = a.at(x, y);
+      const auto* q = b.at(x, y);
+      for (int c = 0; c < 3; ++c) {
+        if (std::abs(p[c] - q[c]) > tolerance) {
+          ++count;
+          break;
+        }
+      }
+    }
+  }
+  return count;
+}
+
+}  // namespace divesim::render::testing

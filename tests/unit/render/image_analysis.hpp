@@ -1,0 +1,31 @@
+// Pixel measurements the frame tests assert on.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace divesim::render::testing {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;  // top row first
+  const std::uint8_t* at(int x, int y) const {
+    return rgb.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3U;
+  }
+};
+
+// The hull's saturated yellow (hull_albedo under any underwater lighting): red and green well above blue,
+// green close to red.
+bool is_hull_colour(const std::uint8_t* p);
+
+struct MaskShape {
+  std::size_t pixels = 0;
+  double centroid_x = 0, centroid_y = 0;  // [px], y up
+  double axis_angle_deg = 0;              // principal axis, counter-clockwise from +x (screen right)
+};
+MaskShape hull_shape(const Image& image);
+
+// Pixels whose RGB differs by more than `tolerance` in any channel, inside [x0, x1) x [y0, y1).
+std::size_t differing_pixels(const Image& a, const Image& b, int x0, int y0, int x1, int y1, int tolerance = 8);
+
+}  // namespace divesim::render::testing

@@ -1,0 +1,178 @@
+// What the frames show, measured in pixels: deterministic output, the hull in view and tilting with the
+// pitch in the side view, fins moving with the applied stern angle, the HUD present, the scene following
+// the state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "gl_test_context.hpp"
+#include "image_analysis.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/hull_mesh.hpp"
+#include "render/image_file.hpp"
+#include "synthetic_telemetry.hpp"
+
+namespace divesim::render {
+namespace {
+
+using testing::Image;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+FrameSettings settings(int width, int height, bool hud) {
+  FrameSettings s;
+  s.width = width;
+  s.height = height;
+  s.draw_hud = hud;
+  return s;
+}
+
+Image render(FrameRenderer& renderer, const sim::Telemetry& telemetry, double t, CameraMode mode,
+             const char* artifact = nullptr) {
+  const Timeline timeline(telemetry);
+  CameraSettings camera;
+  camera.mode = mode;
+  camera.tripod = tripod_for(timeline.at(0.0));
+  renderer.render(timeline, t, camera, t, 1.0F / 30.0F);
+  Image image{renderer.settings().width, renderer.settings().height, {}};
+  renderer.read_rgb(image.rgb);
+  if (artifact != nullptr) write_png(testing::artifact_dir() / artifact, image.width, image.height, image.rgb);
+  return image;
+}
+
+class FrameContent : public ::testing::Test {
+ protected:
+  void SetUp() override { testing::ensure_gl(); }
+};
+
+TEST_F(FrameContent, SameStateRendersIdenticalPixelsTwiceAndInAFreshRenderer) {
+  const auto telemetry = testing::synthetic_dive();
+  FrameRenderer renderer(settings(480, 270, true));
+  const Image first = render(renderer, telemetry, 42.0, CameraMode::chase);
+  const Image second = render(renderer, telemetry, 42.0, CameraMode::chase);
+  EXPECT_EQ(first.rgb, second.rgb);
+  FrameRenderer fresh(settings(480, 270, true));
+  const Image third = render(fresh, telemetry, 42.0, CameraMode::chase);
+  EXPECT_EQ(first.rgb, third.rgb);
+}
+
+TEST_F(FrameContent, HullIsVisibleFromEveryCamera) {
+  const auto telemetry = testing::synthetic_dive();
+  FrameRenderer renderer(settings(640, 360, false));
+  for (auto mode : {CameraMode::chase, CameraMode::side, CameraMode::orbit, CameraMode::fixed}) {
+    const std::string name = "camera_" + to_string(mode) + ".png";
+    // The tripod stays at the start, so it sees the vehicle early, before the fog swallows it.
+    const double t = mode == CameraMode::fixed ? 15.0 : 60.0;
+    const Image image = render(renderer, telemetry, t, mode, name.c_str());
+    const auto shape = testing::hull_shape(image);
+    const std::size_t minimum = 1500U;
+    EXPECT_GT(shape.pixels, minimum) << to_string(mode);
+    EXPECT_LT(shape.pixels, static_cast<std::size_t>(image.width * image.height) / 3U) << to_string(mode);
+  }
+}
+
+TEST_F(FrameContent, NothingButTheHullHasTheHullColour) {
+  // The same views with the vehicle left out: water, seabed, surface, reference plane and trail must not
+  // pass for hull, or the hull counts above would prove nothing.
+  const auto telemetry = testing::synthetic_dive();
+  FrameSettings hidden = settings(640, 360, false);
+  hidden.scene.vehicle = false;
+  FrameRenderer renderer(hidden);
+  for (auto mode : {CameraMode::chase, CameraMode::side, CameraMode::orbit, CameraMode::fixed}) {
+    const std::string name = "no_vehicle_" + to_string(mode) + ".png";
+    const Image image = render(renderer, telemetry, 60.0, mode, name.c_str());
+    EXPECT_LT(testing::hull_shape(image).pixels, 10U) << to_string(mode);
+  }
+}
+
+TEST_F(FrameContent, SideViewSilhouetteTiltsWithPitch) {
+  FrameRenderer renderer(settings(640, 360, false));
+  double previous_angle = -90.0;
+  for (double pitch_deg : {-20.0, -8.0, 0.0, 8.0, 20.0}) {
+    const auto telemetry = testing::still_vehicle(15.0, pitch_deg * kDeg);
+    const std::string name = "side_pitch_" + std::to_string(static_cast<int>(pitch_deg)) + ".png";
+    const Image image = render(renderer, telemetry, 0.5, CameraMode::side, name.c_str());
+    const auto shape = testing::hull_shape(image);
+    ASSERT_GT(shape.pixels, 2000U) << pitch_deg;
+    // Nose up (theta > 0) turns the silhouette counter-clockwise on screen: x runs to the right.
+    EXPECT_NEAR(shape.axis_angle_deg, pitch_deg, 2.5) << "pitch " << pitch_deg << " deg, silhouette " << shape.axis_angle_deg;
+    EXPECT_GT(shape.axis_angle_deg, previous_angle);
+    previous_angle = shape.axis_angle_deg;
+    // The side camera keeps the vehicle centred.
+    EXPECT_NEAR(shape.centroid_x, 320.0, 40.0);
+    EXPECT_NEAR(shape.centroid_y, 180.0, 40.0);
+  }
+}
+
+TEST_F(FrameContent, SternPlanesMoveWithTheAppliedAngle) {
+  FrameRenderer renderer(settings(640, 360, false));
+  const Image neutral = render(renderer, testing::still_vehicle(15.0, 0.0, 0.0), 0.5, CameraMode::side);
+  const Image deflected = render(renderer, testing::still_vehicle(15.0, 0.0, 25.0 * kDeg), 0.5, CameraMode::side,
+                                 "side_stern_25.png");
+  const Image same = render(renderer, testing::still_vehicle(15.0, 0.0, 0.0), 0.5, CameraMode::side);
+  EXPECT_EQ(testing::differing_pixels(neutral, same, 0, 0, 640, 360), 0U);
+  // The planes sit at the stern: the change is there (left of centre in the side view), not at the bow.
+  const std::size_t stern_change = testing::differing_pixels(neutral, deflected, 0, 0, 320, 360, 20);
+  const std::size_t bow_change = testing::differing_pixels(neutral, deflected, 400, 0, 640, 360, 20);
+  EXPECT_GT(stern_change, 40U);
+  EXPECT_EQ(bow_change, 0U);
+}
+
+TEST_F(FrameContent, HudDrawsItsPanelsAndCharts) {
+  const auto telemetry = testing::synthetic_dive();
+  FrameRenderer with_hud(settings(1280, 720, true));
+  FrameRenderer without(settings(1280, 720, false));
+  const Image a = render(with_hud, telemetry, 80.0, CameraMode::chase, "hud_chase.png");
+  const Image b = render(without, telemetry, 80.0, CameraMode::chase, "no_hud_chase.png");
+  // Top-left text panel, top-right controller panel and the strip charts at the bottom all change pixels.
+  const auto region = [&](int x0, int y0, int x1, int y1) {
+    return static_cast<double>(testing::differing_pixels(a, b, x0, y0, x1, y1)) / ((x1 - x0) * (y1 - y0));
+  };
+  EXPECT_GT(region(20, 20, 370, 200), 0.3);
+  EXPECT_GT(region(950, 20, 1260, 120), 0.3);
+  EXPECT_GT(region(20, 560, 620, 700), 0.3);
+  // Outside the HUD the two renders are the same scene.
+  EXPECT_LT(region(480, 260, 800, 420), 0.01);
+}
+
+TEST_F(FrameContent, SceneFollowsTheState) {
+  const auto telemetry = testing::synthetic_dive();
+  FrameRenderer renderer(settings(640, 360, false));
+  const Image early = render(renderer, telemetry, 5.0, CameraMode::side, "side_t5.png");
+  const Image late = render(renderer, telemetry, 110.0, CameraMode::side, "side_t110.png");
+  EXPECT_GT(testing::differing_pixels(early, late, 0, 0, 640, 360), 640U * 360U / 20U);
+  // Early in the dive the vehicle descends steeply (nose down); at the end it is nearly level.
+  EXPECT_LT(testing::hull_shape(early).axis_angle_deg, -5.0);
+  EXPECT_NEAR(testing::hull_shape(late).axis_angle_deg, 0.0, 2.0);
+}
+
+TEST(HullModel, StaysWithinTheTriangleBudgetAndHasEveryMovingPart) {
+  const auto parts = make_infante_model();
+  std::size_t triangles = 0;
+  int planes = 0, rudders = 0, propellers = 0;
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9F), hi = -lo;
+  for (const auto& part : parts) {
+    triangles += part.mesh.triangle_count();
+    planes += part.motion == PartMotion::stern_plane;
+    rudders += part.motion == PartMotion::rudder;
+    propellers += part.motion == PartMotion::propeller;
+    if (part.motion == PartMotion::fixed) {
+      for (const auto& v : part.mesh.vertices) {
+        lo = lo.cwiseMin(v.position);
+        hi = hi.cwiseMax(v.position);
+      }
+    }
+  }
+  EXPECT_LE(triangles, 5000U);
+  EXPECT_EQ(planes, 2);
+  EXPECT_EQ(rudders, 2);
+  EXPECT_EQ(propellers, 2);
+  const Eigen::Vector3f size = hi - lo;  // body (without the mast) about 4.5 x 1.1 x 0.6 m
+  EXPECT_NEAR(size.x(), 4.5F, 0.05F);
+  EXPECT_NEAR(size.y(), 1.1F, 0.05F);
+  EXPECT_NEAR(size.z(), 0.6F + 0.28F, 0.05F);
+}
+
+}  // namespace
+}  // namespace divesim::render

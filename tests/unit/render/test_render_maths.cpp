@@ -1,0 +1,130 @@
+// The renderer's pure parts: axis ticks, telemetry interpolation and propeller spin, camera rigs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "render/camera.hpp"
+#include "render/ticks.hpp"
+#include "render/timeline.hpp"
+#include "render/transforms.hpp"
+#include "synthetic_telemetry.hpp"
+
+namespace divesim::render {
+namespace {
+
+TEST(Ticks, LandOnNiceNumbersCoveringTheRange) {
+  const auto t = nice_ticks(0.3, 9.7, 5);
+  EXPECT_DOUBLE_EQ(t.step, 2.0);
+  EXPECT_DOUBLE_EQ(t.lo, 0.0);
+  EXPECT_DOUBLE_EQ(t.hi, 10.0);
+  ASSERT_EQ(t.values.size(), 6U);
+  EXPECT_DOUBLE_EQ(t.values[3], 6.0);
+  const auto small = nice_ticks(-0.013, 0.041, 5);
+  EXPECT_DOUBLE_EQ(small.step, 0.02);  // 0.054 / 5 = 0.0108: the next nice step up
+  EXPECT_LE(small.lo, -0.013);
+  EXPECT_GE(small.hi, 0.041);
+  EXPECT_DOUBLE_EQ(nice_ticks(0, 600, 10).step, 100.0);
+  EXPECT_DOUBLE_EQ(nice_ticks(0, 25, 10).step, 2.5);
+}
+
+TEST(Ticks, DegenerateRangeIsWidened) {
+  const auto t = nice_ticks(5.0, 5.0, 4);
+  EXPECT_LT(t.lo, 5.0);
+  EXPECT_GT(t.hi, 5.0);
+  const auto nan = nice_ticks(std::nan(""), 1.0, 4);
+  EXPECT_TRUE(std::isfinite(nan.lo) && std::isfinite(nan.hi));
+}
+
+TEST(Ticks, LabelsUseTheDecimalsTheStepNeeds) {
+  EXPECT_EQ(format_tick(10.0, 5.0), "10");
+  EXPECT_EQ(format_tick(0.25, 0.25), "0.25");
+  EXPECT_EQ(format_tick(-2.5, 2.5), "-2.5");
+  EXPECT_EQ(format_tick(-1e-17, 0.5), "0.0");
+}
+
+TEST(Timeline, InterpolatesBetweenSamplesAndClampsOutside) {
+  const auto telemetry = testing::synthetic_dive(10.0, 10.0);
+  const Timeline timeline(telemetry);
+  const auto& a = telemetry.samples[31];
+  const auto& b = telemetry.samples[32];
+  const auto mid = timeline.at(0.5 * (a.t + b.t));
+  EXPECT_NEAR(mid.z, 0.5 * (a.z + b.z), 1e-12);
+  EXPECT_NEAR(mid.pitch, 0.5 * (a.pitch + b.pitch), 1e-12);
+  EXPECT_NEAR(mid.signals[0], 0.5 * (a.signals[0] + b.signals[0]), 1e-12);
+  EXPECT_DOUBLE_EQ(timeline.at(-5.0).z, telemetry.samples.front().z);
+  EXPECT_DOUBLE_EQ(timeline.at(99.0).z, telemetry.samples.back().z);
+  EXPECT_EQ(timeline.index_at(3.2), 32U);
+  EXPECT_NEAR(timeline.max_depth(), 10.0, 1e-12);  // the reference is the deepest point
+}
+
+TEST(Timeline, YawInterpolatesTheShortWayRound) {
+  auto telemetry = testing::still_vehicle(5.0, 0.0);
+  telemetry.samples[0].yaw = std::numbers::pi - 0.1;
+  telemetry.samples[1].yaw = -std::numbers::pi + 0.1;
+  const Timeline timeline(telemetry);
+  EXPECT_NEAR(std::abs(timeline.at(0.5).yaw), std::numbers::pi, 1e-12);
+}
+
+TEST(Timeline, PropellerSpinsWithThrustInVideoTime) {
+  auto telemetry = testing::still_vehicle(5.0, 0.0);
+  for (auto& s : telemetry.samples) s.thrust = 10.0;  // the reference thrust: 1.5 rev per video second
+  const Timeline realtime(telemetry, 1.0);
+  EXPECT_NEAR(realtime.propeller_angle(1.0), 2.0 * std::numbers::pi * 1.5, 1e-9);
+  const Timeline fast(telemetry, 10.0);  // 10 sim seconds per video second: 10x slower per sim second
+  EXPECT_NEAR(fast.propeller_angle(1.0), 2.0 * std::numbers::pi * 0.15, 1e-9);
+  for (auto& s : telemetry.samples) s.thrust = 0.0;
+  EXPECT_DOUBLE_EQ(Timeline(telemetry).propeller_angle(1.0), 0.0);
+}
+
+TEST(Timeline, RejectsEmptyOrNonIncreasingTelemetry) {
+  sim::Telemetry empty;
+  EXPECT_THROW(Timeline{empty}, std::invalid_argument);
+  auto telemetry = testing::still_vehicle(5.0, 0.0);
+  telemetry.samples[1].t = 0.0;
+  EXPECT_THROW(Timeline{telemetry}, std::invalid_argument);
+}
+
+TEST(Camera, ParsesEveryModeName) {
+  for (auto mode : {CameraMode::chase, CameraMode::side, CameraMode::orbit, CameraMode::fixed}) {
+    EXPECT_EQ(parse_camera_mode(to_string(mode)), mode);
+  }
+  EXPECT_FALSE(parse_camera_mode("top"));
+}
+
+TEST(Camera, SideViewLooksAlongMinusYWithDepthDownAndNorthToTheRight) {
+  sim::Sample s;
+  s.x = 10;
+  s.z = 7;
+  CameraSettings settings;
+  settings.mode = CameraMode::side;
+  const auto pose = camera_pose(settings, s);
+  const Eigen::Matrix4f view = look_at(pose.eye, pose.target, pose.up);
+  // A point north of the vehicle appears to the right, a deeper one below.
+  const Eigen::Vector4f north = view * Eigen::Vector4f(11, 0, 7, 1);
+  const Eigen::Vector4f deeper = view * Eigen::Vector4f(10, 0, 8, 1);
+  EXPECT_GT(north.x(), 0.5F);
+  EXPECT_LT(deeper.y(), -0.5F);
+  EXPECT_LT(north.z(), 0.0F);  // in front of the camera
+}
+
+TEST(Camera, ChaseCameraIsBehindAndAboveTheVehicle) {
+  sim::Sample s;
+  s.z = 20;
+  s.yaw = std::numbers::pi / 2;  // heading east
+  CameraSettings settings;
+  const auto pose = camera_pose(settings, s);
+  EXPECT_LT(pose.eye.y(), -5.0);  // west of it
+  EXPECT_LT(pose.eye.z(), 20.0);  // above it
+}
+
+TEST(Transforms, BodyToNedFollowsFossenZyx) {
+  // Nose up by 10 degrees: the body x axis points north and up (negative z).
+  const Eigen::Matrix3d r = body_to_ned(0.0, 10.0 * std::numbers::pi / 180.0, 0.0);
+  const Eigen::Vector3d nose = r * Eigen::Vector3d::UnitX();
+  EXPECT_GT(nose.x(), 0.98);
+  EXPECT_LT(nose.z(), -0.17);
+}
+
+}  // namespace
+}  // namespace divesim::render

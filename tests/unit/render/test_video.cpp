@@ -1,0 +1,182 @@
+// The MP4 is a valid H.264 video with the asked size, frame count and duration; the same frames give the
+// same bytes; and no failure (unwritable directory, killed or missing encoder) leaves a file under the
+// final name.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <fstream>
+#include <iterator>
+
+#include "ffprobe.hpp"
+#include "gl_test_context.hpp"
+#include "render/dive_video.hpp"
+#include "render/png_sequence.hpp"
+#include "render/video_writer.hpp"
+#include "sim/atomic_file.hpp"
+#include "synthetic_telemetry.hpp"
+
+namespace divesim::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const auto dir = fs::path(DIVESIM_BINARY_DIR) / "test_outputs" / "render" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A frame whose content moves, so the encoder has real work and frames differ.
+std::vector<std::uint8_t> pattern(int width, int height, int k) {
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width * height * 3));
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      auto* p = rgb.data() + (y * width + x) * 3;
+      p[0] = static_cast<std::uint8_t>((x + 3 * k) & 255);
+      p[1] = static_cast<std::uint8_t>((y * 2 + k) & 255);
+      p[2] = static_cast<std::uint8_t>(((x ^ y) + k) & 255);
+    }
+  }
+  return rgb;
+}
+
+std::size_t files_in(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+std::string bytes_of(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_video(const fs::path& target, int frames) {
+  VideoWriter video(target, 320, 240, 30.0);
+  for (int k = 0; k < frames; ++k) video.write(pattern(320, 240, k));
+  video.finish();
+}
+
+TEST(VideoWriter, WritesAValidH264VideoWithTheRightSizeFramesAndDuration) {
+  const auto dir = fresh_dir("valid");
+  const auto target = dir / "clip.mp4";
+  write_video(target, 45);
+  ASSERT_TRUE(fs::exists(target));
+  const auto facts = testing::probe(target);
+  EXPECT_EQ(facts.codec, "h264");
+  EXPECT_EQ(facts.pix_fmt, "yuv420p");
+  EXPECT_EQ(facts.width, 320);
+  EXPECT_EQ(facts.height, 240);
+  EXPECT_EQ(facts.frames, 45);
+  EXPECT_NEAR(facts.duration_s, 1.5, 0.05);
+  EXPECT_EQ(files_in(dir), 1U) << "the temporary must be gone";
+}
+
+TEST(VideoWriter, SameFramesGiveTheSameBytes) {
+  const auto dir = fresh_dir("reproducible");
+  write_video(dir / "a.mp4", 20);
+  write_video(dir / "b.mp4", 20);
+  EXPECT_EQ(bytes_of(dir / "a.mp4"), bytes_of(dir / "b.mp4"));
+}
+
+TEST(VideoWriter, UnwritableDirectoryLeavesNoFile) {
+  const auto dir = fresh_dir("unwritable");
+  std::ofstream(dir / "not_a_dir") << "x";
+  const auto target = dir / "not_a_dir" / "clip.mp4";  // a path under a regular file cannot exist
+  EXPECT_THROW(
+      {
+        VideoWriter video(target, 320, 240, 30.0);
+        for (int k = 0; k < 10; ++k) video.write(pattern(320, 240, k));
+        video.finish();
+      },
+      std::exception);
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_EQ(files_in(dir), 1U);
+}
+
+TEST(VideoWriter, KilledEncoderLeavesNoPartialFile) {
+  const auto dir = fresh_dir("killed");
+  const auto target = dir / "clip.mp4";
+  bool threw = false;
+  try {
+    VideoWriter video(target, 320, 240, 30.0);
+    for (int k = 0; k < 10; ++k) video.write(pattern(320, 240, k));
+    ASSERT_EQ(kill(video.encoder_pid(), SIGKILL), 0);
+    for (int k = 10; k < 200; ++k) video.write(pattern(320, 240, k));  // throws once the pipe is broken
+    video.finish();
+  } catch (const sim::OutputError& e) {
+    threw = true;
+    EXPECT_NE(std::string(e.what()).find("clip.mp4"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(threw);
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_EQ(files_in(dir), 0U) << "the temporary must be removed too";
+}
+
+TEST(VideoWriter, AbandonedWriterRemovesItsTemporary) {
+  const auto dir = fresh_dir("abandoned");
+  {
+    VideoWriter video(dir / "clip.mp4", 320, 240, 30.0);
+    for (int k = 0; k < 5; ++k) video.write(pattern(320, 240, k));
+  }  // no finish(): e.g. an exception unwound the render loop
+  EXPECT_EQ(files_in(dir), 0U);
+}
+
+TEST(VideoWriter, RejectsOddSizesForYuv420) {
+  EXPECT_THROW(VideoWriter(fresh_dir("odd") / "clip.mp4", 321, 240, 30.0), std::invalid_argument);
+}
+
+TEST(VideoWriter, MissingEncoderIsReportedAsUnavailable) {
+  VideoEncoding encoding;
+  encoding.ffmpeg = "/nonexistent/ffmpeg";
+  EXPECT_THROW(VideoWriter(fresh_dir("missing") / "clip.mp4", 320, 240, 30.0, encoding), EncoderUnavailable);
+}
+
+TEST(DiveVideo, RendersTheSpanAtTheRequestedSpeedIntoAVideo) {
+  testing::ensure_gl();
+  const auto dir = fresh_dir("dive");
+  const auto telemetry = testing::synthetic_dive(30.0, 10.0);
+  DiveVideoJob job;
+  job.video = dir / "dive.mp4";
+  job.frame.width = 320;
+  job.frame.height = 180;
+  job.fps = 10.0;
+  job.speed = 2.0;
+  job.t0 = 4.0;
+  job.t1 = 14.0;
+  job.progress = false;
+  const auto result = render_dive_video(telemetry, job);
+  EXPECT_EQ(result.frames, 51U);  // 10 s at 2x is 5 s of video at 10 fps, both ends shown
+  const auto facts = testing::probe(job.video);
+  EXPECT_EQ(facts.codec, "h264");
+  EXPECT_EQ(facts.frames, 51);
+  EXPECT_EQ(facts.width, 320);
+  EXPECT_NEAR(facts.duration_s, 5.1, 0.05);
+}
+
+TEST(DiveVideo, FallsBackToPngFramesWithoutAnEncoder) {
+  testing::ensure_gl();
+  const auto dir = fresh_dir("fallback");
+  DiveVideoJob job;
+  job.video = dir / "dive.mp4";
+  job.frame.width = 160;
+  job.frame.height = 90;
+  job.fps = 5.0;
+  job.speed = 10.0;
+  job.encoding.ffmpeg = "/nonexistent/ffmpeg";
+  job.progress = false;
+  const auto result = render_dive_video(testing::synthetic_dive(20.0, 10.0), job);
+  EXPECT_FALSE(result.video_written);
+  EXPECT_FALSE(fs::exists(job.video));
+  EXPECT_EQ(result.frames, 11U);
+  EXPECT_EQ(files_in(dir / "frames"), 11U);
+  EXPECT_TRUE(fs::exists(dir / "frames" / PngSequence::frame_name(10)));
+}
+
+TEST(DiveVideo, DefaultSpeedMakesA600SecondDiveAbout50Seconds) {
+  EXPECT_DOUBLE_EQ(default_video_speed(600.0), 12.0);
+  EXPECT_DOUBLE_EQ(default_video_speed(30.0), 1.0);
+  EXPECT_EQ(frame_count(600.0, 12.0, 30.0), 1501U);
+}
+
+}  // namespace
+}  // namespace divesim::render
