@@ -1,6 +1,7 @@
 // Controllers are created by name from a scenario (UUV Simulator's model registry idea).
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <string>
 #include <string_view>
@@ -22,5 +23,14 @@ std::vector<ControllerDescription> registered_controllers();
 // std::invalid_argument naming the unknown controller (with the closest registered name) or the
 // offending parameter and its valid range.
 ControllerPtr create_controller(std::string_view name, const std::map<std::string, double>& params = {});
+
+// Files a controller reads; empty members mean the shipped defaults.
+struct ControllerFiles {
+  std::filesystem::path fuzzy_rule_base;  // FLL file of the fuzzy loops (default assets/fuzzy/depth_fuzzy.fll)
+};
+
+// As above, with the controllers' data files given (e.g. a scenario's own rule base).
+ControllerPtr create_controller(std::string_view name, const std::map<std::string, double>& params,
+                                const ControllerFiles& files);
 
 }  // namespace divesim::control

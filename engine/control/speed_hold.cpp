@@ -1,0 +1,45 @@
+#include "control/speed_hold.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace divesim::control {
+
+SpeedHold::SpeedHold() {
+  params_.add("K_p", "N/(m/s)", "proportional gain on the surge-speed error", 0.0, 1e5, &K_p_);
+  params_.add("K_i", "N/m", "integral gain on the surge-speed error", 0.0, 1e5, &K_i_);
+  params_.add("X_uu", "kg/m", "model: quadratic surge drag for the feed-forward (negative)", -1e4, 0.0, &X_uu_);
+  params_.add("thrust_min", "N", "smallest thrust the propellers give (negative = reverse)", -1e5, 1e5,
+              &thrust_min_);
+  params_.add("thrust_max", "N", "largest thrust the propellers give", -1e5, 1e5, &thrust_max_);
+  signals_.add("u_error", "m/s", "surge-speed error u_d - u", &error_);
+  signals_.add("u_integral", "m", "its integral", &integral_);
+  signals_.add("thrust_feedforward", "N", "drag feed-forward -X_uu u_d|u_d|", &feedforward_);
+  signals_.add("thrust_cmd", "N", "thrust command after the limits", &thrust_);
+  signals_.add("thrust_clamped", "-", "1 while the command is at a thrust limit", &clamped_);
+}
+
+void SpeedHold::set(std::string_view name, double value) {
+  const double old = params_.get(name);
+  params_.set(name, value);
+  if (thrust_min_ > thrust_max_) {
+    params_.set(name, old);
+    throw std::invalid_argument("speed_hold: thrust_min must not exceed thrust_max");
+  }
+}
+
+void SpeedHold::reset() { integral_ = error_ = feedforward_ = thrust_ = clamped_ = 0.0; }
+
+double SpeedHold::update(double u_d, double u, double dt) {
+  error_ = u_d - u;
+  feedforward_ = -X_uu_ * u_d * std::abs(u_d);
+  const double unclamped = feedforward_ + K_p_ * error_ + K_i_ * integral_;
+  thrust_ = std::clamp(unclamped, thrust_min_, thrust_max_);
+  const bool high = unclamped > thrust_max_, low = unclamped < thrust_min_;
+  clamped_ = high || low ? 1.0 : 0.0;
+  if (!(high && error_ > 0.0) && !(low && error_ < 0.0)) integral_ += error_ * dt;
+  return thrust_;
+}
+
+}  // namespace divesim::control

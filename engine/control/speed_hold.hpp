@@ -1,0 +1,47 @@
+// Surge-speed hold for closed-loop runs (not a depth controller): PI on the surge speed with the
+// quadratic-drag feed-forward, within the thrust limits,
+//   T = -X_uu u_d|u_d| + K_p (u_d - u) + K_i int(u_d - u),  clamped to [thrust_min, thrust_max],
+// with conditional integration (the integral does not grow while the thrust is clamped in the
+// direction it would push). At 0.5 m/s the feed-forward alone is 8.85 N (model.md §2.3).
+// Default gains for INFANTE's m - X_udot = 2376 kg: closed-loop natural frequency 0.065 rad/s,
+// damping 0.76 (about 30 s to settle), fast next to a depth manoeuvre.
+#pragma once
+
+#include <vector>
+
+#include "control/parameter_table.hpp"
+
+namespace divesim::control {
+
+class SpeedHold {
+ public:
+  SpeedHold();
+  SpeedHold(const SpeedHold&) = delete;
+  SpeedHold& operator=(const SpeedHold&) = delete;
+
+  void reset();
+  // Thrust command [N] for the speed reference u_d and measured surge speed u [m/s].
+  double update(double u_d, double u, double dt);
+
+  std::vector<ParamInfo> parameters() const { return params_.infos(); }
+  double get(std::string_view name) const { return params_.get(name); }
+  void set(std::string_view name, double value);  // throws std::invalid_argument like Controller::set
+  std::vector<SignalInfo> signals() const { return signals_.infos(); }
+  void signal_values(std::span<double> out) const { signals_.values(out); }
+
+  double thrust_min() const { return thrust_min_; }
+  double thrust_max() const { return thrust_max_; }
+
+ private:
+  double K_p_ = 200.0;      // [N/(m/s)]
+  double K_i_ = 10.0;       // [N/m]
+  double X_uu_ = -35.4;     // [kg/m]
+  double thrust_min_ = 0.0;    // [N]
+  double thrust_max_ = 200.0;  // [N]
+  ParameterTable params_{"speed_hold"};
+  SignalTable signals_;
+
+  double integral_ = 0, error_ = 0, feedforward_ = 0, thrust_ = 0, clamped_ = 0;
+};
+
+}  // namespace divesim::control

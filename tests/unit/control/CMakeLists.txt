@@ -1,0 +1,8 @@
+# Controllers on their own: tables and filters, the fuzzy rule base, and each controller in closed
+# loop on the linearised INFANTE dive plane (dive_plane_rig.hpp).
+divesim_gtest(test_control
+  SOURCES
+    test_fuzzy_depth.cpp
+  LIBS divesim_control divesim_sim_data divesim_model
+  LABELS unit control)
+target_include_directories(test_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
