@@ -8,9 +8,9 @@
 namespace divesim::env {
 
 namespace {
-// The unnormalised JONSWAP m0 integrates a smooth bump whose tail decays as w^-5: a Simpson rule over
-// [0.3 w_p, 30 w_p] with 6000 intervals leaves < 1e-5 relative error (the PM part of it has the
-// analytic value, which tests/unit/env checks this rule against).
+// The unnormalised JONSWAP m0 integrates a smooth bump whose tail decays as w^-5: over [0.3 w_p, 30 w_p]
+// the tail left out holds 1.5e-6 of m0 and 6000 Simpson intervals resolve the peak; tests/unit/env
+// checks the resulting m0 against an independent log-grid quadrature.
 constexpr double kNormLo = 0.3, kNormHi = 30.0;
 constexpr int kNormIntervals = 6000;
 }  // namespace

@@ -5,7 +5,7 @@
 //     (= 487 H_s^2 / T_p^4 and 1949 / T_p^4 with the constants rounded), so m0 = A / (4B) = H_s^2 / 16.
 //   JONSWAP:  S_J(w) = C(gamma) S_PM(w) gamma^exp(-(w - w_p)^2 / (2 s^2 w_p^2)),
 //     s = sigma_low for w <= w_p and sigma_high above; C(gamma) is computed numerically so that m0 is
-//     again exactly H_s^2 / 16 (DNV's closed form 1 - 0.287 ln gamma is within 1 % of it).
+//     again exactly H_s^2 / 16 (DNV's closed form 1 - 0.287 ln gamma: 0.657 vs 0.656 at gamma = 3.3).
 // S is one-sided, in m^2 s/rad, over the circular frequency w [rad/s].
 #pragma once
 
