@@ -8,4 +8,4 @@ function(divesim_benchmark name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/tests)
 endfunction()
 
-divesim_benchmark(bench_physics SOURCES bench_physics.cpp LIBS divesim_physics PkgConfig::BULLET)
+divesim_benchmark(bench_physics SOURCES bench_physics.cpp LIBS divesim_physics divesim_sim_data PkgConfig::BULLET)

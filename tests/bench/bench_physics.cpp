@@ -11,7 +11,7 @@
 #include "physics/hull_world.hpp"
 #include "physics/rk4_plant.hpp"
 #include "sim/telemetry.hpp"
-#include "unit/physics/infante_fixture.hpp"
+#include "support/infante.hpp"
 
 namespace {
 
@@ -33,7 +33,7 @@ model::ActuatorState manoeuvre(long tick) {
 }
 
 void BM_ForceModule(benchmark::State& state) {
-  const model::Hydrodynamics hydro(physics::testing::infante_set_b());
+  const model::Hydrodynamics hydro(testing::infante());
   const model::RigidState s = cruise();
   const model::ActuatorState act{0.1, 0.05, 100.0};
   const model::Flow flow;
@@ -45,7 +45,7 @@ BENCHMARK(BM_ForceModule);
 
 // The floor: the same Bullet world (hull + seabed) stepped with no force callback.
 void BM_BareBulletStep(benchmark::State& state) {
-  const model::VehicleParams p = physics::testing::infante_set_b();
+  const model::VehicleParams p = testing::infante();
   physics::HullWorld world(p.mass, p.inertia, physics::PlantOptions{});
   world.set_state(cruise());
   for (auto _ : state) {
@@ -55,7 +55,7 @@ void BM_BareBulletStep(benchmark::State& state) {
 BENCHMARK(BM_BareBulletStep);
 
 void BM_BulletStepWithForceModule(benchmark::State& state) {
-  physics::BulletPlant plant(physics::testing::infante_set_b(), physics::PlantOptions{});
+  physics::BulletPlant plant(testing::infante(), physics::PlantOptions{});
   plant.reset(cruise());
   const model::ActuatorState act{0.0, 0.0, 35.4 * 1.3 * 1.3};
   for (auto _ : state) {
@@ -66,7 +66,7 @@ void BM_BulletStepWithForceModule(benchmark::State& state) {
 BENCHMARK(BM_BulletStepWithForceModule);
 
 void BM_Rk4Step(benchmark::State& state) {
-  physics::Rk4Plant plant(physics::testing::infante_set_b());
+  physics::Rk4Plant plant(testing::infante());
   plant.reset(cruise());
   const model::ActuatorState act{0.0, 0.0, 35.4 * 1.3 * 1.3};
   for (auto _ : state) {
@@ -118,13 +118,13 @@ void run_600s(benchmark::State& state, PlantT& plant, bool with_telemetry) {
 }
 
 void BM_Run600sBullet(benchmark::State& state) {
-  physics::BulletPlant plant(physics::testing::infante_set_b(), physics::PlantOptions{});
+  physics::BulletPlant plant(testing::infante(), physics::PlantOptions{});
   run_600s(state, plant, state.range(0) != 0);
 }
 BENCHMARK(BM_Run600sBullet)->Arg(0)->Arg(1)->ArgName("telemetry")->Unit(benchmark::kMillisecond);
 
 void BM_Run600sRk4(benchmark::State& state) {
-  physics::Rk4Plant plant(physics::testing::infante_set_b());
+  physics::Rk4Plant plant(testing::infante());
   run_600s(state, plant, state.range(0) != 0);
 }
 BENCHMARK(BM_Run600sRk4)->Arg(0)->Arg(1)->ArgName("telemetry")->Unit(benchmark::kMillisecond);

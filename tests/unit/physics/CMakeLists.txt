@@ -1,4 +1,5 @@
-# Physics: Bullet configuration, force module vs RK4, contacts, open-loop directions.
+# Physics: Bullet configuration, force module vs RK4, contacts, open-loop directions. The vehicle is
+# the shipped assets/vehicles/infante.toml (tests/support/infante.hpp, through divesim_sim_data).
 divesim_gtest(test_physics
   SOURCES
     test_bullet_world.cpp
@@ -8,6 +9,6 @@ divesim_gtest(test_physics
     test_open_loop.cpp
     test_seabed.cpp
     test_plant_factory.cpp
-  LIBS divesim_physics PkgConfig::BULLET
+  LIBS divesim_physics divesim_sim_data PkgConfig::BULLET
   LABELS unit)
-target_include_directories(test_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(test_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)

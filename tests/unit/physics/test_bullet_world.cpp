@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "infante_fixture.hpp"
+#include "support/infante.hpp"
 #include "physics/bullet_plant.hpp"
 #include "plant_runs.hpp"
 
@@ -17,13 +17,13 @@ namespace {
 TEST(BulletWorld, IsDoublePrecision) {
   EXPECT_EQ(sizeof(btScalar), sizeof(double));
   EXPECT_TRUE(btIsDoublePrecision());
-  const BulletPlant plant(infante_set_b(), PlantOptions{});
+  const BulletPlant plant(divesim::testing::infante(), PlantOptions{});
   EXPECT_TRUE(plant.diagnostics().double_precision);
   EXPECT_GE(plant.diagnostics().bullet_version, 283);
 }
 
 TEST(BulletWorld, AddsNoGravityDampingGyroscopicTermOrSleep) {
-  const BulletDiagnostics d = BulletPlant(infante_set_b(), PlantOptions{}).diagnostics();
+  const BulletDiagnostics d = BulletPlant(divesim::testing::infante(), PlantOptions{}).diagnostics();
   EXPECT_EQ(d.gravity, model::Vec3::Zero());
   EXPECT_EQ(d.linear_damping, 0.0);
   EXPECT_EQ(d.angular_damping, 0.0);
@@ -34,7 +34,7 @@ TEST(BulletWorld, AddsNoGravityDampingGyroscopicTermOrSleep) {
 TEST(BulletWorld, ExactlyOneInternalTickPerStepOverTenMinutes) {
   // 600 s at 200 Hz. With Bullet's substepping mode the double build loses a tick to rounding
   // (platform.md §7); stepSimulation(dt, 0) must give exactly one force-module call per step.
-  BulletPlant plant(infante_set_b(), PlantOptions{});
+  BulletPlant plant(divesim::testing::infante(), PlantOptions{});
   model::RigidState s;
   s.eta(2) = 20.0;
   s.nu(0) = 1.0;
@@ -53,7 +53,7 @@ TEST(BulletWorld, ExactlyOneInternalTickPerStepOverTenMinutes) {
 }
 
 TEST(BulletWorld, ResetRoundTripsTheStateAndRestartsTheTickCount) {
-  BulletPlant plant(infante_set_b(), PlantOptions{});
+  BulletPlant plant(divesim::testing::infante(), PlantOptions{});
   model::RigidState s;
   s.eta << 12.0, -3.0, 40.0, 0.1, -0.2, 2.5;
   s.nu << 1.2, 0.05, -0.03, 0.02, 0.01, -0.04;
@@ -66,7 +66,7 @@ TEST(BulletWorld, ResetRoundTripsTheStateAndRestartsTheTickCount) {
 }
 
 TEST(BulletWorld, IsDeterministicAcrossResets) {
-  BulletPlant plant(infante_set_b(), PlantOptions{});
+  BulletPlant plant(divesim::testing::infante(), PlantOptions{});
   model::RigidState s;
   s.eta(2) = 50.0;
   s.nu(0) = 0.8;
@@ -81,19 +81,19 @@ TEST(BulletWorld, IsDeterministicAcrossResets) {
 }
 
 TEST(BulletWorld, RejectsBadStepsAndStates) {
-  BulletPlant plant(infante_set_b(), PlantOptions{});
+  BulletPlant plant(divesim::testing::infante(), PlantOptions{});
   EXPECT_THROW(plant.step({}, {}, 0.0), std::invalid_argument);
   EXPECT_THROW(plant.step({}, {}, -0.01), std::invalid_argument);
   EXPECT_THROW(plant.step({}, {}, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
   model::RigidState bad;
   bad.nu(0) = std::numeric_limits<double>::infinity();
   EXPECT_THROW(plant.reset(bad), std::invalid_argument);
-  model::VehicleParams massless = infante_set_b();
+  model::VehicleParams massless = divesim::testing::infante();
   massless.mass = 0.0;
   EXPECT_THROW(BulletPlant(massless, PlantOptions{}), std::invalid_argument);
   PlantOptions flat;
   flat.hull_extents.z() = 0.0;
-  EXPECT_THROW(BulletPlant(infante_set_b(), flat), std::invalid_argument);
+  EXPECT_THROW(BulletPlant(divesim::testing::infante(), flat), std::invalid_argument);
 }
 
 }  // namespace

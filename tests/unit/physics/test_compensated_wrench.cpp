@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "infante_fixture.hpp"
+#include "support/infante.hpp"
 #include "model/hydrodynamics.hpp"
 #include "model/kinematics.hpp"
 #include "physics/bullet_plant.hpp"
@@ -46,7 +46,7 @@ TEST(CompensatedWrench, SteadyTurnNeedsOnlyTheCentripetalForce) {
 // Bullet's realised (nu_end - nu_start)/dt against the model's nu_dot at a state with large rates in
 // every axis: the mismatch must vanish linearly with dt, i.e. the wrench is exact, not approximate.
 TEST(CompensatedWrench, BulletBodyReachesTheModelAccelerationToFirstOrder) {
-  const model::VehicleParams params = infante_set_b();
+  const model::VehicleParams params = divesim::testing::infante();
   const model::Hydrodynamics hydro(params);
   model::RigidState s;
   s.eta << 5.0, -2.0, 30.0, 0.2, -0.3, 1.0;

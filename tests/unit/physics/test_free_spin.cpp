@@ -5,7 +5,8 @@
 
 #include <cstdio>
 
-#include "infante_fixture.hpp"
+#include "support/infante.hpp"
+#include "vacuum_body.hpp"
 #include "physics/bullet_plant.hpp"
 #include "physics/rk4_plant.hpp"
 #include "plant_runs.hpp"

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "infante_fixture.hpp"
+#include "support/infante.hpp"
 #include "physics/plant_factory.hpp"
 #include "plant_runs.hpp"
 
@@ -26,7 +26,7 @@ model::RigidState cruising(double u, double depth) {
 
 class OpenLoop : public ::testing::TestWithParam<std::string> {
  protected:
-  std::unique_ptr<Plant> plant_ = make_plant(GetParam(), infante_set_b(), PlantOptions{});
+  std::unique_ptr<Plant> plant_ = make_plant(GetParam(), divesim::testing::infante(), PlantOptions{});
 
   model::RigidState after(const model::RigidState& s0, const model::ActuatorState& act, double duration) {
     return run(*plant_, s0, [act](double) { return act; }, kDt, duration, duration).states.back();
@@ -77,7 +77,7 @@ TEST_P(OpenLoop, HeavyVehicleSinksAtAboutTheCrossFlowTerminalSpeed) {
   // Z_w|w| would give a terminal speed sqrt(22.4 / 1200) = 0.137 m/s (model.md §1.3, §1.4). The hull
   // does not sink flat: X_ww w^2 pushes it backwards and the Munk moment M_uw u w then rocks it in
   // pitch and surge (a falling-leaf motion), so the mean rate comes out a little higher.
-  model::VehicleParams heavy = infante_set_b();
+  model::VehicleParams heavy = divesim::testing::infante();
   heavy.delta_weight = 22.4;
   plant_ = make_plant(GetParam(), heavy, PlantOptions{});
   const double duration = 200.0;

@@ -5,7 +5,7 @@
 
 #include <cstdio>
 
-#include "infante_fixture.hpp"
+#include "support/infante.hpp"
 #include "physics/bullet_plant.hpp"
 #include "physics/rk4_plant.hpp"
 #include "plant_runs.hpp"
@@ -31,12 +31,12 @@ constexpr double kDuration = 300.0;
 constexpr double kSample = 1.0;
 
 Trajectory reference(double dt) {
-  Rk4Plant rk4(infante_set_b());
+  Rk4Plant rk4(divesim::testing::infante());
   return run(rk4, start(), manoeuvre, dt, kDuration, kSample);
 }
 
 Trajectory bullet(double dt) {
-  BulletPlant plant(infante_set_b(), PlantOptions{});
+  BulletPlant plant(divesim::testing::infante(), PlantOptions{});
   Trajectory out = run(plant, start(), manoeuvre, dt, kDuration, kSample);
   EXPECT_EQ(plant.diagnostics().seabed_contact_points, 0);
   return out;

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "infante_fixture.hpp"
+#include "support/infante.hpp"
 #include "physics/plant_diverged.hpp"
 #include "physics/plant_factory.hpp"
 
@@ -18,13 +18,13 @@ TEST(PlantFactory, BuildsEachKindByName) {
   EXPECT_EQ(plant_kinds().front(), kDefaultPlantKind);
   EXPECT_EQ(kDefaultPlantKind, "bullet");
   for (const std::string_view kind : plant_kinds()) {
-    EXPECT_EQ(make_plant(kind, infante_set_b())->name(), kind);
+    EXPECT_EQ(make_plant(kind, divesim::testing::infante())->name(), kind);
   }
 }
 
 TEST(PlantFactory, UnknownKindListsTheValidOnes) {
   try {
-    make_plant("ode45", infante_set_b());
+    make_plant("ode45", divesim::testing::infante());
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
@@ -37,7 +37,7 @@ TEST(PlantFactory, UnknownKindListsTheValidOnes) {
 class EachPlant : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EachPlant, DivergenceIsReportedAndTheLastFiniteStateKept) {
-  auto plant = make_plant(GetParam(), infante_set_b());
+  auto plant = make_plant(GetParam(), divesim::testing::infante());
   model::RigidState s0;
   s0.eta(2) = 30.0;
   s0.nu(0) = 1.0;
@@ -56,7 +56,7 @@ TEST_P(EachPlant, DivergenceIsReportedAndTheLastFiniteStateKept) {
 }
 
 TEST_P(EachPlant, LastAccelerationIsTheMeanOverTheTick) {
-  auto plant = make_plant(GetParam(), infante_set_b());
+  auto plant = make_plant(GetParam(), divesim::testing::infante());
   model::RigidState s0;
   s0.eta(2) = 30.0;
   s0.nu(0) = 0.5;

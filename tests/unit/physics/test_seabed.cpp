@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "infante_fixture.hpp"
+#include "support/infante.hpp"
 #include "physics/bullet_plant.hpp"
 #include "plant_runs.hpp"
 
@@ -22,7 +22,7 @@ double lowest_point(const model::RigidState& s) {
 }
 
 model::VehicleParams heavy(double delta_weight) {
-  model::VehicleParams p = infante_set_b();
+  model::VehicleParams p = divesim::testing::infante();
   p.delta_weight = delta_weight;
   return p;
 }
