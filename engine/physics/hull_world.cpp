@@ -10,8 +10,9 @@
 namespace divesim::physics {
 namespace {
 
-// Runs first in the member initialisers so nothing is added to a world that is about to be thrown away.
-double checked_mass(double mass) {
+// Everything is validated in the first member initialiser, before any body joins the world: a
+// constructor that threw later would destroy bodies still registered with the world.
+double validated_mass(double mass, const model::Vec3& inertia, const PlantOptions& options) {
   if (!btIsDoublePrecision() || sizeof(btScalar) != sizeof(double)) {
     throw std::runtime_error(
         "Bullet is not the double-precision build (link bullet-float64 with -DBT_USE_DOUBLE_PRECISION)");
@@ -19,21 +20,22 @@ double checked_mass(double mass) {
   if (!(mass > 0.0) || !std::isfinite(mass)) {
     throw std::invalid_argument("hull mass must be positive and finite, got " + std::to_string(mass));
   }
-  return mass;
-}
-
-model::Vec3 checked_inertia(const model::Vec3& inertia) {
   if (!(inertia.minCoeff() > 0.0) || !inertia.allFinite()) {
     throw std::invalid_argument("hull inertia must be three positive finite moments");
   }
-  return inertia;
-}
-
-btVector3 half_extents(const PlantOptions& options) {
   if (!(options.hull_extents.minCoeff() > 0.0) || !options.hull_extents.allFinite()) {
     throw std::invalid_argument("hull_extents must be three positive finite lengths");
   }
-  return bt_vector(0.5 * options.hull_extents);
+  if (options.seabed) {
+    if (!std::isfinite(options.seabed_depth)) throw std::invalid_argument("seabed_depth must be finite");
+    if (!(options.seabed_friction >= 0.0) || !std::isfinite(options.seabed_friction)) {
+      throw std::invalid_argument("seabed_friction must be finite and >= 0");
+    }
+    if (!(options.seabed_restitution >= 0.0) || !(options.seabed_restitution <= 1.0)) {
+      throw std::invalid_argument("seabed_restitution must be in [0, 1]");
+    }
+  }
+  return mass;
 }
 
 btRigidBody::btRigidBodyConstructionInfo hull_info(double mass, const model::Vec3& inertia,
@@ -67,11 +69,11 @@ void SeabedShape::getAabb(const btTransform& /*t: the seabed body is never moved
 }
 
 HullWorld::HullWorld(double mass, const model::Vec3& inertia, const PlantOptions& options)
-    : mass_(checked_mass(mass)),
-      inertia_(checked_inertia(inertia)),
+    : mass_(validated_mass(mass, inertia, options)),
+      inertia_(inertia),
       dispatcher_(&collision_config_),
       world_(&dispatcher_, &broadphase_, &solver_, &collision_config_),
-      hull_shape_(half_extents(options)),
+      hull_shape_(bt_vector(0.5 * options.hull_extents)),
       hull_(hull_info(mass_, inertia_, &hull_shape_)) {
   // Gravity and buoyancy are in the model's restoring force g(eta); Bullet's would count W twice.
   world_.setGravity(btVector3(0, 0, 0));
@@ -92,7 +94,6 @@ HullWorld::HullWorld(double mass, const model::Vec3& inertia, const PlantOptions
   world_.setForceUpdateAllAabbs(false);
 
   if (options.seabed) {
-    if (!std::isfinite(options.seabed_depth)) throw std::invalid_argument("seabed_depth must be finite");
     seabed_shape_.emplace(options.seabed_depth, kSeabedPairMargin);
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, &*seabed_shape_);
     info.m_friction = options.seabed_friction;

@@ -44,8 +44,9 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
 class HullWorld {
  public:
   // mass [kg] and principal inertia [kg m^2] of the carrier body; throws std::runtime_error when
-  // Bullet is not the double-precision build and std::invalid_argument on non-positive mass or
-  // inertia or a non-positive hull extent.
+  // Bullet is not the double-precision build and std::invalid_argument on non-positive mass,
+  // inertia or hull extent, or on a non-finite seabed depth, negative friction or a restitution
+  // outside [0, 1].
   HullWorld(double mass, const model::Vec3& inertia, const PlantOptions& options);
   HullWorld(const HullWorld&) = delete;
   HullWorld& operator=(const HullWorld&) = delete;

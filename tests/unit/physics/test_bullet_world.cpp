@@ -94,6 +94,12 @@ TEST(BulletWorld, RejectsBadStepsAndStates) {
   PlantOptions flat;
   flat.hull_extents.z() = 0.0;
   EXPECT_THROW(BulletPlant(divesim::testing::infante(), flat), std::invalid_argument);
+  PlantOptions bottomless;
+  bottomless.seabed_depth = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(BulletPlant(divesim::testing::infante(), bottomless), std::invalid_argument);
+  PlantOptions bouncy;
+  bouncy.seabed_restitution = 1.5;
+  EXPECT_THROW(BulletPlant(divesim::testing::infante(), bouncy), std::invalid_argument);
 }
 
 }  // namespace
