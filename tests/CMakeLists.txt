@@ -4,15 +4,24 @@ function(divesim_gtest name)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 300)
   endif()
+  # gtest_discover_tests takes PROPERTIES as a flat list: escape the separators of a multi-label list.
+  string(REPLACE ";" "\\;" _labels "${A_LABELS}")
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest GTest::gtest_main divesim_warnings)
   target_compile_definitions(${name} PRIVATE DIVESIM_SOURCE_DIR="${DIVESIM_SOURCE_DIR}"
                                              DIVESIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}" TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}")
+    PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}" TIMEOUT ${A_TIMEOUT} LABELS "${_labels}")
 endfunction()
 
 foreach(dir unit/model unit/physics unit/control unit/sim unit/env unit/render scenario snapshot gui)
+  # Tests of pictures need the renderer; the window tests need GLFW too.
+  if((dir STREQUAL "unit/render" OR dir STREQUAL "snapshot") AND NOT DIVESIM_RENDER)
+    continue()
+  endif()
+  if(dir STREQUAL "gui" AND NOT DIVESIM_GUI)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
