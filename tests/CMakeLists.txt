@@ -16,7 +16,7 @@ endfunction()
 
 foreach(dir unit/model unit/physics unit/control unit/sim unit/env unit/render scenario snapshot gui)
   # Tests of pictures need the renderer; the window tests need GLFW too.
-  if((dir STREQUAL "unit/render" OR dir STREQUAL "snapshot") AND NOT DIVESIM_RENDER)
+  if(dir STREQUAL "unit/render" AND NOT DIVESIM_RENDER)
     continue()
   endif()
   if(dir STREQUAL "gui" AND NOT DIVESIM_GUI)
