@@ -7,5 +7,6 @@ namespace divesim::app {
 
 void register_run(CLI::App& app);        // divesim run SCENARIO -o DIR
 void register_scenarios(CLI::App& app);  // divesim scenarios
+void register_render(CLI::App& app);     // divesim render SCENARIO -o DIR (DIVESIM_RENDER builds)
 
 }  // namespace divesim::app

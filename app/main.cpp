@@ -13,5 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   divesim::app::register_run(app);
   divesim::app::register_scenarios(app);
+#ifdef DIVESIM_HAVE_RENDER
+  divesim::app::register_render(app);
+#endif
   return divesim::app::run_cli(app, argc, argv);
 }

@@ -9,3 +9,8 @@ add_executable(divesim
 target_include_directories(divesim PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(divesim PRIVATE DIVESIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(divesim PRIVATE divesim_sim CLI11::CLI11 divesim_warnings)
+if(DIVESIM_RENDER)  # divesim render: OSMesa video and figures
+  target_sources(divesim PRIVATE cmd_render.cpp)
+  target_link_libraries(divesim PRIVATE divesim_render)
+  target_compile_definitions(divesim PRIVATE DIVESIM_HAVE_RENDER=1)
+endif()

@@ -35,8 +35,11 @@ CameraPose camera_pose(const CameraSettings& s, const sim::Sample& vehicle) {
   switch (s.mode) {
     case CameraMode::chase: {
       // Heading only: following pitch and roll as well makes a dive look level and hides what it shows.
+      // The camera sits off to port by chase_offset so the vehicle's profile (and its pitch) shows.
       const Eigen::Vector3d heading(std::cos(vehicle.yaw), std::sin(vehicle.yaw), 0.0);
-      pose.eye = p - s.chase_distance_m * heading + s.chase_height_m * kUp;
+      const Eigen::Vector3d back(std::cos(vehicle.yaw - s.chase_offset_rad), std::sin(vehicle.yaw - s.chase_offset_rad),
+                                 0.0);
+      pose.eye = p - s.chase_distance_m * back + s.chase_height_m * kUp;
       pose.target = p + 1.5 * heading;
       break;
     }

@@ -12,7 +12,7 @@
 namespace divesim::render {
 
 enum class CameraMode {
-  chase,  // behind and above the vehicle, following its heading
+  chase,  // behind, above and a little to port of the vehicle, following its heading
   side,   // from starboard, level: depth is vertical and x runs left to right, as in the thesis' x-z plots
   orbit,  // circles the vehicle once per orbit period
   fixed,  // a tripod beside the start of the run that turns and zooms to follow the vehicle
@@ -32,6 +32,7 @@ struct CameraSettings {
   CameraMode mode = CameraMode::chase;
   double chase_distance_m = 10.0;
   double chase_height_m = 2.6;
+  double chase_offset_rad = 0.5;  // how far round to port from dead astern
   double side_distance_m = 9.0;
   double orbit_radius_m = 11.0;
   double orbit_period_s = 60.0;  // sim seconds per turn

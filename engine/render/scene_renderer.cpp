@@ -108,8 +108,12 @@ struct SceneRenderer::Impl {
   }
 
   double seabed_depth(const Timeline& timeline) const {
-    if (options.seabed_depth_m > 0.0) return options.seabed_depth_m;
-    return std::max(25.0, timeline.max_depth() + 12.0);
+    // A seabed further than the fog can show would never be seen: then draw a visual floor instead.
+    const double visual_floor = std::max(25.0, timeline.max_depth() + 12.0);
+    if (options.seabed_depth_m > 0.0 && options.seabed_depth_m <= timeline.max_depth() + 40.0) {
+      return options.seabed_depth_m;
+    }
+    return visual_floor;
   }
 };
 

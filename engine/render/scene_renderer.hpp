@@ -15,7 +15,9 @@
 namespace divesim::render {
 
 struct SceneOptions {
-  double seabed_depth_m = 0.0;  // <= 0: 12 m below the deepest point of the run (at least 25 m)
+  // The scenario's seabed [m]. Drawn there when within 40 m of the run's deepest point; otherwise (or when
+  // <= 0) a visual floor 12 m below the deepest point (at least 25 m) keeps the underwater look.
+  double seabed_depth_m = 0.0;
   bool trail = true;
   bool reference = true;
   bool ruler = true;

@@ -9,3 +9,7 @@ function(divesim_benchmark name)
 endfunction()
 
 divesim_benchmark(bench_physics SOURCES bench_physics.cpp LIBS divesim_physics divesim_sim_data PkgConfig::BULLET)
+if(DIVESIM_RENDER)
+  divesim_benchmark(bench_render SOURCES bench_render.cpp ${PROJECT_SOURCE_DIR}/tests/unit/render/synthetic_telemetry.cpp
+                    LIBS divesim_render)
+endif()

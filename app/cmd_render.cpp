@@ -1,0 +1,209 @@
+// divesim render SCENARIO -o DIR: simulate (or replay DIR's or another telemetry.csv with --from), then
+// write telemetry.csv, the figure set (PNG) and dive.mp4 rendered offscreen with OSMesa. Wiring only: the
+// work is in engine/render (render_dive_video, write_plots) and engine/sim (Simulation, telemetry CSV).
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <regex>
+
+#include "app/cli_support.hpp"
+#include "app/commands.hpp"
+#include "render/dive_video.hpp"
+#include "render/gl_loader.hpp"
+#include "render/osmesa_context.hpp"
+#include "render/plots.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/input_error.hpp"
+#include "sim/scenario_file.hpp"
+#include "sim/simulation.hpp"
+#include "sim/telemetry_csv.hpp"
+
+namespace divesim::app {
+namespace {
+
+struct RenderOptions {
+  std::string scenario;
+  std::string output;
+  std::string from;
+  std::string size = "1280x720";
+  double fps = 30.0;
+  std::string camera = "chase";
+  std::optional<double> t0, t1;
+  bool frames = false;
+  bool frames_only = false;
+  int msaa = 0;
+  double speed = 0.0;
+  std::string preset = "veryfast";
+  bool no_plots = false;
+  bool quiet = false;
+};
+
+struct Size {
+  int width, height;
+};
+
+[[noreturn]] void bad_input(const std::string& message) {
+  std::cerr << "divesim render: " << message << "\n";
+  throw Exit(kExitBadInput);
+}
+
+Size parse_size(const std::string& text) {
+  static const std::regex pattern(R"(^([0-9]{2,5})x([0-9]{2,5})$)");
+  std::smatch match;
+  if (!std::regex_match(text, match, pattern)) bad_input("--size: expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
+  const Size size{std::stoi(match[1]), std::stoi(match[2])};
+  if (size.width < 64 || size.height < 64 || size.width > 7680 || size.height > 4320) {
+    bad_input("--size: expected 64x64 to 7680x4320, got " + text);
+  }
+  if (size.width % 2 != 0 || size.height % 2 != 0) bad_input("--size: H.264 in yuv420p needs even sizes, got " + text);
+  return size;
+}
+
+// The scenario's seabed for the scene (which draws a visual floor instead when it is too deep to be seen).
+double visible_seabed(const sim::Scenario* scenario) {
+  if (scenario == nullptr || !scenario->physics.seabed) return 0.0;
+  return scenario->physics.seabed_depth;
+}
+
+void print_line(bool quiet, const std::string& text) {
+  if (!quiet) std::cout << text << "\n";
+}
+
+void render(const RenderOptions& opt) {
+  // All input is checked before anything is written.
+  const Size size = parse_size(opt.size);
+  if (!(opt.fps > 0.0 && opt.fps <= 240.0)) bad_input("--fps: expected (0, 240], got " + std::to_string(opt.fps));
+  const auto camera = render::parse_camera_mode(opt.camera);
+  if (!camera) bad_input("--camera: expected chase, side, orbit or fixed, got '" + opt.camera + "'");
+  if (opt.msaa != 0 && opt.msaa != 1 && opt.msaa != 2 && opt.msaa != 4) {
+    bad_input("--msaa: expected 0, 2 or 4 samples, got " + std::to_string(opt.msaa));
+  }
+  if (opt.speed < 0.0) bad_input("--speed: expected a positive number of sim seconds per video second");
+  if (opt.t0 && opt.t1 && !(*opt.t1 > *opt.t0)) bad_input("--t1 must be later than --t0");
+  if (opt.scenario.empty() && opt.from.empty()) bad_input("give a SCENARIO to simulate, or --from telemetry.csv");
+
+  std::optional<sim::Scenario> scenario;
+  if (!opt.scenario.empty()) scenario = sim::load_scenario(resolve_scenario(opt.scenario));
+  std::optional<sim::Telemetry> replay;
+  if (!opt.from.empty()) replay = sim::read_telemetry_csv(opt.from);
+
+  const std::filesystem::path dir(opt.output);
+  try {
+    sim::ensure_writable_directory(dir);
+  } catch (const sim::OutputError& e) {
+    bad_input(e.what());
+  }
+
+  // Telemetry: replayed, or simulated now and written like `divesim run` does.
+  sim::Telemetry telemetry;
+  bool stopped_early = false;
+  if (replay) {
+    telemetry = std::move(*replay);
+    print_line(opt.quiet, "replaying  " + opt.from + " (" + std::to_string(telemetry.samples.size()) + " samples)");
+  } else {
+    sim::Simulation simulation(*scenario);
+    const bool tty = !opt.quiet && ::isatty(STDERR_FILENO);
+    int last_percent = -1;
+    const auto status = simulation.run([&](const sim::Progress& p) {
+      const int percent = static_cast<int>(100 * p.control_tick / std::max<std::int64_t>(1, p.control_ticks));
+      if (!tty || percent == last_percent) return;
+      last_percent = percent;
+      std::fprintf(stderr, "\rsimulating %s: %3d %%", scenario->name.c_str(), percent);
+      if (percent == 100) std::fputc('\n', stderr);
+    });
+    stopped_early = status == sim::RunStatus::Failed;
+    telemetry = simulation.take_telemetry();
+    sim::write_telemetry_csv(telemetry, dir / "telemetry.csv");
+    sim::write_atomically(dir / "scenario.toml", sim::scenario_to_toml(*scenario));
+    print_line(opt.quiet, "simulated  " + scenario->name + ": " + std::to_string(telemetry.samples.size()) +
+                              " samples -> " + (dir / "telemetry.csv").string());
+  }
+  if (telemetry.samples.size() < 2) {
+    std::cerr << "divesim render: the telemetry has fewer than two samples; nothing to render\n";
+    throw Exit(kExitFailure);
+  }
+
+  // One offscreen context for figures and video; the renderer draws into its own framebuffers, so the
+  // context's own buffer can stay tiny.
+  render::OsmesaContext context(16, 16);
+  const render::GlInfo gl = render::load_gl(context);
+  if (opt.msaa > gl.max_samples) {
+    bad_input("--msaa " + std::to_string(opt.msaa) + ": this GL (" + gl.renderer + ") allows at most " +
+              std::to_string(gl.max_samples));
+  }
+
+  if (!opt.no_plots) {
+    const auto figures = render::write_plots(telemetry, dir);
+    std::string names;
+    for (const auto& f : figures) names += (names.empty() ? "" : ", ") + f.filename().string();
+    print_line(opt.quiet, "figures    " + names);
+  }
+
+  render::DiveVideoJob job;
+  if (!opt.frames_only) job.video = dir / "dive.mp4";
+  if (opt.frames || opt.frames_only) job.frames_dir = dir / "frames";
+  job.frame.width = size.width;
+  job.frame.height = size.height;
+  job.frame.msaa = opt.msaa;
+  job.frame.scene.seabed_depth_m = visible_seabed(scenario ? &*scenario : nullptr);
+  job.fps = opt.fps;
+  job.speed = opt.speed;
+  job.t0 = opt.t0;
+  job.t1 = opt.t1;
+  job.camera = *camera;
+  job.encoding.preset = opt.preset;
+  job.progress = !opt.quiet;
+  render::DiveVideoResult result;
+  try {
+    result = render::render_dive_video(telemetry, job);
+  } catch (const std::invalid_argument& e) {
+    bad_input(e.what());
+  }
+  char line[256];
+  std::snprintf(line, sizeof(line), "video      %zu frames of %dx%d at %g fps, %.1f s of sim time per video second "
+                "(%.1f s of video) in %.1f s wall (%.1f frames/s)",
+                result.frames, size.width, size.height, opt.fps, result.speed, result.video_seconds, result.wall_s,
+                result.wall_s > 0.0 ? static_cast<double>(result.frames) / result.wall_s : 0.0);
+  print_line(opt.quiet, line);
+  if (result.video_written) print_line(opt.quiet, "           " + job.video.string());
+  if (result.frames_written) print_line(opt.quiet, "           " + result.frames_dir.string() + "/frame_*.png");
+  if (stopped_early || !telemetry.complete) {
+    std::cerr << "divesim render: the simulation stopped early: " << telemetry.stop_reason << "\n";
+    throw Exit(kExitIncomplete);
+  }
+}
+
+}  // namespace
+
+void register_render(CLI::App& app) {
+  auto opt = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Simulate a scenario (or replay a telemetry.csv) and write telemetry.csv, figures and dive.mp4");
+  cmd->add_option("scenario", opt->scenario,
+                  "scenario file, or the name of a shipped one; optional with --from (then only its seabed is used)");
+  cmd->add_option("-o,--output", opt->output, "output directory (created if missing)")->required();
+  cmd->add_option("--from", opt->from, "render this telemetry.csv instead of simulating");
+  cmd->add_option("--size", opt->size, "video size WIDTHxHEIGHT (even numbers)")->capture_default_str();
+  cmd->add_option("--fps", opt->fps, "video frames per second")->capture_default_str();
+  cmd->add_option("--camera", opt->camera, "chase, side (the thesis' x-z view), orbit or fixed")
+      ->capture_default_str();
+  cmd->add_option("--t0", opt->t0, "first sim time to show [s] (default: the start)");
+  cmd->add_option("--t1", opt->t1, "last sim time to show [s] (default: the end)");
+  cmd->add_flag("--frames", opt->frames, "also write every frame as DIR/frames/frame_NNNNN.png");
+  cmd->add_flag("--frames-only", opt->frames_only, "write PNG frames instead of dive.mp4");
+  cmd->add_option("--msaa", opt->msaa, "multisample anti-aliasing samples: 0 (off, fastest), 2 or 4")
+      ->capture_default_str();
+  cmd->add_option("--speed", opt->speed,
+                  "sim seconds per video second (default: so the span lasts about 50 s, at least real time)");
+  cmd->add_option("--preset", opt->preset, "x264 preset (ultrafast ... veryslow)")->capture_default_str();
+  cmd->add_flag("--no-plots", opt->no_plots, "skip the PNG figures");
+  cmd->add_flag("-q,--quiet", opt->quiet, "no progress bar or summary");
+  cmd->callback([opt] { render(*opt); });
+}
+
+}  // namespace divesim::app

@@ -1,0 +1,119 @@
+// Renderer speed (not in ctest): one 720p frame (scene + HUD + readback) with and without MSAA, x264
+// encoding alone, and rendering overlapped with encoding, per x264 preset. The figures behind the choice
+// of the default preset (README "Rendering speed"). Run:
+//   ./build/<dir>/tests/bench/bench_render --benchmark_min_time=1
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/frame_renderer.hpp"
+#include "render/gl_loader.hpp"
+#include "render/osmesa_context.hpp"
+#include "render/video_writer.hpp"
+#include "unit/render/synthetic_telemetry.hpp"
+
+namespace {
+
+using namespace divesim;
+
+constexpr int kWidth = 1280, kHeight = 720;
+constexpr int kFrames = 150;  // 5 s of 30 fps video per encode iteration
+const char* const kPresets[] = {"ultrafast", "superfast", "veryfast", "faster"};
+
+void ensure_gl() {
+  static std::unique_ptr<render::OsmesaContext> context;
+  if (context) return;
+  context = std::make_unique<render::OsmesaContext>(16, 16);
+  render::load_gl(*context);
+}
+
+const sim::Telemetry& dive() {
+  static const sim::Telemetry telemetry = render::testing::synthetic_dive(60.0, 10.0);
+  return telemetry;
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "divesim_bench_render";
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+void BM_RenderFrame720p(benchmark::State& state) {
+  ensure_gl();
+  render::FrameSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  settings.msaa = static_cast<int>(state.range(0));
+  render::FrameRenderer renderer(settings);
+  const render::Timeline timeline(dive());
+  render::CameraSettings camera;
+  std::vector<std::uint8_t> rgb;
+  double t = 0.0;
+  for (auto _ : state) {
+    renderer.render(timeline, t, camera, t, 1.0F / 30.0F);
+    renderer.read_rgb(rgb);
+    benchmark::DoNotOptimize(rgb.data());
+    t = t + 1.0 / 30.0 > 60.0 ? 0.0 : t + 1.0 / 30.0;
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(settings.msaa > 1 ? "4x MSAA" : "no MSAA");
+}
+BENCHMARK(BM_RenderFrame720p)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Frames rendered once, then only encoded: what ffmpeg alone needs for them.
+void BM_EncodeOnly720p(benchmark::State& state) {
+  ensure_gl();
+  static std::vector<std::vector<std::uint8_t>> frames;
+  if (frames.empty()) {
+    render::FrameSettings settings;
+    render::FrameRenderer renderer(settings);
+    const render::Timeline timeline(dive());
+    render::CameraSettings camera;
+    for (int k = 0; k < kFrames; ++k) {
+      frames.emplace_back();
+      renderer.render(timeline, k / 30.0, camera, k / 30.0, 1.0F / 30.0F);
+      renderer.read_rgb(frames.back());
+    }
+  }
+  render::VideoEncoding encoding;
+  encoding.preset = kPresets[state.range(0)];
+  for (auto _ : state) {
+    render::VideoWriter video(scratch("encode_only.mp4"), kWidth, kHeight, 30.0, encoding);
+    for (const auto& frame : frames) video.write(frame);
+    video.finish();
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kFrames, benchmark::Counter::kIsRate);
+  state.SetLabel(encoding.preset);
+}
+BENCHMARK(BM_EncodeOnly720p)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+// The real pipeline: render on this thread, encode on ffmpeg's, overlapped through the writer queue.
+void BM_RenderAndEncode720p(benchmark::State& state) {
+  ensure_gl();
+  render::FrameSettings settings;
+  render::FrameRenderer renderer(settings);
+  const render::Timeline timeline(dive());
+  render::CameraSettings camera;
+  render::VideoEncoding encoding;
+  encoding.preset = kPresets[state.range(0)];
+  std::vector<std::uint8_t> rgb;
+  for (auto _ : state) {
+    render::VideoWriter video(scratch("pipeline.mp4"), kWidth, kHeight, 30.0, encoding);
+    for (int k = 0; k < kFrames; ++k) {
+      renderer.render(timeline, k / 30.0, camera, k / 30.0, 1.0F / 30.0F);
+      renderer.read_rgb(rgb);
+      video.write(rgb);
+    }
+    video.finish();
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kFrames, benchmark::Counter::kIsRate);
+  state.SetLabel(encoding.preset);
+}
+BENCHMARK(BM_RenderAndEncode720p)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+}  // namespace
