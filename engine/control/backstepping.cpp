@@ -17,6 +17,10 @@ Backstepping::Backstepping(std::string name, const BacksteppingGains& gains)
   p.add("lambda", "m^2/rad^2", "weight of the depth error in V = z~^2/(2 lambda) + ...", 1e-3, 1e6,
         &gains_.lambda);
   p.add("omega_f", "rad/s", "bandwidth of the theta_d and q_d command filters", 0.01, 50.0, &gains_.omega_f);
+  p.add("heave_filter_omega", "rad/s", "low-pass on w before it enters phi_w; 0 uses w as measured", 0.0, 10.0,
+        &heave_omega_);
+  p.add("keep_natural_damping", "-", "1: cancel only the damping of q_f, the vehicle damps q~ itself; 0: cancel all",
+        0.0, 1.0, &keep_natural_damping_, ParamKind::Flag);
   p.add("prefilter_omega", "rad/s", "depth-reference prefilter bandwidth; 0 uses the reference as given", 0.0,
         10.0, &prefilter_omega_);
   command_limit_.add_parameters(p);
@@ -45,6 +49,7 @@ void Backstepping::parameters_changed() {
   prefilter_.set_omega(prefilter_omega_ > 0.0 ? prefilter_omega_ : 1.0);
   theta_filter_.set_omega(gains_.omega_f);
   q_filter_.set_omega(gains_.omega_f);
+  heave_filter_.set_omega(heave_omega_ > 0.0 ? heave_omega_ : 1.0);
 }
 
 void Backstepping::reset() {
@@ -60,6 +65,7 @@ Output Backstepping::update(const Measurement& m, const Reference& ref, const Ac
     prefilter_.reset(m.z);
     theta_filter_.reset(m.theta);
     q_filter_.reset(m.q);
+    heave_filter_.reset(m.w);
     initialised_ = true;
   }
   const double u = std::max(m.u, kMinControlSpeed);
@@ -77,7 +83,9 @@ Output Backstepping::update(const Measurement& m, const Reference& ref, const Ac
   // Step 1: depth -> pitch through the exact kinematics dz/dt = R sin(phi_w - theta).
   z_tilde_ = m.z - z_r_;
   const double speed = std::hypot(u, m.w);
-  const double phi_w = std::atan2(m.w, u);
+  const double w_slow = heave_omega_ > 0.0 ? heave_filter_.y() : m.w;
+  heave_filter_.step(m.w, dt);
+  const double phi_w = std::atan2(w_slow, u);
   const double sin_limit = std::sin(theta_max);
   const double climb = std::clamp((z_r_dot_ - gains_.k_z * z_tilde_) / speed, -sin_limit, sin_limit);
   theta_d_ = std::clamp(phi_w - std::asin(climb), -theta_max, theta_max);
@@ -96,8 +104,9 @@ Output Backstepping::update(const Measurement& m, const Reference& ref, const Ac
   // Step 3: pitch rate -> stern plane by inverting the pitch model.
   q_tilde_ = m.q - q_f_;
   const double desired_moment = model_.J * (q_f_dot_ - gains_.k_q * q_tilde_ - theta_tilde_);
-  delta_s_ = (desired_moment - step3_moment(m, u)) / model_.fin_moment_per_rad(u);
-  after_step3(m, u, q_tilde_, fb.stern_saturated, dt);
+  const double q_cancel = keep_natural_damping_ != 0.0 ? q_f_ : m.q;
+  delta_s_ = (desired_moment - step3_moment(m, u, q_cancel)) / model_.fin_moment_per_rad(u);
+  after_step3(m, u, q_cancel, q_tilde_, fb.stern_saturated, dt);
 
   v_ = z_tilde_ * z_tilde_ / (2.0 * gains_.lambda) + 0.5 * theta_tilde_ * theta_tilde_ + 0.5 * q_tilde_ * q_tilde_;
   v_dot_nominal_ = -gains_.k_z * z_tilde_ * z_tilde_ / gains_.lambda - gains_.k_theta * theta_tilde_ * theta_tilde_ -

@@ -9,11 +9,25 @@
 //           c = cos(phi_w - (theta + theta_f)/2) (cancels the z~-theta~ cross term of V);
 //           filtered to q_f, dq_f/dt
 //   step 3  q~ = q - q_f,
-//           delta_s = [J (dq_f/dt - k_q q~ - theta~) - M_hat(u, w, q, theta)] / (M_ds u^2)
+//           delta_s = [J (dq_f/dt - k_q q~ - theta~) - M_hat(u, w, q*, theta)] / (M_ds u^2)
 //           with M_hat the controller's pitch model (virtual step3_moment(); M_wdot w_dot is
-//           treated as a disturbance).
+//           treated as a disturbance) and q* = q_f (default, keep_natural_damping = 1) or q.
 //   V = z~^2/(2 lambda) + theta~^2/2 + q~^2/2 gives dV/dt = -k_z z~^2/lambda - k_theta theta~^2
 //   - k_q q~^2 away from saturation and filter error; heave is stable internal dynamics.
+//
+// Two deviations from model.md §3c, both found on the linearised INFANTE plant (see
+// tests/unit/control/test_backstepping.cpp) and both keeping the Lyapunov argument:
+//   * keep_natural_damping: model.md cancels the whole pitch damping M_uq u q + M_qq q|q| and
+//     imposes k_q = 0.8 instead, which is *less* than the bare vehicle's |M_uq| u / J (1.9 s^-1 at
+//     0.5 m/s, 5.6 s^-1 at 1.5 m/s); with the 10 deg/s stern rate limit that turns into a
+//     +-0.3 m limit cycle at >= 1.5 m/s under Set A/Set B mismatch. Cancelling only the damping
+//     of the filtered rate q_f leaves M_uq u q~ + M_qq (q|q| - q_f|q_f|) acting on q~; both are
+//     dissipative, so dV/dt only gains a negative term (Krstic et al.: do not cancel useful
+//     nonlinearities).
+//   * heave_filter_omega: phi_w = atan2(w, U) fed back with the measured w closes a fast positive
+//     loop through the fin's own heave force Z_ds u^2 delta_s (theta_d up -> delta_s down -> w up
+//     -> theta_d up), a +-0.05 m, +-25 deg fin limit cycle at 0.5 m/s. phi_w only has to
+//     compensate the slow heave (e.g. from W - B), so w is low-passed first.
 // Do not use k_z = 1.61 (the thesis' C1): it limit-cycles (registered as "backstepping_thesis" to
 // show exactly that).
 #pragma once
@@ -46,10 +60,13 @@ class Backstepping : public BasicController {
  protected:
   // The pitch moment the fin must overcome, J q_dot - M_ds u^2 delta_s, as the controller models it.
   // The adaptive variant replaces it with its estimate and adapts on q~ afterwards.
-  virtual double step3_moment(const Measurement& m, double u) { return model_.unforced_moment(u, m.w, m.q, m.theta); }
+  // q_cancel is the pitch rate whose damping the law cancels (q_f or q, see keep_natural_damping).
+  virtual double step3_moment(const Measurement& m, double u, double q_cancel) {
+    return model_.unforced_moment(u, m.w, q_cancel, m.theta);
+  }
   // Called after the stern command is formed, with the current q~ and whether the fin saturated.
-  virtual void after_step3(const Measurement&, double /*u*/, double /*q_tilde*/, bool /*saturated*/,
-                           double /*dt*/) {}
+  virtual void after_step3(const Measurement&, double /*u*/, double /*q_cancel*/, double /*q_tilde*/,
+                           bool /*saturated*/, double /*dt*/) {}
   virtual void reset_adaptation() {}
 
   const NominalPitchModel& model() const { return model_; }
@@ -62,7 +79,9 @@ class Backstepping : public BasicController {
   PitchCommandLimit command_limit_;
   double prefilter_omega_ = 0.0;  // [rad/s]; 0 = use the reference as given
 
-  CriticallyDampedFilter prefilter_, theta_filter_, q_filter_;
+  double heave_omega_ = 0.1;         // [rad/s]
+  double keep_natural_damping_ = 1.0;  // flag
+  CriticallyDampedFilter prefilter_, theta_filter_, q_filter_, heave_filter_;
   bool initialised_ = false;
 
   // Signals.

@@ -11,7 +11,8 @@ constexpr std::array<const char*, 4> kUnits{"kg", "kg m", "N m", "N m"};
 
 AdaptiveBackstepping::AdaptiveBackstepping() : Backstepping("backstepping_adaptive") {
   auto& p = params();
-  // Gamma = diag(2e7, 2e7, 2e6, 2e5), i.e. Gamma/J ~ 5.9e3, 5.9e3, 590, 59 (model.md §3c).
+  // Gamma = diag(2e7, 2e7, 2e6, 2e6), i.e. Gamma/J ~ 5.9e3, 5.9e3, 590, 590. model.md §3c has 2e5 for
+  // M_0; that takes > 800 s to learn a 110 N m trim moment at 1 m/s, 2e6 does it in ~90 s.
   for (std::size_t i = 0; i < 4; ++i) {
     const std::string n = kNames[i];
     const std::string u = kUnits[i];
@@ -38,22 +39,23 @@ void AdaptiveBackstepping::reset_adaptation() {
   adapting_ = 0.0;
 }
 
-std::array<double, 4> AdaptiveBackstepping::regressor(const Measurement& m, double u) const {
-  return {u * m.w, u * m.q, std::sin(m.theta), 1.0};
+std::array<double, 4> AdaptiveBackstepping::regressor(const Measurement& m, double u, double q_cancel) {
+  return {u * m.w, u * q_cancel, std::sin(m.theta), 1.0};
 }
 
-double AdaptiveBackstepping::step3_moment(const Measurement& m, double u) {
-  const auto phi = regressor(m, u);
-  double moment = model().M_qq * m.q * std::abs(m.q);
+double AdaptiveBackstepping::step3_moment(const Measurement& m, double u, double q_cancel) {
+  const auto phi = regressor(m, u, q_cancel);
+  double moment = model().M_qq * q_cancel * std::abs(q_cancel);
   for (std::size_t i = 0; i < 4; ++i) moment += phi[i] * estimate_[i];
   return moment;
 }
 
-void AdaptiveBackstepping::after_step3(const Measurement& m, double u, double q_tilde, bool saturated, double dt) {
+void AdaptiveBackstepping::after_step3(const Measurement& m, double u, double q_cancel, double q_tilde,
+                                       bool saturated, double dt) {
   const bool frozen = freeze_when_saturated_ != 0.0 && saturated;
   adapting_ = frozen ? 0.0 : 1.0;
   if (frozen) return;
-  const auto phi = regressor(m, u);
+  const auto phi = regressor(m, u, q_cancel);
   for (std::size_t i = 0; i < 4; ++i) {
     const double next = estimate_[i] + dt * gamma_[i] * phi[i] * q_tilde / model().J;
     estimate_[i] = std::clamp(next, lower_[i], std::max(lower_[i], upper_[i]));

@@ -9,6 +9,7 @@ namespace divesim::control {
 SpeedHold::SpeedHold() {
   params_.add("K_p", "N/(m/s)", "proportional gain on the surge-speed error", 0.0, 1e5, &K_p_);
   params_.add("K_i", "N/m", "integral gain on the surge-speed error", 0.0, 1e5, &K_i_);
+  params_.add("integral_band", "m/s", "the integral runs only while |u_d - u| is below this", 0.0, 10.0, &band_);
   params_.add("X_uu", "kg/m", "model: quadratic surge drag for the feed-forward (negative)", -1e4, 0.0, &X_uu_);
   params_.add("thrust_min", "N", "smallest thrust the propellers give (negative = reverse)", -1e5, 1e5,
               &thrust_min_);
@@ -38,7 +39,8 @@ double SpeedHold::update(double u_d, double u, double dt) {
   thrust_ = std::clamp(unclamped, thrust_min_, thrust_max_);
   const bool high = unclamped > thrust_max_, low = unclamped < thrust_min_;
   clamped_ = high || low ? 1.0 : 0.0;
-  if (!(high && error_ > 0.0) && !(low && error_ < 0.0)) integral_ += error_ * dt;
+  const bool winds_up = (high && error_ > 0.0) || (low && error_ < 0.0);
+  if (!winds_up && std::abs(error_) < band_) integral_ += error_ * dt;
   return thrust_;
 }
 

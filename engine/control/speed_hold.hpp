@@ -1,10 +1,11 @@
 // Surge-speed hold for closed-loop runs (not a depth controller): PI on the surge speed with the
 // quadratic-drag feed-forward, within the thrust limits,
 //   T = -X_uu u_d|u_d| + K_p (u_d - u) + K_i int(u_d - u),  clamped to [thrust_min, thrust_max],
-// with conditional integration (the integral does not grow while the thrust is clamped in the
-// direction it would push). At 0.5 m/s the feed-forward alone is 8.85 N (model.md §2.3).
-// Default gains for INFANTE's m - X_udot = 2376 kg: closed-loop natural frequency 0.065 rad/s,
-// damping 0.76 (about 30 s to settle), fast next to a depth manoeuvre.
+// with conditional integration: the integral only runs within integral_band of the set point (the
+// feed-forward and the P term do the transient; integrating it would only cause overshoot) and
+// not while the thrust is clamped in the direction it would push. At 0.5 m/s the feed-forward
+// alone is 8.85 N (model.md §2.3). Default gains for INFANTE's m - X_udot = 2376 kg: 0.5 -> 1 m/s
+// within 2 % in about 30 s without overshoot, even with 20 % error in X_uu.
 #pragma once
 
 #include <vector>
@@ -33,8 +34,9 @@ class SpeedHold {
   double thrust_max() const { return thrust_max_; }
 
  private:
-  double K_p_ = 200.0;      // [N/(m/s)]
+  double K_p_ = 400.0;      // [N/(m/s)]
   double K_i_ = 10.0;       // [N/m]
+  double band_ = 0.05;      // [m/s]
   double X_uu_ = -35.4;     // [kg/m]
   double thrust_min_ = 0.0;    // [N]
   double thrust_max_ = 200.0;  // [N]

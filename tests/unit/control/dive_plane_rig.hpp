@@ -27,21 +27,17 @@ inline model::VehicleParams infante(const std::string& linear_set = "B", double 
 
 class DivePlaneRig {
  public:
-  // Linearised at speed U; delta_weight (W - B) enters as the constant acceleration it causes at
-  // level trim (computed from the model, not retyped).
+  // Linearised at speed U. Whatever the model gives at level trim (w = q = theta = 0, u = U, fins
+  // at zero) - a heave force from W - B, a trim moment from a CG offset - enters as a constant
+  // acceleration, computed from the model rather than retyped.
   DivePlaneRig(const model::VehicleParams& vehicle, double speed, double initial_depth = 0.0)
       : speed_(speed), depth0_(initial_depth) {
     const model::Hydrodynamics hydro(vehicle);
     lin_ = model::linearize_dive_plane(hydro, speed);
-    model::VehicleParams neutral = vehicle;
-    neutral.delta_weight = 0.0;
-    Vec6Nu nu = Vec6Nu::Zero();
+    model::Vec6 nu = model::Vec6::Zero();
     nu(0) = speed;
-    const auto a_heavy = hydro.acceleration(Vec6Nu::Zero(), nu, {}, {});
-    const auto a_neutral = model::Hydrodynamics(neutral).acceleration(Vec6Nu::Zero(), nu, {}, {});
-    bias_.setZero();
-    bias_(0) = a_heavy(2) - a_neutral(2);
-    bias_(1) = a_heavy(4) - a_neutral(4);
+    const model::Vec6 trim = hydro.acceleration(model::Vec6::Zero(), nu, {}, {});
+    bias_ = Eigen::Vector4d(trim(2), trim(4), 0.0, 0.0);
   }
 
   const model::DivePlaneLinear& linear() const { return lin_; }
@@ -74,7 +70,6 @@ class DivePlaneRig {
   }
 
  private:
-  using Vec6Nu = model::Vec6;
   model::DivePlaneLinear lin_;
   double speed_, depth0_;
   Eigen::Vector4d bias_;
