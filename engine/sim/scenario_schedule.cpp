@@ -17,7 +17,8 @@ std::vector<ScheduleEntry> parse_schedule(const std::vector<TableReader>& entrie
     if (const auto d = e.optional_number("stern_deg", Range::closed(-90, 90), "deg")) entry.stern = deg_to_rad(*d);
     if (const auto d = e.optional_number("rudder_deg", Range::closed(-90, 90), "deg")) entry.rudder = deg_to_rad(*d);
     entry.thrust = e.optional_number("thrust_N", Range::closed(-10000, 10000), "N");
-    if (!entry.stern && !entry.rudder && !entry.thrust && e.present()) {
+    // An entry with other keys has misspelt them: the unknown-key message says so.
+    if (!entry.stern && !entry.rudder && !entry.thrust && e.present() && e.size() == (e.has("t_s") ? 1u : 0u)) {
       e.table_error("table '" + e.path() + "': expected at least one of stern_deg, rudder_deg, thrust_N");
     }
     if (entry.t <= previous) {

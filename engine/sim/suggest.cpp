@@ -36,7 +36,8 @@ std::optional<std::string> closest_match(std::string_view word, const std::vecto
   std::size_t best_distance = limit + 1;
   for (const auto& c : candidates) {
     const std::size_t d = edit_distance(word, c);
-    if (d < best_distance) {
+    // Replacing every character is no typo ("C" is not a misspelt "A").
+    if (d < best_distance && d < std::max(word.size(), c.size())) {
       best_distance = d;
       best = c;
     }

@@ -13,7 +13,8 @@ namespace divesim::sim {
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 // The candidate closest to word, if it is close enough to be a plausible typo: distance at most
-// max(2, word.size() / 3). Ties go to the first candidate in the list.
+// max(2, word.size() / 3), and less than the length of the longer of the two (so a one-letter word
+// gets no suggestion of another letter). Ties go to the first candidate in the list.
 std::optional<std::string> closest_match(std::string_view word, const std::vector<std::string>& candidates);
 
 }  // namespace divesim::sim

@@ -98,6 +98,8 @@ const toml::node* TableReader::find(std::string_view key) const {
 
 bool TableReader::has(std::string_view key) const { return find(key) != nullptr; }
 
+std::size_t TableReader::size() const { return table_ ? table_->size() : 0; }
+
 std::pair<std::uint32_t, std::uint32_t> TableReader::position(std::string_view key) const {
   if (table_) {
     if (const auto it = table_->find(key); it != table_->end()) {

@@ -60,6 +60,7 @@ class TableReader {
   std::string key_path(std::string_view key) const;       // "physics.step_s"
   const std::string& file() const;
   bool has(std::string_view key) const;                   // also declares the key as known
+  std::size_t size() const;                               // keys in the file's table (0 if absent)
 
   // Numbers (TOML integers are accepted too). unit is printed after the expectation, e.g. "s".
   double number(std::string_view key, const Range& range, std::string_view unit);  // required

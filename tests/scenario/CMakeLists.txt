@@ -1,0 +1,14 @@
+# Scenario files end to end: error paths, the shipped scenarios (thesis chapter 2), the divesim CLI.
+divesim_gtest(test_scenarios
+  SOURCES test_scenario_errors.cpp test_shipped_scenarios.cpp
+  LIBS divesim_sim
+  LABELS scenario)
+target_include_directories(test_scenarios PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+divesim_gtest(test_cli
+  SOURCES test_cli.cpp
+  LIBS divesim_sim
+  LABELS scenario cli)
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
+add_dependencies(test_cli divesim)

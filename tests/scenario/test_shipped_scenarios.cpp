@@ -1,0 +1,167 @@
+// What ships in assets/scenarios: every file loads, its resolved copy reloads to the same scenario,
+// and the thesis' chapter-2 studies behave as the physics says (docs/model.md §2.5, §4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/number_format.hpp"
+#include "sim/run_summary.hpp"
+#include "sim/scenario_file.hpp"
+#include "sim/simulation.hpp"
+#include "sim/telemetry_csv.hpp"
+#include "unit/sim/sim_test_support.hpp"
+
+namespace divesim::sim {
+namespace {
+
+std::vector<std::filesystem::path> shipped() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(testing::assets_dir() / "scenarios")) {
+    if (e.path().extension() == ".toml") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string csv(const Telemetry& t) {
+  std::ostringstream out;
+  write_telemetry_csv(t, out);
+  return out.str();
+}
+
+Telemetry run(const Scenario& s) {
+  Simulation sim(s);
+  EXPECT_EQ(sim.run(), RunStatus::Finished) << s.name << ": " << sim.telemetry().stop_reason;
+  return sim.take_telemetry();
+}
+
+Telemetry run(const std::string& name) { return run(load_scenario(testing::shipped_scenario(name))); }
+
+std::string without_comments(const std::string& toml) {
+  std::istringstream in(toml);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.rfind("#", 0) != 0) out += line + "\n";
+  }
+  return out;
+}
+
+TEST(ShippedScenarios, TheChapterTwoSetIsThere) {
+  std::vector<std::string> names;
+  for (const auto& f : shipped()) names.push_back(f.stem().string());
+  for (const char* expected : {"default", "neutral_hold", "rudder_turn", "stern_minus28_6", "stern_minus86", "stern_plus40",
+                               "stern_plus86"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  }
+}
+
+TEST(ShippedScenarios, EveryOneLoadsAndDescribesItself) {
+  const auto files = shipped();
+  ASSERT_FALSE(files.empty());
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.string());
+    const Scenario s = load_scenario(f);
+    EXPECT_EQ(s.name, f.stem().string());
+    EXPECT_FALSE(s.description.empty());
+    EXPECT_LT(s.description.size(), 120u);  // one line in `divesim scenarios`
+    EXPECT_EQ(s.vehicle.params.name, "INFANTE");
+  }
+}
+
+TEST(ShippedScenarios, ResolvedCopyReloadsToTheSameScenario) {
+  for (const auto& f : shipped()) {
+    SCOPED_TRACE(f.string());
+    const Scenario s = load_scenario(f);
+    const std::string copy = scenario_to_toml(s);
+    const Scenario again = parse_scenario(copy, "copy.toml", "/nonexistent");  // the vehicle path is absolute
+    EXPECT_EQ(without_comments(scenario_to_toml(again)), without_comments(copy));
+    EXPECT_EQ(again.initial.state.eta, s.initial.state.eta);
+    EXPECT_EQ(again.initial.state.nu, s.initial.state.nu);
+    EXPECT_EQ(again.actuators.limits.stern.angle_limit, s.actuators.limits.stern.angle_limit);
+    ASSERT_EQ(again.schedule.size(), s.schedule.size());
+    for (std::size_t i = 0; i < s.schedule.size(); ++i) {
+      EXPECT_EQ(again.schedule[i].stern, s.schedule[i].stern);
+      EXPECT_EQ(again.schedule[i].rudder, s.schedule[i].rudder);
+      EXPECT_EQ(again.schedule[i].control_tick, s.schedule[i].control_tick);
+    }
+    EXPECT_EQ(again.control_ticks, s.control_ticks);
+    EXPECT_EQ(again.vehicle.params.delta_weight, s.vehicle.params.delta_weight);
+    EXPECT_EQ(again.vehicle.params.hydro.Z_uw, s.vehicle.params.hydro.Z_uw);
+  }
+  // And it reruns to the same bytes.
+  const Scenario s = load_scenario(testing::shipped_scenario("rudder_turn"));
+  EXPECT_EQ(csv(run(parse_scenario(scenario_to_toml(s), "rudder_turn.toml", "/nonexistent"))), csv(run(s)));
+}
+
+TEST(ShippedScenarios, NeutralHoldHoldsDepthPitchAndSpeed) {
+  const Telemetry t = run("neutral_hold");
+  for (const Sample& s : t.samples) {
+    ASSERT_NEAR(s.z, 20.0, 1e-9) << s.t;
+    ASSERT_NEAR(s.pitch, 0.0, 1e-9) << s.t;
+    ASSERT_NEAR(s.u, 0.5, 1e-9) << s.t;
+  }
+}
+
+TEST(ShippedScenarios, PositiveSternPlaneDivesNegativeClimbsAndPastTheStopNothingChanges) {
+  const Telemetry p40 = run("stern_plus40"), p86 = run("stern_plus86");
+  const Telemetry m28 = run("stern_minus28_6"), m86 = run("stern_minus86");
+  const RunSummary sp = summarize(p40), sm = summarize(m28);
+  EXPECT_GT(sp.depth_change, 0.2);
+  EXPECT_LT(sp.min_pitch, deg_to_rad(-3.0));  // nose down
+  EXPECT_LT(sm.depth_change, -0.2);
+  EXPECT_GT(sm.max_pitch, deg_to_rad(3.0));  // nose up
+  // The actuator never goes past its 25-degree stop, so +40/+86 and -28.6/-86 fly identically.
+  ASSERT_EQ(p40.samples.size(), p86.samples.size());
+  for (std::size_t i = 0; i < p40.samples.size(); ++i) {
+    ASSERT_EQ(p40.samples[i].z, p86.samples[i].z);
+    ASSERT_EQ(m28.samples[i].z, m86.samples[i].z);
+    ASSERT_LE(std::abs(p86.samples[i].stern), deg_to_rad(25.0) + 1e-15);
+  }
+  // The plane's drag slows the vehicle: thrust = (|X_uu| + |X_dsds| delta^2) u^2 gives 0.269 m/s at 25 degrees.
+  const double delta = deg_to_rad(25.0);
+  const double u_eq = std::sqrt(8.85 / (35.4 + 455.0 * delta * delta));
+  EXPECT_NEAR(sp.final_speed, u_eq, 0.1 * u_eq);
+  EXPECT_NEAR(sm.final_speed, u_eq, 0.1 * u_eq);
+}
+
+TEST(ShippedScenarios, SternPlaneAtItsStopWithSpeedHeldGivesTheLinearSteadyState) {
+  // docs/model.md §2.5: at 0.5 m/s and 25 degrees, theta_ss about 8.6 degrees (Set B) and
+  // |z_dot| about 0.05 m/s. 30.5 N holds the speed against the plane's drag.
+  Scenario s = load_scenario(testing::shipped_scenario("stern_plus40"));
+  s.schedule.front().thrust = 30.5;
+  const RunSummary r = summarize(run(s));
+  EXPECT_NEAR(r.final_speed, 0.5, 0.05);
+  EXPECT_NEAR(rad_to_deg(r.final_pitch), -8.6, 1.2);
+  EXPECT_NEAR(r.late_depth_rate, 0.05, 0.012);
+}
+
+TEST(ShippedScenarios, RudderTurnCirclesToPortAtAboutNineteenMetres) {
+  const Telemetry t = run("rudder_turn");
+  // Steady turn over the second half: radius = speed over yaw rate.
+  double radius = 0, n = 0;
+  for (const Sample& s : t.samples) {
+    if (s.t < 150) continue;
+    ASSERT_LT(s.r, 0.0) << "positive rudder turns to port (N < 0)";
+    radius += std::hypot(s.u, s.v) / std::abs(s.r);
+    n += 1;
+  }
+  radius /= n;
+  EXPECT_NEAR(radius, 19.0, 2.5);  // model.md §4
+  const RunSummary r = summarize(t);
+  EXPECT_GT(r.final_speed, 1.0);   // 100 N drives it far past 0.5 m/s ...
+  EXPECT_LT(r.final_speed, 1.68);  // ... toward sqrt(100/35.4), less the turn's drag
+  EXPECT_LT(std::abs(r.late_depth_rate), 0.05);  // the buoyancy drift is mm/s to cm/s
+  EXPECT_GT(std::abs(r.late_depth_rate), 0.001);
+}
+
+TEST(ShippedScenarios, DefaultDivesAndLevelsOff) {
+  const RunSummary r = summarize(run("default"));
+  EXPECT_GT(r.depth_change, 1.0);
+  EXPECT_LT(r.min_pitch, deg_to_rad(-2.0));
+  EXPECT_NEAR(r.final_pitch, 0.0, deg_to_rad(0.5));
+  EXPECT_NEAR(r.late_depth_rate, 0.0, 0.002);
+}
+
+}  // namespace
+}  // namespace divesim::sim

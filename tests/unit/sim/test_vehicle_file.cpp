@@ -1,0 +1,142 @@
+// The vehicle loader: the shipped INFANTE file maps 1:1 onto VehicleParams; overrides; physically
+// meaningless vehicles are refused with the reason and the place.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "sim/input_error.hpp"
+#include "sim/number_format.hpp"
+#include "sim/vehicle_file.hpp"
+#include "unit/sim/sim_test_support.hpp"
+
+namespace divesim::sim {
+namespace {
+
+std::filesystem::path infante_path() { return data_path("assets/vehicles/infante.toml"); }
+
+// The shipped file with the value of one key (the first line "key = ...") replaced.
+std::string infante_with(const std::string& key, const std::string& value) {
+  const std::string text = testing::read_file(infante_path());
+  const std::regex line("(^|\n)" + key + " *= *[^#\n]*");
+  EXPECT_TRUE(std::regex_search(text, line)) << key;
+  return std::regex_replace(text, line, "$1" + key + " = " + value, std::regex_constants::format_first_only);
+}
+
+// Loads text as a vehicle file and returns all messages (empty if it loaded).
+std::vector<std::string> errors_of(const std::string& text) {
+  testing::TempDir dir;
+  testing::write_file(dir / "v.toml", text);
+  try {
+    load_vehicle(dir / "v.toml");
+  } catch (const InputError& e) {
+    return e.messages();
+  }
+  return {};
+}
+
+bool any_contains(const std::vector<std::string>& messages, const std::string& part) {
+  for (const auto& m : messages) {
+    if (m.find(part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(VehicleFile, ShippedInfanteMapsOntoVehicleParams) {
+  const model::VehicleParams p = load_vehicle(infante_path());
+  EXPECT_EQ(p.name, "INFANTE");
+  EXPECT_EQ(p.mass, 2234.5);
+  EXPECT_EQ(p.inertia, model::Vec3(700, 1700, 2000));
+  EXPECT_EQ(p.r_B, model::Vec3(0, 0, -0.041));
+  EXPECT_EQ(p.length, 4.215);
+  EXPECT_EQ(p.linear_set, "B");
+  EXPECT_EQ(p.coriolis_form, model::CoriolisForm::Totals);
+  EXPECT_EQ(p.hydro.Z_wdot, -4617.0);
+  EXPECT_EQ(p.hydro.Z_qdot, p.hydro.M_wdot);  // symmetrised in the file (model.md §1.3)
+  EXPECT_EQ(p.hydro.Z_uw, -6003.0);           // Set B
+  EXPECT_EQ(p.hydro.M_uq, -12607.0);
+  EXPECT_EQ(p.hydro.M_ds, -791.3);
+  EXPECT_EQ(p.hydro.X_qq, 0.0);
+  EXPECT_EQ(p.fins.stall_angle, deg_to_rad(25.0));
+  EXPECT_EQ(p.source, infante_path().string());
+}
+
+TEST(VehicleFile, OverridesSelectSetAAndChangeTheHydrostatics) {
+  VehicleOverrides o;
+  o.linear_set = "A";
+  o.delta_weight = 22.4;
+  o.gravity = 9.80;
+  const model::VehicleParams p = load_vehicle(infante_path(), o);
+  EXPECT_EQ(p.linear_set, "A");
+  EXPECT_EQ(p.hydro.Z_uw, -2745.0);
+  EXPECT_EQ(p.hydro.Z_uq, -5399.0);
+  EXPECT_EQ(p.hydro.M_uq, -11054.0);
+  EXPECT_EQ(p.delta_weight, 22.4);
+  EXPECT_EQ(p.gravity, 9.80);
+}
+
+TEST(VehicleFile, RefusesNonPositiveMassWithPlaceAndReason) {
+  const auto m = errors_of(infante_with("mass_kg", "0.0"));
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_TRUE(std::regex_search(m[0], std::regex(R"(^.*v\.toml:[0-9]+:1: key 'mass\.mass_kg': expected a number > 0 kg, got 0$)")))
+      << m[0];
+}
+
+TEST(VehicleFile, RefusesNegativeInertia) {
+  const auto m = errors_of(infante_with("inertia_kg_m2", "[700.0, -1700.0, 2000.0]"));
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_TRUE(any_contains(m, "key 'mass.inertia_kg_m2[1]': expected a number > 0 kg m^2, got -1700")) << m[0];
+}
+
+TEST(VehicleFile, RefusesInertiaNoRealBodyHas) {
+  const auto m = errors_of(infante_with("inertia_kg_m2", "[100.0, 1700.0, 2000.0]"));
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_TRUE(any_contains(m, "key 'mass.inertia_kg_m2': principal moments of inertia must satisfy the triangle inequality"))
+      << m[0];
+}
+
+TEST(VehicleFile, RefusesAddedMassOfTheWrongSign) {
+  const auto m = errors_of(infante_with("Z_wdot", "4617.0"));
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_TRUE(any_contains(m, "key 'added_mass.Z_wdot': expected a number <= 0 kg, got 4617")) << m[0];
+}
+
+TEST(VehicleFile, RefusesAMassMatrixThatIsNotPositiveDefinite) {
+  // Heave-pitch coupling larger than sqrt((m - Z_wdot)(I_y - M_qdot)) = 4821 kg m: det < 0.
+  std::string text = infante_with("Z_qdot", "-9000.0");
+  text = std::regex_replace(text, std::regex("(^|\n)M_wdot *= *[^#\n]*"), "$1M_wdot = -9000.0",
+                            std::regex_constants::format_first_only);
+  const auto m = errors_of(text);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_TRUE(any_contains(m, "table 'added_mass': the mass matrix M_RB + M_A is not positive definite")) << m[0];
+}
+
+TEST(VehicleFile, RefusesWeightImbalanceLargerThanTheWeight) {
+  VehicleOverrides o;
+  o.delta_weight = 30000.0;
+  try {
+    load_vehicle(infante_path(), o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'hydrostatics.delta_weight_N': W - B must be smaller in magnitude than the weight"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("(set by the scenario)"), std::string::npos) << e.what();
+  }
+}
+
+TEST(VehicleFile, EveryCoefficientIsRequired) {
+  std::string text = testing::read_file(infante_path());
+  text = std::regex_replace(text, std::regex("\nN_dr *= *[^\n]*"), "");
+  const auto m = errors_of(text);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_TRUE(any_contains(m, "key 'fins.N_dr': required key is missing; expected a number kg")) << m[0];
+}
+
+TEST(VehicleFile, UnknownKeysAreTypos) {
+  const auto m = errors_of(infante_with("X_uu", "-35.4\nX_uuu = 1.0"));
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_TRUE(any_contains(m, "key 'surge.X_uuu': unknown key; did you mean 'X_uu'?")) << m[0];
+}
+
+}  // namespace
+}  // namespace divesim::sim
