@@ -13,3 +13,4 @@ if(DIVESIM_RENDER)
   divesim_benchmark(bench_render SOURCES bench_render.cpp ${PROJECT_SOURCE_DIR}/tests/unit/render/synthetic_telemetry.cpp
                     LIBS divesim_render)
 endif()
+divesim_benchmark(bench_sim SOURCES bench_sim.cpp LIBS divesim_sim)
