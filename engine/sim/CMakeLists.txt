@@ -11,6 +11,7 @@ add_library(divesim_sim_data STATIC
   toml_writer.cpp
   vehicle_file.cpp
   telemetry_csv.cpp
+  metrics.cpp
   run_summary.cpp
   atomic_file.cpp)
 target_include_directories(divesim_sim_data PUBLIC ${PROJECT_SOURCE_DIR}/engine)

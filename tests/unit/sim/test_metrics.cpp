@@ -1,0 +1,134 @@
+// Metrics on synthetic signals whose answers are known in closed form.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sim/metrics.hpp"
+
+namespace divesim::sim {
+namespace {
+
+struct Series {
+  std::vector<double> t, y, r;
+};
+
+// First-order response to a step of height h at t0: y = h (1 - exp(-(t - t0)/tau)).
+Series first_order(double h, double tau, double t0, double duration, double dt) {
+  Series s;
+  for (double t = 0; t <= duration + 1e-9; t += dt) {
+    s.t.push_back(t);
+    s.r.push_back(t >= t0 ? h : 0.0);
+    s.y.push_back(t >= t0 ? h * (1.0 - std::exp(-(t - t0) / tau)) : 0.0);
+  }
+  return s;
+}
+
+TEST(Metrics, FirstOrderStepHasTheTextbookFigures) {
+  const double tau = 10.0, dt = 0.001;
+  const auto s = first_order(3.0, tau, 5.0, 200.0, dt);
+  const StepResponse m = step_response(s.t, s.y, s.r);
+  EXPECT_NEAR(m.step_time, 5.0, 1e-9);
+  EXPECT_NEAR(m.initial, 0.0, 1e-12);
+  EXPECT_NEAR(m.target, 3.0, 1e-12);
+  EXPECT_NEAR(m.rise_time, tau * std::log(10.0), 2 * dt);        // 90 %: t = tau ln 10
+  EXPECT_NEAR(m.settling_time_5, tau * std::log(20.0), 2 * dt);  // 5 %: tau ln 20
+  EXPECT_NEAR(m.settling_time_2, tau * std::log(50.0), 2 * dt);  // 2 %: tau ln 50
+  EXPECT_NEAR(m.overshoot, 0.0, 1e-12);
+  EXPECT_NEAR(m.steady_state_error, 0.0, 1e-6);
+  // integral of h e^{-t/tau}, plus the trapezoid across the sampled jump (half of h dt)
+  EXPECT_NEAR(m.iae, 3.0 * tau + 0.5 * 3.0 * dt, 1e-5);
+}
+
+TEST(Metrics, UnderdampedOvershootMatchesTheDampingRatio) {
+  // Second-order step response: overshoot = exp(-zeta pi / sqrt(1 - zeta^2)).
+  const double zeta = 0.3, wn = 0.5, dt = 0.001;
+  const double wd = wn * std::sqrt(1 - zeta * zeta);
+  Series s;
+  for (double t = 0; t <= 300.0; t += dt) {
+    s.t.push_back(t);
+    s.r.push_back(-10.0);  // a step downwards: overshoot still counts along the step
+    s.y.push_back(-10.0 * (1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t))));
+  }
+  s.y[0] = 0.0;
+  s.r[0] = 0.0;  // the reference steps at t = dt
+  const StepResponse m = step_response(s.t, s.y, s.r);
+  EXPECT_NEAR(m.overshoot, 100.0 * std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta)), 0.01);
+  EXPECT_GT(m.settling_time_2, m.settling_time_5);
+}
+
+TEST(Metrics, SteadyOffsetAndNeverSettling) {
+  auto s = first_order(10.0, 5.0, 0.0, 300.0, 0.01);
+  for (auto& y : s.y) y *= 0.97;  // settles 0.3 m short: inside 5 %, outside 2 %
+  const StepResponse m = step_response(s.t, s.y, s.r, 30.0);
+  EXPECT_NEAR(m.steady_state_error, 0.3, 1e-6);
+  EXPECT_TRUE(std::isfinite(m.settling_time_5));
+  EXPECT_TRUE(std::isnan(m.settling_time_2));
+  for (auto& y : s.y) y *= 0.5;  // never reaches 90 %
+  EXPECT_TRUE(std::isnan(step_response(s.t, s.y, s.r).rise_time));
+}
+
+TEST(Metrics, TravelAndTimeAtTheLimit) {
+  const std::vector<double> t{0, 1, 2, 3, 4, 5};
+  const std::vector<double> stern{0.0, 0.2, 0.436332, 0.436332, -0.1, 0.0};
+  EXPECT_NEAR(actuator_travel(stern), 0.436332 + 0.536332 + 0.1, 1e-12);
+  EXPECT_NEAR(time_at_limit(t, stern, 0.436332), 2.0, 1e-12);  // samples 2 and 3, one second each
+  EXPECT_THROW(step_response(std::vector<double>{0, 0}, std::vector<double>{0, 1}, std::vector<double>{1, 1}),
+               std::invalid_argument);
+}
+
+Telemetry synthetic_dive(bool complete) {
+  Telemetry tel;
+  tel.scenario = "quote\"d";
+  tel.controller = "fuzzy_mrac";
+  tel.complete = complete;
+  for (int k = 0; k <= 1000; ++k) {
+    Sample s;
+    s.t = k * 0.5;
+    s.depth_ref = 10.0;
+    s.z = 10.0 * (1.0 - std::exp(-s.t / 50.0));
+    s.pitch = -0.1 * std::exp(-s.t / 50.0);
+    s.pitch_cmd = s.pitch;
+    s.stern = k < 100 ? 0.436332 : 0.0;
+    s.u = 0.5;
+    tel.samples.push_back(s);
+  }
+  return tel;
+}
+
+TEST(Metrics, FromTelemetryPicksTheDepthStepAndWritesStableJson) {
+  const RunMetrics m = compute_metrics(synthetic_dive(true), 0.436332);
+  ASSERT_TRUE(m.depth.has_value());
+  EXPECT_FALSE(m.pitch.has_value());
+  EXPECT_NEAR(m.depth->rise_time, 50.0 * std::log(10.0), 0.5);
+  EXPECT_NEAR(m.pitch_excursion, 0.1, 1e-12);
+  EXPECT_NEAR(m.stern_time_saturated, 50.0, 1e-9);
+  EXPECT_NEAR(m.stern_saturated_fraction, 0.1, 1e-9);
+  EXPECT_NEAR(m.stern_travel, 0.436332, 1e-12);
+
+  const std::string json = metrics_json(m);
+  EXPECT_EQ(json, metrics_json(compute_metrics(synthetic_dive(true), 0.436332)));  // same bytes
+  EXPECT_NE(json.find("\"scenario\": \"quote\\\"d\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"rise_time_t90_s\": 115."), std::string::npos) << json;
+  EXPECT_NE(json.find("\"complete\": true"), std::string::npos);
+  EXPECT_EQ(json.find("nan"), std::string::npos);
+  EXPECT_EQ(json.front(), '{');
+  EXPECT_EQ(json.substr(json.size() - 2), "}\n");
+
+  // Open-loop pitch tracking (no depth reference): pitch figures instead; NaN becomes null.
+  Telemetry pitch_only = synthetic_dive(false);
+  for (auto& s : pitch_only.samples) {
+    s.depth_ref = std::nan("");
+    s.pitch_cmd = 0.1;
+    s.pitch = 0.01;  // never gets there
+  }
+  const RunMetrics p = compute_metrics(pitch_only, 0.436332);
+  EXPECT_FALSE(p.depth.has_value());
+  ASSERT_TRUE(p.pitch.has_value());
+  const std::string pj = metrics_json(p);
+  EXPECT_NE(pj.find("\"rise_time_t90_s\": null"), std::string::npos) << pj;
+  EXPECT_NE(pj.find("\"complete\": false"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace divesim::sim
