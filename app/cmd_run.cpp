@@ -28,10 +28,17 @@ struct RunOptions {
 std::string fixed(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  std::string text = buf;
+  // "-0.00" says nothing "0.00" does not.
+  if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
+  return text;
 }
 
-std::string signed_fixed(double v, int decimals) { return (v >= 0 ? "+" : "") + fixed(v, decimals); }
+std::string signed_fixed(double v, int decimals) {
+  std::string text = fixed(v, decimals);
+  if (text.front() != '-') text.insert(0, 1, '+');
+  return text;
+}
 
 void print_summary(const sim::Scenario& sc, const sim::Simulation& sim, const sim::RunSummary& r, double wall_s,
                    const std::filesystem::path& dir) {
