@@ -54,6 +54,11 @@ Scenario parse_document(TomlDocument& doc, const std::filesystem::path& source, 
   s.description = root.string_or("description", "");
   s.duration = root.number_or("duration_s", s.duration, Range::open_closed(0, kMaxDuration), "s");
   s.seed = static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  // Both end up on one line: in summaries, `divesim scenarios` and the telemetry's metadata.
+  if (s.name.empty() || s.name.find_first_of("\n\r") != std::string::npos) {
+    root.error("name", "expected a non-empty name on one line");
+  }
+  if (s.description.find_first_of("\n\r") != std::string::npos) root.error("description", "expected one line");
   const bool root_ok = diag.count() == before_root;
 
   s.vehicle = sections::parse_vehicle(root.section("vehicle"), base_dir, diag);

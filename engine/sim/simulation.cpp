@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "physics/plant_diverged.hpp"
 #include "physics/plant_factory.hpp"
@@ -38,6 +39,7 @@ Simulation::Simulation(const Scenario& scenario, std::unique_ptr<CommandSource> 
       plant_(physics::make_plant(scenario.physics.plant, scenario.vehicle.params, plant_options(scenario.physics))),
       actuators_(scenario.actuators.limits),
       source_(std::move(source)) {
+  if (!source_) throw std::invalid_argument("Simulation: no command source");
   reset();
 }
 
@@ -52,7 +54,6 @@ void Simulation::reset() {
   state_ = scenario_.initial.state;
   plant_->reset(state_);
   source_->reset();
-  actuators_.reset();
 
   telemetry_ = Telemetry{};
   telemetry_.scenario = scenario_.name;
@@ -66,7 +67,7 @@ void Simulation::reset() {
   // Thrust has no dynamics of its own: it is in force from t = 0, so the first sample shows it.
   // The fins start at rest and move at their rate limit.
   actuators_.reset({0.0, 0.0, command_.actuators.thrust});
-  current_.thrust = actuators_.thrust().thrust();
+  update_sample();
   record();
 }
 
@@ -78,11 +79,13 @@ void Simulation::issue_command() {
   in.state = state_;
   in.feedback = actuators_.feedback();
   command_ = source_->update(in);
+}
 
+void Simulation::update_sample() {
   const model::Vec6& eta = state_.eta;
   const model::Vec6& nu = state_.nu;
   Sample& s = current_;
-  s.t = in.t;
+  s.t = time();
   s.x = eta[0], s.y = eta[1], s.z = eta[2];
   s.roll = eta[3], s.pitch = eta[4], s.yaw = eta[5];
   s.u = nu[0], s.v = nu[1], s.w = nu[2], s.p = nu[3], s.q = nu[4], s.r = nu[5];
@@ -140,6 +143,7 @@ RunStatus Simulation::advance() {
   }
   ++control_tick_;
   issue_command();
+  update_sample();
   if (control_tick_ % scenario_.physics.control_ticks_per_output == 0) record();
   if (control_tick_ >= scenario_.control_ticks) status_ = RunStatus::Finished;
   return status_;

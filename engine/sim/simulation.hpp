@@ -72,7 +72,8 @@ class Simulation {
   void set_flow_source(FlowSource flow) { flow_ = std::move(flow); }
 
  private:
-  void issue_command();  // asks the source at the current control tick and refreshes current_
+  void issue_command();  // asks the source for the command at the current control tick
+  void update_sample();  // current_ from the state, the command and the actuators now
   void record();
   bool step_physics();   // one physics tick; false (and status_ = Failed) on a non-finite state
   void fail(const std::string& why);

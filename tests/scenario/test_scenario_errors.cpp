@@ -137,6 +137,13 @@ TEST(ScenarioErrors, InitialStateMustBeInTheWater) {
             "200 m), got 250 m");
 }
 
+TEST(ScenarioErrors, NameAndDescriptionAreOneLine) {
+  EXPECT_EQ(only_error(with("name = \"x\"", "name = \"x\\ny\"")),
+            "x.toml:1:1: key 'name': expected a non-empty name on one line");
+  EXPECT_EQ(only_error(with("name = \"x\"", "name = \"x\"\ndescription = \"\"\"\nfirst\nsecond\"\"\"")),
+            "x.toml:2:1: key 'description': expected one line");
+}
+
 TEST(ScenarioErrors, ThrustLimitsMustBeOrdered) {
   EXPECT_EQ(only_error(kValid + "[actuators.thrust]\nmin_N = 50\nmax_N = 10\n"),
             "x.toml:16:1: key 'actuators.thrust.max_N': expected max_N >= min_N = 50 N, got 10");
