@@ -1,10 +1,10 @@
 // The depth reference as a translucent tint, strongest near the vehicle and fading with distance, so it
-// marks the depth without reading as a second seabed (the reference line gives the exact level).
+// marks the depth without reading as a second seabed (the reference line gives the exact level). The
+// fade with distance stands in for fog: a translucent tint needs no more, and it covers many pixels.
 in vec3 v_world;
 uniform vec4 u_colour;
 out vec4 frag_colour;
 void main() {
   float dist = length(v_world - u_camera_pos);
-  float alpha = u_colour.a * exp(-0.035 * dist);
-  frag_colour = vec4(apply_fog(u_colour.rgb, v_world), alpha);
+  frag_colour = vec4(u_colour.rgb, u_colour.a * exp(-0.045 * dist));
 }

@@ -121,7 +121,7 @@ struct Hud::Impl {
     style.label_font = f.small;
     style.tick_font = f.small;
     style.background = kPanel;
-    style.plot_background = IM_COL32(0, 0, 0, 40);
+    style.plot_background = IM_COL32(0, 0, 0, 0);  // none: one translucent layer is enough (and cheaper)
     style.frame = IM_COL32(150, 185, 205, 200);
     style.grid = IM_COL32(120, 160, 190, 60);
     style.text = IM_COL32(220, 235, 245, 255);

@@ -151,7 +151,7 @@ std::vector<VehiclePart> make_infante_model(const VehicleGeometry& g) {
   VehiclePart body;
   body.pivot = Vector3f::Zero();
   for (float side : {-1.0F, 1.0F}) {
-    add_superellipse_loft(body.mesh, Vector3f(0.0F, side * pod_offset_y, 0.0F), x_aft, x_fore, 30, 24, pod_half_y,
+    add_superellipse_loft(body.mesh, Vector3f(0.0F, side * pod_offset_y, 0.0F), x_aft, x_fore, 24, 20, pod_half_y,
                           pod_half_z, 3.5F, &pod_scale, hull_albedo());
   }
   // The deck that makes the twin hull one vehicle, and the mast with the antennas.

@@ -27,6 +27,9 @@ const Vector4f kRulerColour(0.92F, 0.96F, 1.00F, 0.80F);
 const Vector4f kVehicleMarkColour(0.70F, 1.00F, 1.00F, 1.00F);  // the trail's colour: where the vehicle is
 constexpr std::size_t kMaxTrailPoints = 2000;
 constexpr double kQuadHalfSize = 400.0;  // [m]; fog hides the edges long before
+// The reference sheet is local to the vehicle: it marks the depth where it matters and, being translucent,
+// costs a blend per pixel it covers.
+constexpr double kReferencePlaneHalfSize = 20.0;  // [m]
 constexpr double kSeabedTile = 9.0;      // texture repeat [m]
 
 struct DrawnPart {
@@ -59,10 +62,10 @@ Eigen::Matrix4f part_transform(const DrawnPart& part, const sim::Sample& s, doub
 struct SceneRenderer::Impl {
   SceneOptions options;
   ShaderProgram lit{{"lit.vert"}, {"water.glsl", "lit.frag"}};
-  ShaderProgram seabed{{"quad.vert"}, {"water.glsl", "seabed.frag"}};
+  ShaderProgram seabed{{"water.glsl", "seabed.vert"}, {"water.glsl", "seabed.frag"}};
   ShaderProgram surface{{"quad.vert"}, {"water.glsl", "surface.frag"}};
   ShaderProgram plane{{"quad.vert"}, {"water.glsl", "reference_plane.frag"}};
-  ShaderProgram background{{"background.vert"}, {"water.glsl", "background.frag"}};
+  ShaderProgram background{{"water.glsl", "background.vert"}, {"water.glsl", "background.frag"}};
   ShaderProgram line{{"line.vert"}, {"water.glsl", "line.frag"}};
   Texture seabed_texture{sim::data_path("assets/textures/seabed.png")};
   std::vector<DrawnPart> parts;
@@ -100,9 +103,9 @@ struct SceneRenderer::Impl {
     p.set("u_time", time);
   }
 
-  void draw_quad(const ShaderProgram& p, const Vector3d& centre) const {
+  void draw_quad(const ShaderProgram& p, const Vector3d& centre, double half_size) const {
     p.set("u_centre", Eigen::Vector3f(centre.cast<float>()));
-    p.set("u_half_size", static_cast<float>(kQuadHalfSize));
+    p.set("u_half_size", static_cast<float>(half_size));
     glBindVertexArray(quad_vao);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   }
@@ -142,36 +145,39 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   glDisable(GL_BLEND);
   glClear(GL_DEPTH_BUFFER_BIT);
 
-  // Open water (no depth write) behind everything.
-  glDisable(GL_DEPTH_TEST);
-  m.background.use();
-  m.background.set("u_inverse_view_projection", Eigen::Matrix4f(vp.inverse()));
-  m.background.set("u_camera_pos", eye);
-  m.background.set("u_time", time);
-  glBindVertexArray(m.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  // Opaque geometry front to back (the vehicle, then seabed and surface) so llvmpipe's early depth test
+  // skips shading hidden pixels; open water last, only where nothing else was drawn. Shading is what a
+  // frame costs on a CPU rasterizer, and x264 needs the other core.
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(GL_LEQUAL);
+  Eigen::Matrix4f body = Eigen::Matrix4f::Identity();
+  body.block<3, 3>(0, 0) = body_to_ned(s.roll, s.pitch, s.yaw).cast<float>();
+  body.block<3, 1>(0, 3) = p.cast<float>();
+  if (m.options.vehicle) {
+    Impl::common_uniforms(m.lit, vp, eye, time);
+    for (const auto& part : m.parts) {
+      m.lit.set("u_model", Eigen::Matrix4f(body * part_transform(part, s, in.propeller_angle)));
+      part.buffer.draw();
+    }
+  }
 
   Impl::common_uniforms(m.seabed, vp, eye, time);
   m.seabed.set("u_tile_m", static_cast<float>(kSeabedTile));
   m.seabed.set("u_texture", 0);
   m.seabed_texture.bind(0);
-  m.draw_quad(m.seabed, Vector3d(p.x(), p.y(), seabed_z));
+  m.draw_quad(m.seabed, Vector3d(p.x(), p.y(), seabed_z), kQuadHalfSize);
 
   Impl::common_uniforms(m.surface, vp, eye, time);
-  m.draw_quad(m.surface, Vector3d(p.x(), p.y(), 0.0));
+  m.draw_quad(m.surface, Vector3d(p.x(), p.y(), 0.0), kQuadHalfSize);
 
-  // The vehicle: body pose, then each part about its hinge.
-  Eigen::Matrix4f body = Eigen::Matrix4f::Identity();
-  body.block<3, 3>(0, 0) = body_to_ned(s.roll, s.pitch, s.yaw).cast<float>();
-  body.block<3, 1>(0, 3) = p.cast<float>();
-  Impl::common_uniforms(m.lit, vp, eye, time);
-  for (const auto& part : m.parts) {
-    if (!m.options.vehicle) break;
-    m.lit.set("u_model", Eigen::Matrix4f(body * part_transform(part, s, in.propeller_angle)));
-    part.buffer.draw();
-  }
+  m.background.use();
+  m.background.set("u_inverse_view_projection", Eigen::Matrix4f(vp.inverse()));
+  m.background.set("u_camera_pos", eye);
+  m.background.set("u_time", time);
+  glDepthMask(GL_FALSE);
+  glBindVertexArray(m.empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
 
   // Lines: trail, reference line, ruler.
   std::vector<ScreenLabel> labels;
@@ -242,7 +248,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
     glDepthMask(GL_FALSE);
     Impl::common_uniforms(m.plane, vp, eye, time);
     m.plane.set("u_colour", Vector4f(1.0F, 0.35F, 0.55F, 0.12F));
-    m.draw_quad(m.plane, Vector3d(p.x(), p.y(), s.depth_ref));
+    m.draw_quad(m.plane, Vector3d(p.x(), p.y(), s.depth_ref), kReferencePlaneHalfSize);
     glDepthMask(GL_TRUE);
   }
   glDisable(GL_BLEND);

@@ -11,3 +11,19 @@ divesim_gtest(test_render_frames SOURCES test_frame_content.cpp LIBS divesim_ren
 divesim_gtest(test_render_video SOURCES test_video.cpp LIBS divesim_render_test_support LABELS render TIMEOUT 600)
 divesim_gtest(test_render_plots SOURCES test_plots.cpp LIBS divesim_render_test_support PkgConfig::STB
               LABELS render TIMEOUT 600)
+
+# The GLFW window path, only in GUI builds: run under a virtual X server so it needs no desktop.
+if(DIVESIM_GUI)
+  find_program(XVFB_RUN xvfb-run)
+  add_executable(test_render_window test_window.cpp)
+  target_link_libraries(test_render_window PRIVATE divesim_render_test_support GTest::gtest GTest::gtest_main
+                                                   divesim_warnings)
+  if(XVFB_RUN)
+    add_test(NAME render_window_under_xvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:test_render_window>)
+    set_tests_properties(render_window_under_xvfb PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}"
+                         LABELS "render;gui" TIMEOUT 300)
+  else()
+    message(WARNING "xvfb-run not found: the GLFW window test is built but not run (apt-get install xvfb xauth)")
+  endif()
+endif()

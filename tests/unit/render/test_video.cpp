@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <string>
 
 #include "ffprobe.hpp"
 #include "gl_test_context.hpp"
@@ -46,8 +47,10 @@ std::size_t files_in(const fs::path& dir) {
 }
 
 std::string bytes_of(const fs::path& file) {
+  std::string bytes(static_cast<std::size_t>(fs::file_size(file)), '\0');
   std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return bytes;
 }
 
 void write_video(const fs::path& target, int frames) {
