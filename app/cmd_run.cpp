@@ -9,7 +9,9 @@
 
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
+#include "app/metrics_report.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/metrics.hpp"
 #include "sim/number_format.hpp"
 #include "sim/run_summary.hpp"
 #include "sim/scenario_file.hpp"
@@ -59,7 +61,7 @@ void print_summary(const sim::Scenario& sc, const sim::Simulation& sim, const si
             << fixed(sim::rad_to_deg(r.min_pitch), 2) << " deg, max " << fixed(sim::rad_to_deg(r.max_pitch), 2) << " deg\n";
   std::cout << "speed      final u " << fixed(r.final_speed, 3) << " m/s\n";
   std::cout << "outputs    " << (dir / "telemetry.csv").string() << " (" << r.samples << " samples), "
-            << (dir / "scenario.toml").string() << "\n";
+            << (dir / "scenario.toml").string() << ", " << (dir / "metrics.json").string() << "\n";
 }
 
 void run(const RunOptions& opt) {
@@ -92,7 +94,10 @@ void run(const RunOptions& opt) {
   const sim::Telemetry& telemetry = simulation.telemetry();
   sim::write_telemetry_csv(telemetry, dir / "telemetry.csv");
   sim::write_atomically(dir / "scenario.toml", sim::scenario_to_toml(scenario));
+  const sim::RunMetrics metrics = sim::compute_metrics(telemetry, scenario.actuators.limits.stern.angle_limit);
+  sim::write_atomically(dir / "metrics.json", sim::metrics_json(metrics));
   print_summary(scenario, simulation, sim::summarize(telemetry), wall, dir);
+  std::cout << metrics_line(metrics);
 
   if (status == sim::RunStatus::Failed) {
     std::cerr << "divesim run: the simulation stopped early: " << telemetry.stop_reason

@@ -8,5 +8,7 @@ namespace divesim::app {
 void register_run(CLI::App& app);        // divesim run SCENARIO -o DIR
 void register_scenarios(CLI::App& app);  // divesim scenarios
 void register_render(CLI::App& app);     // divesim render SCENARIO -o DIR (DIVESIM_RENDER builds)
+void register_compare(CLI::App& app);    // divesim compare SCENARIO --controllers a,b -o DIR
+void register_controllers(CLI::App& app);  // divesim controllers [NAME]
 
 }  // namespace divesim::app

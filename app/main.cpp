@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   divesim::app::register_run(app);
   divesim::app::register_scenarios(app);
+  divesim::app::register_compare(app);
+  divesim::app::register_controllers(app);
 #ifdef DIVESIM_HAVE_RENDER
   divesim::app::register_render(app);
 #endif

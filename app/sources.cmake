@@ -5,6 +5,9 @@ add_executable(divesim
   cli_support.cpp
   cmd_run.cpp
   cmd_scenarios.cpp
+  cmd_compare.cpp
+  cmd_controllers.cpp
+  metrics_report.cpp
 )
 target_include_directories(divesim PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(divesim PRIVATE DIVESIM_VERSION="${PROJECT_VERSION}")

@@ -11,9 +11,17 @@
 
 namespace divesim::control {
 
+// Which loop a controller closes, i.e. which reference it follows and which output it fills.
+enum class ControllerRole {
+  Pitch,       // follows Reference::theta, commands the stern plane (an inner loop)
+  Depth,       // follows the depth reference, commands the stern plane (complete depth control)
+  DepthOuter,  // follows the depth reference, outputs only a pitch command (needs an inner loop)
+};
+
 struct ControllerDescription {
   std::string name;     // e.g. "fuzzy_mrac"
   std::string summary;  // one line, for `divesim controllers` and --help
+  ControllerRole role = ControllerRole::Depth;
 };
 
 // Every registered controller, sorted by name.

@@ -26,6 +26,10 @@ add_library(divesim_sim STATIC
   scenario_initial.cpp
   scenario_actuators.cpp
   scenario_schedule.cpp
+  scenario_control.cpp
+  scenario_reference.cpp
+  reference_profile.cpp
+  closed_loop_source.cpp
   command_source.cpp
   schedule_source.cpp
   simulation.cpp)

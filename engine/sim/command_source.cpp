@@ -1,13 +1,13 @@
 #include "sim/command_source.hpp"
 
+#include "sim/closed_loop_source.hpp"
 #include "sim/scenario.hpp"
 #include "sim/schedule_source.hpp"
 
 namespace divesim::sim {
 
 std::unique_ptr<CommandSource> make_command_source(const Scenario& scenario) {
-  // Closed loop plugs in here: when the scenario has a [control] section, build the controller
-  // (control::create_controller) and its reference, and return that source instead.
+  if (scenario.control) return std::make_unique<ClosedLoopSource>(scenario);
   return std::make_unique<ScheduleSource>(scenario.schedule);
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +61,41 @@ struct ScheduleEntry {
   std::optional<double> thrust;   // thrust command [N]
 };
 
+// [control]: closed loop, a registered controller (control/registry.hpp) with the speed hold.
+// Absent: open loop from [[schedule]].
+struct ControlConfig {
+  std::string controller;                      // registry name
+  std::map<std::string, double> params;        // [control.params] as written (cascades: "outer.x", "inner.y")
+  std::map<std::string, double> speed_hold;    // [control.speed_hold] as written
+  double rate = 0.0;                           // controller updates per second [Hz]; a divisor of control_rate_hz
+  bool model_from_vehicle = true;              // nominal-model parameters not written come from the vehicle
+  std::filesystem::path rule_base;             // FLL file of the fuzzy loops (empty: the shipped one)
+
+  // Derived on load: the controller runs every control_ticks_per_update control ticks.
+  std::int64_t control_ticks_per_update = 1;
+};
+
+// One [[reference.depth]] entry: from time t on the depth reference goes to depth, at once or, with
+// a rate, as a ramp.
+struct DepthPoint {
+  double t = 0.0;               // [s]
+  double depth = 0.0;           // [m]
+  std::optional<double> rate;   // ramp rate [m/s]; absent = a step
+};
+
+// One [[reference.pitch]] entry: from time t on the pitch command is pitch (pitch-loop controllers).
+struct PitchPoint {
+  double t = 0.0;      // [s]
+  double pitch = 0.0;  // [rad]
+};
+
+// [reference]: what the closed loop tracks.
+struct ReferenceConfig {
+  std::optional<double> speed;    // surge-speed reference [m/s]; absent = the initial surge speed
+  std::vector<DepthPoint> depth;  // strictly increasing t; before the first, the initial depth
+  std::vector<PitchPoint> pitch;  // strictly increasing t; before the first, the initial pitch
+};
+
 struct Scenario {
   std::string name;         // defaults to the file's stem
   std::string description;  // one line for `divesim scenarios`
@@ -72,6 +108,8 @@ struct Scenario {
   InitialState initial;
   ActuatorsConfig actuators;
   std::vector<ScheduleEntry> schedule;  // open-loop commands, strictly increasing t
+  std::optional<ControlConfig> control;  // closed loop when present
+  ReferenceConfig reference;             // what the closed loop tracks
 
   // Derived on load.
   std::int64_t control_ticks = 30000;  // duration * control_rate

@@ -81,6 +81,9 @@ Scenario parse_document(TomlDocument& doc, const std::filesystem::path& source, 
 
   check_across_sections(s, root, initial, root_ok && physics_ok && schedule_ok, initial_ok && physics_ok,
                         schedule_readers);
+  s.control = sections::parse_control(root.section("control"), base_dir);
+  s.reference = sections::parse_reference(root.section("reference"));
+  sections::check_closed_loop(s, root, schedule_readers, root_ok && physics_ok);
   doc.finish();
   return s;
 }
@@ -110,6 +113,8 @@ std::string scenario_to_toml(const Scenario& s) {
   sections::write_initial(s.initial, out);
   sections::write_actuators(s.actuators, out);
   sections::write_schedule(s.schedule, out);
+  sections::write_control(s.control, out);
+  sections::write_reference(s.reference, out);
   return out.text();
 }
 

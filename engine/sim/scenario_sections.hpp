@@ -34,4 +34,17 @@ void write_actuators(const ActuatorsConfig& actuators, TomlWriter& out);
 std::vector<ScheduleEntry> parse_schedule(const std::vector<TableReader>& entries);
 void write_schedule(const std::vector<ScheduleEntry>& schedule, TomlWriter& out);
 
+// [control]: controller, rate, parameters (checked against the controller's own list), speed hold.
+// Absent section: nullopt (open loop). The rate's divisibility is checked in scenario_file.cpp.
+std::optional<ControlConfig> parse_control(TableReader section, const std::filesystem::path& scenario_dir);
+void write_control(const std::optional<ControlConfig>& control, TomlWriter& out);
+// Checks between [control], [reference], [physics] and [[schedule]]; derives the controller's
+// control_ticks_per_update. timing_ok: the rates and duration parsed cleanly.
+void check_closed_loop(Scenario& s, TableReader root, const std::vector<TableReader>& schedule_readers,
+                       bool timing_ok);
+
+// [reference]: speed, [[reference.depth]] and [[reference.pitch]] profiles.
+ReferenceConfig parse_reference(TableReader section);
+void write_reference(const ReferenceConfig& reference, TomlWriter& out);
+
 }  // namespace divesim::sim::sections

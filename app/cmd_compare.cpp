@@ -1,0 +1,121 @@
+// divesim compare SCENARIO --controllers a,b,c -o DIR: the same closed-loop scenario once per
+// controller; DIR/<controller>/ gets telemetry.csv, metrics.json and scenario.toml, and a table
+// of the step-response figures goes to stdout. The scenario's [control.params] belong to its own
+// controller; the others run with their defaults (and, with model_from_vehicle, the vehicle's
+// nominal model), so every controller is compared as shipped.
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/cli_support.hpp"
+#include "app/commands.hpp"
+#include "app/metrics_report.hpp"
+#include "control/registry.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/metrics.hpp"
+#include "sim/scenario_file.hpp"
+#include "sim/simulation.hpp"
+#include "sim/suggest.hpp"
+#include "sim/telemetry_csv.hpp"
+
+namespace divesim::app {
+namespace {
+
+struct CompareOptions {
+  std::string scenario;
+  std::vector<std::string> controllers;
+  std::string output;
+};
+
+[[noreturn]] void bad_input(const std::string& message) {
+  std::cerr << "divesim compare: " << message << "\n";
+  throw Exit(kExitBadInput);
+}
+
+// The scenario for one controller, checked the way load_scenario checks [control].
+sim::Scenario scenario_for(const sim::Scenario& base, const std::string& name) {
+  std::vector<std::string> names;
+  const control::ControllerDescription* found = nullptr;
+  const auto registered = control::registered_controllers();
+  for (const auto& d : registered) {
+    names.push_back(d.name);
+    if (d.name == name) found = &d;
+  }
+  if (!found) {
+    std::string message = "unknown controller '" + name + "'";
+    if (const auto best = sim::closest_match(name, names)) message += "; did you mean '" + *best + "'?";
+    bad_input(message + " (`divesim controllers` lists them)");
+  }
+  if (found->role == control::ControllerRole::DepthOuter)
+    bad_input("'" + name + "' only turns depth into a pitch command; compare a cascade such as fuzzy_mrac");
+  if (found->role == control::ControllerRole::Pitch && base.reference.pitch.empty())
+    bad_input("'" + name + "' is a pitch loop and the scenario has no [[reference.pitch]]");
+  if (found->role != control::ControllerRole::Pitch && base.reference.depth.empty())
+    bad_input("'" + name + "' is a depth controller and the scenario has no [[reference.depth]]");
+  sim::Scenario s = base;
+  if (s.control->controller != name) {
+    s.control->controller = name;
+    s.control->params.clear();
+  }
+  return s;
+}
+
+void compare(const CompareOptions& opt) {
+  const sim::Scenario base = sim::load_scenario(resolve_scenario(opt.scenario));
+  if (!base.control) bad_input(base.source.string() + " is open loop: compare needs a [control] and a [reference] section");
+  if (opt.controllers.empty()) bad_input("--controllers needs at least one name");
+  std::vector<sim::Scenario> runs;
+  for (const auto& name : opt.controllers) runs.push_back(scenario_for(base, name));
+  const std::filesystem::path dir(opt.output);
+  try {
+    sim::ensure_writable_directory(dir);
+    for (const auto& name : opt.controllers) sim::ensure_writable_directory(dir / name);
+  } catch (const sim::OutputError& e) {
+    bad_input(e.what());
+  }
+
+  std::cout << "scenario " << base.name << ": " << base.description << "\n";
+  if (!base.control->params.empty())
+    std::cout << "(its [control.params] apply to " << base.control->controller
+              << " only; the other controllers run with their defaults)\n";
+  std::vector<ComparisonRow> rows;
+  bool all_complete = true;
+  for (const auto& s : runs) {
+    const std::string& name = s.control->controller;
+    std::cerr << "running " << name << " ...\n";
+    const auto start = std::chrono::steady_clock::now();
+    sim::Simulation simulation(s);
+    const sim::RunStatus status = simulation.run();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const sim::Telemetry& telemetry = simulation.telemetry();
+    const sim::RunMetrics metrics = sim::compute_metrics(telemetry, s.actuators.limits.stern.angle_limit);
+    sim::write_telemetry_csv(telemetry, dir / name / "telemetry.csv");
+    sim::write_atomically(dir / name / "metrics.json", sim::metrics_json(metrics));
+    sim::write_atomically(dir / name / "scenario.toml", sim::scenario_to_toml(s));
+    if (status == sim::RunStatus::Failed) {
+      std::cerr << "divesim compare: " << name << " stopped early: " << telemetry.stop_reason << "\n";
+      all_complete = false;
+    }
+    rows.push_back({metrics, wall});
+  }
+  std::cout << comparison_table(rows);
+  std::cout << "outputs in " << dir.string() << "/<controller>/{telemetry.csv,metrics.json,scenario.toml}\n";
+  if (!all_complete) throw Exit(kExitIncomplete);
+}
+
+}  // namespace
+
+void register_compare(CLI::App& app) {
+  auto opt = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Run one closed-loop scenario with several controllers; print their step-response figures");
+  cmd->add_option("scenario", opt->scenario, "closed-loop scenario file, or the name of a shipped one")->required();
+  cmd->add_option("-c,--controllers", opt->controllers, "comma-separated controller names (see `divesim controllers`)")
+      ->required()
+      ->delimiter(',');
+  cmd->add_option("-o,--output", opt->output, "output directory (one sub-directory per controller)")->required();
+  cmd->callback([opt] { compare(*opt); });
+}
+
+}  // namespace divesim::app

@@ -1,0 +1,54 @@
+// The closed-loop command source: a registered controller (control/registry.hpp) tracking the
+// scenario's [reference], the surge-speed hold on the thrust, and the [[schedule]]'s rudder. The
+// controller sees the true state for now (a sensor model can sit in between later) and runs every
+// ControlConfig::control_ticks_per_update control ticks; its command is held in between.
+#pragma once
+
+#include <memory>
+
+#include "control/controller.hpp"
+#include "control/registry.hpp"
+#include "control/speed_hold.hpp"
+#include "sim/command_source.hpp"
+#include "sim/reference_profile.hpp"
+#include "sim/schedule_source.hpp"
+
+namespace divesim::sim {
+
+// The nominal-model parameters a controller may take from the vehicle when the scenario does not
+// give them: M_uw, M_uq, M_qq, BG_B (= z_G W - z_B B), M_ds, J_pitch (= I_y - M_qdot), X_uu.
+std::map<std::string, double> nominal_model_parameters(const model::VehicleParams& vehicle);
+
+// The parameters the controller of config is built with: the written ones, plus (with
+// model_from_vehicle) every nominal-model parameter it has that was not written. Cascade children
+// match by the last part of the name ("inner.BG_B").
+std::map<std::string, double> controller_parameters(const ControlConfig& config, const model::VehicleParams& vehicle);
+
+class ClosedLoopSource final : public CommandSource {
+ public:
+  // Throws std::invalid_argument for a controller or parameter the registry refuses (a loaded
+  // scenario has been checked already).
+  explicit ClosedLoopSource(const Scenario& scenario);
+
+  std::string name() const override { return controller_->name().data(); }
+  void reset() override;
+  Command update(const ControlInput& in) override;
+  std::vector<std::string> signal_names() const override;
+  void signal_values(std::span<double> out) const override;
+  std::map<std::string, double> gains() const override;
+
+  control::Controller& controller() { return *controller_; }
+  control::SpeedHold& speed_hold() { return speed_hold_; }
+
+ private:
+  control::ControllerPtr controller_;
+  control::ControllerRole role_;
+  control::SpeedHold speed_hold_;
+  ReferenceProfile reference_;
+  ScheduleSource rudder_;
+  std::int64_t ticks_per_update_;
+  std::size_t controller_signals_, speed_signals_;
+  Command held_;
+};
+
+}  // namespace divesim::sim
