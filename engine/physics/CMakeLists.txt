@@ -4,6 +4,7 @@ add_library(divesim_physics STATIC
   hull_world.cpp
   bullet_plant.cpp
   rk4_plant.cpp
+  thesis_tf_plant.cpp
   plant_factory.cpp)
 target_include_directories(divesim_physics PUBLIC ${PROJECT_SOURCE_DIR}/engine)
 # Bullet stays PRIVATE: no public header includes it except hull_world.hpp / bullet_convert.hpp,

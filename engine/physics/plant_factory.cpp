@@ -6,11 +6,12 @@
 
 #include "physics/bullet_plant.hpp"
 #include "physics/rk4_plant.hpp"
+#include "physics/thesis_tf_plant.hpp"
 
 namespace divesim::physics {
 namespace {
 
-constexpr std::array<std::string_view, 2> kKinds = {"bullet", "rk4"};
+constexpr std::array<std::string_view, 3> kKinds = {"bullet", "rk4", "thesis_tf"};
 
 }  // namespace
 
@@ -20,6 +21,7 @@ std::unique_ptr<Plant> make_plant(std::string_view kind, const model::VehiclePar
                                   const PlantOptions& options) {
   if (kind == "bullet") return std::make_unique<BulletPlant>(params, options);
   if (kind == "rk4") return std::make_unique<Rk4Plant>(params);
+  if (kind == "thesis_tf") return std::make_unique<ThesisTfPlant>();  // eq. 3.6 as printed (issue 3)
   std::string valid;
   for (const std::string_view k : kKinds) {
     if (!valid.empty()) valid += ", ";

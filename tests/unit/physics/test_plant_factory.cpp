@@ -14,7 +14,7 @@ namespace divesim::physics::testing {
 namespace {
 
 TEST(PlantFactory, BuildsEachKindByName) {
-  ASSERT_EQ(plant_kinds().size(), 2u);
+  ASSERT_EQ(plant_kinds().size(), 3u);  // bullet, rk4, thesis_tf
   EXPECT_EQ(plant_kinds().front(), kDefaultPlantKind);
   EXPECT_EQ(kDefaultPlantKind, "bullet");
   for (const std::string_view kind : plant_kinds()) {
