@@ -15,6 +15,7 @@ enum ExitStatus : int {
   kExitFailure = 1,     // could not finish the work (I/O error while writing, internal error)
   kExitBadInput = 2,    // bad command line, scenario, vehicle or output directory: nothing was run
   kExitIncomplete = 3,  // the simulation stopped early (non-finite state); partial outputs written
+  kExitInterrupted = 130,  // SIGINT or SIGTERM (app/interrupt.hpp): outputs so far written, marked incomplete
 };
 
 // Thrown by a command to end the process with a status after it has printed its own message.

@@ -9,6 +9,7 @@
 
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "app/metrics_report.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/metrics.hpp"
@@ -65,6 +66,7 @@ void print_summary(const sim::Scenario& sc, const sim::Simulation& sim, const si
 }
 
 void run(const RunOptions& opt) {
+  install_interrupt_handlers();
   // Everything that can be wrong with the input is found before anything is created.
   const sim::Scenario scenario = sim::load_scenario(resolve_scenario(opt.scenario));
   const std::filesystem::path dir(opt.output);
@@ -79,7 +81,7 @@ void run(const RunOptions& opt) {
   const bool show_progress = !opt.quiet && ::isatty(STDERR_FILENO);
   int last_percent = -1;
   const auto start = std::chrono::steady_clock::now();
-  const sim::RunStatus status = simulation.run([&](const sim::Progress& p) {
+  auto show = [&](const sim::Progress& p) {
     if (!show_progress) return;
     const int percent = static_cast<int>(100 * p.control_tick / std::max<std::int64_t>(1, p.control_ticks));
     if (percent == last_percent) return;
@@ -87,11 +89,26 @@ void run(const RunOptions& opt) {
     std::fprintf(stderr, "\r%s: %3d %%  t = %s / %s s", scenario.name.c_str(), percent, fixed(p.t, 1).c_str(),
                  sim::format_number(p.duration).c_str());
     if (percent == 100) std::fputc('\n', stderr);
-  });
+  };
+  // Tick by tick rather than Simulation::run, so a signal stops the run between two control ticks.
+  const std::int64_t every = std::max<std::int64_t>(1, simulation.control_ticks() / 100);
+  sim::RunStatus status = simulation.status();
+  int stop_signal = 0;
+  while (status == sim::RunStatus::Running && (stop_signal = interrupt_signal()) == 0) {
+    status = simulation.advance();
+    if (simulation.control_tick() % every == 0 || status != sim::RunStatus::Running) {
+      show({simulation.control_tick(), simulation.control_ticks(), simulation.time(), scenario.duration});
+    }
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (show_progress && status != sim::RunStatus::Finished) std::fputc('\n', stderr);
 
-  const sim::Telemetry& telemetry = simulation.telemetry();
+  sim::Telemetry telemetry = simulation.take_telemetry();
+  if (stop_signal != 0) {
+    telemetry.complete = false;
+    telemetry.stop_reason = "interrupted by " + interrupt_name(stop_signal) + " at t = " +
+                            sim::format_number(simulation.time()) + " s";
+  }
   sim::write_telemetry_csv(telemetry, dir / "telemetry.csv");
   sim::write_atomically(dir / "scenario.toml", sim::scenario_to_toml(scenario));
   const sim::RunMetrics metrics = sim::compute_metrics(telemetry, scenario.actuators.limits.stern.angle_limit);
@@ -103,6 +120,11 @@ void run(const RunOptions& opt) {
     std::cerr << "divesim run: the simulation stopped early: " << telemetry.stop_reason
               << "\n(telemetry.csv holds the samples up to then and is marked complete: false)\n";
     throw Exit(kExitIncomplete);
+  }
+  if (stop_signal != 0) {
+    std::cerr << "divesim run: " << telemetry.stop_reason
+              << "\n(telemetry.csv holds the samples up to then and is marked complete: false)\n";
+    throw Exit(kExitInterrupted);
   }
 }
 

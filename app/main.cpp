@@ -7,7 +7,8 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "DiveSim: adaptive depth control of the INFANTE AUV.\n"
-      "Exit status: 0 ok, 1 failure while working, 2 bad input (nothing run), 3 simulation stopped early.",
+      "Exit status: 0 ok, 1 failure while working, 2 bad input (nothing run), 3 simulation stopped early,\n"
+      "130 interrupted by SIGINT/SIGTERM (outputs so far written, marked incomplete).",
       "divesim"};
   app.set_version_flag("--version", std::string("divesim ") + DIVESIM_VERSION);
   app.require_subcommand(1);

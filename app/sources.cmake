@@ -3,6 +3,7 @@
 add_executable(divesim
   main.cpp
   cli_support.cpp
+  interrupt.cpp
   cmd_run.cpp
   cmd_scenarios.cpp
   cmd_compare.cpp

@@ -14,7 +14,7 @@ function(divesim_gtest name)
     PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}" TIMEOUT ${A_TIMEOUT} LABELS "${_labels}")
 endfunction()
 
-foreach(dir unit/model unit/physics unit/control unit/sim unit/env unit/render scenario snapshot gui)
+foreach(dir unit/model unit/physics unit/control unit/sim unit/env unit/render scenario snapshot gui robustness)
   # Tests of pictures need the renderer; the window tests need GLFW too.
   if(dir STREQUAL "unit/render" AND NOT DIVESIM_RENDER)
     continue()
@@ -26,6 +26,10 @@ foreach(dir unit/model unit/physics unit/control unit/sim unit/env unit/render s
     add_subdirectory(${dir})
   endif()
 endforeach()
+# libFuzzer programs (clang only; the `fuzz` preset), not tests: scripts/ci-fuzz.sh runs them.
+if(DIVESIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(DIVESIM_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

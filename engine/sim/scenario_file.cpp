@@ -1,8 +1,11 @@
 #include "sim/scenario_file.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "model/linearization.hpp"
 #include "sim/number_format.hpp"
 #include "sim/scenario_sections.hpp"
 #include "sim/toml_reader.hpp"
@@ -41,6 +44,39 @@ void check_across_sections(Scenario& s, TableReader root, TableReader initial, b
     initial.error("position_m", "expected a start depth above the seabed (physics.seabed_depth_m = " +
                                     format_number(p.seabed_depth) + " m), got " +
                                     format_number(s.initial.state.eta[2]) + " m");
+  }
+}
+
+// A step longer than this times the fastest time constant is refused: RK4 loses stability on a real
+// pole at |lambda| dt = 2.79 and the Bullet plant's semi-implicit Euler at 2; 0.5 keeps either well
+// inside its stable and accurate range.
+constexpr double kMaxPoleStep = 0.5;
+
+// Values each reader accepts on its own but that are physically meaningless together with the
+// vehicle: fins beyond the stall angle (the lift model collapses there, so a controller commanding
+// them is working against a made-up curve), and a physics step too coarse for the fastest dive-plane
+// mode at the speeds of the run.
+void check_physical_limits(const Scenario& s, TableReader physics, TableReader actuators) {
+  const double stall = s.vehicle.params.fins.stall_angle;
+  const std::pair<const char*, double> fins[] = {{"stern", s.actuators.limits.stern.angle_limit},
+                                                 {"rudder", s.actuators.limits.rudder.angle_limit}};
+  for (const auto& [fin, limit] : fins) {
+    if (limit > stall * (1 + 1e-12)) {
+      actuators.section(fin).error("limit_deg", "expected at most the vehicle's stall angle fins.stall_angle_deg = " +
+                                                    format_number(rad_to_deg(stall)) + " deg (lift collapses beyond it), got " +
+                                                    format_number(rad_to_deg(limit)) + " deg");
+    }
+  }
+  double speed = std::abs(s.initial.state.nu[0]);
+  if (s.reference.speed) speed = std::max(speed, std::abs(*s.reference.speed));
+  const model::Hydrodynamics hydro(s.vehicle.params);
+  const auto lin = model::linearize_dive_plane(hydro, speed);
+  const double fastest = lin.A.eigenvalues().cwiseAbs().maxCoeff();  // [1/s]
+  if (std::isfinite(fastest) && fastest * s.physics.step > kMaxPoleStep) {
+    physics.error("step_s", "expected at most " + format_number(kMaxPoleStep / fastest) + " s (" +
+                                format_number(kMaxPoleStep) + " / " + format_number(fastest) +
+                                " 1/s, the fastest dive-plane pole at u = " + format_number(speed) +
+                                " m/s), got " + format_number(s.physics.step) + " s: too coarse to integrate");
   }
 }
 
@@ -84,6 +120,10 @@ Scenario parse_document(TomlDocument& doc, const std::filesystem::path& source, 
   s.control = sections::parse_control(root.section("control"), base_dir);
   s.reference = sections::parse_reference(root.section("reference"));
   sections::check_closed_loop(s, root, schedule_readers, root_ok && physics_ok);
+  // Only on a vehicle and sections that loaded cleanly: the checks need their values.
+  if (diag.empty()) {
+    check_physical_limits(s, root.section("physics"), root.section("actuators"));
+  }
   doc.finish();
   return s;
 }

@@ -20,6 +20,38 @@ physics::PlantOptions plant_options(const PhysicsConfig& p) {
 
 bool finite(const model::RigidState& s) { return s.eta.allFinite() && s.nu.allFinite(); }
 
+// Far beyond anything INFANTE can do (top speed about 2.5 m/s; a scenario may start at up to 10 m/s
+// and 360 deg/s): a state past them is a numerical divergence, stopped before it grows into NaN.
+constexpr double kMaxSpeed = 30.0;  // |(u, v, w)| [m/s]
+constexpr double kMaxRate = 10.0;   // |(p, q, r)| [rad/s]
+constexpr const char* kLikelyCause =
+    "likely cause: an unstable controller (gains, signs) or a physics step too coarse for the dynamics";
+
+// Why the state cannot go on (empty if it can): divergence, or leaving the water the model holds in.
+std::string out_of_bounds(const model::RigidState& s, const PhysicsConfig& p) {
+  const double speed = s.nu.head<3>().norm(), rate = s.nu.tail<3>().norm();
+  if (speed > kMaxSpeed) {
+    return "diverged: speed |(u, v, w)| = " + format_number(speed) + " m/s is beyond " + format_number(kMaxSpeed) +
+           " m/s; " + kLikelyCause;
+  }
+  if (rate > kMaxRate) {
+    return "diverged: angular rate |(p, q, r)| = " + format_number(rate) + " rad/s is beyond " +
+           format_number(kMaxRate) + " rad/s; " + kLikelyCause;
+  }
+  // The model is a fully submerged hull (no wave-making, no loss of buoyancy): above the surface it
+  // would fly on, so the run stops where it surfaced.
+  if (s.eta[2] < 0) {
+    return "surfaced: the centre of gravity rose above the water surface (z = " + format_number(s.eta[2]) +
+           " m); the model holds only for a submerged hull";
+  }
+  // Only the Bullet plant has seabed contacts; the others would sink through the floor.
+  if (p.seabed && p.plant != "bullet" && s.eta[2] >= p.seabed_depth) {
+    return "grounded: reached the seabed at z = " + format_number(s.eta[2]) + " m (physics.seabed_depth_m = " +
+           format_number(p.seabed_depth) + " m); the " + p.plant + " plant has no contact model (plant = \"bullet\" has)";
+  }
+  return {};
+}
+
 std::string describe(const model::Vec6& v) {
   std::string text = "[";
   for (Eigen::Index i = 0; i < v.size(); ++i) {
@@ -121,14 +153,20 @@ bool Simulation::step_physics() {
     plant_->step(applied, flow, dt);
   } catch (const physics::PlantDiverged& e) {
     fail("non-finite state at t = " + format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
-         "): " + e.what() + "; last finite eta = " + describe(state_.eta) + ", nu = " + describe(state_.nu));
+         "): " + e.what() + "; last finite eta = " + describe(state_.eta) + ", nu = " + describe(state_.nu) + "; " +
+         kLikelyCause);
     return false;
   }
   const model::RigidState next = plant_->state();
   if (!finite(next)) {
     fail("non-finite state at t = " + format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
          "): eta = " + describe(next.eta) + ", nu = " + describe(next.nu) + "; last finite eta = " + describe(state_.eta) +
-         ", nu = " + describe(state_.nu));
+         ", nu = " + describe(state_.nu) + "; " + kLikelyCause);
+    return false;
+  }
+  if (const std::string why = out_of_bounds(next, scenario_.physics); !why.empty()) {
+    fail(why + " at t = " + format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
+         "): eta = " + describe(next.eta) + ", nu = " + describe(next.nu));
     return false;
   }
   state_ = next;

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Full CI (issue 8): the release suite, the whole suite again under AddressSanitizer +
+# UndefinedBehaviorSanitizer, and bounded fuzz runs. Each stage prints its wall time.
+# Usage: scripts/ci.sh [FUZZ_SECONDS per target, default 60]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+fuzz_seconds="${1:-60}"
+stage() { local name="$1"; shift; local t0=$SECONDS; "$@"; echo "ci: $name took $((SECONDS - t0)) s"; }
+
+stage setup bash scripts/setup-debian.sh
+stage "release build" bash scripts/build.sh release
+stage "release tests" ctest --preset release
+# Leaks are reported too; a UB report or an ASan error fails the test that hit it.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+stage "asan build" bash scripts/build.sh asan
+stage "asan tests" ctest --preset asan
+stage fuzz bash scripts/ci-fuzz.sh "$fuzz_seconds"

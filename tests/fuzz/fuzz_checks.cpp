@@ -1,0 +1,97 @@
+#include "fuzz/fuzz_checks.hpp"
+
+#include <unistd.h>
+
+#include <Eigen/Eigenvalues>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "model/hydrodynamics.hpp"
+#include "sim/input_error.hpp"
+#include "sim/paths.hpp"
+#include "sim/scenario_file.hpp"
+#include "sim/telemetry_csv.hpp"
+#include "sim/vehicle_file.hpp"
+
+namespace divesim::fuzz {
+namespace {
+
+// Shipped scenarios name their vehicle as "../vehicles/infante.toml"; fuzzed ones resolve the same way.
+const std::filesystem::path& scenario_dir() {
+  static const std::filesystem::path dir = sim::data_path("assets/scenarios");
+  return dir;
+}
+
+// One file per process, reused by every input (load_vehicle reads from a path).
+const std::filesystem::path& vehicle_scratch() {
+  static const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("divesim-fuzz-vehicle-" + std::to_string(::getpid()) + ".toml");
+  return path;
+}
+
+}  // namespace
+
+void check_scenario(std::string_view text) {
+  std::string resolved;
+  try {
+    resolved = sim::scenario_to_toml(sim::parse_scenario(text, "fuzz.toml", scenario_dir()));
+  } catch (const sim::InputError&) {
+    return;  // refused with a located message: the wanted outcome for bad input
+  }
+  // The resolved copy is what `divesim run` writes for provenance: it must load, to the same text.
+  std::string again;
+  try {
+    again = sim::scenario_to_toml(sim::parse_scenario(resolved, "resolved.toml", scenario_dir()));
+  } catch (const sim::InputError&) {
+    throw Finding{"an accepted scenario's resolved copy is refused"};
+  }
+  if (again != resolved) throw Finding{"an accepted scenario's resolved copy reloads differently"};
+}
+
+void check_vehicle(std::string_view text) {
+  {
+    std::ofstream out(vehicle_scratch(), std::ios::binary | std::ios::trunc);
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    if (!out) throw Finding{"cannot write the vehicle scratch file"};
+  }
+  model::VehicleParams p;
+  try {
+    p = sim::load_vehicle(vehicle_scratch());
+  } catch (const sim::InputError&) {
+    return;
+  }
+  // load_vehicle promises a vehicle the model can integrate: finite, positive-definite mass matrix.
+  const model::Hydrodynamics hydro(p);
+  const model::Mat6 M = hydro.mass_matrix();
+  if (!M.allFinite()) throw Finding{"an accepted vehicle has a non-finite mass matrix"};
+  const Eigen::SelfAdjointEigenSolver<model::Mat6> eig(0.5 * (M + M.transpose()));
+  if (!(eig.eigenvalues().minCoeff() > 0)) throw Finding{"an accepted vehicle's mass matrix is not positive definite"};
+}
+
+void check_telemetry(std::string_view text) {
+  sim::Telemetry telemetry;
+  try {
+    telemetry = sim::parse_telemetry_csv(text, "fuzz.csv");
+  } catch (const sim::InputError&) {
+    return;
+  }
+  // What was read can be written (the reader accepts nothing the writer cannot express) and reads
+  // back to the same canonical text.
+  std::ostringstream first;
+  try {
+    sim::write_telemetry_csv(telemetry, first);
+  } catch (const std::invalid_argument&) {
+    throw Finding{"accepted telemetry cannot be written back"};
+  }
+  std::ostringstream second;
+  try {
+    sim::write_telemetry_csv(sim::parse_telemetry_csv(first.str(), "rewritten.csv"), second);
+  } catch (const sim::InputError&) {
+    throw Finding{"rewritten telemetry is refused"};
+  }
+  if (first.str() != second.str()) throw Finding{"telemetry changes in a write-read round trip"};
+}
+
+}  // namespace divesim::fuzz
