@@ -6,7 +6,7 @@ PACKAGES=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev libbullet-dev libtomlplusplus-dev libcli11-dev libfuzzylite-dev
   libosmesa6-dev libimgui-dev libstb-dev libglfw3-dev python3-glad
-  ffmpeg xvfb xauth x11-apps imagemagick
+  ffmpeg xvfb xauth x11-apps imagemagick fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
 )
