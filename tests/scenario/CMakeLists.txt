@@ -12,3 +12,19 @@ divesim_gtest(test_cli
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
 add_dependencies(test_cli divesim)
+
+# Closed loop: the issue-3 scenarios against the bands of docs/model.md, [control]/[reference] errors.
+divesim_gtest(test_closed_loop
+  SOURCES test_closed_loop_scenarios.cpp
+  LIBS divesim_sim
+  TIMEOUT 600
+  LABELS scenario control)
+target_include_directories(test_closed_loop PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+divesim_gtest(test_closed_loop_cli
+  SOURCES test_closed_loop_cli.cpp
+  LIBS divesim_sim_data
+  LABELS scenario cli control)
+target_include_directories(test_closed_loop_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_closed_loop_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
+add_dependencies(test_closed_loop_cli divesim)

@@ -95,10 +95,10 @@ TEST(Cli, ShippedScenarioRunsAndSummarises) {
   EXPECT_EQ(t.samples.size(), 6001u);
   EXPECT_TRUE(t.complete);
   EXPECT_EQ(sim::load_scenario(dir / "out" / "scenario.toml").name, "neutral_hold");
-  // Only the two outputs: no temporaries, no probe files left behind.
+  // Only the three outputs (telemetry.csv, scenario.toml, metrics.json): no temporaries, no probe files.
   std::size_t n = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir / "out")) ++n;
-  EXPECT_EQ(n, 2u);
+  EXPECT_EQ(n, 3u);
 }
 
 TEST(Cli, RerunsAreByteIdenticalAndTheResolvedCopyReproducesTheRun) {

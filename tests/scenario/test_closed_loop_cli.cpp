@@ -1,0 +1,84 @@
+// `divesim run` on a closed-loop scenario writes metrics.json; `divesim compare` runs several
+// controllers and tabulates them; `divesim controllers` lists and describes them.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+
+#include "unit/sim/sim_test_support.hpp"
+
+namespace divesim {
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+Result divesim(const testing::TempDir& dir, const std::vector<std::string>& args) {
+  std::string command = std::string("'") + DIVESIM_EXE + "'";
+  for (const auto& a : args) command += " '" + a + "'";
+  command += " >'" + (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, testing::read_file(dir / "stdout"), testing::read_file(dir / "stderr")};
+}
+
+TEST(ClosedLoopCli, RunWritesMetricsJson) {
+  testing::TempDir dir;
+  const Result r = divesim(dir, {"run", "backstepping_3m", "-o", (dir / "out").string(), "-q"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("depth      t90 "), std::string::npos) << r.out;
+  const std::string json = testing::read_file(dir / "out" / "metrics.json");
+  EXPECT_NE(json.find("\"controller\": \"backstepping\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"rise_time_t90_s\": 7"), std::string::npos) << json;  // 70-80 s
+  // Same run, same bytes.
+  const Result again = divesim(dir, {"run", "backstepping_3m", "-o", (dir / "again").string(), "-q"});
+  ASSERT_EQ(again.status, 0);
+  EXPECT_EQ(testing::read_file(dir / "again" / "metrics.json"), json);
+}
+
+TEST(ClosedLoopCli, CompareRunsEachControllerAndPrintsATable) {
+  testing::TempDir dir;
+  const Result r = divesim(dir, {"compare", "backstepping_3m", "--controllers", "backstepping,pid,fuzzy_pid", "-o",
+                                 (dir / "cmp").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("controller"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("t90 s"), std::string::npos) << r.out;
+  for (const char* name : {"backstepping", "pid", "fuzzy_pid"}) {
+    EXPECT_NE(r.out.find(std::string("\n") + name + " "), std::string::npos) << name << "\n" << r.out;
+    EXPECT_TRUE(std::filesystem::exists(dir / "cmp" / name / "telemetry.csv")) << name;
+    EXPECT_NE(testing::read_file(dir / "cmp" / name / "metrics.json").find(std::string("\"controller\": \"") + name),
+              std::string::npos);
+  }
+}
+
+TEST(ClosedLoopCli, CompareRefusesBadNamesAndOpenLoopScenariosBeforeRunning) {
+  testing::TempDir dir;
+  const Result typo = divesim(dir, {"compare", "backstepping_3m", "--controllers", "pid,backsteping", "-o", (dir / "a").string()});
+  EXPECT_EQ(typo.status, 2);
+  EXPECT_NE(typo.err.find("did you mean 'backstepping'"), std::string::npos) << typo.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a"));
+  const Result pitch = divesim(dir, {"compare", "backstepping_3m", "--controllers", "mrac_mit", "-o", (dir / "b").string()});
+  EXPECT_EQ(pitch.status, 2);
+  EXPECT_NE(pitch.err.find("pitch loop"), std::string::npos) << pitch.err;
+  const Result open = divesim(dir, {"compare", "rudder_turn", "--controllers", "pid", "-o", (dir / "c").string()});
+  EXPECT_EQ(open.status, 2);
+  EXPECT_NE(open.err.find("open loop"), std::string::npos) << open.err;
+}
+
+TEST(ClosedLoopCli, ControllersListsAndDescribes) {
+  testing::TempDir dir;
+  const Result list = divesim(dir, {"controllers"});
+  ASSERT_EQ(list.status, 0);
+  EXPECT_NE(list.out.find("fuzzy_mrac "), std::string::npos);
+  EXPECT_NE(list.out.find("[pitch loop]"), std::string::npos);
+  const Result one = divesim(dir, {"controllers", "backstepping_adaptive"});
+  ASSERT_EQ(one.status, 0);
+  EXPECT_NE(one.out.find("gamma_M_0 = 2e+06"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("hat_M_0 [N m]"), std::string::npos) << one.out;
+  EXPECT_EQ(divesim(dir, {"controllers", "nope"}).status, 2);
+}
+
+}  // namespace
+}  // namespace divesim
