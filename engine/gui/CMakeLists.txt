@@ -1,0 +1,14 @@
+# divesim_gui: the interactive window (divesim gui). Built only with DIVESIM_GUI=ON; draws with the
+# renderer's GLFW context and scene (one code path with the videos) and runs the simulation live.
+add_library(divesim_gui STATIC
+  live_session.cpp
+  gui_script.cpp
+  run_pace.cpp
+  view_camera.cpp
+  window_input.cpp
+  parameter_panel.cpp
+  strip_charts.cpp
+  side_panel.cpp
+  gui_app.cpp)
+target_include_directories(divesim_gui PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(divesim_gui PUBLIC divesim_render divesim_sim glfw PRIVATE divesim_warnings)
