@@ -25,19 +25,20 @@ AxisTicks axis_ticks(const ChartAxis& axis, Range data) {
   double lo = axis.min.value_or(data.lo);
   double hi = axis.max.value_or(data.hi);
   if (!axis.min || !axis.max) {  // a little air around the data
-    const double pad = 0.04 * (hi - lo);
+    const double pad = 0.05 * (hi - lo);
     if (!axis.min) lo -= pad;
     if (!axis.max) hi += pad;
   }
   AxisTicks ticks = nice_ticks(lo, hi, axis.ticks);
-  // Fixed limits stay exactly where they were asked for; only ticks inside them are kept.
-  if (axis.min || axis.max) {
-    if (axis.min) ticks.lo = *axis.min;
-    if (axis.max) ticks.hi = *axis.max;
-    std::erase_if(ticks.values, [&](double v) {
-      return v < ticks.lo - 1e-9 * ticks.step || v > ticks.hi + 1e-9 * ticks.step;
-    });
+  // The axis spans the (padded) data or the fixed limits exactly, as in most plotting tools; only the
+  // ticks inside it are kept. Snapping the range out to whole ticks can waste a third of the plot.
+  if (hi - lo > 1e-12 * std::max(1.0, std::abs(lo))) {
+    ticks.lo = lo;
+    ticks.hi = hi;
   }
+  std::erase_if(ticks.values, [&](double v) {
+    return v < ticks.lo - 1e-9 * ticks.step || v > ticks.hi + 1e-9 * ticks.step;
+  });
   return ticks;
 }
 

@@ -32,7 +32,9 @@ struct VideoEncoding {
   std::string preset = "veryfast";   // x264 preset; see README "Rendering speed" for the choice
   int crf = 20;                      // x264 constant rate factor (lower: better, bigger)
   // x264 threads, pinned: the same input gives the same bytes only for the same thread count (platform.md §6).
-  int threads = 2;
+  // One: x264 keeps one core while llvmpipe renders on the other, so encoding hides the rendering
+  // (engine/render/README.md, "Speed").
+  int threads = 1;
 };
 
 class VideoWriter final : public FrameSink {
