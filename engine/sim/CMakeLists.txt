@@ -30,10 +30,16 @@ add_library(divesim_sim STATIC
   scenario_reference.cpp
   reference_profile.cpp
   closed_loop_source.cpp
+  scenario_environment.cpp
+  scenario_sensors.cpp
+  scenario_uncertainty.cpp
+  scenario_disturbance_checks.cpp
+  surroundings.cpp
   command_source.cpp
   schedule_source.cpp
   simulation.cpp)
-target_link_libraries(divesim_sim PUBLIC divesim_sim_data divesim_physics divesim_control PRIVATE divesim_warnings)
+target_link_libraries(divesim_sim PUBLIC divesim_sim_data divesim_physics divesim_control divesim_env
+                                  PRIVATE divesim_warnings)
 
 # Currents, waves, sensors, estimators and model uncertainty (their own target, pure maths).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/env/CMakeLists.txt)

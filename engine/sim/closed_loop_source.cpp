@@ -92,7 +92,7 @@ void ClosedLoopSource::reset() {
 Command ClosedLoopSource::update(const ControlInput& in) {
   if (in.tick % ticks_per_update_ == 0) {
     const double dt = in.dt * static_cast<double>(ticks_per_update_);
-    const control::Measurement m = measure(in.state);
+    const control::Measurement m = in.measured ? *in.measured : measure(in.state);
     const control::Reference ref = reference_.at(in.t);
     const control::Output out = controller_->update(m, ref, in.feedback, dt);
     held_.actuators.stern = out.stern;

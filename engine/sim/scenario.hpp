@@ -16,6 +16,7 @@
 #include "control/actuator.hpp"
 #include "model/types.hpp"
 #include "model/vehicle_params.hpp"
+#include "sim/disturbance_config.hpp"
 #include "sim/vehicle_file.hpp"
 
 namespace divesim::sim {
@@ -110,6 +111,10 @@ struct Scenario {
   std::vector<ScheduleEntry> schedule;  // open-loop commands, strictly increasing t
   std::optional<ControlConfig> control;  // closed loop when present
   ReferenceConfig reference;             // what the closed loop tracks
+  // [environment], [sensors] + [estimator], [uncertainty] (sim/disturbance_config.hpp).
+  EnvironmentConfig environment;
+  SensorsConfig sensors;
+  UncertaintyConfig uncertainty;
 
   // Derived on load.
   std::int64_t control_ticks = 30000;  // duration * control_rate

@@ -7,6 +7,7 @@
 
 #include "model/linearization.hpp"
 #include "sim/number_format.hpp"
+#include "sim/scenario_disturbance_sections.hpp"
 #include "sim/scenario_sections.hpp"
 #include "sim/toml_reader.hpp"
 
@@ -120,6 +121,10 @@ Scenario parse_document(TomlDocument& doc, const std::filesystem::path& source, 
   s.control = sections::parse_control(root.section("control"), base_dir);
   s.reference = sections::parse_reference(root.section("reference"));
   sections::check_closed_loop(s, root, schedule_readers, root_ok && physics_ok);
+  s.environment = sections::parse_environment(root.section("environment"));
+  s.sensors = sections::parse_sensors(root.section("sensors"), root.section("estimator"));
+  s.uncertainty = sections::parse_uncertainty(root.section("uncertainty"), s.vehicle, diag);
+  sections::check_disturbances(s, root, physics_ok);
   // Only on a vehicle and sections that loaded cleanly: the checks need their values.
   if (diag.empty()) {
     check_physical_limits(s, root.section("physics"), root.section("actuators"));
@@ -155,6 +160,9 @@ std::string scenario_to_toml(const Scenario& s) {
   sections::write_schedule(s.schedule, out);
   sections::write_control(s.control, out);
   sections::write_reference(s.reference, out);
+  sections::write_environment(s.environment, out);
+  sections::write_sensors(s.sensors, out);
+  sections::write_uncertainty(s.uncertainty, out);
   return out.text();
 }
 

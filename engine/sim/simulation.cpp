@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 
 #include "physics/plant_diverged.hpp"
@@ -68,9 +69,11 @@ Simulation::Simulation(const Scenario& scenario) : Simulation(scenario, make_com
 
 Simulation::Simulation(const Scenario& scenario, std::unique_ptr<CommandSource> source)
     : scenario_(scenario),
-      plant_(physics::make_plant(scenario.physics.plant, scenario.vehicle.params, plant_options(scenario.physics))),
+      plant_params_(sim::plant_parameters(scenario)),
+      plant_(physics::make_plant(scenario.physics.plant, plant_params_, plant_options(scenario.physics))),
       actuators_(scenario.actuators.limits),
-      source_(std::move(source)) {
+      source_(std::move(source)),
+      surroundings_(std::make_unique<Surroundings>(scenario, plant_params_)) {
   if (!source_) throw std::invalid_argument("Simulation: no command source");
   reset();
 }
@@ -86,12 +89,14 @@ void Simulation::reset() {
   state_ = scenario_.initial.state;
   plant_->reset(state_);
   source_->reset();
+  surroundings_->reset();
 
   telemetry_ = Telemetry{};
   telemetry_.scenario = scenario_.name;
   telemetry_.controller = source_->name();
   telemetry_.gains = source_->gains();
   telemetry_.signal_names = source_->signal_names();
+  for (const std::string& name : surroundings_->signal_names()) telemetry_.signal_names.push_back(name);
   telemetry_.samples.reserve(
       static_cast<std::size_t>(scenario_.control_ticks / scenario_.physics.control_ticks_per_output + 1));
 
@@ -110,6 +115,7 @@ void Simulation::issue_command() {
   in.dt = scenario_.control_period();
   in.state = state_;
   in.feedback = actuators_.feedback();
+  in.measured = surroundings_->measure(in.t, state_, plant_->last_acceleration(), in.dt);
   command_ = source_->update(in);
 }
 
@@ -132,7 +138,9 @@ void Simulation::update_sample() {
   s.pitch_cmd = command_.pitch_cmd;
   s.speed_ref = command_.speed_ref;
   s.signals.resize(telemetry_.signal_names.size());
-  source_->signal_values(s.signals);
+  const std::size_t own = s.signals.size() - surroundings_->signal_names().size();
+  source_->signal_values(std::span<double>(s.signals).first(own));
+  surroundings_->signal_values(std::span<double>(s.signals).subspan(own));
 }
 
 void Simulation::record() { telemetry_.samples.push_back(current_); }
@@ -147,7 +155,7 @@ bool Simulation::step_physics() {
   const double dt = scenario_.physics.step;
   // The actuators reach their end-of-tick position first, so a new command acts without a tick of delay.
   const model::ActuatorState applied = actuators_.step(command_.actuators, dt);
-  const model::Flow flow = flow_ ? flow_(time(), state_) : model::Flow{};
+  const model::Flow flow = flow_ ? flow_(time(), state_) : surroundings_->flow(physics_tick_, time(), state_);
   const double t_next = static_cast<double>(physics_tick_ + 1) * dt;
   try {
     plant_->step(applied, flow, dt);

@@ -19,6 +19,7 @@
 #include "physics/plant.hpp"
 #include "sim/command_source.hpp"
 #include "sim/scenario.hpp"
+#include "sim/surroundings.hpp"
 #include "sim/telemetry.hpp"
 
 namespace divesim::sim {
@@ -68,7 +69,12 @@ class Simulation {
   const model::RigidState& state() const { return state_; }
   const control::ActuatorSet& actuators() const { return actuators_; }
   CommandSource& command_source() { return *source_; }
-  // Set before reset() or between ticks; takes effect from the next physics step.
+  // Current, waves, sensors and estimator of the scenario (sim/surroundings.hpp), and the plant's
+  // parameters (the vehicle's, or with [uncertainty] the perturbed ones the controller does not know).
+  const Surroundings& surroundings() const { return *surroundings_; }
+  const model::VehicleParams& plant_parameters() const { return plant_params_; }
+  // Set before reset() or between ticks; takes effect from the next physics step and replaces the
+  // scenario's [environment].
   void set_flow_source(FlowSource flow) { flow_ = std::move(flow); }
 
  private:
@@ -79,9 +85,11 @@ class Simulation {
   void fail(const std::string& why);
 
   Scenario scenario_;
+  model::VehicleParams plant_params_;
   std::unique_ptr<physics::Plant> plant_;
   control::ActuatorSet actuators_;
   std::unique_ptr<CommandSource> source_;
+  std::unique_ptr<Surroundings> surroundings_;
   FlowSource flow_;
 
   std::int64_t physics_tick_ = 0;

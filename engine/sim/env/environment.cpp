@@ -45,19 +45,29 @@ void Environment::reset() {
   if (current_) current_->reset();
 }
 
-model::Flow Environment::flow(const model::Vec6& eta, double t) const {
+model::Flow Environment::current_flow(const model::Vec6& eta) const {
   model::Flow f;
   if (current_) {
     f.current_ned = current_->velocity_ned(eta(2));
     f.current_accel_ned = current_->acceleration_ned(eta(2));
   }
-  if (!waves_.empty()) {
-    const WaveLoads loads = strip_wave_loads(hull_, strip_, waves_, eta, t);
-    f.current_ned += loads.velocity_ned;
-    f.rotation_body = loads.rotation_body;
-    f.external_wrench = loads.wrench_body;
-  }
   return f;
+}
+
+WaveLoads Environment::wave_loads(const model::Vec6& eta, double t) const {
+  return strip_wave_loads(hull_, strip_, waves_, eta, t);
+}
+
+model::Flow Environment::with_waves(model::Flow f, const WaveLoads& loads) {
+  f.current_ned += loads.velocity_ned;
+  f.rotation_body = loads.rotation_body;
+  f.external_wrench = loads.wrench_body;
+  return f;
+}
+
+model::Flow Environment::flow(const model::Vec6& eta, double t) const {
+  const model::Flow f = current_flow(eta);
+  return waves_.empty() ? f : with_waves(f, wave_loads(eta, t));
 }
 
 double Environment::surface_elevation(double x, double y, double t) const { return waves_.elevation(x, y, t); }

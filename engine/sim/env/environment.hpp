@@ -53,6 +53,12 @@ class Environment {
 
   // Current at the CG depth plus the strip-model wave loads and orbital motion.
   model::Flow flow(const model::Vec6& eta, double t) const;
+  // The two parts of flow() on their own, for a loop that evaluates the (costly) wave loads less
+  // often than the current and holds them in between: flow() == with_waves(current_flow(eta), wave_loads(eta, t)).
+  model::Flow current_flow(const model::Vec6& eta) const;  // the current at the CG depth only
+  WaveLoads wave_loads(const model::Vec6& eta, double t) const;
+  static model::Flow with_waves(model::Flow current, const WaveLoads& loads);
+  bool has_waves() const { return !waves_.empty(); }
   // Sea-surface elevation zeta(x, y, t) [m], positive up (for the renderer's surface).
   double surface_elevation(double x, double y, double t) const;
 

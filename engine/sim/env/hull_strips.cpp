@@ -1,6 +1,8 @@
 #include "sim/env/hull_strips.hpp"
 
+#include <array>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -46,17 +48,29 @@ HullStations shaped_hull(double length, double volume, const std::vector<double>
 WaveLoads strip_wave_loads(const HullStations& hull, const StripCoefficients& c, const WaveField& waves,
                            const model::Vec6& eta, double t) {
   WaveLoads out;
-  if (waves.empty()) return out;
+  if (waves.empty() || hull.x.empty()) return out;
   const model::Mat3 r = model::rotation_zyx(eta(3), eta(4), eta(5));
   const model::Vec3 cg = eta.head<3>();
   const model::Vec3 axis = r.col(0);  // body x in NED
+
+  // The stations are equally spaced along the hull axis (uniform_hull, shaped_hull), so the field
+  // is evaluated along that line in one pass.
+  constexpr std::size_t kInline = 32;
+  std::array<WaterMotion, kInline> inline_motion;
+  std::vector<WaterMotion> heap_motion;
+  std::span<WaterMotion> motion(inline_motion.data(), hull.x.size());
+  if (hull.x.size() > kInline) {
+    heap_motion.resize(hull.x.size());
+    motion = heap_motion;
+  }
+  waves.motion_along(cg + hull.x.front() * axis, hull.dx * axis, t, motion);
 
   // Sums for the least-squares fit of the rigid water motion.
   double n = 0, sx = 0, sxx = 0, su = 0, sv = 0, sw = 0, sxv = 0, sxw = 0;
   for (std::size_t i = 0; i < hull.x.size(); ++i) {
     const double xi = hull.x[i];
     const model::Vec3 p = cg + xi * axis;
-    const WaterMotion m = waves.motion(p, t);
+    const WaterMotion& m = motion[i];
     if (p.z() <= -m.elevation) continue;  // dry station
     const model::Vec3 vel = r.transpose() * m.velocity_ned;
     const model::Vec3 acc = r.transpose() * m.acceleration_ned;

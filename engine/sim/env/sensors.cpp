@@ -77,8 +77,9 @@ std::array<double, kChannelCount> true_channel_values(const TrueMotion& truth, d
   const model::Vec3 v = nu.head<3>();
   const model::Vec3 omega = nu.tail<3>();
   const model::Vec3 f = truth.nu_dot.head<3>() + omega.cross(v) - r.transpose() * model::Vec3(0.0, 0.0, gravity);
-  return {eta(0), eta(1), eta(2), eta(3), eta(4), eta(5), nu(0), nu(1), nu(2), nu(3), nu(4), nu(5),
-          f.x(), f.y(), f.z()};
+  const model::Vec3 through_water = v - truth.current_body;
+  return {eta(0), eta(1), eta(2), eta(3), eta(4), eta(5), through_water.x(), through_water.y(), through_water.z(),
+          nu(3), nu(4), nu(5), f.x(), f.y(), f.z()};
 }
 
 SensorSuite::SensorSuite(const SensorParams& params, Rng& rng) : params_(params) {

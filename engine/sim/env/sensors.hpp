@@ -51,6 +51,11 @@ struct TrueMotion {
   double t = 0.0;
   model::RigidState state;
   model::Vec6 nu_dot = model::Vec6::Zero();  // Plant::last_acceleration()
+  // The current's velocity in body axes. The velocity channels u, v, w measure the speed through
+  // the water (a DVL in water-track mode, a speed log): nu_1 - current_body. That is the speed the
+  // fins and the hull feel, the U of every controller's model (docs/model.md §5: "close the surge
+  // loop on u_r"). The accelerometer still feels the motion over ground.
+  model::Vec3 current_body = model::Vec3::Zero();
 };
 
 struct SensorReadings {
@@ -66,7 +71,7 @@ struct SensorReadings {
   control::Measurement measurement() const;
 };
 
-// What each channel would read without noise or bias.
+// What each channel would read without noise or bias (velocities through the water, see TrueMotion).
 std::array<double, kChannelCount> true_channel_values(const TrueMotion& truth, double gravity);
 
 class SensorSuite {

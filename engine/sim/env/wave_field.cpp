@@ -77,6 +77,44 @@ WaterMotion WaveField::motion(const model::Vec3& p, double t) const {
   return m;
 }
 
+void WaveField::motion_along(const model::Vec3& p0, const model::Vec3& step, double t,
+                             std::span<WaterMotion> out) const {
+  for (WaterMotion& m : out) m = WaterMotion{};
+  if (out.empty()) return;
+  const std::size_t n = out.size();
+  // Points above the mean level hold the z = 0 attenuation, which breaks the geometric sequence:
+  // such lines (a broaching hull) take the direct exp per point.
+  const double z_last = p0.z() + static_cast<double>(n - 1) * step.z();
+  const bool submerged = p0.z() >= 0.0 && z_last >= 0.0;
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const WaveComponent& c = components_[i];
+    const double cb = directions_[i].c, sb = directions_[i].s;
+    const double chi0 = c.wavenumber * (p0.x() * cb + p0.y() * sb) - c.omega * t + c.phase;
+    const double dchi = c.wavenumber * (step.x() * cb + step.y() * sb);
+    double cc = std::cos(chi0), sc = std::sin(chi0);
+    const double cd = std::cos(dchi), sd = std::sin(dchi);
+    const double amp_v = c.amplitude * c.omega;
+    double decay = submerged ? std::exp(-c.wavenumber * p0.z()) : 0.0;
+    const double ratio = submerged ? std::exp(-c.wavenumber * step.z()) : 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double d =
+          submerged ? decay
+                    : std::exp(-c.wavenumber * std::max(p0.z() + static_cast<double>(j) * step.z(), 0.0));
+      const double v = amp_v * d;
+      const double acc = v * c.omega;
+      WaterMotion& m = out[j];
+      m.velocity_ned += model::Vec3(v * cc * cb, v * cc * sb, -v * sc);
+      m.acceleration_ned += model::Vec3(acc * sc * cb, acc * sc * sb, acc * cc);
+      m.elevation += c.amplitude * cc;
+      // chi_{j+1} = chi_j + dchi: rotate (cos, sin) by dchi.
+      const double next_c = cc * cd - sc * sd;
+      sc = sc * cd + cc * sd;
+      cc = next_c;
+      decay *= ratio;
+    }
+  }
+}
+
 double WaveField::variance() const {
   double v = 0.0;
   for (const WaveComponent& c : components_) v += 0.5 * c.amplitude * c.amplitude;

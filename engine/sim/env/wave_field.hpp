@@ -9,6 +9,7 @@
 // w_e = w - k U cos(psi - beta) without being told its speed.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "model/types.hpp"
@@ -65,6 +66,11 @@ class WaveField {
   // Orbital motion at a point below the surface, and the elevation above it. Above the mean level (z < 0, under a crest) the
   // attenuation is held at its z = 0 value (constant extrapolation) instead of growing as e^{-kz}.
   WaterMotion motion(const model::Vec3& p_ned, double t) const;
+  // The same at out.size() equally spaced points p0 + j * step (the stations of a hull), several
+  // times cheaper: along a line each component's phase and attenuation are geometric sequences, so
+  // one sin/cos pair and one exp per component serve every point (a complex rotation per point
+  // instead). Agrees with motion() to rounding (~1e-15 relative over 10 points).
+  void motion_along(const model::Vec3& p0, const model::Vec3& step, double t, std::span<WaterMotion> out) const;
   // Elevation variance sum a_i^2 / 2 [m^2] (= m0 of the sampled sea).
   double variance() const;
 

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
+#include "sim/env/random.hpp"
 #include "sim/env/wave_field.hpp"
 
 namespace divesim::env {
@@ -105,6 +107,33 @@ TEST(Airy, SeaState3OrbitalAmplitudeScaleCheck) {
   EXPECT_NEAR(vertical_amplitude(0.0), 0.52, 0.005);
   EXPECT_NEAR(vertical_amplitude(3.0), 0.42, 0.005);
   EXPECT_NEAR(vertical_amplitude(10.0), 0.26, 0.005);
+}
+
+// The along-a-line evaluation the strip model uses (phase and attenuation as geometric sequences)
+// must be the point-by-point formula, also for a line that crosses the mean level (a broaching bow),
+// where the held surface attenuation breaks the geometric sequence.
+TEST(Airy, MotionAlongALineEqualsThePointByPointEvaluation) {
+  Rng rng(7);
+  const auto u = [](Rng& r) { return uniform01(r); };
+  std::vector<WaveComponent> comps;
+  for (int i = 0; i < 40; ++i)
+    comps.push_back(regular_wave(0.05 + 0.3 * u(rng), 2.0 + 10.0 * u(rng), 6.3 * u(rng), 6.3 * u(rng), kG));
+  const WaveField field(comps);
+  const model::Vec3 step(0.42, 0.11, -0.06);
+  for (const model::Vec3& p0 : {model::Vec3(3.0, -2.0, 4.0), model::Vec3(-20.0, 5.0, 0.2)}) {
+    for (double t : {0.0, 13.7}) {
+      std::vector<WaterMotion> line(10);
+      field.motion_along(p0, step, t, line);
+      for (std::size_t j = 0; j < line.size(); ++j) {
+        const WaterMotion m = field.motion(p0 + static_cast<double>(j) * step, t);
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_NEAR(line[j].velocity_ned(k), m.velocity_ned(k), 1e-12) << "point " << j;
+          EXPECT_NEAR(line[j].acceleration_ned(k), m.acceleration_ned(k), 1e-12) << "point " << j;
+        }
+        EXPECT_NEAR(line[j].elevation, m.elevation, 1e-12) << "point " << j;
+      }
+    }
+  }
 }
 
 }  // namespace
