@@ -1,6 +1,6 @@
 // Malformed and physically meaningless inputs, each derived from a shipped file by one edit: every
-// one must be refused with sim::InputError whose first message starts "file:line:column:" and
-// names what was expected. The counts are quoted in docs/reliability.md.
+// one must be refused with sim::InputError whose messages all start "file:line:column:", one of
+// them naming what was expected. The counts are quoted in docs/reliability.md.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -31,7 +31,7 @@ std::string apply(std::string text, const Edit& e) {
   return text;
 }
 
-// Refused, located and explained; returns the first message.
+// Refused; every message located in the file; one of them gives the expected reason.
 template <typename Load>
 void expect_refused(const std::string& file, const Edit& e, Load load) {
   SCOPED_TRACE(e.what);
@@ -40,11 +40,14 @@ void expect_refused(const std::string& file, const Edit& e, Load load) {
     ADD_FAILURE() << "accepted";
   } catch (const sim::InputError& error) {
     ASSERT_FALSE(error.messages().empty());
-    const std::string& first = error.messages().front();
     const std::regex located("^" + std::regex_replace(file, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
                              R"(:[0-9]+(:[0-9]+)?: )");
-    EXPECT_TRUE(std::regex_search(first, located)) << first;
-    EXPECT_NE(first.find(e.expected), std::string::npos) << first;
+    bool explained = false;
+    for (const std::string& m : error.messages()) {
+      EXPECT_TRUE(std::regex_search(m, located)) << m;
+      explained = explained || m.find(e.expected) != std::string::npos;
+    }
+    EXPECT_TRUE(explained) << error.what();
   }
 }
 

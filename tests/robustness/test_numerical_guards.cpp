@@ -74,10 +74,10 @@ TEST(NumericalGuards, TheBulletSeabedHoldsAHeavyVehicleForTheWholeRun) {
 
 TEST(NumericalGuards, AWaterJetFasterThanAnyVehicleIsStoppedAsDivergence) {
   sim::Simulation sim(scenario(50.0, 0.0, "rk4"));
-  // A 200 m/s current is not physical: it drags the hull past the speed bound within seconds.
+  // A 40 m/s current is not physical: within seconds it drags the hull past the 30 m/s bound.
   sim.set_flow_source([](double, const model::RigidState&) {
     model::Flow f;
-    f.current_ned = model::Vec3(200.0, 0.0, 0.0);
+    f.current_ned = model::Vec3(40.0, 0.0, 0.0);
     return f;
   });
   sim.reset();
