@@ -1,0 +1,64 @@
+// Golden frames of every shipped scenario (320x180, three cameras) rendered through the render module with
+// OSMesa, and the determinism contract of the renderer: the same sample gives a byte-identical frame, in
+// a fresh renderer and from telemetry read back from its CSV (docs/snapshots.md).
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "failure_report.hpp"
+#include "frame_artifacts.hpp"
+#include "golden_frames.hpp"
+#include "scenario_params.hpp"
+#include "sim/telemetry_csv.hpp"
+#include "snapshot_paths.hpp"
+#include "snapshot_run.hpp"
+
+namespace divesim::snapshot {
+namespace {
+
+class FrameSnapshot : public ::testing::TestWithParam<std::filesystem::path> {};
+
+TEST_P(FrameSnapshot, FramesMatchGolden) {
+  const sim::Scenario scenario = load_snapshot_scenario(GetParam());
+  const auto plans = frame_plan(scenario.duration);
+  for (const auto& plan : plans) {
+    const auto golden = golden_dir(scenario.name) / (plan.name + ".png");
+    ASSERT_TRUE(std::filesystem::exists(golden)) << missing_golden(scenario.name, golden);
+  }
+  const SnapshotRun run = run_snapshot(scenario);
+  for (const auto& plan : plans) {
+    const auto golden = golden_dir(scenario.name) / (plan.name + ".png");
+    const RgbImage expected = read_png(golden);
+    const RgbImage actual = render_golden_frame(scenario, run.telemetry, plan);
+    const ImageDiff diff = compare_images(expected, actual, kFrameTolerance);
+    if (!diff.passes(kFrameTolerance)) {
+      ADD_FAILURE() << scenario.name << ": frame " << plan.name
+                    << " differs from its golden: " << diff.summary(kFrameTolerance) << "\n"
+                    << keep_image_artifacts(scenario.name, plan.name, actual, expected, diff)
+                    << update_hint();
+    }
+  }
+}
+
+TEST_P(FrameSnapshot, SameSampleGivesByteIdenticalFrame) {
+  const sim::Scenario scenario = load_snapshot_scenario(GetParam());
+  const SnapshotRun run = run_snapshot(scenario);
+  // What a replay sees: the telemetry written to CSV and read back (numbers round-trip exactly).
+  std::ostringstream csv;
+  sim::write_telemetry_csv(run.telemetry, csv);
+  const sim::Telemetry replayed = sim::parse_telemetry_csv(csv.str(), scenario.name);
+  for (const auto& plan : frame_plan(scenario.duration)) {
+    const RgbImage first = render_golden_frame(scenario, run.telemetry, plan);
+    const RgbImage again = render_golden_frame(scenario, run.telemetry, plan);
+    const RgbImage from_csv = render_golden_frame(scenario, replayed, plan);
+    ASSERT_EQ(first.rgb.size(), static_cast<std::size_t>(kFrameWidth * kFrameHeight * 3));
+    EXPECT_TRUE(first.rgb == again.rgb) << scenario.name << " " << plan.name << ": a second render differs";
+    EXPECT_TRUE(first.rgb == from_csv.rgb) << scenario.name << " " << plan.name << ": the CSV replay differs";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, FrameSnapshot, ::testing::ValuesIn(scenario_params()), ScenarioParamName());
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(FrameSnapshot);
+
+}  // namespace
+}  // namespace divesim::snapshot
