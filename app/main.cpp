@@ -19,5 +19,8 @@ int main(int argc, char** argv) {
 #ifdef DIVESIM_HAVE_RENDER
   divesim::app::register_render(app);
 #endif
+#ifdef DIVESIM_HAVE_GUI
+  divesim::app::register_gui(app);
+#endif
   return divesim::app::run_cli(app, argc, argv);
 }

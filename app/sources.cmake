@@ -18,3 +18,8 @@ if(DIVESIM_RENDER)  # divesim render: OSMesa video and figures
   target_link_libraries(divesim PRIVATE divesim_render)
   target_compile_definitions(divesim PRIVATE DIVESIM_HAVE_RENDER=1)
 endif()
+if(DIVESIM_GUI)  # divesim gui: the live window
+  target_sources(divesim PRIVATE cmd_gui.cpp)
+  target_link_libraries(divesim PRIVATE divesim_gui)
+  target_compile_definitions(divesim PRIVATE DIVESIM_HAVE_GUI=1)
+endif()

@@ -38,6 +38,11 @@ class ClosedLoopSource final : public CommandSource {
   std::map<std::string, double> gains() const override;
 
   control::Controller& controller() { return *controller_; }
+  // The GUI's live reference edits: a profile is a pure function of t, so a config that only adds
+  // points at or after the current time leaves everything already run unchanged.
+  void set_reference(const ReferenceConfig& config, const model::RigidState& initial) {
+    reference_ = ReferenceProfile(config, initial);
+  }
   control::SpeedHold& speed_hold() { return speed_hold_; }
 
  private:
