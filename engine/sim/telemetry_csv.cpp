@@ -170,6 +170,11 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
     }
     const std::string key(meta.substr(1, colon - 1));
     const std::string value(meta.substr(colon + 2));
+    // Only what write_telemetry_csv can write back unchanged is accepted (found by fuzz_telemetry).
+    if (value.find('\r') != std::string::npos) {
+      diag.error(line_no, u32(colon + 4), "metadata '" + key + "': expected a value on one line, got a carriage return in it");
+      continue;
+    }
     if (key == "scenario") {
       t.scenario = value;
     } else if (key == "controller") {
@@ -177,7 +182,12 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
     } else if (key.rfind("gain ", 0) == 0) {
       const auto v = parse_number(value);
       if (!v) diag.error(line_no, u32(colon + 4), "metadata '" + key + "': expected a number, got '" + value + "'");
-      t.gains[key.substr(5)] = v.value_or(0.0);
+      const std::string name = key.substr(5);
+      if (!writable_name(name) || name.find(':') != std::string::npos) {
+        diag.error(line_no, 3, "metadata '" + key + "': expected a gain name without ',', '\"', ':' or line breaks, "
+                               "not starting with '#' or a space");
+      }
+      t.gains[name] = v.value_or(0.0);
     } else if (key == "complete") {
       if (value != "true" && value != "false") {
         diag.error(line_no, u32(colon + 4), "metadata 'complete': expected true or false, got '" + value + "'");

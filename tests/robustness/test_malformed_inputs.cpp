@@ -121,6 +121,10 @@ const std::vector<Edit> kTelemetryEdits = {
     {"text in a number", "\n0.2,", "\n0.2,abc,", "expected a number"},
     {"time going back", "\n0.2,", "\n0.05,", "expected a finite time after"},
     {"NaN time", "\n0.2,", "\nnan,", "expected a finite time"},
+    {"gain name with a comma (fuzz_telemetry)", "# complete: true", "# gain a,b: 1\n# complete: true",
+     "expected a gain name without"},
+    {"carriage return in a value (fuzz_telemetry)", "# scenario: default", "# scenario: def\rault",
+     "got a carriage return in it"},
 };
 
 TEST(MalformedInputs, EveryScenarioEditIsRefusedWithItsLocationAndReason) {
