@@ -22,8 +22,8 @@ struct ImageTolerance {
 };
 
 // 320x180 golden frames: llvmpipe is deterministic on one machine; the bounds leave room for a different
-// CPU's SIMD path (1-2 levels of rounding on shading, a few edge pixels of rasterisation).
-inline constexpr ImageTolerance kFrameTolerance{8, 60};  // 60 px = 0.1 % of 320x180
+// CPU's SIMD path (1-2 levels of rounding in shading, a few edge pixels of rasterisation).
+inline constexpr ImageTolerance kFrameTolerance{4, 60};  // 60 px = 0.1 % of 320x180
 
 struct ImageDiff {
   bool same_size = true;

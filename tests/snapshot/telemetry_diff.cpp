@@ -70,7 +70,12 @@ void compare_identity(const sim::Telemetry& e, const sim::Telemetry& a, std::vec
 TelemetryDiff compare_telemetry(const sim::Telemetry& expected, const sim::Telemetry& actual) {
   TelemetryDiff diff;
   compare_identity(expected, actual, diff.structural);
-  if (!diff.structural.empty()) return diff;
+  // A changed gain or an early stop still gets its values compared (that shows what the change did);
+  // other columns or another sample count leave nothing to line up.
+  if (telemetry_columns(expected) != telemetry_columns(actual) ||
+      expected.samples.size() != actual.samples.size()) {
+    return diff;
+  }
 
   const std::vector<std::string> columns = telemetry_columns(expected);
   std::vector<Tolerance> tolerances;
@@ -108,11 +113,17 @@ std::string TelemetryDiff::summary() const {
   for (const auto& s : structural) o << "  " << s << "\n";
   if (!mismatches.empty())
     o << "  " << mismatches.size() << " values outside their tolerance, worst per column:\n";
-  for (const auto& w : columns) {
+  // The first columns say enough; the diff CSV has every value.
+  constexpr std::size_t kColumnsShown = 12;
+  for (std::size_t i = 0; i < columns.size() && i < kColumnsShown; ++i) {
+    const ColumnWorst& w = columns[i];
     o << "    " << w.column << ": " << w.violations << " samples; worst at t = " << sim::format_number(w.t)
       << " s: expected " << sim::format_number(w.expected) << ", got " << sim::format_number(w.actual)
       << " (|diff| " << sim::format_number(std::fabs(w.actual - w.expected)) << " > bound "
       << sim::format_number(w.bound) << ")\n";
+  }
+  if (columns.size() > kColumnsShown) {
+    o << "    ... and " << columns.size() - kColumnsShown << " more columns (all in the diff file)\n";
   }
   return o.str();
 }

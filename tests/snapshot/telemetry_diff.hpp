@@ -25,7 +25,8 @@ struct ColumnWorst {
 };
 
 struct TelemetryDiff {
-  std::vector<std::string> structural;    // differences of identity or shape (nothing else is compared then)
+  std::vector<std::string> structural;    // differences of identity or shape (values are not compared when
+                                          // the columns or the sample count differ)
   std::vector<ValueMismatch> mismatches;  // every value outside its tolerance
   std::vector<ColumnWorst> columns;       // per column with violations, in column order
   bool ok() const { return structural.empty() && mismatches.empty(); }
