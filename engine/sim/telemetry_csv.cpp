@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -231,7 +232,7 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
   diag.throw_if_any();  // rows cannot be read against a wrong header
 
   const std::size_t width = header.size();
-  double previous_t = -INFINITY;
+  double previous_t = -std::numeric_limits<double>::infinity();
   for (++i; i < lines.size() && diag.count() < kGiveUp; ++i) {
     const std::uint32_t line_no = u32(i + 1);
     const std::vector<std::string_view> fields = split(lines[i], ',');
