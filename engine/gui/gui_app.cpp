@@ -117,6 +117,7 @@ class GuiApp {
       after_frame();
       window_->present();
       ++result.frames;
+      ++frames_drawn_;
       measure_fps(now);
     }
     if (script_error_) throw ScriptError(*script_error_);
@@ -160,6 +161,8 @@ class GuiApp {
     if (!script_) return true;
     if (input_.injecting()) return false;  // a click's effect comes first: later actions may depend on it
     while (const ScriptAction* a = script_->due(session_.time(), advancing())) {
+      // A click needs the panels laid out by an earlier frame (ImGui hovers what it drew last frame).
+      if (a->verb == Verb::click && frames_drawn_ < 2) return false;
       if (a->verb == Verb::screenshot) {
         pending_screenshot_ = script_->script().resolve(a->args[0]);
         script_->pop();
@@ -385,6 +388,7 @@ class GuiApp {
   double animation_time_ = 0.0;
   double fps_ = 0.0, fps_since_ = 0.0;
   std::size_t fps_frames_ = 0;
+  std::size_t frames_drawn_ = 0;
   bool quit_ = false;
 };
 

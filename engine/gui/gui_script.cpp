@@ -106,6 +106,7 @@ Script parse_script(std::string_view text, const std::string& display_name, cons
       errors.push_back(where + "time " + w[1] + " s is before the previous action's");
       continue;
     }
+    previous_t = a.t;  // ordered against every line with a readable time, even one refused below
     const VerbSpec* spec = nullptr;
     for (const auto& v : kVerbs)
       if (v.name == w[2]) spec = &v;
@@ -125,7 +126,6 @@ Script parse_script(std::string_view text, const std::string& display_name, cons
       errors.push_back(where + std::string(spec->name) + ": " + why);
       continue;
     }
-    previous_t = a.t;
     script.actions.push_back(std::move(a));
   }
   if (!errors.empty()) throw sim::InputError(errors);

@@ -1,0 +1,98 @@
+// The --script format: what parses, what is refused (with file:line), and when actions fall due.
+#include <gtest/gtest.h>
+
+#include "gui/gui_script.hpp"
+#include "gui/parameter_panel.hpp"
+#include "gui/run_pace.hpp"
+#include "sim/input_error.hpp"
+
+namespace divesim::gui {
+namespace {
+
+TEST(GuiScript, ParsesActionsWithTimesArgumentsAndComments) {
+  const Script s = parse_script(
+      "# tune and look\n"
+      "at 0 speed max\n"
+      "at 2.0 set inner.gamma 0.8   # faster adaptation\n"
+      "\n"
+      "at 5 set reference.depth 15\n"
+      "at 8 screenshot shots/out.png\n"
+      "at 10 quit\n",
+      "t.script", "/tmp/base");
+  ASSERT_EQ(s.actions.size(), 5U);
+  EXPECT_EQ(s.actions[0].verb, Verb::speed);
+  EXPECT_EQ(s.actions[1].verb, Verb::set);
+  EXPECT_EQ(s.actions[1].t, 2.0);
+  EXPECT_EQ(s.actions[1].args, (std::vector<std::string>{"inner.gamma", "0.8"}));
+  EXPECT_EQ(s.actions[1].line, 3U);
+  EXPECT_EQ(s.actions[3].verb, Verb::screenshot);
+  EXPECT_EQ(s.resolve(s.actions[3].args[0]), std::filesystem::path("/tmp/base/shots/out.png"));
+  EXPECT_EQ(s.resolve("/abs/x.png"), std::filesystem::path("/abs/x.png"));
+}
+
+TEST(GuiScript, RefusesBadLinesNamingEachOne) {
+  try {
+    parse_script(
+        "at 1 set inner.gamma\n"     // missing value
+        "at x quit\n"                // bad time
+        "at 2 fly away\n"            // unknown verb
+        "at 0.5 pause\n"             // goes back in time
+        "at 3 speed warp\n"          // bad argument
+        "at 4 set inner.gamma fast\n",
+        "bad.script", ".");
+    FAIL() << "expected InputError";
+  } catch (const sim::InputError& e) {
+    const auto& m = e.messages();
+    ASSERT_EQ(m.size(), 6U);
+    EXPECT_NE(m[0].find("bad.script:1:"), std::string::npos) << m[0];
+    EXPECT_NE(m[1].find("bad.script:2:"), std::string::npos) << m[1];
+    EXPECT_NE(m[2].find("unknown action 'fly'"), std::string::npos) << m[2];
+    EXPECT_NE(m[3].find("before the previous"), std::string::npos) << m[3];
+    EXPECT_NE(m[4].find("warp"), std::string::npos) << m[4];
+    EXPECT_NE(m[5].find("expected a number"), std::string::npos) << m[5];
+  }
+}
+
+TEST(GuiScript, ActionsFallDueAtTheirSimTimeOrAtOnceWhenTheRunStands) {
+  ScriptRunner r(parse_script("at 1 pause\nat 3 quit\n", "s", "."));
+  EXPECT_EQ(r.due(0.98, true), nullptr);
+  ASSERT_NE(r.due(1.0, true), nullptr);
+  r.pop();
+  EXPECT_EQ(r.due(2.0, true), nullptr);
+  ASSERT_NE(r.due(2.0, false), nullptr) << "a paused or finished run must not stall the script";
+  EXPECT_EQ(r.due(2.0, false)->verb, Verb::quit);
+  r.pop();
+  EXPECT_TRUE(r.finished());
+  EXPECT_EQ(r.due(10.0, true), nullptr);
+}
+
+TEST(RunPace, ParsesSpeedsAndCapsAFrameStall) {
+  EXPECT_EQ(RunPace::parse("realtime").factor, 1.0);
+  EXPECT_TRUE(RunPace::parse("max").as_fast_as_possible);
+  EXPECT_EQ(RunPace::parse("10").factor, 10.0);
+  EXPECT_THROW(RunPace::parse("0"), std::invalid_argument);
+  EXPECT_THROW(RunPace::parse("fast"), std::invalid_argument);
+  EXPECT_THROW(RunPace::parse("4x"), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(RunPace::parse("10").sim_seconds_for(0.02), 0.2);
+  EXPECT_DOUBLE_EQ(RunPace::parse("realtime").sim_seconds_for(5.0), 0.1) << "a stall is not caught up at once";
+  EXPECT_EQ(RunPace::parse("5").label(), "5x real time");
+}
+
+TEST(ParameterPanel, SliderSpansTheValidRangeOrAroundTheValue) {
+  const SliderRange bounded = slider_range(0.0, 2.0, 0.5);
+  EXPECT_EQ(bounded.lo, 0.0);
+  EXPECT_EQ(bounded.hi, 2.0);
+  EXPECT_FALSE(bounded.logarithmic);
+  const SliderRange decades = slider_range(1e-4, 10.0, 0.5);
+  EXPECT_TRUE(decades.logarithmic);
+  const double inf = std::numeric_limits<double>::infinity();
+  const SliderRange open = slider_range(0.0, inf, 3.0);
+  EXPECT_EQ(open.lo, 0.0);
+  EXPECT_EQ(open.hi, 33.0);
+  const SliderRange both = slider_range(-inf, inf, -2.0);
+  EXPECT_EQ(both.lo, -22.0);
+  EXPECT_EQ(both.hi, 18.0);
+}
+
+}  // namespace
+}  // namespace divesim::gui

@@ -1,0 +1,148 @@
+// LiveSession: the run responds to live edits, only from the edit on, and the saved scenario replays the
+// session exactly through the same loader and simulation `divesim run` uses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "gui/live_session.hpp"
+#include "sim/input_error.hpp"
+#include "sim/paths.hpp"
+#include "sim/scenario_file.hpp"
+#include "sim/simulation.hpp"
+
+namespace divesim::gui {
+namespace {
+
+sim::Scenario shipped(const char* name) {
+  return sim::load_scenario(sim::data_path(std::string("assets/scenarios/") + name + ".toml"));
+}
+
+void run_until(LiveSession& s, double t) {
+  while (s.time() < t - 1e-9 && s.running()) s.step();
+}
+
+const sim::Sample& sample_at(const sim::Telemetry& telemetry, double t) {
+  for (const auto& s : telemetry.samples)
+    if (std::abs(s.t - t) < 1e-9) return s;
+  throw std::out_of_range("no sample at t = " + std::to_string(t));
+}
+
+TEST(LiveSession, DepthReferenceEditRecordedFromTheNextTickAndTheVehicleTurnsToIt) {
+  // fuzzy_mrac_10m dives from 5 m to 15 m: nose down. Asking for 2 m at t = 20 s must turn the pitch
+  // command nose up (theta > 0 in NED), and nothing before the edit may change.
+  LiveSession edited(shipped("fuzzy_mrac_10m"));
+  LiveSession untouched(shipped("fuzzy_mrac_10m"));
+  run_until(edited, 20.0);
+  run_until(untouched, 20.0);
+  EXPECT_LT(edited.simulation().current().pitch_cmd, 0.0) << "diving towards 15 m pitches nose down";
+  edited.set_depth_reference(2.0);
+  EXPECT_DOUBLE_EQ(edited.depth_reference(), 2.0);
+  run_until(edited, 60.0);
+  run_until(untouched, 60.0);
+  const auto& a = edited.simulation().telemetry();
+  const auto& b = untouched.simulation().telemetry();
+  EXPECT_EQ(sample_at(a, 20.0).depth_ref, 15.0);
+  EXPECT_EQ(sample_at(a, 20.0).stern_cmd, sample_at(b, 20.0).stern_cmd) << "the past does not change";
+  EXPECT_EQ(sample_at(a, 20.1).depth_ref, 2.0);
+  EXPECT_EQ(sample_at(b, 20.1).depth_ref, 15.0);
+  EXPECT_GT(sample_at(a, 60.0).pitch_cmd, 0.0) << "going up to 2 m pitches nose up";
+  EXPECT_LT(sample_at(b, 60.0).pitch_cmd, 0.0);
+  EXPECT_LT(sample_at(a, 60.0).z, sample_at(b, 60.0).z) << "shallower than the run that kept diving";
+  EXPECT_FALSE(edited.tuned_live_at().has_value()) << "a reference step is a scenario point, not a live tune";
+}
+
+TEST(LiveSession, LiveGainChangeActsFromThenOnAndIsRemembered) {
+  LiveSession tuned(shipped("fuzzy_mrac_10m"));
+  LiveSession plain(shipped("fuzzy_mrac_10m"));
+  run_until(tuned, 10.0);
+  run_until(plain, 10.0);
+  tuned.set_parameter("inner.gamma", 3.0);
+  EXPECT_EQ(tuned.controller().get("inner.gamma"), 3.0);
+  EXPECT_EQ(tuned.scenario().control->params.at("inner.gamma"), 3.0);
+  ASSERT_TRUE(tuned.tuned_live_at().has_value());
+  EXPECT_DOUBLE_EQ(*tuned.tuned_live_at(), 10.0);
+  run_until(tuned, 40.0);
+  run_until(plain, 40.0);
+  const auto& a = tuned.simulation().telemetry().samples;
+  const auto& b = plain.simulation().telemetry().samples;
+  ASSERT_EQ(a.size(), b.size());
+  double before = 0.0, after = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double d = std::abs(a[i].stern_cmd - b[i].stern_cmd);
+    (a[i].t <= 10.0 ? before : after) = std::max(a[i].t <= 10.0 ? before : after, d);
+  }
+  EXPECT_EQ(before, 0.0);
+  EXPECT_GT(after, 1e-4) << "a six times faster adaptation must move the stern plane differently";
+}
+
+TEST(LiveSession, RefusedParameterLeavesEverythingAsItWas) {
+  LiveSession s(shipped("fuzzy_mrac_10m"));
+  const auto params = s.scenario().control->params;
+  EXPECT_THROW(s.set_parameter("inner.gamma", -1.0), std::invalid_argument);
+  EXPECT_THROW(s.set_parameter("inner.no_such_gain", 1.0), std::invalid_argument);
+  EXPECT_EQ(s.scenario().control->params, params);
+  EXPECT_EQ(s.controller().get("inner.gamma"), 0.5);
+  EXPECT_THROW(s.set_depth_reference(-3.0), std::invalid_argument);
+  EXPECT_THROW(s.choose_controller("no_such_controller"), std::invalid_argument);
+}
+
+// The saved file, loaded and run by the ordinary loader and simulation, gives the session's samples
+// bit for bit: edits at the start (a gain) and during the run (two depth steps) alike.
+TEST(LiveSession, SavedScenarioReplaysTheSessionExactly) {
+  LiveSession s(shipped("fuzzy_mrac_10m"));
+  s.set_parameter("inner.gamma", 0.8);
+  s.set_speed_reference(0.6);
+  run_until(s, 7.3);
+  s.set_depth_reference(9.0);
+  run_until(s, 15.0);
+  s.set_depth_reference(12.5);
+  run_until(s, 25.0);
+  ASSERT_FALSE(s.tuned_live_at().has_value());
+  const auto file = std::filesystem::temp_directory_path() / "divesim_gui_saved_replay.toml";
+  s.save_scenario(file);
+  sim::Simulation replay(sim::load_scenario(file));
+  std::filesystem::remove(file);
+  while (replay.control_tick() < s.simulation().control_tick()) replay.advance();
+  const auto& a = s.simulation().telemetry();
+  const auto& b = replay.telemetry();
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  EXPECT_EQ(a.gains, b.gains);
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    SCOPED_TRACE("t = " + std::to_string(a.samples[i].t));
+    EXPECT_EQ(a.samples[i].z, b.samples[i].z);
+    EXPECT_EQ(a.samples[i].pitch, b.samples[i].pitch);
+    EXPECT_EQ(a.samples[i].stern_cmd, b.samples[i].stern_cmd);
+    EXPECT_EQ(a.samples[i].thrust_cmd, b.samples[i].thrust_cmd);
+    EXPECT_EQ(a.samples[i].depth_ref, b.samples[i].depth_ref);
+    EXPECT_EQ(a.samples[i].signals, b.samples[i].signals);
+  }
+  EXPECT_EQ(sample_at(a, 10.0).depth_ref, 9.0);
+  EXPECT_EQ(sample_at(a, 20.0).depth_ref, 12.5);
+  EXPECT_EQ(sample_at(a, 20.0).speed_ref, 0.6);
+}
+
+TEST(LiveSession, OpenLoopScenarioGetsTheDefaultControllerHoldingItsDepth) {
+  LiveSession s(shipped("neutral_hold"));
+  ASSERT_TRUE(s.scenario().control.has_value());
+  EXPECT_EQ(s.scenario().control->controller, kDefaultController);
+  EXPECT_EQ(s.depth_reference(), s.scenario().initial.state.eta[2]);
+  for (const auto& e : s.scenario().schedule) {
+    EXPECT_FALSE(e.stern.has_value());
+    EXPECT_FALSE(e.thrust.has_value());
+  }
+}
+
+TEST(LiveSession, ChoosingAControllerRestartsWithItsDefaults) {
+  LiveSession s(shipped("fuzzy_mrac_10m"));
+  run_until(s, 2.0);
+  s.choose_controller("pid");
+  EXPECT_EQ(s.controller().name(), "pid");
+  EXPECT_TRUE(s.at_start());
+  EXPECT_TRUE(s.scenario().control->params.empty());
+  EXPECT_EQ(s.depth_reference(), 15.0) << "the reference stays";
+}
+
+}  // namespace
+}  // namespace divesim::gui
