@@ -10,6 +10,7 @@ void register_scenarios(CLI::App& app);  // divesim scenarios
 void register_render(CLI::App& app);     // divesim render SCENARIO -o DIR (DIVESIM_RENDER builds)
 void register_compare(CLI::App& app);    // divesim compare SCENARIO --controllers a,b -o DIR
 void register_controllers(CLI::App& app);  // divesim controllers [NAME]
+void register_sweep(CLI::App& app);        // divesim sweep SWEEP -o DIR [--shard K/N]; divesim sweep merge
 void register_gui(CLI::App& app);          // divesim gui [SCENARIO] (DIVESIM_GUI builds)
 
 }  // namespace divesim::app

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   divesim::app::register_scenarios(app);
   divesim::app::register_compare(app);
   divesim::app::register_controllers(app);
+  divesim::app::register_sweep(app);
 #ifdef DIVESIM_HAVE_RENDER
   divesim::app::register_render(app);
 #endif

@@ -9,10 +9,11 @@ add_executable(divesim
   cmd_compare.cpp
   cmd_controllers.cpp
   metrics_report.cpp
+  cmd_sweep.cpp
 )
 target_include_directories(divesim PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(divesim PRIVATE DIVESIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(divesim PRIVATE divesim_sim CLI11::CLI11 divesim_warnings)
+target_link_libraries(divesim PRIVATE divesim_sim divesim_sweep CLI11::CLI11 divesim_warnings)
 if(DIVESIM_RENDER)  # divesim render: OSMesa video and figures
   target_sources(divesim PRIVATE cmd_render.cpp)
   target_link_libraries(divesim PRIVATE divesim_render)

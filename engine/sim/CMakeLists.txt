@@ -41,6 +41,17 @@ add_library(divesim_sim STATIC
 target_link_libraries(divesim_sim PUBLIC divesim_sim_data divesim_physics divesim_control divesim_env
                                   PRIVATE divesim_warnings)
 
+# Monte Carlo sweeps (`divesim sweep`, docs/sweeps.md): definition, runs on std::threads, per-run
+# records, summary and envelopes, shards and their merge.
+add_library(divesim_sweep STATIC
+  sweep_definition.cpp
+  sweep_plan.cpp
+  sweep_run.cpp
+  sweep_records.cpp
+  sweep_summary.cpp
+  sweep_output.cpp)
+target_link_libraries(divesim_sweep PUBLIC divesim_sim Threads::Threads PRIVATE divesim_warnings)
+
 # Currents, waves, sensors, estimators and model uncertainty (their own target, pure maths).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/env/CMakeLists.txt)
   add_subdirectory(env)
