@@ -19,8 +19,9 @@ control::ControllerRole role_of(const std::string& name) {
   throw std::invalid_argument("unknown controller '" + name + "'");
 }
 
-control::Measurement measure(const model::RigidState& s) {
+control::Measurement measure(const model::RigidState& s, double t) {
   control::Measurement m;
+  m.t = t;
   const model::Vec6& eta = s.eta;
   const model::Vec6& nu = s.nu;
   m.x = eta[0], m.y = eta[1], m.z = eta[2];
@@ -92,7 +93,7 @@ void ClosedLoopSource::reset() {
 Command ClosedLoopSource::update(const ControlInput& in) {
   if (in.tick % ticks_per_update_ == 0) {
     const double dt = in.dt * static_cast<double>(ticks_per_update_);
-    const control::Measurement m = in.measured ? *in.measured : measure(in.state);
+    const control::Measurement m = in.measured ? *in.measured : measure(in.state, in.t);
     const control::Reference ref = reference_.at(in.t);
     const control::Output out = controller_->update(m, ref, in.feedback, dt);
     held_.actuators.stern = out.stern;

@@ -30,7 +30,7 @@ class ClosedLoopSource final : public CommandSource {
   // scenario has been checked already).
   explicit ClosedLoopSource(const Scenario& scenario);
 
-  std::string name() const override { return controller_->name().data(); }
+  std::string name() const override { return std::string(controller_->name()); }
   void reset() override;
   Command update(const ControlInput& in) override;
   std::vector<std::string> signal_names() const override;
