@@ -14,9 +14,15 @@ rm -rf "$work" && mkdir -p "$work"
 
 day=tests/robustness/soak_24h.toml
 hour="$work/soak_1h.toml"
-# The same scenario cut to its first hour (the resolved vehicle path stays valid from $work).
-sed -e 's/^duration_s = 86400$/duration_s = 3600/' -e 's/^name = "soak_24h"$/name = "soak_1h"/' \
-    -e "s|^file = \"vehicles/infante.toml\"|file = \"$PWD/assets/vehicles/infante.toml\"|" "$day" > "$hour"
+# The same scenario cut to its first hour (depth points after it dropped; vehicle path made absolute).
+python3 - "$day" "$hour" "$PWD/assets/vehicles/infante.toml" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read().replace('file = "vehicles/infante.toml"', 'file = "%s"' % sys.argv[3])
+head, *points = text.split("[[reference.depth]]\n")
+keep = [p for p in points if float(re.search(r"t_s = ([0-9.]+)", p).group(1)) < 3600]
+head = head.replace("duration_s = 86400", "duration_s = 3600").replace('name = "soak_24h"', 'name = "soak_1h"')
+open(sys.argv[2], "w").write(head + "".join("[[reference.depth]]\n" + p for p in keep))
+PY
 
 measure() {  # name scenario -> prints "name wall_s peak_rss_kib status"
   local name="$1" scenario="$2" status=0
