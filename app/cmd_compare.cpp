@@ -1,8 +1,9 @@
 // divesim compare SCENARIO --controllers a,b,c -o DIR: the same closed-loop scenario once per
 // controller; DIR/<controller>/ gets telemetry.csv, metrics.json and scenario.toml, and a table
-// of the step-response figures goes to stdout. The scenario's [control.params] belong to its own
-// controller; the others run with their defaults (and, with model_from_vehicle, the vehicle's
-// nominal model), so every controller is compared as shipped.
+// of the step-response figures goes to stdout. The scenario's tuning parameters belong to its own
+// controller (a "gamma" of one MRAC is not another's); the others run with their defaults. Its
+// nominal-model parameters (M_uw, BG_B, ...) describe what the controllers are told about the
+// vehicle, so they carry over to every controller that has them.
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "control/registry.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/metrics.hpp"
+#include "sim/closed_loop_source.hpp"
 #include "sim/scenario_file.hpp"
 #include "sim/simulation.hpp"
 #include "sim/suggest.hpp"
@@ -31,6 +33,24 @@ struct CompareOptions {
 [[noreturn]] void bad_input(const std::string& message) {
   std::cerr << "divesim compare: " << message << "\n";
   throw Exit(kExitBadInput);
+}
+
+std::string last_part(const std::string& name) { return name.substr(name.rfind('.') + 1); }
+
+// The nominal-model values of `params` (matched by the last part of the name, so "inner.BG_B"
+// feeds "BG_B"), mapped onto the parameters of controller `name` that have the same meaning.
+std::map<std::string, double> carried_model_parameters(const std::map<std::string, double>& params,
+                                                       const std::string& name, const std::filesystem::path& rule_base) {
+  const auto model_names = sim::nominal_model_parameters(model::VehicleParams{});
+  std::map<std::string, double> model_values;
+  for (const auto& [key, value] : params)
+    if (model_names.contains(last_part(key))) model_values[last_part(key)] = value;
+  std::map<std::string, double> out;
+  if (model_values.empty()) return out;
+  const auto probe = control::create_controller(name, {}, control::ControllerFiles{rule_base});
+  for (const auto& info : probe->parameters())
+    if (const auto it = model_values.find(last_part(info.name)); it != model_values.end()) out[info.name] = it->second;
+  return out;
 }
 
 // The scenario for one controller, checked the way load_scenario checks [control].
@@ -56,7 +76,7 @@ sim::Scenario scenario_for(const sim::Scenario& base, const std::string& name) {
   sim::Scenario s = base;
   if (s.control->controller != name) {
     s.control->controller = name;
-    s.control->params.clear();
+    s.control->params = carried_model_parameters(base.control->params, name, base.control->rule_base);
   }
   return s;
 }
@@ -77,8 +97,8 @@ void compare(const CompareOptions& opt) {
 
   std::cout << "scenario " << base.name << ": " << base.description << "\n";
   if (!base.control->params.empty())
-    std::cout << "(its [control.params] apply to " << base.control->controller
-              << " only; the other controllers run with their defaults)\n";
+    std::cout << "(its tuning parameters apply to " << base.control->controller
+              << " only; the others run with their defaults; nominal-model parameters carry over)\n";
   std::vector<ComparisonRow> rows;
   bool all_complete = true;
   for (const auto& s : runs) {

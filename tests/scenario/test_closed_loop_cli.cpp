@@ -4,6 +4,7 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include "unit/sim/sim_test_support.hpp"
@@ -51,6 +52,23 @@ TEST(ClosedLoopCli, CompareRunsEachControllerAndPrintsATable) {
     EXPECT_NE(testing::read_file(dir / "cmp" / name / "metrics.json").find(std::string("\"controller\": \"") + name),
               std::string::npos);
   }
+}
+
+TEST(ClosedLoopCli, CompareCarriesTheNominalModelButNotTheTuning) {
+  // backstepping_mismatch tells its controller a wrong M_uw; the fixed-model backstepping is told
+  // the same and keeps the offset the adaptive one removes.
+  testing::TempDir dir;
+  const Result r = divesim(dir, {"compare", "backstepping_mismatch", "--controllers", "backstepping,backstepping_adaptive",
+                                 "-o", (dir / "cmp").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(testing::read_file(dir / "cmp" / "backstepping" / "scenario.toml").find("M_uw = 5785.5"), std::string::npos);
+  const auto final_depth = [&](const char* name) {
+    const std::string json = testing::read_file(dir / "cmp" / name / "metrics.json");
+    const auto at = json.find("\"final_depth_m\": ");
+    return std::stod(json.substr(at + 16));
+  };
+  EXPECT_GT(std::abs(final_depth("backstepping") - 20.0), 0.05);
+  EXPECT_LT(std::abs(final_depth("backstepping_adaptive") - 20.0), 0.01);
 }
 
 TEST(ClosedLoopCli, CompareRefusesBadNamesAndOpenLoopScenariosBeforeRunning) {
