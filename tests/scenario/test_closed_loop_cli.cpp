@@ -4,9 +4,11 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
+#include "sim/telemetry_csv.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim {
@@ -33,6 +35,14 @@ TEST(ClosedLoopCli, RunWritesMetricsJson) {
   const std::string json = testing::read_file(dir / "out" / "metrics.json");
   EXPECT_NE(json.find("\"controller\": \"backstepping\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"rise_time_t90_s\": 7"), std::string::npos) << json;  // 70-80 s
+  // The controller's signals and gains read back from telemetry.csv.
+  const sim::Telemetry t = sim::read_telemetry_csv(dir / "out" / "telemetry.csv");
+  EXPECT_EQ(t.controller, "backstepping");
+  EXPECT_NE(std::find(t.signal_names.begin(), t.signal_names.end(), "V[-]"), t.signal_names.end());
+  EXPECT_NE(std::find(t.signal_names.begin(), t.signal_names.end(), "speed_hold.thrust_cmd[N]"), t.signal_names.end());
+  EXPECT_EQ(t.gains.at("k_z"), 0.05);
+  EXPECT_EQ(t.samples.size(), 6001u);
+  EXPECT_TRUE(std::isfinite(t.samples.back().depth_ref));
   // Same run, same bytes.
   const Result again = divesim(dir, {"run", "backstepping_3m", "-o", (dir / "again").string(), "-q"});
   ASSERT_EQ(again.status, 0);
