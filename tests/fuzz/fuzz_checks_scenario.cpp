@@ -28,7 +28,7 @@ void check_scenario(std::string_view text) {
   // The resolved copy is what `divesim run` writes for provenance: it must load, to the same text.
   std::string again;
   try {
-    again = sim::scenario_to_toml(sim::parse_scenario(resolved, "resolved.toml", scenario_dir()));
+    again = sim::scenario_to_toml(sim::parse_scenario(resolved, "fuzz.toml", scenario_dir()));
   } catch (const sim::InputError&) {
     throw Finding{"an accepted scenario's resolved copy is refused"};
   }
