@@ -14,7 +14,7 @@ function(divesim_gtest name)
     PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}" TIMEOUT ${A_TIMEOUT} LABELS "${_labels}")
 endfunction()
 
-foreach(dir unit/model unit/physics unit/control unit/sim unit/env unit/render scenario snapshot gui robustness)
+foreach(dir unit/model unit/physics unit/control unit/sim unit/env unit/render scenario snapshot gui robustness sweep)
   # Tests of pictures need the renderer; the window tests need GLFW too.
   if(dir STREQUAL "unit/render" AND NOT DIVESIM_RENDER)
     continue()

@@ -76,6 +76,9 @@ SweepCase make_case(const SweepDefinition& def, const Scenario& base, const std:
     throw InputError(messages, e.total() + 1);
   }
   // The resolved text again from what was loaded, so the file beside the results reloads to it.
+  // Its provenance line names the sweep, not the path it was read from, so shards of the same sweep
+  // started from other directories write the same bytes.
+  out.scenario.source = "sweep " + def.name + ", case " + out.id;
   out.scenario_toml = scenario_to_toml(out.scenario);
   return out;
 }
