@@ -50,7 +50,7 @@ void Surroundings::reset() {
   if (environment_) environment_->reset();
   if (sensors_) sensors_->reset();
   if (estimator_) estimator_->reset();
-  held_waves_ = env::WaveLoads{};
+  waves_start_ = waves_end_ = waves_now_ = env::WaveLoads{};
   measured_ = control::Measurement{};
   cg_ = model::Vec3::Zero();
   flow_t_ = 0.0;
@@ -62,8 +62,24 @@ model::Flow Surroundings::flow(std::int64_t physics_tick, double t, const model:
   flow_t_ = t;
   model::Flow f = environment_->current_flow(state.eta);
   if (environment_->has_waves()) {
-    if (physics_tick % steps_per_wave_update_ == 0) held_waves_ = environment_->wave_loads(state.eta, t);
-    f = env::Environment::with_waves(f, held_waves_);
+    // A first-order hold: both ends of the interval for the pose at its start, so the loads do not
+    // lag by half an interval as a plain hold would (0.1 s at 5 Hz: 5 degrees of a 7.5 s wave). The
+    // hull moves a few decimetres over an interval, a few hundredths of a wavelength.
+    const std::int64_t n = steps_per_wave_update_;
+    const std::int64_t k = physics_tick % n;
+    if (k == 0) {
+      waves_start_ = environment_->wave_loads(state.eta, t);
+      if (n > 1) waves_end_ = environment_->wave_loads(state.eta, t + static_cast<double>(n) * step_);
+    }
+    if (k == 0) {
+      waves_now_ = waves_start_;
+    } else {
+      const double a = static_cast<double>(k) / static_cast<double>(n);
+      waves_now_.wrench_body = waves_start_.wrench_body + a * (waves_end_.wrench_body - waves_start_.wrench_body);
+      waves_now_.velocity_ned = waves_start_.velocity_ned + a * (waves_end_.velocity_ned - waves_start_.velocity_ned);
+      waves_now_.rotation_body = waves_start_.rotation_body + a * (waves_end_.rotation_body - waves_start_.rotation_body);
+    }
+    f = env::Environment::with_waves(f, waves_now_);
   }
   // The current of the next step: the Gauss-Markov processes move on by one physics step.
   environment_->advance(step_);
@@ -112,8 +128,8 @@ void Surroundings::signal_values(std::span<double> out) const {
   }
   if (environment_ && environment_->has_waves()) {
     out[i++] = environment_->surface_elevation(cg_.x(), cg_.y(), flow_t_);
-    out[i++] = held_waves_.wrench_body(2);
-    out[i++] = held_waves_.wrench_body(4);
+    out[i++] = waves_now_.wrench_body(2);
+    out[i++] = waves_now_.wrench_body(4);
   }
 }
 

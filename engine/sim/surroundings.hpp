@@ -5,9 +5,10 @@
 //                                plant_nominal perturbed by one draw (the controllers keep the vehicle)
 //   Surroundings::flow(...)      every physics step: the current (Gauss-Markov processes advanced by
 //                                one step) plus the strip-model wave loads, evaluated every
-//                                physics_steps_per_wave_update steps and held in between
-//   Surroundings::measure(...)   every control tick: sensor readings through the estimator, or
-//                                nullptr without [sensors] (the controller then sees the true state)
+//                                physics_steps_per_wave_update steps (at both ends of the interval,
+//                                for the pose at its start) and interpolated linearly in between
+//   Surroundings::measure(...)   every control tick: sensor readings through the estimator, the true
+//                                state with the speed through the water in a current, or nullptr
 //
 // Randomness: one std::mt19937_64 seeded with the scenario seed hands a child stream each to the
 // uncertainty draw, the environment (current noise, wave phases) and the sensors, always in that order
@@ -79,7 +80,8 @@ class Surroundings {
   std::unique_ptr<env::SensorSuite> sensors_;
   std::unique_ptr<env::StateEstimator> estimator_;
 
-  env::WaveLoads held_waves_;
+  // The wave loads at the start and the end of the current update interval, and what was applied last.
+  env::WaveLoads waves_start_, waves_end_, waves_now_;
   control::Measurement measured_;
   model::Vec3 cg_ = model::Vec3::Zero();  // where the last flow() was evaluated (NED)
   double flow_t_ = 0.0;
