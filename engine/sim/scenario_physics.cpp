@@ -31,7 +31,8 @@ PhysicsConfig parse_physics(TableReader s) {
   p.seabed_depth = s.number_or("seabed_depth_m", p.seabed_depth, Range::open_closed(0, 11000), "m");
 
   const double physics_rate = 1.0 / p.step;
-  if (const auto n = whole_ratio(physics_rate, p.control_rate)) {
+  const auto n = whole_ratio(physics_rate, p.control_rate);
+  if (n) {
     p.physics_steps_per_control = *n;
   } else {
     s.error("control_rate_hz", "expected an integer divisor of the physics rate 1/step_s = " +
@@ -39,12 +40,14 @@ PhysicsConfig parse_physics(TableReader s) {
                                    " Hz (" + format_number(physics_rate / p.control_rate) +
                                    " physics steps per control tick)");
   }
-  if (const auto m = whole_ratio(p.control_rate, p.output_rate)) {
+  // Only against a valid control rate: otherwise fixing that one mistake may fix this too.
+  if (const auto m = whole_ratio(p.control_rate, p.output_rate); m) {
     p.control_ticks_per_output = *m;
-  } else {
+  } else if (n) {
+    const bool written = s.has("output_rate_hz");
     s.error("output_rate_hz", "expected an integer divisor of control_rate_hz = " + format_number(p.control_rate) +
-                                  " Hz, got " + format_number(p.output_rate) + " Hz (" +
-                                  format_number(p.control_rate / p.output_rate) + " control ticks per sample)");
+                                  " Hz, got " + (written ? "" : "the default ") + format_number(p.output_rate) +
+                                  " Hz (" + format_number(p.control_rate / p.output_rate) + " control ticks per sample)");
   }
   return p;
 }

@@ -115,6 +115,16 @@ TEST(ScenarioErrors, OutputRateMustDivideTheControlRate) {
             "(2.5 control ticks per sample)");
 }
 
+TEST(ScenarioErrors, OutputRateIsCheckedOnlyAgainstAValidControlRate) {
+  // 33 Hz divides neither 200 Hz nor is divided by 10 Hz: one mistake, one message.
+  EXPECT_NE(only_error(with("control_rate_hz = 50", "control_rate_hz = 33")).find("key 'physics.control_rate_hz'"),
+            std::string::npos);
+  // A default that does not fit says it is the default.
+  EXPECT_EQ(only_error(with("control_rate_hz = 50\noutput_rate_hz = 10\n", "control_rate_hz = 25\n")),
+            "x.toml:5:1: key 'physics.output_rate_hz': expected an integer divisor of control_rate_hz = 25 Hz, got the "
+            "default 10 Hz (2.5 control ticks per sample)");
+}
+
 TEST(ScenarioErrors, DurationMustBeWholeOutputPeriods) {
   EXPECT_EQ(only_error(with("duration_s = 60", "duration_s = 60.05")),
             "x.toml:2:1: key 'duration_s': expected a whole number of output periods (1/output_rate_hz = 0.1 s), got 60.05 s");
