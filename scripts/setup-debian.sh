@@ -9,6 +9,7 @@ PACKAGES=(
   ffmpeg xvfb xauth x11-apps imagemagick fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
+  slurm-wlm munge
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

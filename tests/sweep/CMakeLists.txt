@@ -22,3 +22,12 @@ divesim_gtest(test_shipped_sweep
   TIMEOUT 900
   LABELS sweep slow)
 target_include_directories(test_shipped_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The Slurm batch scripts for real: a throwaway single-node cluster (slurm-wlm, munge), a job array
+# of 3 shards and the merge job, compared byte for byte with a single run. Skipped (exit 77) without
+# the packages or root.
+add_test(NAME slurm_job_array
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm/test-local.sh $<TARGET_FILE:divesim>
+                 ${PROJECT_SOURCE_DIR}/tests/sweep/data/small_sweep.toml 3)
+set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE
+                     LABELS "sweep;slurm" ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}")
