@@ -1,7 +1,8 @@
 // The closed-loop command source: a registered controller (control/registry.hpp) tracking the
 // scenario's [reference], the surge-speed hold on the thrust, and the [[schedule]]'s rudder. The
-// controller sees the true state for now (a sensor model can sit in between later) and runs every
-// ControlConfig::control_ticks_per_update control ticks; its command is held in between.
+// controller sees ControlInput::measured when the scenario has sensors or a current (sim/surroundings.hpp),
+// else the true state, and runs every ControlConfig::control_ticks_per_update control ticks; its
+// command is held in between.
 #pragma once
 
 #include <memory>

@@ -33,7 +33,7 @@ const std::vector<std::string_view>& run_metric_names() {
 }
 
 const std::vector<std::string_view>& failure_kind_names() {
-  static const std::vector<std::string_view> names = {"diverged", "broached", "pitch_limit", "not_settled"};
+  static const std::vector<std::string_view> names = {"stopped", "broached", "pitch_limit", "not_settled"};
   return names;
 }
 

@@ -33,7 +33,8 @@ namespace divesim::sim {
 const std::vector<std::string_view>& run_metric_names();
 
 // Failure kinds, in the order records list them.
-//   diverged     the state became non-finite (the run stopped early)
+//   stopped      the simulation stopped before its duration: a non-finite state, or the plant's
+//                guard when the hull left the water (Telemetry::stop_reason; `divesim sweep --run I`)
 //   broached     shallower than failures.min_depth_m
 //   pitch_limit  |theta| beyond failures.max_pitch_deg
 //   not_settled  |steady error| beyond failures.settle_band_m

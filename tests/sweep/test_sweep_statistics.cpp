@@ -146,7 +146,7 @@ TEST(SweepStatistics, FailureKindsComeFromTheRunsTelemetry) {
   EXPECT_EQ(kinds(telemetry(5.0, 0.6, 8.0, true)), (std::vector<std::string>{"pitch_limit"}));
   EXPECT_EQ(kinds(telemetry(5.0, 0.1, 8.7, true)), (std::vector<std::string>{"not_settled"}));
   EXPECT_EQ(kinds(telemetry(0.3, -0.6, 7.0, false)),
-            (std::vector<std::string>{"diverged", "broached", "pitch_limit", "not_settled"}));
+            (std::vector<std::string>{"stopped", "broached", "pitch_limit", "not_settled"}));
   const RunRecord r = reduce_run(def, 0, telemetry(5.0, 0.1, 8.0, true), {});
   EXPECT_EQ(r.depth.size(), 121u);  // every 5th sample: 1 Hz
   EXPECT_DOUBLE_EQ(r.depth[120], 8.0);
