@@ -10,8 +10,9 @@ divesim_gtest(test_env
     test_sensors.cpp
     test_estimators.cpp
     test_uncertainty.cpp
-  LIBS divesim_env
+  LIBS divesim_env divesim_sim_data
   LABELS env)
+target_include_directories(test_env PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The environment in the simulation loop: scenario sections, sensors and estimator to the controller,
 # speed through the water, the perturbed plant, independent random streams, held wave loads.

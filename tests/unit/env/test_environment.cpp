@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "infante_params.hpp"
+#include "support/infante.hpp"
 #include "model/hydrodynamics.hpp"
 #include "sim/env/environment.hpp"
 
@@ -32,7 +32,7 @@ EnvironmentParams current_only(double speed, double direction) {
 
 TEST(Environment, CalmWaterIsStill) {
   Rng rng(1);
-  const Environment env(EnvironmentParams{}, testing::infante_params(), rng);
+  const Environment env(EnvironmentParams{}, divesim::testing::infante(), rng);
   const model::Flow f = env.flow(pose(3, 4, 5), 12.0);
   EXPECT_EQ(f.current_ned, model::Vec3::Zero());
   EXPECT_EQ(f.current_accel_ned, model::Vec3::Zero());
@@ -43,7 +43,7 @@ TEST(Environment, CalmWaterIsStill) {
 
 TEST(Environment, CurrentAloneGivesAUniformFlow) {
   Rng rng(1);
-  const Environment env(current_only(0.4, kPi / 2.0), testing::infante_params(), rng);
+  const Environment env(current_only(0.4, kPi / 2.0), divesim::testing::infante(), rng);
   const model::Flow f = env.flow(pose(0, 0, 10, 0.2, 1.0), 0.0);
   EXPECT_NEAR(f.current_ned.x(), 0.0, 1e-15);
   EXPECT_NEAR(f.current_ned.y(), 0.4, 1e-15);  // flowing east
@@ -55,7 +55,7 @@ TEST(Environment, WavesAddTheirOrbitalVelocityToTheCurrent) {
   EnvironmentParams p = current_only(0.2, 0.0);
   p.waves.regular.push_back({0.5, 7.0, 0.0, 0.0});
   Rng rng(1);
-  const model::VehicleParams v = testing::infante_params();
+  const model::VehicleParams v = divesim::testing::infante();
   const Environment env(p, v, rng);
   const model::Vec6 eta = pose(5, 0, 4);
   const model::Flow f = env.flow(eta, 2.0);
@@ -75,7 +75,7 @@ TEST(Environment, FlowReachesThePlantModel) {
   EnvironmentParams p = current_only(0.3, 0.5);
   p.waves.regular.push_back({0.6, 8.0, 0.2, 1.0});
   Rng rng(3);
-  const model::VehicleParams v = testing::infante_params();
+  const model::VehicleParams v = divesim::testing::infante();
   const Environment env(p, v, rng);
   const model::Hydrodynamics hydro(v);
   const model::Vec6 eta = pose(0, 0, 3.0, 0.05, 0.5);
@@ -94,7 +94,7 @@ TEST(Environment, AMovingHullSeesTheEncounterFrequency) {
   EnvironmentParams p;
   p.waves.regular.push_back({0.4, 6.0, kPi, 0.0});  // waves travelling south, hull heading north
   Rng rng(1);
-  const model::VehicleParams v = testing::infante_params();
+  const model::VehicleParams v = divesim::testing::infante();
   const Environment env(p, v, rng);
   const double speed = 2.0, omega = 2.0 * kPi / 6.0, k = omega * omega / v.gravity;
   const double omega_e = omega + k * speed;
@@ -124,7 +124,7 @@ TEST(Environment, ASeedFixesTheSea) {
   sea.spectrum.significant_height = 1.25;
   sea.spectrum.peak_period = 7.5;
   p.waves.irregular = sea;
-  const model::VehicleParams v = testing::infante_params();
+  const model::VehicleParams v = divesim::testing::infante();
   Rng r1(10), r2(10), r3(11);
   Environment a(p, v, r1), b(p, v, r2), c(p, v, r3);
   bool differs = false;

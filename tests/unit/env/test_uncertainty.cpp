@@ -6,14 +6,14 @@
 #include <cmath>
 #include <vector>
 
-#include "infante_params.hpp"
+#include "support/infante.hpp"
 #include "sim/env/uncertainty.hpp"
 #include "stats.hpp"
 
 namespace divesim::env {
 namespace {
 
-using testing::infante_params;
+using divesim::testing::infante;
 
 // Every number in VehicleParams, listed by hand (independently of uncertainty.cpp's table).
 std::vector<double> flatten(const model::VehicleParams& v) {
@@ -39,20 +39,20 @@ UncertaintySpec monte_carlo_spec() {
 }
 
 TEST(Uncertainty, ReproducibleForASeedAndNominalUntouched) {
-  const model::VehicleParams nominal = infante_params();
+  const model::VehicleParams nominal = infante();
   Rng a(31), b(31), c(32);
   const model::VehicleParams pa = perturb(nominal, monte_carlo_spec(), a);
   const model::VehicleParams pb = perturb(nominal, monte_carlo_spec(), b);
   const model::VehicleParams pc = perturb(nominal, monte_carlo_spec(), c);
   EXPECT_EQ(flatten(pa), flatten(pb));
   EXPECT_NE(flatten(pa), flatten(pc));
-  EXPECT_EQ(flatten(nominal), flatten(infante_params()));
+  EXPECT_EQ(flatten(nominal), flatten(infante()));
   EXPECT_NE(pa.hydro.M_uw, nominal.hydro.M_uw);
   EXPECT_EQ(pa.hydro.M_uq, nominal.hydro.M_uq);  // not in the spec
 }
 
 TEST(Uncertainty, DrawsRespectTheirBoundsAndSpread) {
-  const model::VehicleParams nominal = infante_params();
+  const model::VehicleParams nominal = infante();
   Rng rng(5);
   std::vector<double> m_uw, z_uw, mass, dw, zb;
   for (int i = 0; i < 20000; ++i) {
@@ -91,7 +91,7 @@ TEST(Uncertainty, DrawsRespectTheirBoundsAndSpread) {
 }
 
 TEST(Uncertainty, EveryNamedParameterChangesExactlyItsField) {
-  const model::VehicleParams nominal = infante_params();
+  const model::VehicleParams nominal = infante();
   const std::vector<double> base = flatten(nominal);
   const std::vector<std::string> names = parameter_names();
   EXPECT_EQ(names.size(), base.size() - 1);  // every number but gravity, which is not uncertain
@@ -111,15 +111,15 @@ TEST(Uncertainty, ZqdotAndMwdotStayEqual) {
   UncertaintySpec s;
   s.perturbations = {{"hydro.M_wdot", PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0}};
   Rng rng(2);
-  const model::VehicleParams p = perturb(infante_params(), s, rng);
+  const model::VehicleParams p = perturb(infante(), s, rng);
   EXPECT_EQ(p.hydro.Z_qdot, p.hydro.M_wdot);
-  EXPECT_NE(p.hydro.Z_qdot, infante_params().hydro.Z_qdot);
+  EXPECT_NE(p.hydro.Z_qdot, infante().hydro.Z_qdot);
   s.perturbations.push_back({"hydro.Z_qdot", PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0});
-  EXPECT_THROW(perturb(infante_params(), s, rng), std::invalid_argument);
+  EXPECT_THROW(perturb(infante(), s, rng), std::invalid_argument);
 }
 
 TEST(Uncertainty, RejectsSpecsThatCannotMeanAnything) {
-  const model::VehicleParams nominal = infante_params();
+  const model::VehicleParams nominal = infante();
   Rng rng(3);
   auto one = [](std::string name, PerturbationMode mode, double amount) {
     UncertaintySpec s;
