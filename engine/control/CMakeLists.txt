@@ -7,6 +7,7 @@ add_library(divesim_control STATIC
   cascade.cpp
   data_files.cpp
   fuzzy_depth.cpp
+  fuzzy_fast_inference.cpp
   lyapunov.cpp
   mrac_lyapunov.cpp
   mrac_mit.cpp

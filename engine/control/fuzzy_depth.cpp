@@ -2,6 +2,8 @@
 
 #include <fl/Headers.h>
 
+#include "control/fuzzy_fast_inference.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -18,6 +20,8 @@ struct FuzzyDepth::Engine {
   fl::OutputVariable* output = nullptr;
   fl::IntegralDefuzzifier* defuzzifier = nullptr;
   std::vector<fl::Rule*> rules;
+  std::unique_ptr<FuzzyFastInference> fast;  // null when the rule base is outside its form
+  std::string fast_refusal;
 };
 
 namespace {
@@ -77,6 +81,8 @@ FuzzyDepth::FuzzyDepth(const std::filesystem::path& fll_file, std::string name)
   }
   if (engine_->rules.empty()) throw std::invalid_argument(where + ": no rules");
   resolution_ = engine_->defuzzifier->getResolution();
+  engine_->fast = FuzzyFastInference::compile(e, *engine_->error, *engine_->rate, *engine_->output,
+                                              &engine_->fast_refusal);
 
   auto& p = params();
   p.add("error_scale", "m", "E: depth error mapped to the edge of the input range (3 m for 10 m steps)", 0.01,
@@ -111,7 +117,14 @@ FuzzyDepth::FuzzyDepth(const std::filesystem::path& fll_file, std::string name)
 
 FuzzyDepth::~FuzzyDepth() = default;
 
-void FuzzyDepth::parameters_changed() { engine_->defuzzifier->setResolution(static_cast<int>(resolution_)); }
+void FuzzyDepth::parameters_changed() {
+  engine_->defuzzifier->setResolution(static_cast<int>(resolution_));
+  if (engine_->fast) engine_->fast->tabulate();
+}
+
+bool FuzzyDepth::uses_fast_inference() const { return engine_->fast != nullptr; }
+
+const std::string& FuzzyDepth::fast_inference_refusal() const { return engine_->fast_refusal; }
 
 void FuzzyDepth::reset() {
   engine_->engine->restart();
@@ -121,25 +134,34 @@ void FuzzyDepth::reset() {
 }
 
 double FuzzyDepth::evaluate(double e_normalised, double edot_normalised) {
+  if (!engine_->fast) return evaluate_with_fuzzylite(e_normalised, edot_normalised);
+  e_n_ = std::clamp(e_normalised, -1.0, 1.0);
+  edot_n_ = std::clamp(edot_normalised, -1.0, 1.0);
+  record_output(engine_->fast->evaluate(e_n_, edot_n_, firing_, activation_));
+  return y_;
+}
+
+double FuzzyDepth::evaluate_with_fuzzylite(double e_normalised, double edot_normalised) {
   e_n_ = std::clamp(e_normalised, -1.0, 1.0);
   edot_n_ = std::clamp(edot_normalised, -1.0, 1.0);
   engine_->error->setValue(e_n_);
   engine_->rate->setValue(edot_n_);
   engine_->engine->process();
-  const double y = engine_->output->getValue();
-  // No rule fired (possible only with an edited rule base that leaves gaps): command nothing.
-  y_ = std::isfinite(y) ? y : 0.0;
-
-  std::size_t strongest = 0;
-  for (std::size_t r = 0; r < engine_->rules.size(); ++r) {
-    firing_[r] = engine_->rules[r]->getActivationDegree();
-    if (firing_[r] > firing_[strongest]) strongest = r;
-  }
-  dominant_rule_ = static_cast<double>(strongest + 1);
+  for (std::size_t r = 0; r < engine_->rules.size(); ++r) firing_[r] = engine_->rules[r]->getActivationDegree();
   const fl::Aggregated* aggregated = engine_->output->fuzzyOutput();
   for (std::size_t t = 0; t < activation_.size(); ++t)
     activation_[t] = aggregated->activationDegree(engine_->output->getTerm(t));
+  record_output(engine_->output->getValue());
   return y_;
+}
+
+void FuzzyDepth::record_output(double y) {
+  // No rule fired (possible only with an edited rule base that leaves gaps): command nothing.
+  y_ = std::isfinite(y) ? y : 0.0;
+  std::size_t strongest = 0;
+  for (std::size_t r = 0; r < firing_.size(); ++r)
+    if (firing_[r] > firing_[strongest]) strongest = r;
+  dominant_rule_ = static_cast<double>(strongest + 1);
 }
 
 Output FuzzyDepth::update(const Measurement& m, const Reference& ref, const ActuatorFeedback&, double) {

@@ -6,6 +6,9 @@
 //   inputs   e = clip((z_d - z)/E, -1, 1),  edot = clip((dz_d/dt - dz/dt)/Edot, -1, 1)
 //   output   theta_d = -Theta * y,  y = centroid of the max-aggregated, min-implied rule outputs
 //
+// Evaluation: through FuzzyFastInference (bit for bit fuzzylite's result, ~20x faster) when the rule
+// base has the usual min/max/centroid form, otherwise through fuzzylite's Engine::process().
+//
 // Centroid resolution: fuzzylite's Centroid(N) integrates with the midpoint rule on N samples of the
 // output range, not model.md's 401-point endpoint grid. The FLL sets N (the parameter
 // centroid_resolution overrides it); tests/unit/control/test_fuzzy_depth.cpp measures the residual
@@ -42,6 +45,12 @@ class FuzzyDepth final : public BasicController {
   // The static map y(e, edot) of the rule base for normalised inputs (clipped to [-1, 1]); this is
   // what update() evaluates, exposed for tests and for plotting the control surface.
   double evaluate(double e_normalised, double edot_normalised);
+  // The same map through fuzzylite's Engine::process(): the reference the fast path is tested
+  // against, and the path taken for rule bases outside FuzzyFastInference's form.
+  double evaluate_with_fuzzylite(double e_normalised, double edot_normalised);
+  bool uses_fast_inference() const;
+  // Why the rule base is evaluated by fuzzylite itself (empty when the fast path is used).
+  const std::string& fast_inference_refusal() const;
 
   std::size_t rule_count() const { return firing_.size(); }
   const std::vector<double>& firing_strengths() const { return firing_; }
@@ -50,6 +59,7 @@ class FuzzyDepth final : public BasicController {
  private:
   struct Engine;
   void parameters_changed() override;
+  void record_output(double y);
 
   std::unique_ptr<Engine> engine_;
   // Parameters.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 
 #include "control/data_files.hpp"
 #include "control/fuzzy_depth.hpp"
@@ -173,6 +174,57 @@ TEST(FuzzyDepth, ExportsEveryRuleAndOutputTermByName) {
   EXPECT_NEAR(at("act_PB"), 0.0, 1e-12);
   EXPECT_NEAR(at("y"), 1.0 / 6, 2e-4);
   EXPECT_TRUE(at("dominant_rule") == 25.0 || at("dominant_rule") == 32.0);  // ZO,ZO or PS,ZO
+}
+
+// The fast evaluator must be fuzzylite's answer exactly: output, every rule's firing strength and every
+// term's aggregated activation, on a grid that crosses every set boundary and the clipping edges, at the
+// shipped resolution and at an odd one set through the parameter.
+TEST(FuzzyDepth, FastInferenceIsBitForBitFuzzylite) {
+  FuzzyDepth f = make();
+  ASSERT_TRUE(f.uses_fast_inference()) << f.fast_inference_refusal();
+  const std::size_t n_signals = f.signals().size();
+  std::vector<double> fast(n_signals), reference(n_signals);
+  for (const double resolution : {200.0, 37.0}) {
+    f.set("centroid_resolution", resolution);
+    int compared = 0;
+    for (int i = 0; i <= 132; ++i)
+      for (int j = 0; j <= 132; ++j) {
+        const double e = -1.1 + 2.2 * i / 132.0, r = -1.1 + 2.2 * j / 132.0;
+        const double y_fast = f.evaluate(e, r);
+        f.signal_values(fast);
+        const double y_ref = f.evaluate_with_fuzzylite(e, r);
+        f.signal_values(reference);
+        ASSERT_EQ(y_fast, y_ref) << "e=" << e << " r=" << r << " resolution " << resolution;
+        for (std::size_t k = 0; k < n_signals; ++k)
+          ASSERT_EQ(fast[k], reference[k]) << f.signals()[k].name << " at e=" << e << " r=" << r;
+        ++compared;
+      }
+    EXPECT_EQ(compared, 133 * 133);
+  }
+}
+
+// A rule base outside the fast path's form (product implication) is evaluated by fuzzylite itself,
+// and really with the product: the result differs from the min-implication map.
+TEST(FuzzyDepth, OtherOperatorsFallBackToFuzzylite) {
+  std::ifstream in(find_data_file(FuzzyDepth::kDefaultRuleBase));
+  std::ostringstream file;
+  file << in.rdbuf();
+  std::string text = file.str();
+  const std::string from = "implication: Minimum";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "implication: AlgebraicProduct");
+  const auto path = std::filesystem::path(DIVESIM_BINARY_DIR) / "product_implication.fll";
+  std::ofstream(path) << text;
+
+  FuzzyDepth product(path);
+  EXPECT_FALSE(product.uses_fast_inference());
+  EXPECT_NE(product.fast_inference_refusal().find("implication"), std::string::npos)
+      << product.fast_inference_refusal();
+  FuzzyDepth minimum = make();
+  const double y_product = product.evaluate(0.23, -0.41);
+  EXPECT_EQ(y_product, product.evaluate_with_fuzzylite(0.23, -0.41));
+  EXPECT_GT(std::abs(y_product - minimum.evaluate(0.23, -0.41)), 1e-4);
 }
 
 TEST(FuzzyDepth, RejectsARuleBaseWithoutTheExpectedVariables) {
