@@ -57,8 +57,10 @@ void run_gui_command(const GuiCommandOptions& opt) {
     bad_input(e.what());
   }
   if (opt.fps) {
-    std::printf("frames %zu in %.2f s wall: %.1f frames/s at %dx%d (%s)\n", result.frames, result.wall_s,
-                result.frames_per_second, options.width, options.height, result.gl_renderer.c_str());
+    const double cpu_ms = result.frames > 1 ? 1e3 * result.cpu_s / static_cast<double>(result.frames - 1) : 0.0;
+    std::printf("frames %zu in %.2f s wall: %.1f frames/s, %.1f ms CPU per frame, at %dx%d (%s)\n", result.frames,
+                result.wall_s, result.frames_per_second, cpu_ms, options.width, options.height,
+                result.gl_renderer.c_str());
   }
 }
 

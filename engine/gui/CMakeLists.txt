@@ -8,6 +8,7 @@ add_library(divesim_gui STATIC
   window_input.cpp
   parameter_panel.cpp
   strip_charts.cpp
+  strip_chart_view.cpp
   side_panel.cpp
   gui_app.cpp)
 target_include_directories(divesim_gui PUBLIC ${PROJECT_SOURCE_DIR}/engine)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -16,7 +17,7 @@
 #include "gui/live_session.hpp"
 #include "gui/run_pace.hpp"
 #include "gui/side_panel.hpp"
-#include "gui/strip_charts.hpp"
+#include "gui/strip_chart_view.hpp"
 #include "gui/view_camera.hpp"
 #include "gui/window_input.hpp"
 #include "render/dive_video.hpp"
@@ -39,6 +40,12 @@ constexpr float kChartsHeight = 270.0F; // [px] the strip charts under the 3D vi
 constexpr double kStepBudget_s = 0.012; // wall time a frame may spend stepping when running flat out
 
 double seconds() { return glfwGetTime(); }
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // The window's back buffer as top-down RGB rows.
 std::vector<std::uint8_t> read_window(int width, int height) {
@@ -105,13 +112,16 @@ class GuiApp {
     GuiResult result;
     result.gl_renderer = gl_.renderer;
     double last = seconds();
-    double first_frame = 0.0;
+    double first_frame = 0.0, first_frame_cpu = 0.0;
     while (!quit_ && !window_->should_close()) {
       glfwPollEvents();
       const double now = seconds();
       const double wall_dt = now - last;
       last = now;
-      if (result.frames == 1) first_frame = now;  // the first frame pays for shader and texture set-up
+      if (result.frames == 1) {  // the first frame pays for shader and texture set-up
+        first_frame = now;
+        first_frame_cpu = process_cpu_seconds();
+      }
       advance(wall_dt);
       draw_frame(static_cast<float>(std::clamp(wall_dt, 1e-3, 0.1)));
       after_frame();
@@ -122,6 +132,7 @@ class GuiApp {
     }
     if (script_error_) throw ScriptError(*script_error_);
     result.wall_s = seconds() - first_frame;
+    result.cpu_s = process_cpu_seconds() - first_frame_cpu;
     result.frames_per_second = result.frames > 1 ? static_cast<double>(result.frames - 1) / result.wall_s : 0.0;
     return result;
   }
@@ -143,17 +154,26 @@ class GuiApp {
 
   // Steps the simulation by this frame's share, running script actions at their sim times in between.
   void advance(double wall_dt) {
-    const double t_start = session_.time();
-    const double target = t_start + pace_.sim_seconds_for(wall_dt);
     const double started = seconds();
+    const double tick = session_.scenario().control_period();
+    const double target = pace_.as_fast_as_possible ? 0.0 : clock_.target(session_.time(), wall_dt, pace_);
+    bool behind = false;
     while (!quit_) {
-      if (!run_due_actions()) return;  // an action needs this frame drawn first
-      if (!advancing()) return;
-      if (pace_.as_fast_as_possible ? seconds() - started > kStepBudget_s
-                                    : session_.time() >= target || seconds() - started > 2 * kStepBudget_s)
-        return;
+      if (!run_due_actions()) break;  // an action needs this frame drawn first
+      if (!advancing()) break;
+      const double spent = seconds() - started;
+      if (pace_.as_fast_as_possible) {
+        if (spent > kStepBudget_s) break;
+      } else {
+        if (!PaceClock::tick_due(session_.time(), tick, target)) break;
+        if (spent > 2 * kStepBudget_s) {
+          behind = true;
+          break;
+        }
+      }
       session_.step();
     }
+    clock_.frame_ended(session_.time(), behind || pace_.as_fast_as_possible);
   }
 
   // Runs every due action; false when one must wait for the frame (a screenshot, an injected click).
@@ -217,6 +237,7 @@ class GuiApp {
         const bool paused = pace_.paused;
         pace_ = RunPace::parse(c.args[0]);
         pace_.paused = paused;
+        clock_.restart();
         break;
       }
       case Verb::camera:
@@ -286,9 +307,12 @@ class GuiApp {
     glClearColor(0.09F, 0.10F, 0.13F, 1.0F);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glBlitFramebuffer(0, 0, view_w, view_h, 0, height - view_h, view_w, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    // The strip charts under it, redrawn only when a sample arrives.
+    chart_view_.update(telemetry, session_.run_number(), charts_, view_w, height - view_h);
+    chart_view_.blit_to(0, 0, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
-    // Panels and charts.
+    // The panel.
     ImGui::SetCurrentContext(ui_context_);
     input_.feed(ImGui::GetIO());
     ui_->begin_frame(width, height, dt);
@@ -301,7 +325,6 @@ class GuiApp {
                     label.text.c_str());
     }
     mouse_on_view(view_w, view_h);
-    draw_charts(static_cast<float>(view_w), static_cast<float>(view_h), static_cast<float>(height), fonts);
     PanelState state;
     state.session = &session_;
     state.pace = pace_;
@@ -322,19 +345,6 @@ class GuiApp {
         status_ = e.what();  // a refused value stays on screen; the run goes on
       }
     }
-  }
-
-  void draw_charts(float view_w, float view_h, float height, const render::Fonts& fonts) {
-    ImGui::SetNextWindowPos(ImVec2(0.0F, view_h));
-    ImGui::SetNextWindowSize(ImVec2(view_w, height - view_h));
-    ImGui::Begin("##charts", nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                     ImGuiWindowFlags_NoBringToFrontOnFocus);
-    const ImVec2 min = ImGui::GetWindowPos();
-    draw_strip_charts(ImGui::GetWindowDrawList(), ImVec2(min.x + 4.0F, min.y + 4.0F),
-                      ImVec2(min.x + view_w - 4.0F, min.y + height - view_h - 4.0F),
-                      session_.simulation().telemetry(), charts_, fonts);
-    ImGui::End();
   }
 
   // Orbit, pan and zoom when the mouse is over the 3D view and not over a panel.
@@ -380,7 +390,9 @@ class GuiApp {
   render::CameraPose last_pose_;
   ViewAdjustment view_;
   StripChartOptions charts_;
+  StripChartView chart_view_;
   RunPace pace_;
+  PaceClock clock_;
   std::optional<ScriptRunner> script_;
   std::optional<std::string> script_error_;
   std::optional<std::filesystem::path> pending_screenshot_;

@@ -37,6 +37,9 @@ struct GuiResult {
   std::size_t frames = 0;
   double wall_s = 0.0;           // from the first frame to the last
   double frames_per_second = 0.0;
+  // CPU time of the whole process over the same frames, llvmpipe's raster threads included: the cost
+  // of a frame on a shared machine, where the wall-clock rate depends on what else runs.
+  double cpu_s = 0.0;
   std::string gl_renderer;
 };
 

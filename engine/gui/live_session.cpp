@@ -66,6 +66,7 @@ void LiveSession::rebuild() {
   role_ = role_of(reloaded.control->controller);
   simulation_ = std::make_unique<sim::Simulation>(reloaded, std::move(source));
   tuned_live_at_.reset();
+  ++runs_;
 }
 
 sim::RunStatus LiveSession::step() {

@@ -43,6 +43,8 @@ class LiveSession {
   double time() const { return simulation_->time(); }
   bool at_start() const { return simulation_->control_tick() == 0; }
   bool running() const { return simulation_->status() == sim::RunStatus::Running; }
+  // Counts the runs built so far: changes whenever simulation() is a new run (reset, restart, edit).
+  std::size_t run_number() const { return runs_; }
 
   // A controller parameter by its registry name (cascades: "inner.gamma"). Throws std::invalid_argument
   // naming the parameter and its range.
@@ -85,6 +87,7 @@ class LiveSession {
   sim::ClosedLoopSource* source_ = nullptr;  // owned by simulation_
   control::ControllerRole role_ = control::ControllerRole::Depth;
   std::optional<double> tuned_live_at_;
+  std::size_t runs_ = 0;
 };
 
 }  // namespace divesim::gui

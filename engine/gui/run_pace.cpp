@@ -39,4 +39,16 @@ double RunPace::sim_seconds_for(double wall_dt) const {
   return factor * std::clamp(wall_dt, 0.0, 0.1);
 }
 
+double PaceClock::target(double sim_time, double wall_dt, const RunPace& pace) {
+  if (restart_ || sim_time != frame_end_) target_ = sim_time;
+  restart_ = false;
+  target_ += pace.sim_seconds_for(wall_dt);
+  return target_;
+}
+
+void PaceClock::frame_ended(double sim_time, bool behind) {
+  frame_end_ = sim_time;
+  if (behind) target_ = sim_time;
+}
+
 }  // namespace divesim::gui

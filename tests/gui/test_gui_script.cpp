@@ -78,6 +78,41 @@ TEST(RunPace, ParsesSpeedsAndCapsAFrameStall) {
   EXPECT_EQ(RunPace::parse("5").label(), "5x real time");
 }
 
+// Frames of wall_dt, each stepping 20 ms ticks as GuiApp::advance does; the sim time reached.
+double run_paced(PaceClock& clock, double sim_time, int frames, double wall_dt, const RunPace& pace) {
+  const double tick = 0.02;
+  for (int f = 0; f < frames; ++f) {
+    const double target = clock.target(sim_time, wall_dt, pace);
+    while (PaceClock::tick_due(sim_time, tick, target)) sim_time += tick;
+    clock.frame_ended(sim_time, false);
+  }
+  return sim_time;
+}
+
+TEST(PaceClock, RealTimeHoldsTheWallClockWhenFramesDoNotEndOnTicks) {
+  // 40 frames/s against 50 Hz ticks: 1.25 ticks per frame. Stepping past each frame's share from
+  // wherever the last tick ended made 2 ticks a frame, 1.6x real time.
+  PaceClock clock;
+  EXPECT_NEAR(run_paced(clock, 0.0, 400, 0.025, RunPace::parse("realtime")), 10.0, 0.01 + 1e-9);
+  PaceClock fast;
+  EXPECT_NEAR(run_paced(fast, 0.0, 300, 1.0 / 30.0, RunPace::parse("5")), 50.0, 0.01 + 1e-9);
+}
+
+TEST(PaceClock, DropsALagAndRestartsWhenTheRunMovedElsewhere) {
+  const RunPace realtime = RunPace::parse("realtime");
+  PaceClock clock;
+  EXPECT_DOUBLE_EQ(clock.target(0.0, 0.05, realtime), 0.05);
+  clock.frame_ended(0.02, true);  // out of budget after one tick: the rest is not owed
+  EXPECT_DOUBLE_EQ(clock.target(0.02, 0.05, realtime), 0.07);
+  clock.frame_ended(0.06, false);
+  EXPECT_DOUBLE_EQ(clock.target(0.06, 0.05, realtime), 0.12) << "the 10 ms owed carries over";
+  clock.frame_ended(0.12, false);
+  EXPECT_DOUBLE_EQ(clock.target(0.0, 0.05, realtime), 0.05) << "a reset: the run is at 0 now";
+  clock.frame_ended(0.04, false);
+  clock.restart();
+  EXPECT_DOUBLE_EQ(clock.target(0.04, 0.05, realtime), 0.09) << "a new pace starts from the run's time";
+}
+
 TEST(ParameterPanel, SliderSpansTheValidRangeOrAroundTheValue) {
   const SliderRange bounded = slider_range(0.0, 2.0, 0.5);
   EXPECT_EQ(bounded.lo, 0.0);

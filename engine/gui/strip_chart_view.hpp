@@ -1,0 +1,46 @@
+// The strip charts as a picture that is redrawn only when what they show changes: a new telemetry
+// sample, another run, another choice of signals or size. Between samples (10 Hz output against 30+
+// frames/s) every frame reuses the last picture with one framebuffer copy, instead of tessellating and
+// rasterising four charts of anti-aliased lines again on llvmpipe.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "gui/strip_charts.hpp"
+#include "render/framebuffer.hpp"
+#include "render/imgui_layer.hpp"
+#include "sim/telemetry.hpp"
+
+namespace divesim::gui {
+
+class StripChartView {
+ public:
+  // Needs a current GL context; keeps the ImGui context that is current (its own is separate).
+  StripChartView();
+
+  // Redraws the picture (width x height px) when its content differs from the last one; run: a number
+  // that changes whenever the telemetry belongs to a new run. True when it was redrawn.
+  bool update(const sim::Telemetry& telemetry, std::size_t run, const StripChartOptions& options, int width,
+              int height);
+  // Copies the picture into the bound draw framebuffer with its bottom-left corner at (x, y).
+  void blit_to(unsigned target, int x, int y) const;
+  // The last picture drawn (nullptr before the first update).
+  const render::Framebuffer* picture() const { return picture_.get(); }
+
+ private:
+  struct Content {
+    std::size_t run = 0, samples = 0;
+    double window_s = 0.0;
+    std::vector<std::size_t> signals;
+    int width = 0, height = 0;
+    bool operator==(const Content&) const = default;
+  };
+
+  std::unique_ptr<render::ImGuiLayer> layer_;
+  std::unique_ptr<render::Framebuffer> picture_;
+  Content drawn_;
+};
+
+}  // namespace divesim::gui
