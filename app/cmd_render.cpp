@@ -13,12 +13,14 @@
 
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "render/dive_video.hpp"
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/plots.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/input_error.hpp"
+#include "sim/number_format.hpp"
 #include "sim/scenario_file.hpp"
 #include "sim/simulation.hpp"
 #include "sim/telemetry_csv.hpp"
@@ -70,11 +72,22 @@ double visible_seabed(const sim::Scenario* scenario) {
   return scenario->physics.seabed_depth;
 }
 
+// Drops the samples after t and marks the telemetry incomplete with the reason.
+void cut_at(sim::Telemetry& telemetry, double t, const std::string& reason) {
+  auto& samples = telemetry.samples;
+  samples.erase(std::upper_bound(samples.begin(), samples.end(), t,
+                                 [](double time, const sim::Sample& s) { return time < s.t; }),
+                samples.end());
+  telemetry.complete = false;
+  telemetry.stop_reason = reason;
+}
+
 void print_line(bool quiet, const std::string& text) {
   if (!quiet) std::cout << text << "\n";
 }
 
 void render(const RenderOptions& opt) {
+  install_interrupt_handlers();
   // All input is checked before anything is written.
   const Size size = parse_size(opt.size);
   if (!(opt.fps > 0.0 && opt.fps <= 240.0)) bad_input("--fps: expected (0, 240], got " + std::to_string(opt.fps));
@@ -109,19 +122,36 @@ void render(const RenderOptions& opt) {
     sim::Simulation simulation(*scenario);
     const bool tty = !opt.quiet && ::isatty(STDERR_FILENO);
     int last_percent = -1;
-    const auto status = simulation.run([&](const sim::Progress& p) {
-      const int percent = static_cast<int>(100 * p.control_tick / std::max<std::int64_t>(1, p.control_ticks));
-      if (!tty || percent == last_percent) return;
+    // Tick by tick rather than Simulation::run, so a signal stops the run between two control ticks.
+    sim::RunStatus status = simulation.status();
+    int stop_signal = 0;
+    while (status == sim::RunStatus::Running && (stop_signal = interrupt_signal()) == 0) {
+      status = simulation.advance();
+      const int percent = static_cast<int>(100 * simulation.control_tick() /
+                                           std::max<std::int64_t>(1, simulation.control_ticks()));
+      if (!tty || percent == last_percent) continue;
       last_percent = percent;
       std::fprintf(stderr, "\rsimulating %s: %3d %%", scenario->name.c_str(), percent);
       if (percent == 100) std::fputc('\n', stderr);
-    });
+    }
     stopped_early = status == sim::RunStatus::Failed;
     telemetry = simulation.take_telemetry();
+    if (stop_signal != 0) {
+      // Interrupted before any frame: keep what was simulated, as `divesim run` does, and render nothing.
+      if (tty) std::fputc('\n', stderr);
+      telemetry.complete = false;
+      telemetry.stop_reason = "interrupted by " + interrupt_name(stop_signal) + " at t = " +
+                              sim::format_number(simulation.time()) + " s (while simulating; no video)";
+    }
     sim::write_telemetry_csv(telemetry, dir / "telemetry.csv");
     sim::write_atomically(dir / "scenario.toml", sim::scenario_to_toml(*scenario));
     print_line(opt.quiet, "simulated  " + scenario->name + ": " + std::to_string(telemetry.samples.size()) +
                               " samples -> " + (dir / "telemetry.csv").string());
+    if (stop_signal != 0) {
+      std::cerr << "divesim render: " << telemetry.stop_reason
+                << "\n(telemetry.csv holds the samples up to then and is marked complete: false)\n";
+      throw Exit(kExitInterrupted);
+    }
   }
   if (telemetry.samples.size() < 2) {
     std::cerr << "divesim render: the telemetry has fewer than two samples; nothing to render\n";
@@ -158,6 +188,7 @@ void render(const RenderOptions& opt) {
   job.camera = *camera;
   job.encoding.preset = opt.preset;
   job.progress = !opt.quiet;
+  job.stop_requested = [] { return interrupt_signal() != 0; };
   render::DiveVideoResult result;
   try {
     result = render::render_dive_video(telemetry, job);
@@ -172,6 +203,20 @@ void render(const RenderOptions& opt) {
   print_line(opt.quiet, line);
   if (result.video_written) print_line(opt.quiet, "           " + job.video.string());
   if (result.frames_written) print_line(opt.quiet, "           " + result.frames_dir.string() + "/frame_*.png");
+  if (result.stopped) {
+    const int sig = interrupt_signal();
+    std::cerr << "divesim render: interrupted by " << interrupt_name(sig) << ": the video ends at t = "
+              << sim::format_number(result.last_frame_t) << " s after " << result.frames << " frames\n";
+    if (!replay) {
+      // The telemetry written beside it ends where the video does, marked as cut short. A replayed
+      // file is input and is left alone.
+      cut_at(telemetry, result.last_frame_t, "interrupted by " + interrupt_name(sig) + " at t = " +
+                                                 sim::format_number(result.last_frame_t) + " s (while rendering)");
+      sim::write_telemetry_csv(telemetry, dir / "telemetry.csv");
+      std::cerr << "(telemetry.csv ends there too and is marked complete: false)\n";
+    }
+    throw Exit(kExitInterrupted);
+  }
   if (stopped_early || !telemetry.complete) {
     std::cerr << "divesim render: the simulation stopped early: " << telemetry.stop_reason << "\n";
     throw Exit(kExitIncomplete);

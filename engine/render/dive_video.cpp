@@ -63,14 +63,23 @@ DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVid
   std::vector<std::uint8_t> rgb;
   Progress progress("rendering", result.frames);
   const auto dt = static_cast<float>(1.0 / job.fps);
-  for (std::size_t k = 0; k < result.frames; ++k) {
-    const double video_time = static_cast<double>(k) / job.fps;
+  std::size_t rendered = 0;
+  for (; rendered < result.frames; ++rendered) {
+    // Never before the first frame: an encoder given no frames writes no valid file.
+    if (rendered > 0 && job.stop_requested && job.stop_requested()) {
+      result.stopped = true;
+      break;
+    }
+    const double video_time = static_cast<double>(rendered) / job.fps;
     const double t = std::min(result.t0 + video_time * result.speed, result.t1);
     renderer.render(timeline, t, camera, video_time, dt);
     renderer.read_rgb(rgb);
     for (auto& sink : sinks) sink->write(rgb);
-    if (job.progress) progress.update(k + 1);
+    result.last_frame_t = t;
+    if (job.progress) progress.update(rendered + 1);
   }
+  result.frames = rendered;
+  result.video_seconds = static_cast<double>(rendered) / job.fps;
   for (auto& sink : sinks) sink->finish();
   if (job.progress) progress.finish();
   result.wall_s = progress.elapsed_s();

@@ -24,10 +24,15 @@ struct DiveVideoJob {
   CameraMode camera = CameraMode::chase;
   VideoEncoding encoding;
   bool progress = true;              // progress bar on stderr
+  // Asked before every frame after the first: true ends the video there, cleanly (the encoder is
+  // closed, so the MP4 is valid and shorter). For SIGINT/SIGTERM; empty: never.
+  std::function<bool()> stop_requested;
 };
 
 struct DiveVideoResult {
-  std::size_t frames = 0;
+  std::size_t frames = 0;            // rendered (fewer than planned when stopped)
+  bool stopped = false;              // stop_requested ended the video early
+  double last_frame_t = 0.0;         // sim time of the last rendered frame [s]
   double speed = 1.0;
   double t0 = 0.0, t1 = 0.0;
   double video_seconds = 0.0;

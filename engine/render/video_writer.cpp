@@ -60,7 +60,16 @@ VideoWriter::VideoWriter(std::filesystem::path target, int width, int height, do
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, in_pipe[0], STDIN_FILENO);
   posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
-  const int rc = posix_spawnp(&pid_, encoding.ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  // ffmpeg in a process group of its own: Ctrl-C in a terminal signals the whole foreground group, and
+  // ffmpeg would end its file on its own at SIGINT while frames are still coming. This way only divesim
+  // sees the signal and closes the pipe, and ffmpeg finishes the video from what it was given; if divesim
+  // dies, ffmpeg sees the end of its input and exits too.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
+  const int rc = posix_spawnp(&pid_, encoding.ffmpeg.c_str(), &actions, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   close(in_pipe[0]);
   close(err_pipe[1]);
