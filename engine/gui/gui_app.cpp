@@ -213,13 +213,13 @@ class GuiApp {
         else if (name == "reference.speed") session_.set_speed_reference(number(1));
         else if (name == "reference.pitch_deg") session_.set_pitch_reference(number(1) * kDeg);
         else session_.set_parameter(name, number(1));
-        status_ = name + " = " + c.args[1] + " at t = " + number_text(session_.time()) + " s";
+        report(name + " = " + c.args[1] + " at t = " + number_text(session_.time()) + " s");
         break;
       }
       case Verb::controller:
         session_.choose_controller(c.args[0]);
         charts_.signals.clear();
-        status_ = "controller " + c.args[0] + " (run restarted)";
+        report("controller " + c.args[0] + " (run restarted)");
         break;
       case Verb::pause: pace_.paused = true; break;
       case Verb::resume: pace_.paused = false; break;
@@ -231,7 +231,7 @@ class GuiApp {
       case Verb::reset:
         session_.reset();
         camera_.tripod = render::tripod_for(session_.simulation().current());
-        status_ = "reset: the run restarts from the scenario as edited";
+        report("reset: the run restarts from the scenario as edited");
         break;
       case Verb::speed: {
         const bool paused = pace_.paused;
@@ -252,12 +252,12 @@ class GuiApp {
       case Verb::screenshot: pending_screenshot_ = file(0); break;
       case Verb::save:
         session_.save_scenario(file(0));
-        status_ = "saved " + file(0).string();
+        report("saved " + file(0).string());
         break;
       case Verb::record:
         session_.save_telemetry(file(0));
-        status_ = "recorded " + std::to_string(session_.simulation().telemetry().samples.size()) + " samples to " +
-                  file(0).string();
+        report("recorded " + std::to_string(session_.simulation().telemetry().samples.size()) + " samples to " +
+                  file(0).string());
         break;
       case Verb::video: render_video(file(0)); break;
       case Verb::quit: quit_ = true; break;
@@ -272,8 +272,14 @@ class GuiApp {
     job.frame.scene = scene_options(session_.scenario());
     job.camera = camera_.mode;
     const render::DiveVideoResult r = render::render_dive_video(telemetry, job);
-    status_ = "video: " + std::to_string(r.frames) + " frames to " + file.string() +
-              (r.video_written ? "" : " (ffmpeg missing: PNG frames in " + r.frames_dir.string() + ")");
+    report("video: " + std::to_string(r.frames) + " frames to " + file.string() +
+              (r.video_written ? "" : " (ffmpeg missing: PNG frames in " + r.frames_dir.string() + ")"));
+  }
+
+  // What the last action did (or why it was refused), shown at the top of the panel.
+  void report(std::string text, bool error = false) {
+    status_ = std::move(text);
+    status_is_error_ = error;
   }
 
   // --- drawing -----------------------------------------------------------------------------------------
@@ -331,6 +337,7 @@ class GuiApp {
     state.camera = camera_.mode;
     state.frames_per_second = fps_;
     state.status = status_;
+    state.status_is_error = status_is_error_;
     state.charts = &charts_;
     state.scenario_file = &scenario_file_;
     state.telemetry_file = &telemetry_file_;
@@ -342,7 +349,7 @@ class GuiApp {
       try {
         execute(r, nullptr);
       } catch (const std::exception& e) {
-        status_ = e.what();  // a refused value stays on screen; the run goes on
+        report(e.what(), true);  // a refused value stays on screen; the run goes on
       }
     }
   }
@@ -364,7 +371,7 @@ class GuiApp {
     if (!pending_screenshot_) return;
     const int width = window_->width(), height = window_->height();
     render::write_png(*pending_screenshot_, width, height, read_window(width, height));
-    status_ = "screenshot " + pending_screenshot_->string();
+    report("screenshot " + pending_screenshot_->string());
     pending_screenshot_.reset();
   }
 
@@ -397,6 +404,7 @@ class GuiApp {
   std::optional<std::string> script_error_;
   std::optional<std::filesystem::path> pending_screenshot_;
   std::string status_, scenario_file_, telemetry_file_, video_file_;
+  bool status_is_error_ = false;
   double animation_time_ = 0.0;
   double fps_ = 0.0, fps_since_ = 0.0;
   std::size_t fps_frames_ = 0;

@@ -61,6 +61,18 @@ void run_section(const PanelState& s, std::vector<UiCommand>& out) {
   if (ImGui::Combo("##speed", &current, kLabels, 6)) out.push_back({Verb::speed, {kArgs[current]}});
 }
 
+// Under the run controls, so the outcome of Save, Record or a refused value is seen wherever the
+// panel is scrolled and however long the controller's parameter list is.
+void status_line(const PanelState& s) {
+  if (s.status.empty()) return;
+  const ImVec4 info(0.55F, 0.85F, 1.0F, 1.0F), error(1.0F, 0.45F, 0.35F, 1.0F);
+  ImGui::PushStyleColor(ImGuiCol_Text, s.status_is_error ? error : info);
+  ImGui::PushTextWrapPos(0.0F);
+  ImGui::TextUnformatted(s.status.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::PopStyleColor();
+}
+
 void reference_section(const PanelState& s, std::vector<UiCommand>& out) {
   const LiveSession& session = *s.session;
   const float width = ImGui::GetContentRegionAvail().x * 0.55F;
@@ -179,18 +191,13 @@ std::vector<UiCommand> draw_side_panel(const PanelState& s, float x, float width
   ImGui::TextUnformatted(s.session->scenario().name.c_str());
   ImGui::PopFont();
   run_section(s, out);
+  status_line(s);
   if (ImGui::CollapsingHeader("Reference", ImGuiTreeNodeFlags_DefaultOpen)) reference_section(s, out);
   if (ImGui::CollapsingHeader("Controller", ImGuiTreeNodeFlags_DefaultOpen)) controller_section(s, out);
   if (ImGui::CollapsingHeader("Signals to chart")) signals_section(s);
   if (ImGui::CollapsingHeader("Disturbances")) disturbance_section(s, out);
   if (ImGui::CollapsingHeader("Camera")) camera_section(s, out);
   if (ImGui::CollapsingHeader("Save and record", ImGuiTreeNodeFlags_DefaultOpen)) files_section(s, out);
-  if (!s.status.empty()) {
-    ImGui::Separator();
-    ImGui::PushTextWrapPos(0.0F);
-    ImGui::TextUnformatted(s.status.c_str());
-    ImGui::PopTextWrapPos();
-  }
   ImGui::End();
   return out;
 }

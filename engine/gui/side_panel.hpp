@@ -22,6 +22,7 @@ struct PanelState {
   render::CameraMode camera = render::CameraMode::chase;
   double frames_per_second = 0.0;
   std::string status;  // the last action's outcome or error
+  bool status_is_error = false;
   // Edited in place
   StripChartOptions* charts = nullptr;
   std::string* scenario_file = nullptr;

@@ -150,6 +150,21 @@ TEST_F(GuiWindow, InjectedClickOnPauseStopsTheRun) {
   EXPECT_NEAR(session.samples.back().t, 3.0, 0.051) << "paused at the click";
 }
 
+TEST_F(GuiWindow, TheOutcomeOfAnActionShowsUnderTheRunControls) {
+  // fuzzy_mrac's parameter list runs past the bottom of a 720 px panel: a message at the end of the
+  // panel is never seen. It belongs under the run controls, in the panel's light-blue message colour.
+  ASSERT_EQ(gui("at 2 screenshot before.png\n"
+                "at 2 record session.csv\n"
+                "at 2 screenshot after.png\n"
+                "at 2 quit\n"),
+            0)
+      << read_text(dir_ / "stderr.txt");
+  const Region under_run_controls{900, 92, 1280, 125};
+  const auto message = [](const std::uint8_t* p) { return p[0] > 100 && p[0] < 190 && p[1] > 190 && p[2] > 230; };
+  EXPECT_EQ(count(load_png(dir_ / "before.png"), under_run_controls, message), 0U) << "nothing done yet";
+  EXPECT_GT(count(load_png(dir_ / "after.png"), under_run_controls, message), 60U) << "'recorded 21 samples to ...'";
+}
+
 TEST_F(GuiWindow, ScriptErrorsAreReportedWithTheirLine) {
   EXPECT_EQ(gui("at 0 speed max\nat 1 set inner.no_such_gain 2\nat 2 quit\n"), 2);
   const std::string err = read_text(dir_ / "stderr.txt");
