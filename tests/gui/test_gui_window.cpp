@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "ffprobe.hpp"
 #include "image_analysis.hpp"
 #include "sim/telemetry_csv.hpp"
 
@@ -163,6 +164,16 @@ TEST_F(GuiWindow, TheOutcomeOfAnActionShowsUnderTheRunControls) {
   const auto message = [](const std::uint8_t* p) { return p[0] > 100 && p[0] < 190 && p[1] > 190 && p[2] > 230; };
   EXPECT_EQ(count(load_png(dir_ / "before.png"), under_run_controls, message), 0U) << "nothing done yet";
   EXPECT_GT(count(load_png(dir_ / "after.png"), under_run_controls, message), 60U) << "'recorded 21 samples to ...'";
+}
+
+TEST_F(GuiWindow, VideoRendersTheSessionSoFar) {
+  // 3 s of the session at the video's 30 frames/s, both ends included: 91 frames of 1280x720 H.264.
+  ASSERT_EQ(gui("at 3 video session.mp4\nat 3 quit\n"), 0) << read_text(dir_ / "stderr.txt");
+  const render::testing::VideoFacts video = render::testing::probe(dir_ / "session.mp4");
+  EXPECT_EQ(video.codec, "h264");
+  EXPECT_EQ(video.width, 1280);
+  EXPECT_EQ(video.height, 720);
+  EXPECT_EQ(video.frames, 91);
 }
 
 TEST_F(GuiWindow, ScriptErrorsAreReportedWithTheirLine) {

@@ -146,3 +146,42 @@ TEST(LiveSession, ChoosingAControllerRestartsWithItsDefaults) {
 
 }  // namespace
 }  // namespace divesim::gui
+
+namespace divesim::gui {
+namespace {
+
+// The value of one telemetry field at t after running a fresh start of the session there.
+double stern_cmd_at(LiveSession& s, double t) {
+  run_until(s, t);
+  return sample_at(s.simulation().telemetry(), t).stern_cmd;
+}
+
+TEST(LiveSession, DisturbanceSwitchesRestartWithoutThemAndBackExactly) {
+  // Head seas and noisy sensors each move the stern-plane command; switched off, the run is the
+  // still-water / perfect-sensor run from t = 0; switched back on, the very run it was (same seed).
+  struct Case {
+    const char* scenario;
+    bool environment;  // else sensors
+  };
+  for (const Case c : {Case{"waves_depth_hold", true}, Case{"noisy_sensors_kalman", false}}) {
+    SCOPED_TRACE(c.scenario);
+    LiveSession s(shipped(c.scenario));
+    ASSERT_TRUE(c.environment ? s.has_environment() : s.has_sensors());
+    const double with = stern_cmd_at(s, 20.0);
+    if (c.environment) s.set_environment(false);
+    else s.set_sensors(false);
+    EXPECT_EQ(s.time(), 0.0) << "switching restarts the run";
+    EXPECT_FALSE(c.environment ? s.environment_on() : s.sensors_on());
+    EXPECT_TRUE(c.environment ? s.has_environment() : s.has_sensors()) << "the switch stays offered";
+    const std::string toml = s.scenario_toml();
+    EXPECT_EQ(toml.find(c.environment ? "[environment.waves" : "[sensors."), std::string::npos) << toml;
+    const double without = stern_cmd_at(s, 20.0);
+    EXPECT_NE(without, with);
+    if (c.environment) s.set_environment(true);
+    else s.set_sensors(true);
+    EXPECT_EQ(stern_cmd_at(s, 20.0), with);
+  }
+}
+
+}  // namespace
+}  // namespace divesim::gui
