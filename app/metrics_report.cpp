@@ -35,7 +35,8 @@ std::string metrics_line(const sim::RunMetrics& m) {
   o << (depth ? "depth      " : "pitch      ") << "t90 " << fixed(s->rise_time, 1) << " s, settled 5 % "
     << fixed(s->settling_time_5, 1) << " s, 2 % " << fixed(s->settling_time_2, 1) << " s, overshoot "
     << fixed(s->overshoot, 1) << " %, steady error " << fixed(s->steady_state_error * scale, 3, true) << " " << unit
-    << ", IAE " << fixed(s->iae * scale, 1) << " " << unit << " s\n";
+    << ", IAE " << fixed(s->iae * scale, 1) << " " << unit << " s, RMS error " << fixed(s->rms_error * scale, 3)
+    << " " << unit << ", max " << fixed(s->max_error * scale, 2) << " " << unit << "\n";
   o << "stern      travel " << fixed(sim::rad_to_deg(m.stern_travel), 0) << " deg, at its limit "
     << fixed(m.stern_time_saturated, 1) << " s (" << fixed(100 * m.stern_saturated_fraction, 1) << " %); max |pitch| "
     << fixed(sim::rad_to_deg(m.pitch_excursion), 2) << " deg\n";
@@ -48,7 +49,8 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows) {
     std::vector<std::string> cells;
   };
   std::vector<Column> cols{{"controller", {}}, {"t90 s", {}},        {"5% s", {}},      {"2% s", {}},
-                           {"overshoot %", {}}, {"steady err", {}}, {"IAE", {}},       {"max|pitch| deg", {}},
+                           {"overshoot %", {}}, {"steady err", {}}, {"IAE", {}},       {"RMS err", {}},
+                           {"max|pitch| deg", {}},
                            {"stern travel deg", {}}, {"at limit s", {}}, {"wall s", {}}};
   for (const auto& r : rows) {
     const auto& m = r.metrics;
@@ -64,10 +66,11 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows) {
     cols[4].cells.push_back(value(s ? s->overshoot : 0, 1));
     cols[5].cells.push_back(s ? fixed(s->steady_state_error * scale, 3, true) + unit : "-");
     cols[6].cells.push_back(s ? fixed(s->iae * scale, 1) : "-");
-    cols[7].cells.push_back(fixed(sim::rad_to_deg(m.pitch_excursion), 2));
-    cols[8].cells.push_back(fixed(sim::rad_to_deg(m.stern_travel), 0));
-    cols[9].cells.push_back(fixed(m.stern_time_saturated, 1));
-    cols[10].cells.push_back(fixed(r.wall_s, 2));
+    cols[7].cells.push_back(s ? fixed(s->rms_error * scale, 3) + unit : "-");
+    cols[8].cells.push_back(fixed(sim::rad_to_deg(m.pitch_excursion), 2));
+    cols[9].cells.push_back(fixed(sim::rad_to_deg(m.stern_travel), 0));
+    cols[10].cells.push_back(fixed(m.stern_time_saturated, 1));
+    cols[11].cells.push_back(fixed(r.wall_s, 2));
   }
   std::vector<std::size_t> width;
   for (const auto& c : cols) {

@@ -54,17 +54,30 @@ StepResponse step_response(std::span<const double> t, std::span<const double> y,
                            double final_window) {
   check_series(t, y, r);
   StepResponse s;
-  // The step: the last change of the reference, or the start when it never changes.
+  // The manoeuvre: the last change of the reference, walked back over the samples of a ramp (each
+  // of which changes it), or the start when it never changes.
   std::size_t start = 0;
   for (std::size_t k = t.size() - 1; k > 0; --k)
     if (r[k] != r[k - 1]) {
       start = k;
       break;
     }
+  while (start > 1 && r[start - 1] != r[start - 2]) --start;
   s.step_time = t[start];
   s.initial = y[start];
   s.target = r.back();
   s.iae = integral_absolute_error(t, y, r);
+  double square_integral = 0.0;
+  s.max_error = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double e = r[k] - y[k];
+    s.max_error = std::max(s.max_error, std::abs(e));
+    if (k > 0) {
+      const double previous = r[k - 1] - y[k - 1];
+      square_integral += 0.5 * (e * e + previous * previous) * (t[k] - t[k - 1]);
+    }
+  }
+  s.rms_error = std::sqrt(square_integral / (t.back() - t.front()));
   const double step = s.target - s.initial;
 
   double window_sum = 0.0, window_time = 0.0;
@@ -168,7 +181,9 @@ void write_step(std::ostringstream& o, const char* name, const StepResponse& s, 
     << "    \"settling_time_2pct_s\": " << json_number(s.settling_time_2) << ",\n"
     << "    \"overshoot_pct\": " << json_number(s.overshoot) << ",\n"
     << "    \"steady_state_error_" << u << "\": " << json_number(s.steady_state_error) << ",\n"
-    << "    \"iae_" << u << "_s\": " << json_number(s.iae) << "\n"
+    << "    \"iae_" << u << "_s\": " << json_number(s.iae) << ",\n"
+    << "    \"rms_error_" << u << "\": " << json_number(s.rms_error) << ",\n"
+    << "    \"max_error_" << u << "\": " << json_number(s.max_error) << "\n"
     << "  },\n";
 }
 

@@ -15,8 +15,11 @@ namespace divesim::sim {
 
 inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
-// The response y to the last change of the reference r (or, when r never changes, to the
-// difference between r and the initial y). NaN for a figure the run never reached.
+// The response y to the last manoeuvre of the reference r: its last step, or its last ramp from
+// where the ramp began (a ramp changes r at every sample; measuring from its end would compare the
+// vehicle with itself), or, when r never changes, the difference between r and the initial y.
+// NaN for a figure the run never reached. The error figures (IAE, RMS, max) cover the whole run,
+// so they also judge how a profile of several steps and ramps was tracked.
 struct StepResponse {
   double step_time = kNoValue;      // when the step started [s]
   double initial = kNoValue;        // y at step_time
@@ -27,6 +30,8 @@ struct StepResponse {
   double overshoot = kNoValue;      // largest excursion past the target, % of the step (>= 0)
   double steady_state_error = kNoValue;  // target - mean y over the final window (signed)
   double iae = kNoValue;            // integral of |r - y| dt over the whole series
+  double rms_error = kNoValue;      // sqrt(integral of (r - y)^2 dt / duration)
+  double max_error = kNoValue;      // max |r - y| over the whole series
 };
 
 // t, y, r of equal length >= 2, t strictly increasing. final_window: the trailing time span over

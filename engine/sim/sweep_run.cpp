@@ -27,7 +27,8 @@ std::int64_t samples_per_envelope_point(const SweepDefinition& def, const Scenar
 const std::vector<std::string_view>& run_metric_names() {
   static const std::vector<std::string_view> names = {
       "t90_s",          "settling_5_s",        "settling_2_s",        "overshoot_pct",
-      "steady_error_m", "abs_steady_error_m",  "iae_m_s",             "pitch_excursion_rad",
+      "steady_error_m", "abs_steady_error_m",  "iae_m_s",             "rms_error_m",
+      "max_error_m",    "pitch_excursion_rad",
       "stern_travel_rad", "stern_saturated_fraction", "min_depth_m"};
   return names;
 }
@@ -61,7 +62,7 @@ RunRecord reduce_run(const SweepDefinition& def, std::int64_t index, const Telem
   for (const Sample& x : telemetry.samples) min_depth = std::min(min_depth, x.z);
   const double abs_error = std::abs(d.steady_state_error);
   r.metrics = {d.rise_time, d.settling_time_5, d.settling_time_2, d.overshoot, d.steady_state_error, abs_error, d.iae,
-               m.pitch_excursion, m.stern_travel, m.stern_saturated_fraction, min_depth};
+               d.rms_error, d.max_error, m.pitch_excursion, m.stern_travel, m.stern_saturated_fraction, min_depth};
 
   const FailureLimits& f = def.failures;
   const bool failed[] = {!telemetry.complete, min_depth < f.min_depth, m.pitch_excursion > f.max_pitch,

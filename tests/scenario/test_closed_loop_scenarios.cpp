@@ -100,6 +100,59 @@ TEST(ClosedLoopScenarios, BacksteppingAtOnePointFiveMetresPerSecond) {
   EXPECT_GT(late_depth_swing(run(thesis)), 0.3);
 }
 
+TEST(ClosedLoopScenarios, FuzzyMracAtOnePointFiveMetresPerSecond) {
+  // model.md §3b scaling for U >= 1.5 m/s (Theta = 20 deg): no longer fin-limited. The floor is
+  // kinematic: 9 m at most U sin(20 deg) = 0.51 m/s takes 17.6 s; at 0.5 m/s the same dive takes 323 s.
+  const Scenario s = shipped("fuzzy_mrac_10m_1p5");
+  const RunMetrics m = metrics_of(s, run(s));
+  ASSERT_TRUE(m.depth);
+  EXPECT_GE(m.depth->rise_time, 17.6);
+  EXPECT_LE(m.depth->rise_time, 100.0);
+  EXPECT_LT(m.depth->overshoot, 2.0);
+  EXPECT_LT(std::abs(m.depth->steady_state_error), 0.02);
+  EXPECT_LT(m.pitch_excursion, deg_to_rad(20.5));
+  EXPECT_NEAR(m.final_speed, 1.5, 0.01);
+}
+
+TEST(ClosedLoopScenarios, PlainMitRuleSwingsAtOnePointFiveWhereTheNormalisedRuleSettles) {
+  // The thesis' amplitude/gain sensitivity of the MIT rule: with the 0.5 m/s gains, at 1.5 m/s (nine
+  // times the fin authority) 0.5 rad is reachable, but the plain rule swings far past it, while the
+  // normalised rule of model.md §3a settles with the same gains and command.
+  const Scenario mit = shipped("mrac_pitch_0p5rad_1p5");
+  ASSERT_EQ(mit.control->controller, "mrac_mit");
+  const RunMetrics m_mit = metrics_of(mit, run(mit));
+  ASSERT_TRUE(m_mit.pitch);
+  EXPECT_LT(m_mit.pitch->rise_time, 30.0);  // reachable at this speed ...
+  EXPECT_GT(m_mit.pitch->overshoot, 50.0);  // ... but not held
+  EXPECT_TRUE(std::isnan(m_mit.pitch->settling_time_5));
+
+  Scenario normalised = mit;
+  normalised.control->controller = "mrac_normalised";
+  const RunMetrics m_n = metrics_of(normalised, run(normalised));
+  EXPECT_LT(m_n.pitch->overshoot, 10.0);
+  EXPECT_LT(m_n.pitch->settling_time_5, 40.0);
+  EXPECT_LT(std::abs(m_n.pitch->steady_state_error), deg_to_rad(0.1));
+  EXPECT_EQ(m_n.stern_time_saturated, 0.0);
+}
+
+TEST(ClosedLoopScenarios, DepthProfileRampsAreTrackedWithoutLag) {
+  // Ramps pass dz_d/dt to the controller, so backstepping follows them; the metrics measure the
+  // last ramp (14 -> 25 m at 0.1 m/s from 650 s) from where it began.
+  const Scenario s = shipped("depth_profile");
+  const RunMetrics m = metrics_of(s, run(s));
+  ASSERT_TRUE(m.depth);
+  EXPECT_NEAR(m.depth->step_time, 650.0, 0.11);
+  EXPECT_NEAR(m.depth->initial, 14.0, 0.05);
+  EXPECT_EQ(m.depth->target, 25.0);
+  // 90 % of the 11 m ramp, which itself takes 110 s: reached with at most a few seconds of lag.
+  EXPECT_GT(m.depth->rise_time, 0.9 * 110.0 - 1.0);
+  EXPECT_LT(m.depth->rise_time, 0.9 * 110.0 + 5.0);
+  EXPECT_LT(m.depth->overshoot, 5.0);
+  EXPECT_LT(std::abs(m.depth->steady_state_error), 0.01);
+  EXPECT_LT(m.depth->rms_error, 1.0);  // dominated by the 6 m step at 450 s
+  EXPECT_NEAR(m.depth->max_error, 6.0, 0.05);
+}
+
 TEST(ClosedLoopScenarios, AdaptiveBacksteppingRemovesTheMismatchOffset) {
   // Set A hull, 200 N payload, controller model Set B with M_uw +50 %: the fixed model settles
   // about 0.1 m off, the adaptive law removes it.

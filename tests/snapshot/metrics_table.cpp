@@ -24,6 +24,8 @@ void add_step(MetricsTable& t, const std::string& prefix, const sim::StepRespons
   t.emplace_back(prefix + "_overshoot_pct", s.overshoot);
   t.emplace_back(prefix + "_steady_state_error_" + unit, s.steady_state_error);
   t.emplace_back(prefix + "_iae_" + unit + "_s", s.iae);
+  t.emplace_back(prefix + "_rms_error_" + unit, s.rms_error);
+  t.emplace_back(prefix + "_max_error_" + unit, s.max_error);
 }
 
 }  // namespace

@@ -38,6 +38,37 @@ TEST(Metrics, FirstOrderStepHasTheTextbookFigures) {
   EXPECT_NEAR(m.steady_state_error, 0.0, 1e-6);
   // integral of h e^{-t/tau}, plus the trapezoid across the sampled jump (half of h dt)
   EXPECT_NEAR(m.iae, 3.0 * tau + 0.5 * 3.0 * dt, 1e-5);
+  // integral of (h e^{-t/tau})^2 = h^2 tau / 2 over the 200 s run; the largest error is the step itself
+  EXPECT_NEAR(m.rms_error, std::sqrt(9.0 * tau / 2.0 / 200.0), 1e-4);
+  EXPECT_DOUBLE_EQ(m.max_error, 3.0);
+}
+
+// A profile: a step, a hold, then a ramp 5 -> 15 m at 0.1 m/s from t = 100 s, followed by a first-order
+// lag (tau = 5 s). The last manoeuvre is the ramp, measured from where it began: the lag is
+// y = a (s - tau (1 - e^{-s/tau})), so 90 % of the 10 m is reached at s - tau + tau e^{-s/tau} = 90,
+// s = 95.0 s. Measured from the ramp's end (its last change) the figures would compare the vehicle
+// with itself.
+TEST(Metrics, RampIsMeasuredFromWhereItBegan) {
+  const double dt = 0.01, tau = 5.0;
+  Series s;
+  double y = 0.0;
+  for (int k = 0; k <= 40000; ++k) {
+    const double t = k * dt;
+    const double r = t < 10.0 ? 0.0 : (t < 100.0 ? 5.0 : std::min(15.0, 5.0 + 0.1 * (t - 100.0)));
+    if (k > 0) y += (s.r.back() - y) * (1.0 - std::exp(-dt / tau));  // exact for a held input
+    s.t.push_back(t);
+    s.r.push_back(r);
+    s.y.push_back(y);
+  }
+  const StepResponse m = step_response(s.t, s.y, s.r);
+  EXPECT_NEAR(m.step_time, 100.0, 1.5 * dt);
+  EXPECT_NEAR(m.initial, 5.0, 1e-6);
+  EXPECT_DOUBLE_EQ(m.target, 15.0);
+  EXPECT_NEAR(m.rise_time, 95.0, 0.05);
+  EXPECT_NEAR(m.overshoot, 0.0, 1e-9);
+  // During the ramp the lag settles to a tau = 0.5 m error; the step at 10 s gives the maximum.
+  EXPECT_NEAR(m.max_error, 5.0, 1e-9);
+  EXPECT_GT(m.rms_error, 0.0);
 }
 
 TEST(Metrics, UnderdampedOvershootMatchesTheDampingRatio) {
