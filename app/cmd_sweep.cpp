@@ -26,6 +26,11 @@
 #include "sim/sweep_run.hpp"
 #include "sim/sweep_summary.hpp"
 #include "sim/telemetry_csv.hpp"
+#ifdef DIVESIM_HAVE_RENDER
+#include "render/envelope_figures.hpp"
+#include "render/gl_loader.hpp"
+#include "render/osmesa_context.hpp"
+#endif
 
 namespace divesim::app {
 namespace {
@@ -91,6 +96,21 @@ void print_summary(const sim::SweepPlan& plan, const sim::SweepSummary& s) {
                 sim::format_number(c.difference.p50).c_str());
   }
   (void)plan;
+}
+
+// envelope_depth.png and envelope_pitch.png beside envelopes.csv, when this build can draw them.
+void write_envelope_figures(const std::filesystem::path& dir, const sim::SweepPlan& plan,
+                            std::span<const sim::RunRecord> records) {
+#ifdef DIVESIM_HAVE_RENDER
+  render::OsmesaContext context(16, 16);
+  render::load_gl(context);
+  std::cout << "figures";
+  for (const auto& figure : render::write_envelope_figures(plan, records, dir)) std::cout << " " << figure.file.filename().string();
+  std::cout << "\n";
+#else
+  (void)dir, (void)plan, (void)records;
+  std::cout << "no envelope figures: this build has no rendering (DIVESIM_RENDER=OFF); envelopes.csv holds the bands\n";
+#endif
 }
 
 unsigned thread_count(unsigned requested) {
@@ -166,6 +186,7 @@ void run(const SweepOptions& opt) {
     sim::write_sweep_shard(dir, files, *shard, records);
   } else {
     sim::write_sweep_result(dir, files, records);
+    write_envelope_figures(dir, files.plan, records);
     print_summary(files.plan, sim::summarize_sweep(files.plan, records));
   }
   std::size_t failed = 0;
@@ -180,6 +201,7 @@ void merge(const MergeOptions& opt) {
   const std::filesystem::path dir(opt.output);
   prepare_output(dir);
   sim::write_sweep_result(dir, merged.files, merged.records);
+  write_envelope_figures(dir, merged.files.plan, merged.records);
   print_summary(merged.files.plan, sim::summarize_sweep(merged.files.plan, merged.records));
   std::cout << "merged " << dirs.size() << " shards, " << merged.records.size() << " runs, into " << dir.string() << "\n";
 }

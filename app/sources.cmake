@@ -16,7 +16,7 @@ target_compile_definitions(divesim PRIVATE DIVESIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(divesim PRIVATE divesim_sim divesim_sweep CLI11::CLI11 divesim_warnings)
 if(DIVESIM_RENDER)  # divesim render: OSMesa video and figures
   target_sources(divesim PRIVATE cmd_render.cpp)
-  target_link_libraries(divesim PRIVATE divesim_render)
+  target_link_libraries(divesim PRIVATE divesim_render divesim_sweep_figures)  # + sweep's envelope figures
   target_compile_definitions(divesim PRIVATE DIVESIM_HAVE_RENDER=1)
 endif()
 if(DIVESIM_GUI)  # divesim gui: the live window

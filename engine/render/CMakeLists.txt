@@ -50,6 +50,7 @@ add_library(divesim_render STATIC
   imgui_layer.cpp
   ticks.cpp
   chart.cpp
+  figure_grid.cpp
   hud.cpp
   plots.cpp
   image_file.cpp
@@ -74,6 +75,11 @@ endif()
 target_link_libraries(divesim_render
   PUBLIC ${_render_sim} divesim_imgui_gl3 divesim_glad Eigen3::Eigen Threads::Threads
   PRIVATE PkgConfig::OSMESA PkgConfig::STB divesim_warnings)
+
+# The sweep's envelope figures (divesim sweep): charts of sweep records, a library of its own so the
+# renderer itself stays free of the sweep (and its simulation).
+add_library(divesim_sweep_figures STATIC envelope_figures.cpp)
+target_link_libraries(divesim_sweep_figures PUBLIC divesim_render divesim_sweep PRIVATE divesim_warnings)
 
 # The generator of assets/textures/seabed.png (see assets/textures/README.md). Not run by the build: the
 # texture is committed so a build needs no generation step, and rerunning it reproduces the same bytes.

@@ -122,6 +122,23 @@ void add_dashed_polyline(ImDrawList* list, const std::vector<ImVec2>& points, Im
   if (drawing && run.size() > 1) add_polyline(list, run, colour, thickness);
 }
 
+// One quad per interval between finite neighbours, without ImGui's anti-aliased fringe: the fringes
+// of adjacent quads would overlap into faint seams (the figures are multisampled anyway).
+void add_band(ImDrawList* list, const ChartFrame& f, const ChartBand& band) {
+  const ImDrawListFlags flags = list->Flags;
+  list->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+  const std::size_t n = std::min({band.x.size(), band.lo.size(), band.hi.size()});
+  auto finite = [&](std::size_t i) {
+    return std::isfinite(band.x[i]) && std::isfinite(band.lo[i]) && std::isfinite(band.hi[i]);
+  };
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (!finite(i) || !finite(i + 1)) continue;
+    list->AddQuadFilled(f.to_screen(band.x[i], band.lo[i]), f.to_screen(band.x[i + 1], band.lo[i + 1]),
+                        f.to_screen(band.x[i + 1], band.hi[i + 1]), f.to_screen(band.x[i], band.hi[i]), band.colour);
+  }
+  list->Flags = flags;
+}
+
 ImFont* or_default(ImFont* font) { return font != nullptr ? font : ImGui::GetFont(); }
 
 }  // namespace
@@ -159,6 +176,12 @@ ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec&
   for (const auto& s : spec.series) {
     for (double v : s.x) xr.add(v);
     for (double v : s.y) yr.add(v);
+  }
+  for (const auto& b : spec.bands) {
+    for (double v : b.x) xr.add(v);
+    for (const auto* edge : {&b.lo, &b.hi}) {
+      for (double v : *edge) yr.add(v);
+    }
   }
   const AxisTicks xt = axis_ticks(spec.x, xr);
   const AxisTicks yt = axis_ticks(spec.y, yr);
@@ -220,6 +243,7 @@ ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec&
   }
   // Data, clipped to the plot area.
   list->PushClipRect(f.plot_min, f.plot_max, true);
+  for (const auto& b : spec.bands) add_band(list, f, b);
   for (const auto& s : spec.series) {
     const auto points = decimate(f, s);
     if (s.dashed) {
@@ -236,15 +260,22 @@ ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec&
   for (const auto& s : spec.series) {
     if (!s.label.empty()) labelled.push_back(&s);
   }
-  if (spec.legend && !labelled.empty()) {
+  std::vector<const ChartBand*> labelled_bands;
+  for (const auto& b : spec.bands) {
+    if (!b.label.empty()) labelled_bands.push_back(&b);
+  }
+  if (spec.legend && (!labelled.empty() || !labelled_bands.empty())) {
     const float line = tick_font->FontSize * 1.35F;
     const float swatch = tick_font->FontSize * 2.0F;
     float widest = 0.0F;
     for (const auto* s : labelled) {
       widest = std::max(widest, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, s->label.c_str()).x);
     }
+    for (const auto* b : labelled_bands) {
+      widest = std::max(widest, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, b->label.c_str()).x);
+    }
     const float box_w = swatch + widest + 3.0F * pad * 0.6F;
-    const float box_h = line * static_cast<float>(labelled.size()) + pad * 0.6F;
+    const float box_h = line * static_cast<float>(labelled.size() + labelled_bands.size()) + pad * 0.6F;
     const ImVec2 box_max(f.plot_max.x - pad * 0.6F, f.plot_min.y + pad * 0.6F + box_h);
     const ImVec2 box_min(box_max.x - box_w, f.plot_min.y + pad * 0.6F);
     list->AddRectFilled(box_min, box_max, style.legend_background, 3.0F);
@@ -261,6 +292,14 @@ ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec&
       }
       list->AddText(tick_font, tick_font->FontSize, ImVec2(b.x + pad * 0.6F, mid - 0.5F * tick_font->FontSize),
                     style.text, s->label.c_str());
+      y += line;
+    }
+    for (const auto* band : labelled_bands) {
+      const ImVec2 a(box_min.x + pad * 0.6F, y + 0.2F * line);
+      const ImVec2 b(a.x + swatch, y + 0.8F * line);
+      list->AddRectFilled(a, b, band->colour);
+      list->AddText(tick_font, tick_font->FontSize, ImVec2(b.x + pad * 0.6F, y + 0.5F * line - 0.5F * tick_font->FontSize),
+                    style.text, band->label.c_str());
       y += line;
     }
   }

@@ -1,4 +1,4 @@
-// Line charts drawn onto an ImGui draw list: axes with nice ticks and numbers, grid, units, legend, title,
+// Line charts (with optional filled bands) drawn onto an ImGui draw list: axes with nice ticks and numbers, grid, units, legend, title,
 // solid or dashed series, optional inverted y (depth grows downward). The HUD's strip charts and the
 // PNG figures are the same code at different sizes.
 #pragma once
@@ -19,6 +19,14 @@ struct ChartSeries {
   std::string label;
 };
 
+// A filled band between two curves over the same x (an envelope: min-max, 5-95 %), drawn under the
+// series in an opaque colour so overlapping bands stay legible in print. NaN ends a stretch.
+struct ChartBand {
+  std::vector<double> x, lo, hi;
+  ImU32 colour = IM_COL32(200, 215, 240, 255);
+  std::string label;
+};
+
 struct ChartAxis {
   std::string label;                 // with unit, e.g. "depth z [m]"
   std::optional<double> min, max;    // fixed limits; unset: from the data, widened to whole ticks
@@ -29,6 +37,7 @@ struct ChartAxis {
 struct ChartSpec {
   std::string title;
   ChartAxis x, y;
+  std::vector<ChartBand> bands;   // drawn first, in order
   std::vector<ChartSeries> series;
   bool legend = true;
 };

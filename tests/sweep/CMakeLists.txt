@@ -31,3 +31,14 @@ add_test(NAME slurm_job_array
                  ${PROJECT_SOURCE_DIR}/tests/sweep/data/small_sweep.toml 3)
 set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE
                      LABELS "sweep;slurm" ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}")
+
+# The envelope figures (envelope_depth.png, envelope_pitch.png): only in builds that render.
+if(DIVESIM_RENDER)
+  divesim_gtest(test_sweep_figures
+    SOURCES test_sweep_figures.cpp
+    LIBS divesim_sweep_figures divesim_render_test_support PkgConfig::STB
+    LABELS sweep render)
+  target_include_directories(test_sweep_figures PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(test_sweep_figures PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
+  add_dependencies(test_sweep_figures divesim)
+endif()
