@@ -23,6 +23,7 @@
 #include "sim/number_format.hpp"
 #include "sim/scenario_file.hpp"
 #include "sim/simulation.hpp"
+#include "sim/surroundings.hpp"
 #include "sim/telemetry_csv.hpp"
 
 namespace divesim::app {
@@ -72,6 +73,33 @@ double visible_seabed(const sim::Scenario* scenario) {
   return scenario->physics.seabed_depth;
 }
 
+void print_line(bool quiet, const std::string& text) {
+  if (!quiet) std::cout << text << "\n";
+}
+
+// The physics' wave components for the rendered surface (none in still water).
+std::vector<render::SurfaceWave> surface_waves(const env::Environment* environment) {
+  std::vector<render::SurfaceWave> waves;
+  if (environment == nullptr) return waves;
+  for (const env::WaveComponent& c : environment->waves().components()) {
+    waves.push_back({c.amplitude, c.omega, c.wavenumber, c.direction, c.phase});
+  }
+  return waves;
+}
+
+// A replay's sea comes from its scenario: the one named on the command line, else the scenario.toml
+// that `divesim run` and `render` write beside telemetry.csv (the resolved input, seed included, so
+// the same wave phases). Without either the surface is drawn calm, and the user is told.
+std::optional<sim::Scenario> replay_scenario(const RenderOptions& opt, std::optional<sim::Scenario> given) {
+  if (given) return given;
+  const auto beside = std::filesystem::path(opt.from).parent_path() / "scenario.toml";
+  if (std::filesystem::exists(beside)) {
+    print_line(opt.quiet, "scenario   " + beside.string() + " (beside the telemetry: its waves and seabed)");
+    return sim::load_scenario(beside);
+  }
+  return std::nullopt;
+}
+
 // Drops the samples after t and marks the telemetry incomplete with the reason.
 void cut_at(sim::Telemetry& telemetry, double t, const std::string& reason) {
   auto& samples = telemetry.samples;
@@ -80,10 +108,6 @@ void cut_at(sim::Telemetry& telemetry, double t, const std::string& reason) {
                 samples.end());
   telemetry.complete = false;
   telemetry.stop_reason = reason;
-}
-
-void print_line(bool quiet, const std::string& text) {
-  if (!quiet) std::cout << text << "\n";
 }
 
 void render(const RenderOptions& opt) {
@@ -103,7 +127,10 @@ void render(const RenderOptions& opt) {
   std::optional<sim::Scenario> scenario;
   if (!opt.scenario.empty()) scenario = sim::load_scenario(resolve_scenario(opt.scenario));
   std::optional<sim::Telemetry> replay;
-  if (!opt.from.empty()) replay = sim::read_telemetry_csv(opt.from);
+  if (!opt.from.empty()) {
+    replay = sim::read_telemetry_csv(opt.from);
+    scenario = replay_scenario(opt, std::move(scenario));
+  }
 
   const std::filesystem::path dir(opt.output);
   try {
@@ -115,11 +142,19 @@ void render(const RenderOptions& opt) {
   // Telemetry: replayed, or simulated now and written like `divesim run` does.
   sim::Telemetry telemetry;
   bool stopped_early = false;
+  std::vector<render::SurfaceWave> waves;
   if (replay) {
     telemetry = std::move(*replay);
     print_line(opt.quiet, "replaying  " + opt.from + " (" + std::to_string(telemetry.samples.size()) + " samples)");
+    if (scenario) {
+      const sim::Surroundings surroundings(*scenario, sim::plant_parameters(*scenario));
+      waves = surface_waves(surroundings.environment());
+    } else {
+      print_line(opt.quiet, "surface    calm: no scenario given and no scenario.toml beside the telemetry");
+    }
   } else {
     sim::Simulation simulation(*scenario);
+    waves = surface_waves(simulation.surroundings().environment());
     const bool tty = !opt.quiet && ::isatty(STDERR_FILENO);
     int last_percent = -1;
     // Tick by tick rather than Simulation::run, so a signal stops the run between two control ticks.
@@ -181,6 +216,7 @@ void render(const RenderOptions& opt) {
   job.frame.height = size.height;
   job.frame.msaa = opt.msaa;
   job.frame.scene.seabed_depth_m = visible_seabed(scenario ? &*scenario : nullptr);
+  job.frame.scene.waves = std::move(waves);
   job.fps = opt.fps;
   job.speed = opt.speed;
   job.t0 = opt.t0;
@@ -230,7 +266,8 @@ void register_render(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Simulate a scenario (or replay a telemetry.csv) and write telemetry.csv, figures and dive.mp4");
   cmd->add_option("scenario", opt->scenario,
-                  "scenario file, or the name of a shipped one; optional with --from (then only its seabed is used)");
+                  "scenario file, or the name of a shipped one; optional with --from (then its seabed and waves are drawn; "
+                  "default: the scenario.toml beside the telemetry)");
   cmd->add_option("-o,--output", opt->output, "output directory (created if missing)")->required();
   cmd->add_option("--from", opt->from, "render this telemetry.csv instead of simulating");
   cmd->add_option("--size", opt->size, "video size WIDTHxHEIGHT (even numbers)")->capture_default_str();

@@ -46,6 +46,7 @@ add_library(divesim_render STATIC
   timeline.cpp
   line_batch.cpp
   scene_renderer.cpp
+  wave_surface.cpp
   frame_renderer.cpp
   imgui_layer.cpp
   ticks.cpp

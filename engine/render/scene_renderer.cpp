@@ -31,6 +31,9 @@ constexpr double kQuadHalfSize = 400.0;  // [m]; fog hides the edges long before
 // costs a blend per pixel it covers.
 constexpr double kReferencePlaneHalfSize = 20.0;  // [m]
 constexpr double kSeabedTile = 9.0;      // texture repeat [m]
+// The wave grid: as far as the flat surface reaches, 96 x 96 cells spaced ~0.1 m at the vehicle,
+// ~7 m at 30 m and ~12 m at 100 m (the fog's visibility is ~60 m).
+constexpr int kWaveGridCells = 96;
 
 struct DrawnPart {
   MeshBuffer buffer;
@@ -63,7 +66,9 @@ struct SceneRenderer::Impl {
   SceneOptions options;
   ShaderProgram lit{{"lit.vert"}, {"water.glsl", "lit.frag"}};
   ShaderProgram seabed{{"water.glsl", "seabed.vert"}, {"water.glsl", "seabed.frag"}};
-  ShaderProgram surface{{"quad.vert"}, {"water.glsl", "surface.frag"}};
+  ShaderProgram surface{{"quad.vert"}, {"water.glsl", "surface.glsl", "surface.frag"}};
+  std::unique_ptr<ShaderProgram> wave_shader;  // only with waves
+  std::unique_ptr<WaveSurface> waves;
   ShaderProgram plane{{"quad.vert"}, {"water.glsl", "reference_plane.frag"}};
   ShaderProgram background{{"water.glsl", "background.vert"}, {"water.glsl", "background.frag"}};
   ShaderProgram line{{"line.vert"}, {"water.glsl", "line.frag"}};
@@ -73,6 +78,12 @@ struct SceneRenderer::Impl {
   unsigned quad_vao = 0, quad_vbo = 0, empty_vao = 0;
 
   explicit Impl(const SceneOptions& o) : options(o) {
+    if (!options.waves.empty()) {
+      wave_shader = std::make_unique<ShaderProgram>(std::initializer_list<std::string_view>{"water.glsl", "wave_surface.vert"},
+                                                    std::initializer_list<std::string_view>{"water.glsl", "surface.glsl",
+                                                                                            "wave_surface.frag"});
+      waves = std::make_unique<WaveSurface>(options.waves, kQuadHalfSize, kWaveGridCells);
+    }
     for (auto& part : make_infante_model()) {
       parts.push_back({MeshBuffer(part.mesh), part.pivot, part.motion, part.spin_sign});
     }
@@ -167,8 +178,13 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   m.seabed_texture.bind(0);
   m.draw_quad(m.seabed, Vector3d(p.x(), p.y(), seabed_z), kQuadHalfSize);
 
-  Impl::common_uniforms(m.surface, vp, eye, time);
-  m.draw_quad(m.surface, Vector3d(p.x(), p.y(), 0.0), kQuadHalfSize);
+  if (m.waves) {
+    Impl::common_uniforms(*m.wave_shader, vp, eye, time);
+    m.waves->draw(p.x(), p.y(), s.t);  // the sea at the sim time of the state shown
+  } else {
+    Impl::common_uniforms(m.surface, vp, eye, time);
+    m.draw_quad(m.surface, Vector3d(p.x(), p.y(), 0.0), kQuadHalfSize);
+  }
 
   m.background.use();
   m.background.set("u_inverse_view_projection", Eigen::Matrix4f(vp.inverse()));

@@ -11,6 +11,7 @@
 
 #include "render/camera.hpp"
 #include "render/timeline.hpp"
+#include "render/wave_surface.hpp"
 
 namespace divesim::render {
 
@@ -22,6 +23,8 @@ struct SceneOptions {
   bool reference = true;
   bool ruler = true;
   bool vehicle = true;  // off only to check what the scene looks like without it (tests)
+  // The scenario's wave components (the physics' field); empty: a calm, level surface.
+  std::vector<SurfaceWave> waves;
 };
 
 struct SceneInput {

@@ -34,3 +34,7 @@ divesim_gtest(test_render_interrupt SOURCES test_render_interrupt.cpp LIBS dives
 target_include_directories(test_render_interrupt PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_render_interrupt PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
 add_dependencies(test_render_interrupt divesim)
+
+# The sea surface follows the physics' waves (needs sim's wave field for the reference values).
+divesim_gtest(test_render_waves SOURCES test_wave_surface.cpp LIBS divesim_render_test_support divesim_sim
+              LABELS render TIMEOUT 300)
