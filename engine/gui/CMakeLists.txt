@@ -10,6 +10,7 @@ add_library(divesim_gui STATIC
   strip_charts.cpp
   strip_chart_view.cpp
   side_panel.cpp
+  panel_picture.cpp
   gui_app.cpp)
 target_include_directories(divesim_gui PUBLIC ${PROJECT_SOURCE_DIR}/engine)
 target_link_libraries(divesim_gui PUBLIC divesim_render divesim_sim glfw PRIVATE divesim_warnings)

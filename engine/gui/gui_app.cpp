@@ -15,6 +15,7 @@
 
 #include "gui/gui_script.hpp"
 #include "gui/live_session.hpp"
+#include "gui/panel_picture.hpp"
 #include "gui/run_pace.hpp"
 #include "gui/side_panel.hpp"
 #include "gui/strip_chart_view.hpp"
@@ -308,10 +309,9 @@ class GuiApp {
     view_fb_->resolve();
 
     // Into the window's top-left corner (window rows are bottom-up); resolve() left the view bound for reading.
+    // The view, the charts and the panel picture tile the window, so it needs no clearing.
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
-    glClearColor(0.09F, 0.10F, 0.13F, 1.0F);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glBlitFramebuffer(0, 0, view_w, view_h, 0, height - view_h, view_w, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     // The strip charts under it, redrawn only when a sample arrives.
     chart_view_.update(telemetry, session_.run_number(), charts_, view_w, height - view_h);
@@ -344,7 +344,8 @@ class GuiApp {
     state.video_file = &video_file_;
     const auto requests = draw_side_panel(state, static_cast<float>(view_w), static_cast<float>(width - view_w),
                                           static_cast<float>(height), fonts);
-    ui_->render();
+    ImGui::Render();  // the layer's context and backend, drawn through the panel's picture
+    panel_.render(*ImGui::GetDrawData(), PixelRect{view_w, 0, width - view_w, height}, height);
     for (const auto& r : requests) {
       try {
         execute(r, nullptr);
@@ -398,6 +399,7 @@ class GuiApp {
   ViewAdjustment view_;
   StripChartOptions charts_;
   StripChartView chart_view_;
+  PanelPicture panel_;
   RunPace pace_;
   PaceClock clock_;
   std::optional<ScriptRunner> script_;

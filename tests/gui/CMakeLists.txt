@@ -4,9 +4,9 @@ divesim_gtest(test_gui_session
   SOURCES test_live_session.cpp test_gui_script.cpp test_view_camera.cpp
   LIBS divesim_gui
   LABELS gui)
-# The cached strip charts draw with GL: an OSMesa context and the renderer tests' telemetry, no display.
+# The cached strip charts and panel draw with GL: an OSMesa context and the renderer tests' telemetry, no display.
 divesim_gtest(test_gui_charts
-  SOURCES test_strip_chart_view.cpp
+  SOURCES test_strip_chart_view.cpp test_panel_picture.cpp
   LIBS divesim_gui divesim_render_test_support
   LABELS gui)
 target_include_directories(test_gui_charts PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/render)
