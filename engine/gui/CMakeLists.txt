@@ -5,6 +5,7 @@ add_library(divesim_gui STATIC
   gui_script.cpp
   run_pace.cpp
   view_camera.cpp
+  session_scene.cpp
   window_input.cpp
   parameter_panel.cpp
   strip_charts.cpp

@@ -17,6 +17,7 @@
 #include "gui/live_session.hpp"
 #include "gui/panel_picture.hpp"
 #include "gui/run_pace.hpp"
+#include "gui/session_scene.hpp"
 #include "gui/side_panel.hpp"
 #include "gui/strip_chart_view.hpp"
 #include "gui/view_camera.hpp"
@@ -95,7 +96,9 @@ class GuiApp {
         ui_context_(context_of(*ui_, nullptr)),
         input_(window_->window()),
         session_(scenario),
-        scene_(scene_options(scenario)),
+        scene_options_(scene_options_for(session_)),
+        scene_(std::make_unique<render::SceneRenderer>(scene_options_)),
+        scene_run_(session_.run_number()),
         pace_(RunPace::parse(options.speed)) {
     if (options.script) script_.emplace(load_script(*options.script));
     const auto mode = render::parse_camera_mode(options.camera);
@@ -144,10 +147,14 @@ class GuiApp {
     return std::make_unique<render::ImGuiLayer>(15.0F);
   }
 
-  static render::SceneOptions scene_options(const sim::Scenario& s) {
-    render::SceneOptions o;
-    o.seabed_depth_m = s.physics.seabed ? s.physics.seabed_depth : 0.0;
-    return o;
+  // A new run may bring another sea: the scene is built again only when its waves or seabed differ.
+  void follow_the_run() {
+    if (session_.run_number() == scene_run_) return;
+    scene_run_ = session_.run_number();
+    render::SceneOptions now = scene_options_for(session_);
+    if (same_surroundings(now, scene_options_)) return;
+    scene_options_ = std::move(now);
+    scene_ = std::make_unique<render::SceneRenderer>(scene_options_);
   }
 
   // --- simulation and script ---------------------------------------------------------------------------
@@ -270,7 +277,7 @@ class GuiApp {
     if (telemetry.samples.size() < 2) throw std::invalid_argument("video: nothing recorded yet");
     render::DiveVideoJob job;
     job.video = file;
-    job.frame.scene = scene_options(session_.scenario());
+    job.frame.scene = scene_options_;
     job.camera = camera_.mode;
     const render::DiveVideoResult r = render::render_dive_video(telemetry, job);
     report("video: " + std::to_string(r.frames) + " frames to " + file.string() +
@@ -292,6 +299,7 @@ class GuiApp {
       view_fb_ = std::make_unique<render::Framebuffer>(view_w, view_h, 0);
 
     // The 3D view: the renderer's scene for the current state.
+    follow_the_run();
     const sim::Telemetry& telemetry = session_.simulation().telemetry();
     const render::Timeline timeline(telemetry);
     render::SceneInput in;
@@ -305,7 +313,7 @@ class GuiApp {
     in.width = view_w;
     in.height = view_h;
     view_fb_->bind_for_drawing();
-    const auto labels = scene_.draw(in);
+    const auto labels = scene_->draw(in);
     view_fb_->resolve();
 
     // Into the window's top-left corner (window rows are bottom-up); resolve() left the view bound for reading.
@@ -392,7 +400,9 @@ class GuiApp {
   ImGuiContext* ui_context_;
   WindowInput input_;
   LiveSession session_;
-  render::SceneRenderer scene_;
+  render::SceneOptions scene_options_;
+  std::unique_ptr<render::SceneRenderer> scene_;
+  std::size_t scene_run_;
   std::unique_ptr<render::Framebuffer> view_fb_;
   render::CameraSettings camera_;
   render::CameraPose last_pose_;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "gui/live_session.hpp"
+#include "gui/session_scene.hpp"
 #include "sim/input_error.hpp"
 #include "sim/paths.hpp"
 #include "sim/scenario_file.hpp"
@@ -181,6 +182,30 @@ TEST(LiveSession, DisturbanceSwitchesRestartWithoutThemAndBackExactly) {
     else s.set_sensors(true);
     EXPECT_EQ(stern_cmd_at(s, 20.0), with);
   }
+}
+
+}  // namespace
+}  // namespace divesim::gui
+
+namespace divesim::gui {
+namespace {
+
+TEST(SessionScene, TheViewDrawsThePhysicsWavesAndCalmsWithTheEnvironmentOff) {
+  LiveSession s(shipped("waves_depth_hold"));
+  const render::SceneOptions waves = scene_options_for(s);
+  const auto& components = s.simulation().surroundings().environment()->waves().components();
+  ASSERT_EQ(waves.waves.size(), components.size());
+  ASSERT_FALSE(components.empty());
+  EXPECT_EQ(waves.waves[7].amplitude, components[7].amplitude);
+  EXPECT_EQ(waves.waves[7].phase, components[7].phase);
+  EXPECT_EQ(waves.seabed_depth_m, 200.0);
+  s.reset();
+  EXPECT_TRUE(same_surroundings(scene_options_for(s), waves)) << "a reset keeps the sea: no new scene";
+  s.set_environment(false);
+  const render::SceneOptions calm = scene_options_for(s);
+  EXPECT_TRUE(calm.waves.empty());
+  EXPECT_FALSE(same_surroundings(calm, waves));
+  EXPECT_TRUE(scene_options_for(LiveSession(shipped("fuzzy_mrac_10m"))).waves.empty());
 }
 
 }  // namespace
