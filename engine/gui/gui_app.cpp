@@ -322,7 +322,8 @@ class GuiApp {
     glViewport(0, 0, width, height);
     glBlitFramebuffer(0, 0, view_w, view_h, 0, height - view_h, view_w, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     // The strip charts under it, redrawn only when a sample arrives.
-    chart_view_.update(telemetry, session_.run_number(), charts_, view_w, height - view_h);
+    chart_view_.update(telemetry, session_.run_number(), charts_, view_w, height - view_h, seconds(),
+                       pending_screenshot_.has_value());
     chart_view_.blit_to(0, 0, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 

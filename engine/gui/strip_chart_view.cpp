@@ -21,9 +21,14 @@ StripChartView::StripChartView() {
 }
 
 bool StripChartView::update(const sim::Telemetry& telemetry, std::size_t run, const StripChartOptions& options,
-                            int width, int height) {
+                            int width, int height, double wall_s, bool latest) {
   Content now{run, telemetry.samples.size(), options.window_s, options.signals, width, height};
   if (picture_ && now == drawn_) return false;
+  Content only_new_samples = now;
+  only_new_samples.samples = drawn_.samples;
+  if (!latest && picture_ && only_new_samples == drawn_ && now.samples > drawn_.samples &&
+      wall_s - drawn_at_s_ < 1.0 / kMaxSampleRedraws_hz)
+    return false;
   if (!picture_ || picture_->width() != width || picture_->height() != height)
     picture_ = std::make_unique<render::Framebuffer>(width, height, 0);
 
@@ -41,6 +46,7 @@ bool StripChartView::update(const sim::Telemetry& telemetry, std::size_t run, co
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   ImGui::SetCurrentContext(current);
   drawn_ = std::move(now);
+  drawn_at_s_ = wall_s;
   return true;
 }
 
