@@ -265,7 +265,7 @@ class GuiApp {
       case Verb::record:
         session_.save_telemetry(file(0));
         report("recorded " + std::to_string(session_.simulation().telemetry().samples.size()) + " samples to " +
-                  file(0).string());
+               file(0).string());
         break;
       case Verb::video: render_video(file(0)); break;
       case Verb::quit: quit_ = true; break;
@@ -281,10 +281,10 @@ class GuiApp {
     job.camera = camera_.mode;
     const render::DiveVideoResult r = render::render_dive_video(telemetry, job);
     report("video: " + std::to_string(r.frames) + " frames to " + file.string() +
-              (r.video_written ? "" : " (ffmpeg missing: PNG frames in " + r.frames_dir.string() + ")"));
+           (r.video_written ? "" : " (ffmpeg missing: PNG frames in " + r.frames_dir.string() + ")"));
   }
 
-  // What the last action did (or why it was refused), shown at the top of the panel.
+  // What the last action did (or why it was refused), shown under the panel's run controls.
   void report(std::string text, bool error = false) {
     status_ = std::move(text);
     status_is_error_ = error;

@@ -38,7 +38,8 @@ bool drawn_inside(const ImDrawList& list, PixelRect r) {
   });
 }
 
-ImDrawData subset(const ImDrawData& frame, std::vector<ImDrawList*>& lists, ImVec2 pos, ImVec2 size) {
+// Some of a frame's lists, drawn as the frame would draw them.
+ImDrawData subset(const ImDrawData& frame, std::vector<ImDrawList*>& lists) {
   ImDrawData d;
   d.Valid = true;
   d.CmdLists = lists.data();
@@ -47,8 +48,8 @@ ImDrawData subset(const ImDrawData& frame, std::vector<ImDrawList*>& lists, ImVe
     d.TotalVtxCount += l->VtxBuffer.Size;
     d.TotalIdxCount += l->IdxBuffer.Size;
   }
-  d.DisplayPos = pos;
-  d.DisplaySize = size;
+  d.DisplayPos = frame.DisplayPos;
+  d.DisplaySize = frame.DisplaySize;
   d.FramebufferScale = frame.FramebufferScale;
   return d;
 }
@@ -125,7 +126,7 @@ bool PanelPicture::render(const ImDrawData& frame, PixelRect panel, int window_h
     glClearColor(kClear[0], kClear[1], kClear[2], 1.0F);
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
-    ImDrawData data = subset(frame, in_panel, frame.DisplayPos, frame.DisplaySize);
+    ImDrawData data = subset(frame, in_panel);
     ImGui_ImplOpenGL3_RenderDrawData(&data);
     remember(in_panel);
     drawn_rect_ = panel;
@@ -137,7 +138,7 @@ bool PanelPicture::render(const ImDrawData& frame, PixelRect panel, int window_h
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(window_fbo));
 
   if (!elsewhere.empty()) {
-    ImDrawData data = subset(frame, elsewhere, frame.DisplayPos, frame.DisplaySize);
+    ImDrawData data = subset(frame, elsewhere);
     ImGui_ImplOpenGL3_RenderDrawData(&data);
   }
   return redraw;
