@@ -78,6 +78,47 @@ std::vector<ImVec2> decimate(const ChartFrame& f, const ChartSeries& s) {
   return out;
 }
 
+// Drops the points a polyline passes within `tolerance` pixels of anyway (Ramer-Douglas-Peucker): a
+// smooth record of a thousand samples becomes a few dozen segments that draw the same pixels, and each
+// anti-aliased segment is several triangles a CPU rasterizer has to set up (the HUD's strip charts are
+// redrawn every frame).
+std::vector<ImVec2> simplify(const std::vector<ImVec2>& points, float tolerance) {
+  if (points.size() < 3) return points;
+  std::vector<bool> keep(points.size(), false);
+  keep.front() = keep.back() = true;
+  std::vector<std::pair<std::size_t, std::size_t>> spans{{0, points.size() - 1}};
+  while (!spans.empty()) {
+    const auto [a, b] = spans.back();
+    spans.pop_back();
+    const ImVec2 pa = points[a], pb = points[b];
+    const float dx = pb.x - pa.x, dy = pb.y - pa.y;
+    const float length2 = dx * dx + dy * dy;
+    float worst = -1.0F;
+    std::size_t worst_i = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      // Distance to the segment, not its line: a path that doubles back (x-y tracks) keeps its turn.
+      const float u = length2 > 0.0F
+                          ? std::clamp(((points[i].x - pa.x) * dx + (points[i].y - pa.y) * dy) / length2, 0.0F, 1.0F)
+                          : 0.0F;
+      const float d = std::hypot(points[i].x - (pa.x + u * dx), points[i].y - (pa.y + u * dy));
+      if (d > worst) {
+        worst = d;
+        worst_i = i;
+      }
+    }
+    if (worst > tolerance) {
+      keep[worst_i] = true;
+      spans.emplace_back(a, worst_i);
+      spans.emplace_back(worst_i, b);
+    }
+  }
+  std::vector<ImVec2> out;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (keep[i]) out.push_back(points[i]);
+  }
+  return out;
+}
+
 void add_polyline(ImDrawList* list, const std::vector<ImVec2>& points, ImU32 colour, float thickness) {
   // Chunks keep each call well inside ImGui's 16-bit index range.
   constexpr std::size_t kChunk = 1500;
@@ -245,7 +286,7 @@ ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec&
   list->PushClipRect(f.plot_min, f.plot_max, true);
   for (const auto& b : spec.bands) add_band(list, f, b);
   for (const auto& s : spec.series) {
-    const auto points = decimate(f, s);
+    const auto points = simplify(decimate(f, s), 0.25F);
     if (s.dashed) {
       add_dashed_polyline(list, points, s.colour, s.thickness);
     } else {

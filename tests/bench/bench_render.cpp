@@ -3,6 +3,7 @@
 // of the default preset (README "Rendering speed"). Run:
 //   ./build/<dir>/tests/bench/bench_render --benchmark_min_time=1
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <filesystem>
 #include <memory>
@@ -35,6 +36,14 @@ const sim::Telemetry& dive() {
   return telemetry;
 }
 
+// CPU time of the whole process (all llvmpipe threads, not just this one) [ms]: what a frame costs the
+// machine, which is what competes with x264 for the other core.
+double process_cpu_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+}
+
 std::filesystem::path scratch(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "divesim_bench_render";
   std::filesystem::create_directories(dir);
@@ -52,16 +61,18 @@ void BM_RenderFrame720p(benchmark::State& state) {
   render::CameraSettings camera;
   std::vector<std::uint8_t> rgb;
   double t = 0.0;
+  const double cpu_start = process_cpu_ms();
   for (auto _ : state) {
     renderer.render(timeline, t, camera, t, 1.0F / 30.0F);
     renderer.read_rgb(rgb);
     benchmark::DoNotOptimize(rgb.data());
     t = t + 1.0 / 30.0 > 60.0 ? 0.0 : t + 1.0 / 30.0;
   }
+  state.counters["cpu_ms_per_frame"] = (process_cpu_ms() - cpu_start) / static_cast<double>(state.iterations());
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(settings.msaa > 1 ? "4x MSAA" : "no MSAA");
 }
-BENCHMARK(BM_RenderFrame720p)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderFrame720p)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
 
 // Frames rendered once, then only encoded: what ffmpeg alone needs for them.
 void BM_EncodeOnly720p(benchmark::State& state) {
