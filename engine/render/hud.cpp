@@ -46,6 +46,21 @@ std::string general(double value) {
   return text;
 }
 
+// The text, shortened with an ellipsis to fit `width` pixels: long gain and signal names
+// ("inner.freeze_when_saturated") must not run into the value column.
+std::string fitted(ImFont* font, const std::string& text, float width) {
+  auto fits = [&](const std::string& t) { return font->CalcTextSizeA(font->FontSize, 1e9F, 0.0F, t.c_str()).x <= width; };
+  if (fits(text)) return text;
+  const std::string ellipsis = "\xE2\x80\xA6";
+  std::string cut = text;
+  while (!cut.empty() && !fits(cut + ellipsis)) {
+    // One whole UTF-8 character: its continuation bytes, then its lead byte.
+    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0U) == 0x80U) cut.pop_back();
+    if (!cut.empty()) cut.pop_back();
+  }
+  return cut + ellipsis;
+}
+
 struct Row {
   std::string label, value, extra;
 };
@@ -104,7 +119,8 @@ struct Hud::Impl {
     const float value_x = at.x + pad + 0.36F * width;
     const float extra_x = at.x + pad + 0.64F * width;
     for (const auto& row : rows) {
-      list->AddText(f.regular, f.regular->FontSize, ImVec2(at.x + pad, y), kLabel, row.label.c_str());
+      const std::string label = fitted(f.regular, row.label, value_x - at.x - pad - 0.5F * pad);
+      list->AddText(f.regular, f.regular->FontSize, ImVec2(at.x + pad, y), kLabel, label.c_str());
       list->AddText(f.bold, f.bold->FontSize, ImVec2(value_x, y), kValue, row.value.c_str());
       if (!row.extra.empty()) {
         list->AddText(f.regular, f.regular->FontSize, ImVec2(extra_x, y), kLabel, row.extra.c_str());
