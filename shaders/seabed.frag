@@ -1,6 +1,7 @@
 in vec3 v_world;
 in vec3 v_light;
 in vec3 v_caustic;
+in vec4 v_fog;
 uniform sampler2D u_texture;
 uniform float u_tile_m;  // texture repeat [m]
 out vec4 frag_colour;
@@ -14,5 +15,5 @@ float caustics(vec2 p) {
 void main() {
   vec3 albedo = texture(u_texture, v_world.xy / u_tile_m).rgb;
   vec3 c = albedo * (v_light + v_caustic * caustics(v_world.xy));
-  frag_colour = vec4(apply_fog(c, v_world), 1.0);
+  frag_colour = vec4(mix(c, v_fog.rgb, v_fog.a), 1.0);
 }

@@ -1,5 +1,7 @@
-// The seabed quad. Its depth is the same everywhere, so the sunlight reaching it and the light it
-// scatters back are computed once per vertex here instead of once per pixel.
+// The seabed, a level grid (engine/render/level_grid.hpp). Its depth is the same everywhere, so the
+// sunlight reaching it and the light it scatters back are computed once per vertex here instead of once
+// per pixel; so is the fog, which varies smoothly over the grid's cells (a few metres where the camera
+// looks, the fog's distance scale is 60 m), unlike across one 800 m quad (platform.md pitfall 7).
 layout(location = 0) in vec2 a_corner;  // in [-1, 1]^2
 uniform vec3 u_centre;                  // NED [m]
 uniform float u_half_size;              // [m]
@@ -7,6 +9,7 @@ uniform mat4 u_view_projection;
 out vec3 v_world;
 out vec3 v_light;     // sunlight times the Lambert term plus ambient, on a level floor
 out vec3 v_caustic;   // strength of the moving caustics (shallow water only)
+out vec4 v_fog;       // fog colour and amount (fog_at)
 void main() {
   v_world = u_centre + vec3(a_corner * u_half_size, 0.0);
   vec3 sun = sunlight_at(v_world.z);
@@ -14,5 +17,6 @@ void main() {
   vec3 ambient = mix(vec3(0.36), water_colour(up, v_world.z) * 1.6, 0.3);
   v_light = ambient + sun * 0.95 * max(dot(up, -kSunDir), 0.0);
   v_caustic = sun * 0.9 * exp(-v_world.z / 25.0);
+  v_fog = fog_at(v_world);
   gl_Position = u_view_projection * vec4(v_world, 1.0);
 }

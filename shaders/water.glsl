@@ -25,12 +25,17 @@ vec3 water_colour(vec3 dir, float depth) {
   return base * (0.45 + 0.75 * glow);
 }
 
-vec3 apply_fog(vec3 colour, vec3 world_pos) {
+// The water between the camera and a point: its colour (rgb) and how much of the point it hides (a).
+vec4 fog_at(vec3 world_pos) {
   vec3 to_frag = world_pos - u_camera_pos;
   float dist = length(to_frag);
-  float fog = 1.0 - exp(-kFogDensity * dist);
   float mid_depth = 0.5 * (world_pos.z + u_camera_pos.z);
-  return mix(colour, water_colour(to_frag / max(dist, 1e-4), mid_depth), fog);
+  return vec4(water_colour(to_frag / max(dist, 1e-4), mid_depth), 1.0 - exp(-kFogDensity * dist));
+}
+
+vec3 apply_fog(vec3 colour, vec3 world_pos) {
+  vec4 fog = fog_at(world_pos);
+  return mix(colour, fog.rgb, fog.a);
 }
 
 // Lambert + Blinn-Phong under the attenuated sun, plus ambient in-scattered light of the water's colour.

@@ -38,6 +38,7 @@ add_library(divesim_render STATIC
   gl_loader.cpp
   shader_program.cpp
   mesh_buffer.cpp
+  level_grid.cpp
   hull_mesh.cpp
   texture.cpp
   framebuffer.cpp

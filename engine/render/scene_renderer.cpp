@@ -7,6 +7,7 @@
 
 #include "render/gl.hpp"
 #include "render/hull_mesh.hpp"
+#include "render/level_grid.hpp"
 #include "render/line_batch.hpp"
 #include "render/mesh_buffer.hpp"
 #include "render/shader_program.hpp"
@@ -34,6 +35,8 @@ constexpr double kSeabedTile = 9.0;      // texture repeat [m]
 // The wave grid: as far as the flat surface reaches, 96 x 96 cells spaced ~0.1 m at the vehicle,
 // ~7 m at 30 m and ~12 m at 100 m (the fog's visibility is ~60 m).
 constexpr int kWaveGridCells = 96;
+constexpr int kSeabedGridCells = 16;
+constexpr int kSheetGridCells = 8;
 
 struct DrawnPart {
   MeshBuffer buffer;
@@ -69,12 +72,14 @@ struct SceneRenderer::Impl {
   ShaderProgram surface{{"quad.vert"}, {"water.glsl", "surface.glsl", "surface.frag"}};
   std::unique_ptr<ShaderProgram> wave_shader;  // only with waves
   std::unique_ptr<WaveSurface> waves;
-  ShaderProgram plane{{"quad.vert"}, {"water.glsl", "reference_plane.frag"}};
+  ShaderProgram plane{{"water.glsl", "reference_plane.vert"}, {"reference_plane.frag"}};
   ShaderProgram background{{"water.glsl", "background.vert"}, {"water.glsl", "background.frag"}};
   ShaderProgram line{{"line.vert"}, {"water.glsl", "line.frag"}};
   Texture seabed_texture{sim::data_path("assets/textures/seabed.png")};
   std::vector<DrawnPart> parts;
   LineBatch lines;
+  LevelGrid seabed_grid{kSeabedGridCells};
+  LevelGrid sheet_grid{kSheetGridCells};
   unsigned quad_vao = 0, quad_vbo = 0, empty_vao = 0;
 
   explicit Impl(const SceneOptions& o) : options(o) {
@@ -114,11 +119,20 @@ struct SceneRenderer::Impl {
     p.set("u_time", time);
   }
 
-  void draw_quad(const ShaderProgram& p, const Vector3d& centre, double half_size) const {
+  // A horizontal square of the given half size centred at `centre`: one quad, or the level grid for
+  // shaders with per-vertex terms.
+  static void place_level(const ShaderProgram& p, const Vector3d& centre, double half_size) {
     p.set("u_centre", Eigen::Vector3f(centre.cast<float>()));
     p.set("u_half_size", static_cast<float>(half_size));
+  }
+  void draw_quad(const ShaderProgram& p, const Vector3d& centre, double half_size) const {
+    place_level(p, centre, half_size);
     glBindVertexArray(quad_vao);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  }
+  static void draw_grid(const ShaderProgram& p, const LevelGrid& grid, const Vector3d& centre, double half_size) {
+    place_level(p, centre, half_size);
+    grid.draw();
   }
 
   double seabed_depth(const Timeline& timeline) const {
@@ -176,7 +190,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   m.seabed.set("u_tile_m", static_cast<float>(kSeabedTile));
   m.seabed.set("u_texture", 0);
   m.seabed_texture.bind(0);
-  m.draw_quad(m.seabed, Vector3d(p.x(), p.y(), seabed_z), kQuadHalfSize);
+  m.draw_grid(m.seabed, m.seabed_grid, Vector3d(p.x(), p.y(), seabed_z), kQuadHalfSize);
 
   if (m.waves) {
     Impl::common_uniforms(*m.wave_shader, vp, eye, time);
@@ -264,7 +278,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
     glDepthMask(GL_FALSE);
     Impl::common_uniforms(m.plane, vp, eye, time);
     m.plane.set("u_colour", Vector4f(1.0F, 0.35F, 0.55F, 0.12F));
-    m.draw_quad(m.plane, Vector3d(p.x(), p.y(), s.depth_ref), kReferencePlaneHalfSize);
+    m.draw_grid(m.plane, m.sheet_grid, Vector3d(p.x(), p.y(), s.depth_ref), kReferencePlaneHalfSize);
     glDepthMask(GL_TRUE);
   }
   glDisable(GL_BLEND);
