@@ -108,8 +108,7 @@ std::vector<EnvelopeFigure> write_envelope_figures(const sim::SweepPlan& plan, s
         const sim::Band& b = q.band(e);
         const ImU32 colour = kControllerColours[c % std::size(kControllerColours)];
         ChartSpec spec;
-        spec.title = plan.controllers[c] + "  \xC2\xB7  " + plan.manoeuvres[m] + "  (" + std::to_string(e.runs) +
-                     " runs)";
+        spec.title = plan.controllers[c] + " \xC2\xB7 " + plan.manoeuvres[m] + " (" + std::to_string(e.runs) + " runs)";
         spec.x = {"time t [s]", e.t.empty() ? 0.0 : e.t.front(), e.t.empty() ? 1.0 : e.t.back(), false, 6};
         spec.y = {q.axis, lo - pad, hi + pad, q.inverted, 6};
         spec.bands.push_back({e.t, scaled(b.min, q.scale), scaled(b.max, q.scale), tint(colour, 0.22F), "min-max"});
