@@ -1,6 +1,6 @@
 in vec3 v_world;
-in vec3 v_light;
-in vec3 v_caustic;
+flat in vec3 v_light;
+flat in vec3 v_caustic;
 in vec4 v_fog;
 uniform sampler2D u_texture;
 uniform float u_tile_m;  // texture repeat [m]

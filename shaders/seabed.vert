@@ -7,8 +7,10 @@ uniform vec3 u_centre;                  // NED [m]
 uniform float u_half_size;              // [m]
 uniform mat4 u_view_projection;
 out vec3 v_world;
-out vec3 v_light;     // sunlight times the Lambert term plus ambient, on a level floor
-out vec3 v_caustic;   // strength of the moving caustics (shallow water only)
+// Both depend on the depth only, so they are the same at every vertex of the level floor: flat, which
+// spares the rasterizer interpolating them per pixel.
+flat out vec3 v_light;    // sunlight times the Lambert term plus ambient, on a level floor
+flat out vec3 v_caustic;  // strength of the moving caustics (shallow water only)
 out vec4 v_fog;       // fog colour and amount (fog_at)
 void main() {
   v_world = u_centre + vec3(a_corner * u_half_size, 0.0);

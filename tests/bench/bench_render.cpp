@@ -74,6 +74,25 @@ void BM_RenderFrame720p(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderFrame720p)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
 
+// The readback alone (GL to top-down RGB), part of every frame's cost above.
+void BM_ReadRgb720p(benchmark::State& state) {
+  ensure_gl();
+  render::FrameSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  render::FrameRenderer renderer(settings);
+  const render::Timeline timeline(dive());
+  renderer.render(timeline, 10.0, render::CameraSettings{}, 10.0, 1.0F / 30.0F);
+  std::vector<std::uint8_t> rgb;
+  const double cpu_start = process_cpu_ms();
+  for (auto _ : state) {
+    renderer.read_rgb(rgb);
+    benchmark::DoNotOptimize(rgb.data());
+  }
+  state.counters["cpu_ms_per_frame"] = (process_cpu_ms() - cpu_start) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_ReadRgb720p)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
+
 // Frames rendered once, then only encoded: what ffmpeg alone needs for them.
 void BM_EncodeOnly720p(benchmark::State& state) {
   ensure_gl();
