@@ -119,7 +119,9 @@ struct Hud::Impl {
     const float value_x = at.x + pad + 0.36F * width;
     const float extra_x = at.x + pad + 0.64F * width;
     for (const auto& row : rows) {
-      const std::string label = fitted(f.regular, row.label, value_x - at.x - pad - 0.5F * pad);
+      // A row without a value (a note such as "no gains or signals recorded") has the panel's whole width.
+      const float label_width = row.value.empty() ? width - 2.0F * pad : value_x - at.x - pad - 0.5F * pad;
+      const std::string label = fitted(f.regular, row.label, label_width);
       list->AddText(f.regular, f.regular->FontSize, ImVec2(at.x + pad, y), kLabel, label.c_str());
       list->AddText(f.bold, f.bold->FontSize, ImVec2(value_x, y), kValue, row.value.c_str());
       if (!row.extra.empty()) {
