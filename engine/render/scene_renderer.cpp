@@ -35,6 +35,10 @@ constexpr double kSeabedTile = 9.0;      // texture repeat [m]
 // The wave grid: as far as the flat surface reaches, 96 x 96 cells spaced ~0.1 m at the vehicle,
 // ~7 m at 30 m and ~12 m at 100 m (the fog's visibility is ~60 m).
 constexpr int kWaveGridCells = 96;
+// The level grids carrying the seabed's fog and the sheet's fade per vertex: each triangle costs
+// llvmpipe ~1 us to set up (48 x 48 cells on the seabed cost more than the per-pixel fog they saved), and
+// fog and fade change slowly enough for 16 x 16 (cells ~6 m at the vehicle, ~20 m at 20 m from it) and
+// 8 x 8 (1.3 m to 9 m on the 40 m sheet): the pixels stay within 2 levels of the per-pixel terms.
 constexpr int kSeabedGridCells = 16;
 constexpr int kSheetGridCells = 8;
 
