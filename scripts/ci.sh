@@ -10,7 +10,8 @@ stage() { local name="$1"; shift; local t0=$SECONDS; "$@"; echo "ci: $name took 
 stage setup bash scripts/setup-debian.sh
 stage "release build" bash scripts/build.sh release
 stage "release tests" ctest --preset release
-# Leaks are reported too; a UB report or an ASan error fails the test that hit it.
+# Leaks are reported too (the asan test preset suppresses only leaks inside Mesa, LLVM and X: tests/sanitizers/lsan.supp);
+# a UB report or an ASan error fails the test that hit it.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 stage "asan build" bash scripts/build.sh asan
