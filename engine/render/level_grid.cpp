@@ -16,14 +16,7 @@ LevelGrid::LevelGrid(int cells) {
   for (double y : axis) {
     for (double x : axis) corners.insert(corners.end(), {static_cast<float>(x), static_cast<float>(y)});
   }
-  std::vector<std::uint32_t> indices;
-  indices.reserve((n - 1) * (n - 1) * 6);
-  for (std::size_t j = 0; j + 1 < n; ++j) {
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      const auto a = static_cast<std::uint32_t>(j * n + i), b = a + 1, c = a + static_cast<std::uint32_t>(n), d = c + 1;
-      indices.insert(indices.end(), {a, b, d, a, d, c});
-    }
-  }
+  const std::vector<std::uint32_t> indices = grid_cell_indices(n);
   index_count_ = static_cast<int>(indices.size());
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);

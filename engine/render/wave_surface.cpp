@@ -47,18 +47,24 @@ WaveSample sample_waves(const std::vector<SurfaceWave>& waves, const std::vector
   return out;
 }
 
-WaveSurface::WaveSurface(std::vector<SurfaceWave> waves, double half_size, int cells)
-    : waves_(std::move(waves)), half_size_(half_size), cells_(cells) {
-  const auto n = static_cast<std::size_t>(cells) + 1;
-  vertices_.resize(n * n * 6);
+std::vector<std::uint32_t> grid_cell_indices(std::size_t n) {
   std::vector<std::uint32_t> indices;
-  indices.reserve(static_cast<std::size_t>(cells) * static_cast<std::size_t>(cells) * 6);
-  for (std::size_t j = 0; j < n - 1; ++j) {
-    for (std::size_t i = 0; i < n - 1; ++i) {
+  if (n < 2) return indices;
+  indices.reserve((n - 1) * (n - 1) * 6);
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    for (std::size_t i = 0; i + 1 < n; ++i) {
       const auto a = static_cast<std::uint32_t>(j * n + i), b = a + 1, c = a + static_cast<std::uint32_t>(n), d = c + 1;
       indices.insert(indices.end(), {a, b, d, a, d, c});
     }
   }
+  return indices;
+}
+
+WaveSurface::WaveSurface(std::vector<SurfaceWave> waves, double half_size, int cells)
+    : waves_(std::move(waves)), half_size_(half_size), cells_(cells) {
+  const auto n = static_cast<std::size_t>(cells) + 1;
+  vertices_.resize(n * n * 6);
+  const std::vector<std::uint32_t> indices = grid_cell_indices(n);
   index_count_ = static_cast<int>(indices.size());
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);

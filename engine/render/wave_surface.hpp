@@ -9,6 +9,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace divesim::render {
@@ -31,6 +33,8 @@ WaveSample sample_waves(const std::vector<SurfaceWave>& waves, const std::vector
 // Grid coordinates about a centre: n + 1 values in [centre - half, centre + half], spaced as
 // centre + half * s |s| for s evenly spaced in [-1, 1].
 std::vector<double> wave_grid_axis(double centre, double half_size, int cells);
+// Element indices of an n x n vertex grid stored row by row: two triangles (a b d, a d c) per cell.
+std::vector<std::uint32_t> grid_cell_indices(std::size_t n);
 
 class WaveSurface {
  public:
