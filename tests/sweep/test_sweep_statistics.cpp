@@ -2,6 +2,7 @@
 // comparisons, failure kinds from a run's telemetry, and envelopes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -150,7 +151,10 @@ TEST(SweepStatistics, FailureKindsComeFromTheRunsTelemetry) {
   const RunRecord r = reduce_run(def, 0, telemetry(5.0, 0.1, 8.0, true), {});
   EXPECT_EQ(r.depth.size(), 121u);  // every 5th sample: 1 Hz
   EXPECT_DOUBLE_EQ(r.depth[120], 8.0);
-  EXPECT_DOUBLE_EQ(r.metrics[10], 5.0);  // min_depth_m
+  const auto min_depth = static_cast<std::size_t>(
+      std::find(run_metric_names().begin(), run_metric_names().end(), "min_depth_m") - run_metric_names().begin());
+  ASSERT_LT(min_depth, r.metrics.size());
+  EXPECT_DOUBLE_EQ(r.metrics[min_depth], 5.0);
 }
 
 }  // namespace
