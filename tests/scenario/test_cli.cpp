@@ -2,46 +2,21 @@
 // scenario runs, reruns are byte-identical, the resolved copy reproduces the run.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdlib>
 
 #include "sim/scenario_file.hpp"
 #include "sim/telemetry_csv.hpp"
+#include "support/cli_run.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim {
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  q += s;
-  q += '\'';
-  return q;
-}
+using Result = testing::CliResult;
 
 // Runs divesim with the arguments (each quoted for the shell), capturing its streams.
 Result divesim(const testing::TempDir& dir, const std::vector<std::string>& args) {
-  std::string command = quoted(DIVESIM_EXE);
-  for (const auto& a : args) {
-    command += ' ';
-    command += quoted(a);
-  }
-  command += " >";
-  command += quoted((dir / "stdout").string());
-  command += " 2>";
-  command += quoted((dir / "stderr").string());
-  const int raw = std::system(command.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = testing::read_file(dir / "stdout");
-  r.err = testing::read_file(dir / "stderr");
-  return r;
+  return testing::run_cli(DIVESIM_EXE, dir, args);
 }
 
 TEST(Cli, BadScenarioExitsTwoWithTheMessageAndWritesNothing) {

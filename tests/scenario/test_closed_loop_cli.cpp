@@ -2,29 +2,22 @@
 // controllers and tabulates them; `divesim controllers` lists and describes them.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
 #include "sim/telemetry_csv.hpp"
+#include "support/cli_run.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim {
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using Result = testing::CliResult;
 
+// Runs divesim with the arguments (each quoted for the shell), capturing its streams.
 Result divesim(const testing::TempDir& dir, const std::vector<std::string>& args) {
-  std::string command = std::string("'") + DIVESIM_EXE + "'";
-  for (const auto& a : args) command += " '" + a + "'";
-  command += " >'" + (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, testing::read_file(dir / "stdout"), testing::read_file(dir / "stderr")};
+  return testing::run_cli(DIVESIM_EXE, dir, args);
 }
 
 TEST(ClosedLoopCli, RunWritesMetricsJson) {
