@@ -1,12 +1,15 @@
 // Controller cost: one update() of each registered depth/pitch controller (with its signals read,
 // as the simulation does every tick), and a whole 600 s closed-loop run through sim::Simulation
-// (200 Hz physics, 50 Hz control, 10 Hz telemetry) for the fuzzy + MRAC cascade and for pid.
+// (200 Hz physics, 50 Hz control, 10 Hz telemetry) for the fuzzy + MRAC cascade, pid and backstepping;
+// and the fuzzy inference alone, fast path against fuzzylite.
 //   ./build/<dir>/tests/bench/bench_control
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <vector>
 
+#include "control/data_files.hpp"
+#include "control/fuzzy_depth.hpp"
 #include "control/registry.hpp"
 #include "sim/paths.hpp"
 #include "sim/scenario_file.hpp"
@@ -44,6 +47,20 @@ BENCHMARK_CAPTURE(BM_ControllerUpdate, mrac_lyapunov, "mrac_lyapunov");
 BENCHMARK_CAPTURE(BM_ControllerUpdate, backstepping, "backstepping");
 BENCHMARK_CAPTURE(BM_ControllerUpdate, backstepping_adaptive, "backstepping_adaptive");
 BENCHMARK_CAPTURE(BM_ControllerUpdate, pid, "pid");
+
+// The fuzzy static map alone, through FuzzyFastInference and through fuzzylite's Engine::process()
+// (the same numbers, bit for bit): what the fast path saves per update.
+void BM_FuzzyInference(benchmark::State& state, bool through_fuzzylite) {
+  control::FuzzyDepth f(control::find_data_file(control::FuzzyDepth::kDefaultRuleBase));
+  double t = 0;
+  for (auto _ : state) {
+    t += 0.02;
+    const double e = 0.9 * std::sin(0.01 * t), edot = 0.5 * std::cos(0.013 * t);
+    benchmark::DoNotOptimize(through_fuzzylite ? f.evaluate_with_fuzzylite(e, edot) : f.evaluate(e, edot));
+  }
+}
+BENCHMARK_CAPTURE(BM_FuzzyInference, fast, false);
+BENCHMARK_CAPTURE(BM_FuzzyInference, fuzzylite, true);
 
 void BM_ClosedLoop600s(benchmark::State& state, const char* controller) {
   sim::Scenario s = sim::load_scenario(sim::data_path("assets/scenarios/fuzzy_mrac_10m.toml"));
