@@ -13,9 +13,8 @@
 #include "gui/panel_picture.hpp"
 #include "render/framebuffer.hpp"
 #include "render/gl.hpp"
-#include "render/gl_loader.hpp"
 #include "render/imgui_layer.hpp"
-#include "render/osmesa_context.hpp"
+#include "suite_gl_test.hpp"
 
 namespace divesim::gui {
 namespace {
@@ -39,19 +38,8 @@ std::string difference(const std::vector<std::uint8_t>& a, const std::vector<std
          std::to_string(y0) + ".." + std::to_string(y1);
 }
 
-// The GL context lives for the suite and goes before exit (see test_strip_chart_view.cpp).
-class PanelPictureTest : public ::testing::Test {
+class PanelPictureTest : public SuiteGlTest {
  protected:
-  static void SetUpTestSuite() {
-    gl_ = new render::OsmesaContext(64, 64);
-    render::load_gl(*gl_);
-  }
-  static void TearDownTestSuite() {
-    delete gl_;
-    gl_ = nullptr;
-  }
-  static render::OsmesaContext* gl_;
-
   // One ImGui frame: a label over the 3D view, the docked panel, and optionally a window that
   // reaches out of the panel (as a tooltip can).
   void lay_out(const std::string& time_text, bool with_tooltip) {
@@ -100,7 +88,6 @@ class PanelPictureTest : public ::testing::Test {
   render::ImGuiLayer layer_{15.0F};
   render::Framebuffer direct_{kWidth, kHeight, 0}, window_{kWidth, kHeight, 0};
 };
-render::OsmesaContext* PanelPictureTest::gl_ = nullptr;
 
 TEST_F(PanelPictureTest, TheWindowShowsWhatImGuiDrawsDirectly) {
   PanelPicture picture;

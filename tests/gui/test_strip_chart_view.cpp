@@ -6,28 +6,13 @@
 #include <vector>
 
 #include "gui/strip_chart_view.hpp"
-#include "render/gl_loader.hpp"
-#include "render/osmesa_context.hpp"
+#include "suite_gl_test.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::gui {
 namespace {
 
-// The GL context lives for the test suite and is gone before exit: destroyed from an exit handler
-// (as the renderer tests' shared one is), OSMesa reads state its own exit handlers already freed.
-class ChartPicture : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    gl_ = new render::OsmesaContext(64, 64);
-    render::load_gl(*gl_);
-  }
-  static void TearDownTestSuite() {
-    delete gl_;
-    gl_ = nullptr;
-  }
-  static render::OsmesaContext* gl_;
-};
-render::OsmesaContext* ChartPicture::gl_ = nullptr;
+class ChartPicture : public SuiteGlTest {};
 
 constexpr int kWidth = 900, kHeight = 270;  // the charts' size in a 1280x720 window
 
