@@ -220,6 +220,11 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
     } else if (!writable_name(header[c])) {
       diag.error(header_line, u32(column_pos), "header column " + std::to_string(c + 1) + ": expected a signal name, got '" +
                                                    std::string(header[c]) + "'");
+    } else if (std::find_if(std::begin(kColumns), std::end(kColumns), [&](const auto& k) { return header[c] == k.name; }) !=
+               std::end(kColumns)) {
+      // Found by fuzz_telemetry: the writer refuses such a signal, so the reader must too.
+      diag.error(header_line, u32(column_pos), "header column " + std::to_string(c + 1) + ": '" + std::string(header[c]) +
+                                                   "' is one of the fixed columns; a signal needs a name of its own");
     } else {
       t.signal_names.emplace_back(header[c]);
     }

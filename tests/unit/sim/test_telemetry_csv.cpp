@@ -131,6 +131,11 @@ TEST(TelemetryCsv, ReaderChecksHeaderAndMetadata) {
             "t.csv:1:1: expected the first line \"# divesim telemetry 1\" of a DiveSim telemetry file");
   EXPECT_EQ(error_for("# complete: false", "# complete: maybe"),
             "t.csv:6:13: metadata 'complete': expected true or false, got 'maybe'");
+  // Found by fuzz_telemetry: a signal named like a fixed column was read, then refused by the writer.
+  const std::string header = to_text(example()).substr(0, to_text(example()).find(",vartheta1[-]\n"));
+  const std::string column = std::to_string(header.size() - header.rfind('\n') + 1);
+  EXPECT_EQ(error_for(",vartheta1[-]\n", ",yaw_rad\n"),
+            "t.csv:8:" + column + ": header column 24: 'yaw_rad' is one of the fixed columns; a signal needs a name of its own");
   EXPECT_EQ(error_for("# controller:", "# controler:"),
             "t.csv:3:3: unknown metadata key 'controler'; expected scenario, controller, gain <name>, complete or stop_reason");
 }
