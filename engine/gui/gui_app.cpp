@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <ctime>
 #include <memory>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -32,11 +31,11 @@
 #include "render/scene_renderer.hpp"
 #include "render/timeline.hpp"
 #include "sim/input_error.hpp"
+#include "sim/number_format.hpp"
 
 namespace divesim::gui {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr float kPanelWidth = 380.0F;   // [px] the side panel
 constexpr float kChartsHeight = 270.0F; // [px] the strip charts under the 3D view
 constexpr double kStepBudget_s = 0.012; // wall time a frame may spend stepping when running flat out
@@ -51,15 +50,10 @@ double process_cpu_seconds() {
 
 // The window's back buffer as top-down RGB rows.
 std::vector<std::uint8_t> read_window(int width, int height) {
-  std::vector<std::uint8_t> bottom_up(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-  std::vector<std::uint8_t> rgb(bottom_up.size());
-  const std::size_t row = static_cast<std::size_t>(width) * 3;
-  for (std::size_t y = 0; y < static_cast<std::size_t>(height); ++y)
-    std::copy_n(bottom_up.data() + (static_cast<std::size_t>(height) - 1 - y) * row, row, rgb.data() + y * row);
+  std::vector<std::uint8_t> rgb;
+  render::read_rgb_top_down(width, height, rgb);
   return rgb;
 }
 
@@ -219,7 +213,7 @@ class GuiApp {
         const std::string& name = c.args[0];
         if (name == "reference.depth") session_.set_depth_reference(number(1));
         else if (name == "reference.speed") session_.set_speed_reference(number(1));
-        else if (name == "reference.pitch_deg") session_.set_pitch_reference(number(1) * kDeg);
+        else if (name == "reference.pitch_deg") session_.set_pitch_reference(sim::deg_to_rad(number(1)));
         else session_.set_parameter(name, number(1));
         report(name + " = " + c.args[1] + " at t = " + number_text(session_.time()) + " s");
         break;
@@ -252,7 +246,7 @@ class GuiApp {
         camera_.mode = *render::parse_camera_mode(c.args[0]);
         view_.clear();
         break;
-      case Verb::orbit: view_.yaw += number(0) * kDeg, view_.pitch += number(1) * kDeg; break;
+      case Verb::orbit: view_.yaw += sim::deg_to_rad(number(0)), view_.pitch += sim::deg_to_rad(number(1)); break;
       case Verb::zoom: view_.zoom *= number(0); break;
       case Verb::environment: session_.set_environment(c.args[0] == "on"); break;
       case Verb::sensors: session_.set_sensors(c.args[0] == "on"); break;

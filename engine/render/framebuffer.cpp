@@ -9,6 +9,23 @@
 namespace divesim::render {
 namespace {
 
+// GL_MESA_pack_invert (every Mesa driver: OSMesa, and GLX under Xvfb or on a Mesa desktop) makes
+// glReadPixels return the rows top first, which spares copying the frame a second time to flip it
+// (2.7 MB at 720p, every video frame). Not in glad's core-only loader, hence the enum's value here.
+constexpr GLenum kPackInvertMesa = 0x8758;
+
+// Asked of the current context each time: a process may hold contexts of different drivers (the
+// window test compares a GLFW window with OSMesa), and the ~200 names take microseconds to scan.
+bool has_pack_invert() {
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const auto* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    if (name != nullptr && std::strcmp(name, "GL_MESA_pack_invert") == 0) return true;
+  }
+  return false;
+}
+
 void check_complete(const char* what) {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -47,7 +64,6 @@ Framebuffer::Framebuffer(int width, int height, int samples)
     make_renderbuffers(width, height, samples_, msaa_fbo_, msaa_color_, msaa_depth_);
     check_complete("multisample");
   }
-  bottom_up_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3U);
 }
 
 Framebuffer::~Framebuffer() {
@@ -77,13 +93,24 @@ void Framebuffer::resolve() const {
 
 void Framebuffer::read_rgb(std::vector<std::uint8_t>& rgb) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, bottom_up_.data());
-  const auto row = static_cast<std::size_t>(width_) * 3U;
-  const auto rows = static_cast<std::size_t>(height_);
+  read_rgb_top_down(width_, height_, rgb);
+}
+
+void read_rgb_top_down(int width, int height, std::vector<std::uint8_t>& rgb) {
+  const auto row = static_cast<std::size_t>(width) * 3U;
+  const auto rows = static_cast<std::size_t>(height);
   rgb.resize(row * rows);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  if (has_pack_invert()) {
+    glPixelStorei(kPackInvertMesa, GL_TRUE);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    glPixelStorei(kPackInvertMesa, GL_FALSE);
+    return;
+  }
+  std::vector<std::uint8_t> bottom_up(rgb.size());
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
   for (std::size_t y = 0; y < rows; ++y) {
-    std::memcpy(rgb.data() + y * row, bottom_up_.data() + (rows - 1 - y) * row, row);
+    std::memcpy(rgb.data() + y * row, bottom_up.data() + (rows - 1 - y) * row, row);
   }
 }
 

@@ -33,7 +33,10 @@ class Framebuffer {
   int width_, height_, samples_;
   unsigned resolved_fbo_ = 0, resolved_color_ = 0, resolved_depth_ = 0;
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
-  mutable std::vector<std::uint8_t> bottom_up_;
 };
+
+// Reads width x height pixels of the bound read framebuffer (and read buffer) as tightly packed RGB
+// rows, top row first.
+void read_rgb_top_down(int width, int height, std::vector<std::uint8_t>& rgb);
 
 }  // namespace divesim::render

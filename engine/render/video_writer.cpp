@@ -19,6 +19,7 @@ namespace {
 
 constexpr std::size_t kQueueFrames = 3;  // ~8 MB at 720p: enough to absorb jitter, flat memory
 constexpr std::size_t kLogLimit = 4096;
+constexpr int kPipeBytes = 1 << 20;
 
 std::string fps_text(double fps) {
   std::ostringstream out;
@@ -82,6 +83,10 @@ VideoWriter::VideoWriter(std::filesystem::path target, int width, int height, do
   }
   stdin_fd_ = in_pipe[1];
   stderr_fd_ = err_pipe[0];
+  // A 1 MiB pipe (the unprivileged maximum) instead of 64 KiB: a 720p frame then crosses in 3 writes
+  // and reads, not 43, so the encoder and the writer wake each other up far less often. Best effort:
+  // a smaller limit only costs wake-ups.
+  static_cast<void>(fcntl(stdin_fd_, F_SETPIPE_SZ, kPipeBytes));
   log_reader_ = std::thread([this] {
     char buffer[512];
     ssize_t n = 0;

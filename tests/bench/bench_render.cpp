@@ -50,12 +50,10 @@ std::filesystem::path scratch(const std::string& name) {
   return dir / name;
 }
 
-void BM_RenderFrame720p(benchmark::State& state) {
+// Renders and reads back one frame per iteration, stepping through the dive; reports the process's
+// CPU per frame besides the wall time.
+void render_frames(benchmark::State& state, const render::FrameSettings& settings) {
   ensure_gl();
-  render::FrameSettings settings;
-  settings.width = kWidth;
-  settings.height = kHeight;
-  settings.msaa = static_cast<int>(state.range(0));
   render::FrameRenderer renderer(settings);
   const render::Timeline timeline(dive());
   render::CameraSettings camera;
@@ -70,9 +68,39 @@ void BM_RenderFrame720p(benchmark::State& state) {
   }
   state.counters["cpu_ms_per_frame"] = (process_cpu_ms() - cpu_start) / static_cast<double>(state.iterations());
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_RenderFrame720p(benchmark::State& state) {
+  render::FrameSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  settings.msaa = static_cast<int>(state.range(0));
+  render_frames(state, settings);
   state.SetLabel(settings.msaa > 1 ? "4x MSAA" : "no MSAA");
 }
 BENCHMARK(BM_RenderFrame720p)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
+
+// What the parts of a frame cost: the same frames with one part left out (0: none), compared with
+// BM_RenderFrame720p/0 in the same run.
+void BM_FrameWithout720p(benchmark::State& state) {
+  static const char* const kLeftOut[] = {"nothing", "text panels", "strip charts", "reference", "trail",
+                                         "depth ruler", "vehicle"};
+  render::FrameSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  switch (state.range(0)) {
+    case 1: settings.hud.panels = false; break;
+    case 2: settings.hud.charts = false; break;
+    case 3: settings.scene.reference = false; break;
+    case 4: settings.scene.trail = false; break;
+    case 5: settings.scene.ruler = false; break;
+    case 6: settings.scene.vehicle = false; break;
+    default: break;
+  }
+  render_frames(state, settings);
+  state.SetLabel(std::string("without ") + kLeftOut[state.range(0)]);
+}
+BENCHMARK(BM_FrameWithout720p)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
 
 // The readback alone (GL to top-down RGB), part of every frame's cost above.
 void BM_ReadRgb720p(benchmark::State& state) {
