@@ -1,6 +1,8 @@
 # Every GoogleTest executable goes through divesim_gtest so tests find the source tree's assets.
 function(divesim_gtest name)
-  cmake_parse_arguments(A "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  # ONE_PROCESS: the whole program is one ctest test instead of one per TEST, for suites whose shared
+  # set-up (SetUpTestSuite) costs far more than their checks and would otherwise be redone per test.
+  cmake_parse_arguments(A "ONE_PROCESS" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 300)
   endif()
@@ -8,10 +10,17 @@ function(divesim_gtest name)
   string(REPLACE ";" "\\;" _labels "${A_LABELS}")
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest GTest::gtest_main divesim_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
   target_compile_definitions(${name} PRIVATE DIVESIM_SOURCE_DIR="${DIVESIM_SOURCE_DIR}"
                                              DIVESIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}" TIMEOUT ${A_TIMEOUT} LABELS "${_labels}")
+  if(A_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}"
+                                            TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}" TIMEOUT ${A_TIMEOUT} LABELS "${_labels}")
+  endif()
 endfunction()
 
 foreach(dir unit/model unit/physics unit/control unit/sim unit/env unit/render scenario snapshot gui robustness sweep)

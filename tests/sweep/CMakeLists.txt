@@ -5,23 +5,21 @@ divesim_gtest(test_sweep
   SOURCES test_sweep_definition.cpp test_sweep_statistics.cpp test_sweep_shards.cpp
   LIBS divesim_sweep
   LABELS sweep)
-target_include_directories(test_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 divesim_gtest(test_sweep_cli
   SOURCES test_sweep_cli.cpp
   LIBS divesim_sweep
   LABELS sweep cli)
-target_include_directories(test_sweep_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_sweep_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
 add_dependencies(test_sweep_cli divesim)
 
-# 160 runs of 600 s (the calm cases of the four adaptive/fixed controllers, all 20 plants).
-divesim_gtest(test_shipped_sweep
+# 160 runs of 600 s (the calm cases of the four adaptive/fixed controllers, all 20 plants), shared by
+# its three tests: one process, so they are run once (under the sanitizers that is 130 s, not 390 s).
+divesim_gtest(test_shipped_sweep ONE_PROCESS
   SOURCES test_shipped_sweep.cpp
   LIBS divesim_sweep
   TIMEOUT 900
   LABELS sweep slow)
-target_include_directories(test_shipped_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The Slurm batch scripts for real: a throwaway single-node cluster (slurm-wlm, munge), a job array
 # of 3 shards and the merge job, compared byte for byte with a single run. Skipped (exit 77) without
@@ -38,7 +36,6 @@ if(DIVESIM_RENDER)
     SOURCES test_sweep_figures.cpp
     LIBS divesim_sweep_figures divesim_render_test_support PkgConfig::STB
     LABELS sweep render)
-  target_include_directories(test_sweep_figures PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(test_sweep_figures PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
   add_dependencies(test_sweep_figures divesim)
 endif()
