@@ -14,6 +14,16 @@ option(DIVESIM_GUI "Interactive window with GLFW (gui command); needs DIVESIM_RE
 option(DIVESIM_TESTS "Build the GoogleTest suite" ON)
 option(DIVESIM_BENCH "Build the Google Benchmark programs under tests/bench" ON)
 option(DIVESIM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# Unity builds: each target's sources compiled in batches of 16 per translation unit. Most of a
+# compile here is parsing and instantiating the same headers (CLI11 alone is 8.5 s, Eigen, toml++ and
+# GoogleTest ~2.3 s each) again in every file; batching does that once per batch, which is what lets
+# CI build both the release and the sanitizer suite (docs/reliability.md, "Sanitizers and CI").
+# Files therefore keep their file-local names distinct within a target.
+option(DIVESIM_UNITY_BUILD "Compile each target's sources in batches (faster full builds)" ON)
+if(DIVESIM_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+endif()
 if(DIVESIM_GUI AND NOT DIVESIM_RENDER)
   message(FATAL_ERROR "DIVESIM_GUI=ON needs DIVESIM_RENDER=ON (the window uses the same renderer)")
 endif()

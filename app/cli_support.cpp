@@ -1,6 +1,10 @@
 #include "app/cli_support.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+
+#include <CLI/CLI.hpp>
 
 #include "sim/atomic_file.hpp"
 #include "sim/input_error.hpp"
@@ -41,6 +45,19 @@ std::filesystem::path resolve_scenario(const std::string& argument) {
   } catch (const std::runtime_error&) {
     return p;  // not a shipped name either: let the loader say the file does not exist
   }
+}
+
+void bad_input(std::string_view command, const std::string& message) {
+  std::cerr << "divesim " << command << ": " << message << "\n";
+  throw Exit(kExitBadInput);
+}
+
+std::string fixed(double v, int decimals, bool sign) {
+  if (!std::isfinite(v)) return "-";
+  const double shown = std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, sign ? "%+.*f" : "%.*f", decimals, shown);
+  return buf;
 }
 
 }  // namespace divesim::app

@@ -4,8 +4,11 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
-#include <CLI/CLI.hpp>
+namespace CLI {
+class App;
+}
 
 namespace divesim::app {
 
@@ -36,5 +39,12 @@ int run_cli(CLI::App& app, int argc, char** argv);
 // A scenario argument as a path, or as the name of a shipped scenario ("default" ->
 // assets/scenarios/default.toml) when no such file exists and it contains no '/'.
 std::filesystem::path resolve_scenario(const std::string& argument);
+
+// Prints "divesim COMMAND: message" on stderr and ends the command with kExitBadInput.
+[[noreturn]] void bad_input(std::string_view command, const std::string& message);
+
+// v with a fixed number of decimals for people to read (sign: always print one); "-" when v is not
+// finite, and no "-0.000", which says nothing "0.000" does not.
+std::string fixed(double v, int decimals, bool sign = false);
 
 }  // namespace divesim::app

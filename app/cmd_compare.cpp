@@ -30,11 +30,6 @@ struct CompareOptions {
   std::string output;
 };
 
-[[noreturn]] void bad_input(const std::string& message) {
-  std::cerr << "divesim compare: " << message << "\n";
-  throw Exit(kExitBadInput);
-}
-
 std::string last_part(const std::string& name) { return name.substr(name.rfind('.') + 1); }
 
 // The nominal-model values of `params` (matched by the last part of the name, so "inner.BG_B"
@@ -65,14 +60,14 @@ sim::Scenario scenario_for(const sim::Scenario& base, const std::string& name) {
   if (!found) {
     std::string message = "unknown controller '" + name + "'";
     if (const auto best = sim::closest_match(name, names)) message += "; did you mean '" + *best + "'?";
-    bad_input(message + " (`divesim controllers` lists them)");
+    bad_input("compare", message + " (`divesim controllers` lists them)");
   }
   if (found->role == control::ControllerRole::DepthOuter)
-    bad_input("'" + name + "' only turns depth into a pitch command; compare a cascade such as fuzzy_mrac");
+    bad_input("compare", "'" + name + "' only turns depth into a pitch command; compare a cascade such as fuzzy_mrac");
   if (found->role == control::ControllerRole::Pitch && base.reference.pitch.empty())
-    bad_input("'" + name + "' is a pitch loop and the scenario has no [[reference.pitch]]");
+    bad_input("compare", "'" + name + "' is a pitch loop and the scenario has no [[reference.pitch]]");
   if (found->role != control::ControllerRole::Pitch && base.reference.depth.empty())
-    bad_input("'" + name + "' is a depth controller and the scenario has no [[reference.depth]]");
+    bad_input("compare", "'" + name + "' is a depth controller and the scenario has no [[reference.depth]]");
   sim::Scenario s = base;
   if (s.control->controller != name) {
     s.control->controller = name;
@@ -83,8 +78,8 @@ sim::Scenario scenario_for(const sim::Scenario& base, const std::string& name) {
 
 void compare(const CompareOptions& opt) {
   const sim::Scenario base = sim::load_scenario(resolve_scenario(opt.scenario));
-  if (!base.control) bad_input(base.source.string() + " is open loop: compare needs a [control] and a [reference] section");
-  if (opt.controllers.empty()) bad_input("--controllers needs at least one name");
+  if (!base.control) bad_input("compare", base.source.string() + " is open loop: compare needs a [control] and a [reference] section");
+  if (opt.controllers.empty()) bad_input("compare", "--controllers needs at least one name");
   std::vector<sim::Scenario> runs;
   for (const auto& name : opt.controllers) runs.push_back(scenario_for(base, name));
   const std::filesystem::path dir(opt.output);
@@ -92,7 +87,7 @@ void compare(const CompareOptions& opt) {
     sim::ensure_writable_directory(dir);
     for (const auto& name : opt.controllers) sim::ensure_writable_directory(dir / name);
   } catch (const sim::OutputError& e) {
-    bad_input(e.what());
+    bad_input("compare", e.what());
   }
 
   std::cout << "scenario " << base.name << ": " << base.description << "\n";

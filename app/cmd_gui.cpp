@@ -24,19 +24,14 @@ struct GuiCommandOptions {
   bool hidden = false;
 };
 
-[[noreturn]] void bad_input(const std::string& message) {
-  std::cerr << "divesim gui: " << message << "\n";
-  throw Exit(kExitBadInput);
-}
-
 void run_gui_command(const GuiCommandOptions& opt) {
   static const std::regex size_pattern(R"(^([0-9]{3,4})x([0-9]{3,4})$)");
   std::smatch match;
-  if (!std::regex_match(opt.size, match, size_pattern)) bad_input("--size: expected WIDTHxHEIGHT such as 1280x720");
+  if (!std::regex_match(opt.size, match, size_pattern)) bad_input("gui", "--size: expected WIDTHxHEIGHT such as 1280x720");
   gui::GuiOptions options;
   options.width = std::stoi(match[1]);
   options.height = std::stoi(match[2]);
-  if (options.width < 800 || options.height < 500) bad_input("--size: the panels need at least 800x500");
+  if (options.width < 800 || options.height < 500) bad_input("gui", "--size: the panels need at least 800x500");
   options.speed = opt.speed;
   options.camera = opt.camera;
   options.print_fps = opt.fps;
@@ -54,7 +49,7 @@ void run_gui_command(const GuiCommandOptions& opt) {
     std::cerr << "divesim gui: " << e.what() << "\n";
     throw Exit(kExitBadInput);
   } catch (const std::invalid_argument& e) {
-    bad_input(e.what());
+    bad_input("gui", e.what());
   }
   if (opt.fps) {
     const double cpu_ms = result.frames > 1 ? 1e3 * result.cpu_s / static_cast<double>(result.frames - 1) : 0.0;

@@ -50,20 +50,15 @@ struct Size {
   int width, height;
 };
 
-[[noreturn]] void bad_input(const std::string& message) {
-  std::cerr << "divesim render: " << message << "\n";
-  throw Exit(kExitBadInput);
-}
-
 Size parse_size(const std::string& text) {
   static const std::regex pattern(R"(^([0-9]{2,5})x([0-9]{2,5})$)");
   std::smatch match;
-  if (!std::regex_match(text, match, pattern)) bad_input("--size: expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
+  if (!std::regex_match(text, match, pattern)) bad_input("render", "--size: expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
   const Size size{std::stoi(match[1]), std::stoi(match[2])};
   if (size.width < 64 || size.height < 64 || size.width > 7680 || size.height > 4320) {
-    bad_input("--size: expected 64x64 to 7680x4320, got " + text);
+    bad_input("render", "--size: expected 64x64 to 7680x4320, got " + text);
   }
-  if (size.width % 2 != 0 || size.height % 2 != 0) bad_input("--size: H.264 in yuv420p needs even sizes, got " + text);
+  if (size.width % 2 != 0 || size.height % 2 != 0) bad_input("render", "--size: H.264 in yuv420p needs even sizes, got " + text);
   return size;
 }
 
@@ -114,15 +109,15 @@ void render(const RenderOptions& opt) {
   install_interrupt_handlers();
   // All input is checked before anything is written.
   const Size size = parse_size(opt.size);
-  if (!(opt.fps > 0.0 && opt.fps <= 240.0)) bad_input("--fps: expected (0, 240], got " + std::to_string(opt.fps));
+  if (!(opt.fps > 0.0 && opt.fps <= 240.0)) bad_input("render", "--fps: expected (0, 240], got " + std::to_string(opt.fps));
   const auto camera = render::parse_camera_mode(opt.camera);
-  if (!camera) bad_input("--camera: expected chase, side, orbit or fixed, got '" + opt.camera + "'");
+  if (!camera) bad_input("render", "--camera: expected chase, side, orbit or fixed, got '" + opt.camera + "'");
   if (opt.msaa != 0 && opt.msaa != 1 && opt.msaa != 2 && opt.msaa != 4) {
-    bad_input("--msaa: expected 0, 2 or 4 samples, got " + std::to_string(opt.msaa));
+    bad_input("render", "--msaa: expected 0, 2 or 4 samples, got " + std::to_string(opt.msaa));
   }
-  if (opt.speed < 0.0) bad_input("--speed: expected a positive number of sim seconds per video second");
-  if (opt.t0 && opt.t1 && !(*opt.t1 > *opt.t0)) bad_input("--t1 must be later than --t0");
-  if (opt.scenario.empty() && opt.from.empty()) bad_input("give a SCENARIO to simulate, or --from telemetry.csv");
+  if (opt.speed < 0.0) bad_input("render", "--speed: expected a positive number of sim seconds per video second");
+  if (opt.t0 && opt.t1 && !(*opt.t1 > *opt.t0)) bad_input("render", "--t1 must be later than --t0");
+  if (opt.scenario.empty() && opt.from.empty()) bad_input("render", "give a SCENARIO to simulate, or --from telemetry.csv");
 
   std::optional<sim::Scenario> scenario;
   if (!opt.scenario.empty()) scenario = sim::load_scenario(resolve_scenario(opt.scenario));
@@ -136,7 +131,7 @@ void render(const RenderOptions& opt) {
   try {
     sim::ensure_writable_directory(dir);
   } catch (const sim::OutputError& e) {
-    bad_input(e.what());
+    bad_input("render", e.what());
   }
 
   // Telemetry: replayed, or simulated now and written like `divesim run` does.
@@ -198,7 +193,7 @@ void render(const RenderOptions& opt) {
   render::OsmesaContext context(16, 16);
   const render::GlInfo gl = render::load_gl(context);
   if (opt.msaa > gl.max_samples) {
-    bad_input("--msaa " + std::to_string(opt.msaa) + ": this GL (" + gl.renderer + ") allows at most " +
+    bad_input("render", "--msaa " + std::to_string(opt.msaa) + ": this GL (" + gl.renderer + ") allows at most " +
               std::to_string(gl.max_samples));
   }
 
@@ -229,7 +224,7 @@ void render(const RenderOptions& opt) {
   try {
     result = render::render_dive_video(telemetry, job);
   } catch (const std::invalid_argument& e) {
-    bad_input(e.what());
+    bad_input("render", e.what());
   }
   char line[256];
   std::snprintf(line, sizeof(line), "video      %zu frames of %dx%d at %g fps, %.1f s of sim time per video second "

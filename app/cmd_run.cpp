@@ -28,21 +28,6 @@ struct RunOptions {
   bool quiet = false;
 };
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string text = buf;
-  // "-0.00" says nothing "0.00" does not.
-  if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
-  return text;
-}
-
-std::string signed_fixed(double v, int decimals) {
-  std::string text = fixed(v, decimals);
-  if (text.front() != '-') text.insert(0, 1, '+');
-  return text;
-}
-
 void print_summary(const sim::Scenario& sc, const sim::Simulation& sim, const sim::RunSummary& r, double wall_s,
                    const std::filesystem::path& dir) {
   const auto& p = sc.physics;
@@ -56,7 +41,7 @@ void print_summary(const sim::Scenario& sc, const sim::Simulation& sim, const si
   if (wall_s > 0) std::cout << " (" << fixed(r.t_end / wall_s, 0) << "x real time)";
   std::cout << "\n";
   std::cout << "depth      " << fixed(r.start_depth, 3) << " -> " << fixed(r.final_depth, 3) << " m (change "
-            << signed_fixed(r.depth_change, 3) << " m); dz/dt over the last quarter " << signed_fixed(r.late_depth_rate, 4)
+            << fixed(r.depth_change, 3, true) << " m); dz/dt over the last quarter " << fixed(r.late_depth_rate, 4, true)
             << " m/s\n";
   std::cout << "pitch      final " << fixed(sim::rad_to_deg(r.final_pitch), 2) << " deg, min "
             << fixed(sim::rad_to_deg(r.min_pitch), 2) << " deg, max " << fixed(sim::rad_to_deg(r.max_pitch), 2) << " deg\n";

@@ -50,23 +50,11 @@ struct MergeOptions {
   std::string output;
 };
 
-std::string fixed(double v, int decimals) {
-  if (!std::isfinite(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-[[noreturn]] void bad_input(const std::string& message) {
-  std::cerr << "divesim sweep: " << message << "\n";
-  throw Exit(kExitBadInput);
-}
-
 void prepare_output(const std::filesystem::path& dir) {
   try {
     sim::ensure_writable_directory(dir);
   } catch (const sim::OutputError& e) {
-    bad_input(e.what());
+    bad_input("sweep", e.what());
   }
 }
 
@@ -121,7 +109,7 @@ unsigned thread_count(unsigned requested) {
 // One run with everything `divesim run` would write.
 void write_single_run(const sim::SweepDefinition& def, std::int64_t index, const std::filesystem::path& dir) {
   if (index >= def.run_count())
-    bad_input("--run " + std::to_string(index) + ": the sweep has runs 0.." + std::to_string(def.run_count() - 1));
+    bad_input("sweep", "--run " + std::to_string(index) + ": the sweep has runs 0.." + std::to_string(def.run_count() - 1));
   const sim::Scenario scenario = sim::run_scenario(def, index);
   sim::Telemetry telemetry;
   const sim::RunRecord r = sim::run_one(def, index, &telemetry);
@@ -147,7 +135,7 @@ void run(const SweepOptions& opt) {
     try {
       shard = sim::parse_shard(opt.shard);
     } catch (const std::invalid_argument& e) {
-      bad_input(std::string("--shard: ") + e.what());
+      bad_input("sweep", std::string("--shard: ") + e.what());
     }
   }
   const std::filesystem::path dir(opt.output);

@@ -4,19 +4,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "app/cli_support.hpp"
 #include "sim/number_format.hpp"
 
 namespace divesim::app {
 namespace {
-
-std::string fixed(double v, int decimals, bool sign = false) {
-  if (!std::isfinite(v)) return "-";
-  // "-0.000" says nothing "0.000" does not.
-  const double shown = std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, sign ? "%+.*f" : "%.*f", decimals, shown);
-  return buf;
-}
 
 const sim::StepResponse* step_of(const sim::RunMetrics& m, bool& is_depth) {
   is_depth = m.depth.has_value();

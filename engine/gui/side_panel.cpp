@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <numbers>
 
 #include "control/registry.hpp"
 #include "gui/parameter_panel.hpp"
+#include "sim/number_format.hpp"
 
 namespace divesim::gui {
 
@@ -21,7 +21,6 @@ std::string number_text(double value) {
 
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 const char* role_text(control::ControllerRole role) {
   switch (role) {
@@ -77,7 +76,7 @@ void reference_section(const PanelState& s, std::vector<UiCommand>& out) {
   const LiveSession& session = *s.session;
   const float width = ImGui::GetContentRegionAvail().x * 0.55F;
   if (session.role() == control::ControllerRole::Pitch) {
-    double pitch_deg = session.pitch_reference() * kDeg;
+    double pitch_deg = session.pitch_reference() * sim::kDegPerRad;
     ImGui::SetNextItemWidth(width);
     if (ImGui::InputDouble("pitch [\xC2\xB0]", &pitch_deg, 1.0, 5.0, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue))
       out.push_back({Verb::set, {"reference.pitch_deg", number_text(pitch_deg)}});

@@ -5,15 +5,14 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <numbers>
 #include <string>
 
 #include "render/chart.hpp"
+#include "sim/number_format.hpp"
 
 namespace divesim::gui {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr std::array<ImU32, 6> kSignalColours{IM_COL32(255, 170, 60, 255), IM_COL32(120, 220, 120, 255),
                                               IM_COL32(230, 110, 200, 255), IM_COL32(110, 200, 255, 255),
                                               IM_COL32(240, 230, 90, 255), IM_COL32(255, 110, 110, 255)};
@@ -82,14 +81,14 @@ void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const sim::Tele
                          series_of(samples, first, [](const sim::Sample& s) { return s.depth_ref; }, white, true,
                                    "reference")}));
   charts.push_back(spec("Pitch", "\xCE\xB8 [\xC2\xB0]", false,
-                        {series_of(samples, first, [](const sim::Sample& s) { return s.pitch * kDeg; }, green, false,
+                        {series_of(samples, first, [](const sim::Sample& s) { return s.pitch * sim::kDegPerRad; }, green, false,
                                    "pitch"),
-                         series_of(samples, first, [](const sim::Sample& s) { return s.pitch_cmd * kDeg; }, white,
+                         series_of(samples, first, [](const sim::Sample& s) { return s.pitch_cmd * sim::kDegPerRad; }, white,
                                    true, "command")}));
   charts.push_back(spec("Stern plane", "\xCE\xB4s [\xC2\xB0]", false,
-                        {series_of(samples, first, [](const sim::Sample& s) { return s.stern * kDeg; }, orange, false,
+                        {series_of(samples, first, [](const sim::Sample& s) { return s.stern * sim::kDegPerRad; }, orange, false,
                                    "applied"),
-                         series_of(samples, first, [](const sim::Sample& s) { return s.stern_cmd * kDeg; }, white,
+                         series_of(samples, first, [](const sim::Sample& s) { return s.stern_cmd * sim::kDegPerRad; }, white,
                                    true, "command")}));
   std::vector<render::ChartSeries> signal_series;
   for (std::size_t k = 0; k < options.signals.size(); ++k) {

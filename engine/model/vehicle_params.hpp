@@ -4,7 +4,9 @@
 // never changes while stepping (the model/state split of design.md §4).
 #pragma once
 
+#include <array>
 #include <string>
+#include <string_view>
 
 #include "model/types.hpp"
 
@@ -48,6 +50,9 @@ struct FinParams {
   // Lift grows linearly up to the stall angle and collapses smoothly to zero at 90 degrees beyond it.
   double stall_angle = 0.436332;  // [rad]
 };
+
+// The two estimates of the missing linear terms a vehicle file carries (model.md §1.4).
+inline constexpr std::array<std::string_view, 2> kLinearSets = {"A", "B"};
 
 struct VehicleParams {
   std::string name = "unnamed";

@@ -61,6 +61,8 @@ add_library(divesim_render STATIC
   png_sequence.cpp
   dive_video.cpp
   progress.cpp)
+# OSMesa's header includes GL/gl.h, which must never meet glad's loader in one translation unit.
+set_source_files_properties(osmesa_context.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 if(DIVESIM_GUI)
   target_sources(divesim_render PRIVATE glfw_context.cpp)
   target_link_libraries(divesim_render PUBLIC glfw)

@@ -9,18 +9,7 @@
 namespace divesim::render {
 namespace {
 
-struct Range {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -std::numeric_limits<double>::infinity();
-  void add(double v) {
-    if (!std::isfinite(v)) return;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  bool valid() const { return lo <= hi; }
-};
-
-AxisTicks axis_ticks(const ChartAxis& axis, Range data) {
+AxisTicks axis_ticks(const ChartAxis& axis, ValueRange data) {
   if (!data.valid()) data = {0.0, 1.0};
   double lo = axis.min.value_or(data.lo);
   double hi = axis.max.value_or(data.hi);
@@ -213,7 +202,7 @@ ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec&
   ImFont* title_font = or_default(style.title_font);
   ImFont* label_font = or_default(style.label_font);
   ImFont* tick_font = or_default(style.tick_font);
-  Range xr, yr;
+  ValueRange xr, yr;
   for (const auto& s : spec.series) {
     for (double v : s.x) xr.add(v);
     for (double v : s.y) yr.add(v);

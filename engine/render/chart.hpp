@@ -5,11 +5,26 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace divesim::render {
+
+// The smallest interval holding every finite value added; empty (not valid) until one is.
+struct ValueRange {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool valid() const { return lo <= hi; }
+};
 
 struct ChartSeries {
   std::vector<double> x, y;

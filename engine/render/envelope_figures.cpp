@@ -5,15 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <numbers>
 #include <string>
 
 #include "render/figure_grid.hpp"
+#include "sim/number_format.hpp"
 
 namespace divesim::render {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // Okabe-Ito, one per controller (cycled past seven).
 const ImU32 kControllerColours[] = {IM_COL32(0, 114, 178, 255),  IM_COL32(213, 94, 0, 255),
@@ -72,7 +71,7 @@ std::vector<EnvelopeFigure> write_envelope_figures(const sim::SweepPlan& plan, s
   const Quantity quantities[] = {
       {"envelope_depth.png", "Depth envelopes", "depth z [m]", true, 1.0,
        [](const sim::Envelope& e) -> const sim::Band& { return e.depth; }, true},
-      {"envelope_pitch.png", "Pitch envelopes", "pitch \xCE\xB8 [\xC2\xB0]", false, kDeg,
+      {"envelope_pitch.png", "Pitch envelopes", "pitch \xCE\xB8 [\xC2\xB0]", false, sim::kDegPerRad,
        [](const sim::Envelope& e) -> const sim::Band& { return e.pitch; }, false},
   };
   std::vector<EnvelopeFigure> written;

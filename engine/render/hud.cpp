@@ -5,16 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <string>
 
 #include "render/chart.hpp"
 #include "render/imgui_layer.hpp"
+#include "sim/number_format.hpp"
 
 namespace divesim::render {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr const char* kDegSign = "\xC2\xB0";
 const ImU32 kPanel = IM_COL32(6, 18, 30, 175);
 const ImU32 kPanelEdge = IM_COL32(120, 190, 220, 90);
@@ -65,23 +64,13 @@ struct Row {
   std::string label, value, extra;
 };
 
-struct Range {
-  double lo = 1e300, hi = -1e300;
-  void add(double v) {
-    if (std::isfinite(v)) {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-  }
-};
-
 }  // namespace
 
 struct Hud::Impl {
   float scale;
   ImGuiLayer imgui;
   const sim::Telemetry* ranges_for = nullptr;
-  Range depth_range, pitch_range;
+  ValueRange depth_range, pitch_range;
 
   explicit Impl(int frame_height)
       : scale(static_cast<float>(frame_height) / 720.0F), imgui(std::round(15.0F * scale)) {}
@@ -94,8 +83,8 @@ struct Hud::Impl {
     for (const auto& s : telemetry.samples) {
       depth_range.add(s.z);
       depth_range.add(s.depth_ref);
-      pitch_range.add(s.pitch * kDeg);
-      pitch_range.add(s.pitch_cmd * kDeg);
+      pitch_range.add(s.pitch * sim::kDegPerRad);
+      pitch_range.add(s.pitch_cmd * sim::kDegPerRad);
     }
   }
 
@@ -177,10 +166,10 @@ void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vect
     std::vector<Row> state = {
         {"time", number(now.t, 1, " s"), ""},
         {"depth", number(now.z, 2, " m"), std::isfinite(now.depth_ref) ? number(now.depth_ref, 2, " m", false, "ref ") : ""},
-        {"pitch", number(now.pitch * kDeg, 2, kDegSign, true),
-         std::isfinite(now.pitch_cmd) ? number(now.pitch_cmd * kDeg, 2, kDegSign, true, "cmd ") : ""},
-        {"stern plane", number(now.stern * kDeg, 1, kDegSign, true), number(now.stern_cmd * kDeg, 1, kDegSign, true, "cmd ")},
-        {"rudder", number(now.rudder * kDeg, 1, kDegSign, true), ""},
+        {"pitch", number(now.pitch * sim::kDegPerRad, 2, kDegSign, true),
+         std::isfinite(now.pitch_cmd) ? number(now.pitch_cmd * sim::kDegPerRad, 2, kDegSign, true, "cmd ") : ""},
+        {"stern plane", number(now.stern * sim::kDegPerRad, 1, kDegSign, true), number(now.stern_cmd * sim::kDegPerRad, 1, kDegSign, true, "cmd ")},
+        {"rudder", number(now.rudder * sim::kDegPerRad, 1, kDegSign, true), ""},
         {"speed u", number(now.u, 3, " m/s"),
          std::isfinite(now.speed_ref) ? number(now.speed_ref, 2, " m/s", false, "ref ") : ""},
         {"heave w", number(now.w, 3, " m/s", true), ""},
@@ -228,18 +217,18 @@ void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vect
       depth_ref.x.push_back(x.t);
       depth_ref.y.push_back(x.depth_ref);
       pitch.x.push_back(x.t);
-      pitch.y.push_back(x.pitch * kDeg);
+      pitch.y.push_back(x.pitch * sim::kDegPerRad);
       pitch_cmd.x.push_back(x.t);
-      pitch_cmd.y.push_back(x.pitch_cmd * kDeg);
+      pitch_cmd.y.push_back(x.pitch_cmd * sim::kDegPerRad);
     }
     for (auto* series : {&depth, &pitch}) series->x.push_back(now.t);
     depth.y.push_back(now.z);
-    pitch.y.push_back(now.pitch * kDeg);
+    pitch.y.push_back(now.pitch * sim::kDegPerRad);
 
     const float chart_h = 0.25F * static_cast<float>(height);
     const float chart_w = 0.5F * (static_cast<float>(width) - 3.0F * margin);
     const float y0 = static_cast<float>(height) - margin - chart_h;
-    auto spec_of = [&](const char* title, const char* y_label, const Range& r, bool inverted,
+    auto spec_of = [&](const char* title, const char* y_label, const ValueRange& r, bool inverted,
                        std::vector<ChartSeries> series) {
       ChartSpec spec;
       spec.title = title;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <numbers>
 #include <string>
 
 #include "render/chart.hpp"
@@ -14,11 +13,11 @@
 #include "render/image_file.hpp"
 #include "render/imgui_layer.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/number_format.hpp"
 
 namespace divesim::render {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 // Colour-blind-safe pairs (Okabe-Ito): measured quantities solid, references and commands dashed.
 const ImU32 kBlue = IM_COL32(0, 114, 178, 255);
 const ImU32 kOrange = IM_COL32(230, 159, 0, 255);
@@ -153,22 +152,22 @@ std::vector<std::filesystem::path> write_plots(const sim::Telemetry& t, const st
                                        "reference z_d", thin)})});
   figures.write("pitch.png",
                 {time_chart(t0, t1, "Pitch angle and command", "pitch \xCE\xB8 [\xC2\xB0]", false,
-                            {series_of(t, time, [](const sim::Sample& s) { return s.pitch * kDeg; }, kBlue, false,
+                            {series_of(t, time, [](const sim::Sample& s) { return s.pitch * sim::kDegPerRad; }, kBlue, false,
                                        "pitch \xCE\xB8", thick),
-                             series_of(t, time, [](const sim::Sample& s) { return s.pitch_cmd * kDeg; }, kVermillion,
+                             series_of(t, time, [](const sim::Sample& s) { return s.pitch_cmd * sim::kDegPerRad; }, kVermillion,
                                        true, "command \xCE\xB8_d", thin)})});
   figures.write("heave_rate.png",
                 {time_chart(t0, t1, "Heave rate along the path", "heave rate w [m/s]", false,
                             {series_of(t, time, [](const sim::Sample& s) { return s.w; }, kGreen, false, "w", thick)})});
   figures.write("stern_plane.png",
                 {time_chart(t0, t1, "Stern plane", "stern plane \xCE\xB4s [\xC2\xB0]", false,
-                            {series_of(t, time, [](const sim::Sample& s) { return s.stern * kDeg; }, kBlue, false,
+                            {series_of(t, time, [](const sim::Sample& s) { return s.stern * sim::kDegPerRad; }, kBlue, false,
                                        "applied \xCE\xB4s", thick),
-                             series_of(t, time, [](const sim::Sample& s) { return s.stern_cmd * kDeg; }, kVermillion,
+                             series_of(t, time, [](const sim::Sample& s) { return s.stern_cmd * sim::kDegPerRad; }, kVermillion,
                                        true, "commanded", thin)})});
-  auto rudder = series_of(t, time, [](const sim::Sample& s) { return s.rudder * kDeg; }, kBlue, false,
+  auto rudder = series_of(t, time, [](const sim::Sample& s) { return s.rudder * sim::kDegPerRad; }, kBlue, false,
                           "applied \xCE\xB4r", thick);
-  auto rudder_cmd = series_of(t, time, [](const sim::Sample& s) { return s.rudder_cmd * kDeg; }, kVermillion, true,
+  auto rudder_cmd = series_of(t, time, [](const sim::Sample& s) { return s.rudder_cmd * sim::kDegPerRad; }, kVermillion, true,
                               "commanded", thin);
   if (nonzero(rudder) || nonzero(rudder_cmd)) {
     figures.write("rudder.png", {time_chart(t0, t1, "Rudder", "rudder \xCE\xB4r [\xC2\xB0]", false, {rudder, rudder_cmd})});

@@ -16,6 +16,16 @@
 #include "sim/paths.hpp"
 
 namespace divesim::render {
+
+// A vehicle part on the GPU and how it moves. Outside the anonymous namespace because Impl, a member
+// of the public class, holds them (GCC's -Wsubobject-linkage once the file is part of a unity batch).
+struct DrawnVehiclePart {
+  MeshBuffer buffer;
+  Eigen::Vector3f pivot;
+  PartMotion motion;
+  float spin_sign;
+};
+
 namespace {
 
 using Eigen::Vector3d;
@@ -42,14 +52,7 @@ constexpr int kWaveGridCells = 96;
 constexpr int kSeabedGridCells = 16;
 constexpr int kSheetGridCells = 8;
 
-struct DrawnPart {
-  MeshBuffer buffer;
-  Eigen::Vector3f pivot;
-  PartMotion motion;
-  float spin_sign;
-};
-
-Eigen::Matrix4f part_transform(const DrawnPart& part, const sim::Sample& s, double propeller_angle) {
+Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const sim::Sample& s, double propeller_angle) {
   Eigen::Affine3f hinge = Eigen::Affine3f::Identity();
   float angle = 0.0F;
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();
@@ -80,7 +83,7 @@ struct SceneRenderer::Impl {
   ShaderProgram background{{"water.glsl", "background.vert"}, {"water.glsl", "background.frag"}};
   ShaderProgram line{{"line.vert"}, {"water.glsl", "line.frag"}};
   Texture seabed_texture{sim::data_path("assets/textures/seabed.png")};
-  std::vector<DrawnPart> parts;
+  std::vector<DrawnVehiclePart> parts;
   LineBatch lines;
   LevelGrid seabed_grid{kSeabedGridCells};
   LevelGrid sheet_grid{kSheetGridCells};

@@ -6,12 +6,20 @@
 // tables, so a sweep's disturbance cases are written exactly like a scenario's sections.
 #pragma once
 
+#include <string>
+
 #include "sim/disturbance_config.hpp"
+#include "sim/number_format.hpp"
 #include "sim/scenario.hpp"
 #include "sim/toml_reader.hpp"
 #include "sim/toml_writer.hpp"
 
 namespace divesim::sim::sections {
+
+// Keys written in degrees hold radians inside (degrees: whether this key is one of them); from_si
+// writes the exact degree text that reads back to the same radians.
+inline double to_si(double v, bool degrees) { return degrees ? deg_to_rad(v) : v; }
+inline std::string from_si(double v, bool degrees) { return degrees ? format_degrees_exact(v) : format_number(v); }
 
 // [environment]: [environment.current] (speed, direction, vertical Gauss-Markov processes and
 // [[environment.current.profile]]), [[environment.waves.regular]], [environment.waves.irregular],

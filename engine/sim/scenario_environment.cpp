@@ -41,8 +41,6 @@ struct ProcessSpelling {
   Range mean, sigma;
 };
 
-double to_si(double v, bool degrees) { return degrees ? deg_to_rad(v) : v; }
-std::string from_si(double v, bool degrees) { return degrees ? format_degrees_exact(v) : format_number(v); }
 std::string key(std::string_view stem, std::string_view suffix) { return std::string(stem) + "_" + std::string(suffix); }
 
 // [environment.current.<process>]: mean, sigma, correlation_time_s, min, max, initial.

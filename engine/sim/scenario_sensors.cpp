@@ -40,8 +40,6 @@ ChannelSpelling spelling(env::Channel c) {
   }
 }
 
-double to_si(double v, bool degrees) { return degrees ? deg_to_rad(v) : v; }
-std::string from_si(double v, bool degrees) { return degrees ? format_degrees_exact(v) : format_number(v); }
 
 env::ChannelParams parse_channel(TableReader t, const ChannelSpelling& s) {
   env::ChannelParams c;

@@ -23,7 +23,6 @@
 namespace divesim::sim::sections {
 namespace {
 
-constexpr std::array<std::string_view, 2> kLinearSets = {"A", "B"};
 constexpr std::array<std::string_view, 2> kDistributions = {"uniform", "normal"};
 
 std::optional<env::Perturbation> parse_perturbation(TableReader t, const std::vector<std::string>& names) {
@@ -58,7 +57,7 @@ UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& ve
   u.plant_nominal = vehicle.params;
   if (!section.present()) return u;
   u.present = true;
-  u.plant_linear_set = section.optional_choice("plant_linear_set", kLinearSets);
+  u.plant_linear_set = section.optional_choice("plant_linear_set", model::kLinearSets);
   if (u.plant_linear_set && !vehicle.file.empty()) {
     VehicleOverrides overrides = vehicle.overrides;
     overrides.linear_set = u.plant_linear_set;

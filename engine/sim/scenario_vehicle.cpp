@@ -10,7 +10,6 @@ namespace divesim::sim::sections {
 namespace {
 
 constexpr std::string_view kDefaultVehicle = "vehicles/infante.toml";
-constexpr std::array<std::string_view, 2> kLinearSets = {"A", "B"};
 
 // The first existing candidate: absolute as written, else beside the scenario, else under assets/.
 std::optional<std::filesystem::path> resolve_vehicle(const std::string& written, const std::filesystem::path& scenario_dir,
@@ -40,7 +39,7 @@ std::optional<std::filesystem::path> resolve_vehicle(const std::string& written,
 VehicleConfig parse_vehicle(TableReader section, const std::filesystem::path& scenario_dir, Diagnostics& diag) {
   VehicleConfig v;
   const std::string written = section.string_or("file", kDefaultVehicle);
-  v.overrides.linear_set = section.optional_choice("linear_set", kLinearSets);
+  v.overrides.linear_set = section.optional_choice("linear_set", model::kLinearSets);
   v.overrides.delta_weight = section.optional_number("delta_weight_N", Range::closed(-5000, 5000), "N");
   v.overrides.gravity = section.optional_number("gravity_m_s2", Range::closed(9.7, 9.9), "m/s^2");
 

@@ -12,19 +12,14 @@
 namespace divesim::sim {
 namespace {
 
-// Appends ",value" (GCC 12 warns falsely (-Wrestrict, bug 105329) about "literal" + std::string).
-void field(std::string& out, std::string_view value) {
-  out += ',';
-  out += value;
-}
 
 constexpr std::string_view kRunsMagic = "# divesim sweep runs 1";
 constexpr std::string_view kTracesMagic = "# divesim sweep traces 1";
 
 std::string runs_header(const SweepPlan& plan) {
   std::string h = "index,controller,manoeuvre,disturbance,sample,seed,complete,failures";
-  for (std::string_view m : run_metric_names()) field(h, m);
-  for (const std::string& p : plan.perturbed) field(h, "plant." + p);
+  for (std::string_view m : run_metric_names()) append_csv_field(h, m);
+  for (const std::string& p : plan.perturbed) append_csv_field(h, "plant." + p);
   return h;
 }
 
@@ -134,8 +129,8 @@ std::string runs_csv(const SweepPlan& plan, std::span<const RunRecord> records) 
            plan.disturbances.at(plan.disturbance_of(r.case_index)) + "," + std::to_string(r.sample) + "," +
            std::to_string(r.seed) + "," + (r.complete ? "true" : "false") + ",";
     for (std::size_t k = 0; k < r.failures.size(); ++k) out += (k ? ";" : "") + r.failures[k];
-    for (double v : r.metrics) field(out, format_number(v));
-    for (double v : r.plant) field(out, format_number(v));
+    for (double v : r.metrics) append_csv_field(out, format_number(v));
+    for (double v : r.plant) append_csv_field(out, format_number(v));
     out += '\n';
   }
   return out;

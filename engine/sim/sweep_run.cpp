@@ -9,14 +9,13 @@
 #include <thread>
 
 #include "sim/metrics.hpp"
+#include "sim/number_format.hpp"
 #include "sim/simulation.hpp"
 #include "sim/surroundings.hpp"
 #include "sim/sweep_plan.hpp"
 
 namespace divesim::sim {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::int64_t samples_per_envelope_point(const SweepDefinition& def, const Scenario& s) {
   return static_cast<std::int64_t>(std::llround(s.physics.output_rate / def.envelope_rate));

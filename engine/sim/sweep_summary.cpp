@@ -12,14 +12,6 @@
 namespace divesim::sim {
 namespace {
 
-// Appends ",value" (GCC 12 warns falsely (-Wrestrict, bug 105329) about "literal" + std::string).
-void field(std::string& out, std::string_view value) {
-  out += ',';
-  out += value;
-}
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 std::string json_string(std::string_view s) {
   std::string out = "\"";
   for (const char c : s) {
@@ -292,16 +284,16 @@ std::string summary_csv(const SweepSummary& s) {
   }
   for (std::string_view m : run_metric_names())
     for (const char* stat : {"n", "missing", "mean", "std", "min", "p05", "p25", "p50", "p75", "p95", "max"})
-      field(out, std::string(m) + "." + stat);
+      append_csv_field(out, std::string(m) + "." + stat);
   out += '\n';
   for (const auto* groups : {&s.controllers, &s.cases}) {
     for (const GroupSummary& g : *groups) {
       out += g.controller + "," + g.manoeuvre + "," + g.disturbance + "," + std::to_string(g.runs) + "," +
              std::to_string(g.failed);
-      for (std::size_t f : g.failures) field(out, std::to_string(f));
+      for (std::size_t f : g.failures) append_csv_field(out, std::to_string(f));
       for (const MetricStats& m : g.metrics) {
-        field(out, std::to_string(m.n) + "," + std::to_string(m.missing));
-        for (double v : {m.mean, m.std, m.min, m.p05, m.p25, m.p50, m.p75, m.p95, m.max}) field(out, format_number(v));
+        append_csv_field(out, std::to_string(m.n) + "," + std::to_string(m.missing));
+        for (double v : {m.mean, m.std, m.min, m.p05, m.p25, m.p50, m.p75, m.p95, m.max}) append_csv_field(out, format_number(v));
       }
       out += '\n';
     }
@@ -314,7 +306,7 @@ std::string envelopes_csv(const SweepPlan& plan, std::span<const RunRecord> reco
   std::string out = "controller,manoeuvre,disturbance,t_s,depth_ref_m";
   for (const char* q : {"depth", "pitch"})
     for (const char* stat : {"min", "p05", "p50", "p95", "max"})
-      field(out, std::string(q) + "_" + stat + (std::string(q) == "depth" ? "_m" : "_rad"));
+      append_csv_field(out, std::string(q) + "_" + stat + (std::string(q) == "depth" ? "_m" : "_rad"));
   out += '\n';
   for (std::size_t k = 0; k < plan.case_count(); ++k) {
     const auto first = static_cast<std::size_t>(static_cast<std::int64_t>(k) * plan.samples);
@@ -324,7 +316,7 @@ std::string envelopes_csv(const SweepPlan& plan, std::span<const RunRecord> reco
     for (std::size_t i = 0; i < e.t.size(); ++i) {
       out += prefix + format_number(e.t[i]) + "," + format_number(e.reference[i]);
       for (const Band* b : {&e.depth, &e.pitch})
-        for (const auto* v : {&b->min, &b->p05, &b->p50, &b->p95, &b->max}) field(out, format_number((*v)[i]));
+        for (const auto* v : {&b->min, &b->p05, &b->p50, &b->p95, &b->max}) append_csv_field(out, format_number((*v)[i]));
       out += '\n';
     }
   }

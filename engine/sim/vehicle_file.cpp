@@ -13,7 +13,6 @@
 namespace divesim::sim {
 namespace {
 
-constexpr std::array<std::string_view, 2> kLinearSets = {"A", "B"};
 constexpr std::array<std::string_view, 2> kCoriolisForms = {"totals", "full_added_mass"};
 
 // Added-mass derivatives on the diagonal are negative in SNAME notation (the water adds inertia);
@@ -119,7 +118,7 @@ model::VehicleParams load_vehicle(const std::filesystem::path& path, const Vehic
   p.name = vehicle.string("name");
   p.length = vehicle.number("length_m", Range::positive(), "m");
   p.water_density = vehicle.number("water_density_kg_m3", Range::positive(), "kg/m^3");
-  p.linear_set = vehicle.choice_or("linear_set", kLinearSets, "B");
+  p.linear_set = vehicle.choice_or("linear_set", model::kLinearSets, "B");
   if (overrides.linear_set) p.linear_set = *overrides.linear_set;
   const std::string form = vehicle.choice_or("coriolis_form", kCoriolisForms, "totals");
   p.coriolis_form = form == "full_added_mass" ? model::CoriolisForm::FullAddedMass : model::CoriolisForm::Totals;
@@ -146,8 +145,8 @@ model::VehicleParams load_vehicle(const std::filesystem::path& path, const Vehic
   p.hydro.M_qq = heave_pitch.number("M_qq", kNonPositive, "kg m^2");
   // Both estimates are read (and so checked), whichever one is used.
   std::array<std::optional<LinearSet>, 2> sets;
-  for (std::size_t i = 0; i < kLinearSets.size(); ++i) {
-    const std::string key = "set_" + std::string(kLinearSets[i]);
+  for (std::size_t i = 0; i < model::kLinearSets.size(); ++i) {
+    const std::string key = "set_" + std::string(model::kLinearSets[i]);
     if (heave_pitch.has(key)) sets[i] = read_linear_set(heave_pitch.section(key));
   }
   const std::size_t chosen = p.linear_set == "A" ? 0 : 1;

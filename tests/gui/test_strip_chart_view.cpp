@@ -14,7 +14,7 @@ namespace {
 
 class ChartPicture : public SuiteGlTest {};
 
-constexpr int kWidth = 900, kHeight = 270;  // the charts' size in a 1280x720 window
+constexpr int kChartsWidth = 900, kChartsHeight = 270;  // the charts' size in a 1280x720 window
 
 std::vector<std::uint8_t> pixels(const StripChartView& view) {
   std::vector<std::uint8_t> rgb;
@@ -35,16 +35,16 @@ TEST_F(ChartPicture, RedrawsOnlyWhenWhatItShowsChanges) {
   options.signals = {0};
   StripChartView view;
   EXPECT_EQ(view.picture(), nullptr);
-  EXPECT_TRUE(view.update(live, 1, options, kWidth, kHeight, 0.0));
-  EXPECT_FALSE(view.update(live, 1, options, kWidth, kHeight, 1.0)) << "same samples, same run: the picture stands";
+  EXPECT_TRUE(view.update(live, 1, options, kChartsWidth, kChartsHeight, 0.0));
+  EXPECT_FALSE(view.update(live, 1, options, kChartsWidth, kChartsHeight, 1.0)) << "same samples, same run: the picture stands";
   live.samples.push_back(dive.samples[300]);
-  EXPECT_TRUE(view.update(live, 1, options, kWidth, kHeight, 2.0)) << "a new sample";
-  EXPECT_TRUE(view.update(live, 2, options, kWidth, kHeight, 2.0)) << "a new run, even with as many samples";
+  EXPECT_TRUE(view.update(live, 1, options, kChartsWidth, kChartsHeight, 2.0)) << "a new sample";
+  EXPECT_TRUE(view.update(live, 2, options, kChartsWidth, kChartsHeight, 2.0)) << "a new run, even with as many samples";
   options.signals = {0, 1};
-  EXPECT_TRUE(view.update(live, 2, options, kWidth, kHeight, 2.0)) << "another signal picked";
-  EXPECT_TRUE(view.update(live, 2, options, kWidth, kHeight - 20, 2.0)) << "resized";
-  EXPECT_EQ(view.picture()->height(), kHeight - 20);
-  EXPECT_FALSE(view.update(live, 2, options, kWidth, kHeight - 20, 3.0));
+  EXPECT_TRUE(view.update(live, 2, options, kChartsWidth, kChartsHeight, 2.0)) << "another signal picked";
+  EXPECT_TRUE(view.update(live, 2, options, kChartsWidth, kChartsHeight - 20, 2.0)) << "resized";
+  EXPECT_EQ(view.picture()->height(), kChartsHeight - 20);
+  EXPECT_FALSE(view.update(live, 2, options, kChartsWidth, kChartsHeight - 20, 3.0));
 }
 
 TEST_F(ChartPicture, NewSamplesAloneRedrawAtMostFifteenTimesAWallSecond) {
@@ -52,12 +52,12 @@ TEST_F(ChartPicture, NewSamplesAloneRedrawAtMostFifteenTimesAWallSecond) {
   const sim::Telemetry dive = render::testing::synthetic_dive(60.0, 10.0);
   const StripChartOptions options;
   StripChartView view;
-  EXPECT_TRUE(view.update(first_samples(dive, 100), 1, options, kWidth, kHeight, 10.0));
-  EXPECT_FALSE(view.update(first_samples(dive, 110), 1, options, kWidth, kHeight, 10.03));
-  EXPECT_FALSE(view.update(first_samples(dive, 120), 1, options, kWidth, kHeight, 10.06));
-  EXPECT_TRUE(view.update(first_samples(dive, 120), 1, options, kWidth, kHeight, 10.07)) << "then the latest show";
-  EXPECT_TRUE(view.update(first_samples(dive, 130), 1, options, kWidth, kHeight, 10.071, true)) << "for a screenshot";
-  EXPECT_TRUE(view.update(first_samples(dive, 1), 2, options, kWidth, kHeight, 10.08)) << "a new run at once";
+  EXPECT_TRUE(view.update(first_samples(dive, 100), 1, options, kChartsWidth, kChartsHeight, 10.0));
+  EXPECT_FALSE(view.update(first_samples(dive, 110), 1, options, kChartsWidth, kChartsHeight, 10.03));
+  EXPECT_FALSE(view.update(first_samples(dive, 120), 1, options, kChartsWidth, kChartsHeight, 10.06));
+  EXPECT_TRUE(view.update(first_samples(dive, 120), 1, options, kChartsWidth, kChartsHeight, 10.07)) << "then the latest show";
+  EXPECT_TRUE(view.update(first_samples(dive, 130), 1, options, kChartsWidth, kChartsHeight, 10.071, true)) << "for a screenshot";
+  EXPECT_TRUE(view.update(first_samples(dive, 1), 2, options, kChartsWidth, kChartsHeight, 10.08)) << "a new run at once";
 }
 
 TEST_F(ChartPicture, TheReusedPictureIsTheCurrentOne) {
@@ -65,11 +65,11 @@ TEST_F(ChartPicture, TheReusedPictureIsTheCurrentOne) {
   StripChartOptions options;
   options.signals = {0, 1};
   StripChartView live, fresh;
-  live.update(first_samples(dive, 200), 1, options, kWidth, kHeight, 0.0);
+  live.update(first_samples(dive, 200), 1, options, kChartsWidth, kChartsHeight, 0.0);
   const std::vector<std::uint8_t> early = pixels(live);
-  live.update(first_samples(dive, 400), 1, options, kWidth, kHeight, 1.0);
-  live.update(first_samples(dive, 400), 1, options, kWidth, kHeight, 2.0);  // reused
-  fresh.update(first_samples(dive, 400), 1, options, kWidth, kHeight, 0.0);
+  live.update(first_samples(dive, 400), 1, options, kChartsWidth, kChartsHeight, 1.0);
+  live.update(first_samples(dive, 400), 1, options, kChartsWidth, kChartsHeight, 2.0);  // reused
+  fresh.update(first_samples(dive, 400), 1, options, kChartsWidth, kChartsHeight, 0.0);
   EXPECT_NE(pixels(live), early) << "20 s more of the dive must show";
   EXPECT_EQ(pixels(live), pixels(fresh));
 }

@@ -4,12 +4,10 @@ divesim_gtest(test_robustness
   SOURCES test_malformed_inputs.cpp test_numerical_guards.cpp test_fuzz_replay.cpp ../fuzz/fuzz_checks_data.cpp ../fuzz/fuzz_checks_scenario.cpp
   LIBS divesim_sim
   LABELS robustness)
-target_include_directories(test_robustness PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 divesim_gtest(test_robustness_cli
   SOURCES test_cli_outputs.cpp
   LIBS divesim_sim
   LABELS robustness cli)
-target_include_directories(test_robustness_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_robustness_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
 add_dependencies(test_robustness_cli divesim)

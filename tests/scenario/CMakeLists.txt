@@ -3,13 +3,11 @@ divesim_gtest(test_scenarios
   SOURCES test_scenario_errors.cpp test_shipped_scenarios.cpp
   LIBS divesim_sim
   LABELS scenario)
-target_include_directories(test_scenarios PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 divesim_gtest(test_cli
   SOURCES test_cli.cpp
   LIBS divesim_sim
   LABELS scenario cli)
-target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
 add_dependencies(test_cli divesim)
 
@@ -19,12 +17,10 @@ divesim_gtest(test_closed_loop
   LIBS divesim_sim
   TIMEOUT 600
   LABELS scenario control)
-target_include_directories(test_closed_loop PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 divesim_gtest(test_closed_loop_cli
   SOURCES test_closed_loop_cli.cpp
   LIBS divesim_sim_data
   LABELS scenario cli control)
-target_include_directories(test_closed_loop_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_closed_loop_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
 add_dependencies(test_closed_loop_cli divesim)

@@ -31,9 +31,9 @@ void add_step(MetricsTable& t, const std::string& prefix, const sim::StepRespons
 }  // namespace
 
 MetricsTable metrics_table(const sim::RunMetrics& m) {
-  MetricsTable t;
-  t.emplace_back("complete", m.complete ? 1.0 : 0.0);
-  t.emplace_back("duration_s", m.duration);
+  // Built from a list, not emplaced into an empty vector: GCC 12 warns falsely (-Wnull-dereference) about
+  // the first reallocation once this file is compiled together with others (unity build).
+  MetricsTable t{{"complete", m.complete ? 1.0 : 0.0}, {"duration_s", m.duration}};
   if (m.depth) add_step(t, "depth", *m.depth, "m");
   if (m.pitch) add_step(t, "pitch", *m.pitch, "rad");
   t.emplace_back("pitch_min_rad", m.pitch_min);

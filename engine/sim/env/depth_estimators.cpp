@@ -6,7 +6,7 @@
 namespace divesim::env {
 
 namespace {
-void check_dt(double dt) {
+void check_depth_dt(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("depth estimator: dt must be > 0");
 }
 }  // namespace
@@ -20,7 +20,7 @@ DepthComplementaryFilter::DepthComplementaryFilter(const DepthComplementaryParam
 void DepthComplementaryFilter::reset() { initialised_ = false; }
 
 DepthEstimate DepthComplementaryFilter::update(double z_m, double a_z, double dt) {
-  check_dt(dt);
+  check_depth_dt(dt);
   if (p_.crossover * dt > 0.2)
     throw std::invalid_argument("depth complementary filter: crossover * dt must be <= 0.2 for a stable update");
   if (!initialised_) {
@@ -56,7 +56,7 @@ DepthKalmanFilter::DepthKalmanFilter(const DepthKalmanParams& p, bool use_accel)
 void DepthKalmanFilter::reset() { initialised_ = false; }
 
 DepthEstimate DepthKalmanFilter::update(double z_m, bool fresh, double a_z, double dt) {
-  check_dt(dt);
+  check_depth_dt(dt);
   if (!initialised_) {
     x_ << z_m, 0.0, 0.0;
     cov_.setZero();

@@ -6,7 +6,7 @@
 namespace divesim::env {
 
 namespace {
-void check_dt(double dt) {
+void check_pitch_dt(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("pitch estimator: dt must be > 0");
 }
 }  // namespace
@@ -19,7 +19,7 @@ PitchComplementaryFilter::PitchComplementaryFilter(const PitchComplementaryParam
 void PitchComplementaryFilter::reset() { initialised_ = false; }
 
 PitchEstimate PitchComplementaryFilter::update(double theta_m, double theta_dot_g, double dt) {
-  check_dt(dt);
+  check_pitch_dt(dt);
   if (p_.crossover * dt > 0.5)
     throw std::invalid_argument("pitch complementary filter: crossover * dt must be <= 0.5 for a stable update");
   if (!initialised_) {
@@ -49,7 +49,7 @@ PitchKalmanFilter::PitchKalmanFilter(const PitchKalmanParams& p) : p_(p) {
 void PitchKalmanFilter::reset() { initialised_ = false; }
 
 PitchEstimate PitchKalmanFilter::update(double theta_m, bool fresh, double theta_dot_g, double dt) {
-  check_dt(dt);
+  check_pitch_dt(dt);
   if (!initialised_) {
     x_ << theta_m, 0.0;
     cov_.setZero();

@@ -9,18 +9,12 @@
 #include "control/cascade.hpp"
 #include "control/registry.hpp"
 #include "step_metrics.hpp"
+#include "support/error_message.hpp"
 
 namespace divesim::control {
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using test_support::message_of;
 
 TEST(Registry, ListsEveryControllerSortedWithASummary) {
   const auto list = registered_controllers();

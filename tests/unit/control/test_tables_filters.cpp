@@ -10,18 +10,12 @@
 #include "control/parameter_table.hpp"
 #include "control/second_order_filter.hpp"
 #include "control/speed_schedule.hpp"
+#include "support/error_message.hpp"
 
 namespace divesim::control {
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using test_support::message_of;
 
 TEST(NameLookup, EditDistanceAndClosestName) {
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);

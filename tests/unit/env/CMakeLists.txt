@@ -12,7 +12,6 @@ divesim_gtest(test_env
     test_uncertainty.cpp
   LIBS divesim_env divesim_sim_data
   LABELS env)
-target_include_directories(test_env PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The environment in the simulation loop: scenario sections, sensors and estimator to the controller,
 # speed through the water, the perturbed plant, independent random streams, held wave loads.
@@ -20,4 +19,3 @@ divesim_gtest(test_env_loop
   SOURCES test_env_loop.cpp
   LIBS divesim_sim
   LABELS env sim)
-target_include_directories(test_env_loop PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -4,17 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "sim/env/random.hpp"
 #include "sim/env/wave_field.hpp"
+#include "env_test_support.hpp"
 
 namespace divesim::env {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kG = 9.81;
+using test_support::kPi;
+using test_support::kG;
 
 TEST(Airy, DeepWaterDispersion) {
   const WaveComponent c = regular_wave(0.5, 8.0, 0.0, 0.0, kG);

@@ -3,15 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "model/kinematics.hpp"
 #include "sim/env/current.hpp"
+#include "env_test_support.hpp"
 
 namespace divesim::env {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 CurrentParams steady(double speed, double direction, double vertical = 0.0) {
   CurrentParams p;

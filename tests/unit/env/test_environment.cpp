@@ -4,23 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "support/infante.hpp"
 #include "model/hydrodynamics.hpp"
 #include "sim/env/environment.hpp"
+#include "env_test_support.hpp"
 
 namespace divesim::env {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
+using test_support::pose;
 
-model::Vec6 pose(double x, double y, double z, double theta = 0.0, double psi = 0.0) {
-  model::Vec6 eta;
-  eta << x, y, z, 0.0, theta, psi;
-  return eta;
-}
 
 EnvironmentParams current_only(double speed, double direction) {
   EnvironmentParams p;

@@ -10,13 +10,15 @@
 #include "sim/env/pitch_estimators.hpp"
 #include "sim/env/state_estimator.hpp"
 #include "stats.hpp"
+#include "env_test_support.hpp"
 
 namespace divesim::env {
 namespace {
 
+using test_support::kG;
 using testing::rms;
 
-constexpr double kDt = 0.02, kG = 9.81;
+constexpr double kDt = 0.02;
 
 // A descent at a constant 0.05 m/s from 5 m, like INFANTE's fin-limited dive at 0.5 m/s.
 double true_depth(double t) { return 5.0 + 0.05 * t; }

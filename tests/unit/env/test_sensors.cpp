@@ -10,11 +10,12 @@
 #include "sim/env/sensors.hpp"
 #include "sim/env/state_estimator.hpp"
 #include "stats.hpp"
+#include "env_test_support.hpp"
 
 namespace divesim::env {
 namespace {
 
-constexpr double kG = 9.81;
+using test_support::kG;
 
 TrueMotion still_at(double t, double depth, double theta = 0.0) {
   TrueMotion m;

@@ -4,17 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "sim/env/wave_field.hpp"
 #include "sim/env/wave_spectrum.hpp"
 #include "stats.hpp"
+#include "env_test_support.hpp"
 
 namespace divesim::env {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 SpectrumParams sea(SpectrumKind kind, double hs, double tp) {
   SpectrumParams p;

@@ -4,25 +4,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "model/kinematics.hpp"
 #include "sim/env/hull_strips.hpp"
+#include "env_test_support.hpp"
 
 namespace divesim::env {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kG = 9.81;
+using test_support::kPi;
+using test_support::kG;
+using test_support::pose;
 constexpr double kL = 4.215, kRho = 1030.0, kVolume = 2234.5 / 1030.0, kZwdot = -4617.0;
 
 StripCoefficients infante_strips() { return {kRho, -141.9, -1715.4, kZwdot}; }
 
-model::Vec6 pose(double x, double y, double z, double theta = 0.0, double psi = 0.0) {
-  model::Vec6 eta;
-  eta << x, y, z, 0.0, theta, psi;
-  return eta;
-}
 
 // Amplitude of a quantity that oscillates as A cos(-w t + phi): from two samples a quarter period apart.
 template <class F>

@@ -2,4 +2,3 @@ divesim_gtest(test_model
   SOURCES test_hydrodynamics.cpp test_linearization.cpp test_kinematics.cpp
   LIBS divesim_model divesim_sim_data
   LABELS unit)
-target_include_directories(test_model PRIVATE ${PROJECT_SOURCE_DIR}/tests)

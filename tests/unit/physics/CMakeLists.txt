@@ -12,4 +12,4 @@ divesim_gtest(test_physics
     test_thesis_tf_plant.cpp
   LIBS divesim_physics divesim_sim_data PkgConfig::BULLET
   LABELS unit)
-target_include_directories(test_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(test_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,14 +14,14 @@
 namespace divesim::physics::testing {
 namespace {
 
-const model::Vec3 kInertia(700.0, 1700.0, 2000.0);
+const model::Vec3 kSpinInertia(700.0, 1700.0, 2000.0);
 
 model::Vec3 angular_momentum(const model::RigidState& s) {
-  return attitude_of(s) * kInertia.cwiseProduct(s.nu.tail<3>());
+  return attitude_of(s) * kSpinInertia.cwiseProduct(s.nu.tail<3>());
 }
 
 double energy(const model::RigidState& s) {
-  return 0.5 * s.nu.tail<3>().dot(kInertia.cwiseProduct(s.nu.tail<3>()));
+  return 0.5 * s.nu.tail<3>().dot(kSpinInertia.cwiseProduct(s.nu.tail<3>()));
 }
 
 model::RigidState spinning() {
@@ -47,7 +47,7 @@ Drift spin(Plant& plant, double dt, bool extra_gyroscopic) {
     model::Flow flow;
     if (extra_gyroscopic) {
       const model::Vec3 w = plant.state().nu.tail<3>();
-      flow.external_wrench.tail<3>() = -w.cross(kInertia.cwiseProduct(w));
+      flow.external_wrench.tail<3>() = -w.cross(kSpinInertia.cwiseProduct(w));
     }
     plant.step({}, flow, dt);
     d.momentum = std::max(d.momentum, (angular_momentum(plant.state()) - l0).norm() / l0.norm());

@@ -12,7 +12,7 @@
 namespace divesim::physics::testing {
 namespace {
 
-constexpr double kDt = 0.005;
+constexpr double kSeabedDt = 0.005;
 const model::Vec3 kHalfHull = 0.5 * PlantOptions{}.hull_extents;
 
 // NED depth of the hull box's lowest corner.
@@ -37,8 +37,8 @@ struct Landing {
 Landing land(BulletPlant& plant, const model::RigidState& s0, const model::ActuatorState& act, double duration) {
   plant.reset(s0);
   Landing out;
-  for (long k = 0; k < ticks_for(duration, kDt); ++k) {
-    plant.step(act, {}, kDt);
+  for (long k = 0; k < ticks_for(duration, kSeabedDt); ++k) {
+    plant.step(act, {}, kSeabedDt);
     const model::RigidState s = plant.state();
     out.finite = out.finite && s.eta.allFinite() && s.nu.allFinite();
     out.deepest = std::max(out.deepest, lowest_point(s));
@@ -70,11 +70,11 @@ TEST(Seabed, NarrowphaseRunsOnlyNearTheBottom) {
   model::RigidState s0;
   s0.eta(2) = 150.0;
   plant.reset(s0);
-  plant.step({}, {}, kDt);
+  plant.step({}, {}, kSeabedDt);
   EXPECT_EQ(plant.diagnostics().broadphase_pairs, 0);
   s0.eta(2) = 199.8;  // lowest point 10 cm below the seabed
   plant.reset(s0);
-  plant.step({}, {}, kDt);
+  plant.step({}, {}, kSeabedDt);
   EXPECT_EQ(plant.diagnostics().broadphase_pairs, 1);
   EXPECT_GT(plant.diagnostics().seabed_contact_points, 0);
 }

@@ -31,7 +31,6 @@ endif()
 # SIGINT/SIGTERM during `divesim render` (the executable, run as a shell job would be).
 divesim_gtest(test_render_interrupt SOURCES test_render_interrupt.cpp LIBS divesim_render_test_support divesim_sim
               LABELS "render;cli" TIMEOUT 300)
-target_include_directories(test_render_interrupt PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_render_interrupt PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
 add_dependencies(test_render_interrupt divesim)
 

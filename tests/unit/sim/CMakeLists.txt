@@ -4,6 +4,5 @@ divesim_gtest(test_sim
           test_atomic_file.cpp test_vehicle_file.cpp test_simulation.cpp
   LIBS divesim_sim
   LABELS unit)
-target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Closed-loop metrics and metrics.json on synthetic signals.
 divesim_gtest(test_metrics SOURCES test_metrics.cpp LIBS divesim_sim_data LABELS unit)

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 
 #include "sim/number_format.hpp"
@@ -18,7 +19,7 @@ TEST(NumberFormat, ShortestTextReadsBackToTheSameDouble) {
   EXPECT_EQ(format_number(-0.01), "-0.01");
   EXPECT_EQ(format_number(600.0), "600");
   EXPECT_EQ(format_number(std::nan("")), "nan");
-  EXPECT_EQ(format_number(-INFINITY), "-inf");
+  EXPECT_EQ(format_number(-std::numeric_limits<double>::infinity()), "-inf");
   // Arbitrary bit patterns, from a seeded generator: every finite double survives the trip.
   std::mt19937_64 rng(20140601);
   for (int i = 0; i < 20000; ++i) {
