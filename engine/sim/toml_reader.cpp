@@ -13,6 +13,11 @@
 namespace divesim::sim {
 namespace {
 
+// -0.0 read as 0.0. A resolved copy writes numbers in their shortest form, and TOML reads "-0" as the
+// integer 0, so a kept sign would make the copy load differently (found by fuzz_scenario); no
+// quantity here means anything different at -0.
+double without_negative_zero(double v) { return v + 0.0; }
+
 std::string describe_value(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::integer: return std::to_string(n.as_integer()->get());
@@ -129,7 +134,7 @@ std::optional<double> TableReader::read_number(const toml::node& node, std::stri
   if (const auto* i = node.as_integer()) {
     v = static_cast<double>(i->get());
   } else if (const auto* f = node.as_floating_point()) {
-    v = f->get();
+    v = without_negative_zero(f->get());
   } else {
     report(key, "expected " + expect_number(range, unit) + ", got " + describe_value(node));
     return std::nullopt;
@@ -267,7 +272,7 @@ model::Vec3 TableReader::vec3_or(std::string_view key, const model::Vec3& fallba
     if (const auto* in = element.as_integer()) {
       x = static_cast<double>(in->get());
     } else if (const auto* f = element.as_floating_point()) {
-      x = f->get();
+      x = without_negative_zero(f->get());
     } else {
       report_at(element, element_key, "expected " + expect_number(range, unit) + ", got " + describe_value(element));
       ok = false;
