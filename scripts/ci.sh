@@ -1,15 +1,14 @@
 #!/usr/bin/env bash
-# Full CI (issue 8): the release suite, the whole suite again under AddressSanitizer +
-# UndefinedBehaviorSanitizer, and bounded fuzz runs. Each stage prints its wall time.
+# Full CI (issue 8; `.ci/run`): the README's test command (set-up, release build, the whole suite), the
+# whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang), and bounded fuzz runs.
+# Each stage prints its wall time; docs/reliability.md ("Sanitizers and CI") has the measured budget.
 # Usage: scripts/ci.sh [FUZZ_SECONDS per target, default 60]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fuzz_seconds="${1:-60}"
 stage() { local name="$1"; shift; local t0=$SECONDS; "$@"; echo "ci: $name took $((SECONDS - t0)) s"; }
 
-stage setup bash scripts/setup-debian.sh
-stage "release build" bash scripts/build.sh release
-stage "release tests" ctest --preset release
+stage "set-up, release build and tests (scripts/test.sh)" bash scripts/test.sh
 # Leaks are reported too (the asan test preset suppresses only leaks inside Mesa, LLVM and X: tests/sanitizers/lsan.supp);
 # a UB report or an ASan error fails the test that hit it.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
@@ -17,3 +16,4 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 stage "asan build" bash scripts/build.sh asan
 stage "asan tests" ctest --preset asan
 stage fuzz bash scripts/ci-fuzz.sh "$fuzz_seconds"
+echo "ci: all stages passed in $SECONDS s"
