@@ -59,10 +59,16 @@ DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVid
   }
   if (sinks.empty()) throw std::invalid_argument("nothing to write: neither a video nor a frames directory");
 
-  FrameRenderer renderer(job.frame);
+  FrameSettings frame = job.frame;
+  frame.overlap_frames = true;  // frame k is read back while frame k + 1 is being drawn
+  FrameRenderer renderer(frame);
   std::vector<std::uint8_t> rgb;
   Progress progress("rendering", result.frames);
   const auto dt = static_cast<float>(1.0 / job.fps);
+  auto write_frame = [&](std::size_t done) {
+    for (auto& sink : sinks) sink->write(rgb);
+    if (job.progress) progress.update(done);
+  };
   std::size_t rendered = 0;
   for (; rendered < result.frames; ++rendered) {
     // Never before the first frame: an encoder given no frames writes no valid file.
@@ -73,10 +79,15 @@ DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVid
     const double video_time = static_cast<double>(rendered) / job.fps;
     const double t = std::min(result.t0 + video_time * result.speed, result.t1);
     renderer.render(timeline, t, camera, video_time, dt);
-    renderer.read_rgb(rgb);
-    for (auto& sink : sinks) sink->write(rgb);
+    if (rendered > 0) {
+      renderer.read_previous_rgb(rgb);
+      write_frame(rendered);
+    }
     result.last_frame_t = t;
-    if (job.progress) progress.update(rendered + 1);
+  }
+  if (rendered > 0) {  // the last frame drawn, stopped or not
+    renderer.read_rgb(rgb);
+    write_frame(rendered);
   }
   result.frames = rendered;
   result.video_seconds = static_cast<double>(rendered) / job.fps;

@@ -1,22 +1,26 @@
 #include "render/frame_renderer.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "render/gl.hpp"
 
 namespace divesim::render {
 
 FrameRenderer::FrameRenderer(const FrameSettings& settings)
-    : settings_(settings),
-      framebuffer_(settings.width, settings.height, settings.msaa),
-      scene_(settings.scene),
-      hud_(settings.height) {}
+    : settings_(settings), scene_(settings.scene), hud_(settings.height) {
+  for (std::size_t k = 0; k < (settings.overlap_frames ? 2U : 1U); ++k) {
+    targets_[k] = std::make_unique<Framebuffer>(settings.width, settings.height, settings.msaa);
+  }
+}
 
 FrameRenderer::~FrameRenderer() = default;
 
 void FrameRenderer::render(const Timeline& timeline, double t, const CameraSettings& camera,
                            double animation_time_s, float dt, const HudOptions* hud_override) {
-  framebuffer_.bind_for_drawing();
+  if (settings_.overlap_frames) current_ ^= 1U;
+  const Framebuffer& target = *targets_[current_];
+  target.bind_for_drawing();
   SceneInput input;
   input.timeline = &timeline;
   input.now = timeline.at(t);
@@ -29,9 +33,17 @@ void FrameRenderer::render(const Timeline& timeline, double t, const CameraSetti
   HudOptions hud = hud_override != nullptr ? *hud_override : settings_.hud;
   if (!settings_.draw_hud) hud.panels = hud.charts = false;
   hud_.draw(timeline, input.now, labels, hud, settings_.width, settings_.height, dt);
-  framebuffer_.resolve();
+  target.resolve();
+  // Hands the frame to llvmpipe's threads now, not at the next read: they rasterise it while this thread
+  // draws the next frame into the other target.
+  if (settings_.overlap_frames) glFlush();
 }
 
-void FrameRenderer::read_rgb(std::vector<std::uint8_t>& rgb) const { framebuffer_.read_rgb(rgb); }
+void FrameRenderer::read_rgb(std::vector<std::uint8_t>& rgb) const { targets_[current_]->read_rgb(rgb); }
+
+void FrameRenderer::read_previous_rgb(std::vector<std::uint8_t>& rgb) const {
+  if (!settings_.overlap_frames) throw std::logic_error("read_previous_rgb needs FrameSettings::overlap_frames");
+  targets_[current_ ^ 1U]->read_rgb(rgb);
+}
 
 }  // namespace divesim::render

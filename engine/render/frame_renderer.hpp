@@ -2,6 +2,7 @@
 // PNG, tests) or shown in a window. The single code path for OSMesa and GLFW.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -20,6 +21,9 @@ struct FrameSettings {
   SceneOptions scene;
   HudOptions hud;
   bool draw_hud = true;  // false: the scene and its ruler labels only
+  // Two framebuffers used in turn (videos): llvmpipe's threads rasterise the frame just drawn while this
+  // thread draws the next one, and read_previous_rgb() reads the one before, finished by then.
+  bool overlap_frames = false;
 };
 
 class FrameRenderer {
@@ -35,14 +39,18 @@ class FrameRenderer {
   // any playback speed).
   void render(const Timeline& timeline, double t, const CameraSettings& camera, double animation_time_s,
               float dt, const HudOptions* hud_override = nullptr);
+  // The frame rendered last.
   void read_rgb(std::vector<std::uint8_t>& rgb) const;
-  const Framebuffer& framebuffer() const { return framebuffer_; }
+  // The frame rendered before the last one (overlap_frames only).
+  void read_previous_rgb(std::vector<std::uint8_t>& rgb) const;
+  const Framebuffer& framebuffer() const { return *targets_[current_]; }
   const FrameSettings& settings() const { return settings_; }
   std::size_t vehicle_triangles() const { return scene_.vehicle_triangles(); }
 
  private:
   FrameSettings settings_;
-  Framebuffer framebuffer_;
+  std::array<std::unique_ptr<Framebuffer>, 2> targets_;  // the second only with overlap_frames
+  std::size_t current_ = 0;
   SceneRenderer scene_;
   Hud hud_;
 };

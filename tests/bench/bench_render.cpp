@@ -150,28 +150,47 @@ void BM_EncodeOnly720p(benchmark::State& state) {
 BENCHMARK(BM_EncodeOnly720p)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 // The real pipeline: render on this thread, encode on ffmpeg's, overlapped through the writer queue.
+// Second argument 1: as `divesim render` does it (FrameSettings::overlap_frames, frame k read back while
+// frame k + 1 is drawn); 0: each frame read right after it is drawn.
 void BM_RenderAndEncode720p(benchmark::State& state) {
   ensure_gl();
   render::FrameSettings settings;
+  settings.overlap_frames = state.range(1) != 0;
   render::FrameRenderer renderer(settings);
   const render::Timeline timeline(dive());
   render::CameraSettings camera;
   render::VideoEncoding encoding;
   encoding.preset = kPresets[state.range(0)];
   std::vector<std::uint8_t> rgb;
+  const double cpu_start = process_cpu_ms();
   for (auto _ : state) {
     render::VideoWriter video(scratch("pipeline.mp4"), kWidth, kHeight, 30.0, encoding);
     for (int k = 0; k < kFrames; ++k) {
       renderer.render(timeline, k / 30.0, camera, k / 30.0, 1.0F / 30.0F);
+      if (!settings.overlap_frames) {
+        renderer.read_rgb(rgb);
+        video.write(rgb);
+      } else if (k > 0) {
+        renderer.read_previous_rgb(rgb);
+        video.write(rgb);
+      }
+    }
+    if (settings.overlap_frames) {
       renderer.read_rgb(rgb);
       video.write(rgb);
     }
     video.finish();
   }
+  state.counters["renderer_cpu_ms_per_frame"] =
+      (process_cpu_ms() - cpu_start) / (static_cast<double>(state.iterations()) * kFrames);
   state.counters["fps"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * kFrames, benchmark::Counter::kIsRate);
-  state.SetLabel(encoding.preset);
+  state.SetLabel(std::string(encoding.preset) + (settings.overlap_frames ? ", overlapped frames" : ""));
 }
-BENCHMARK(BM_RenderAndEncode720p)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_RenderAndEncode720p)
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 }  // namespace

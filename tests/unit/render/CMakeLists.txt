@@ -2,7 +2,7 @@
 # build/<preset>/test_artifacts/render/ for a person to look at.
 add_library(divesim_render_test_support STATIC
   synthetic_telemetry.cpp gl_test_context.cpp image_analysis.cpp ffprobe.cpp)
-target_link_libraries(divesim_render_test_support PUBLIC divesim_render PRIVATE divesim_warnings)
+target_link_libraries(divesim_render_test_support PUBLIC divesim_render PRIVATE PkgConfig::STB divesim_warnings)
 target_compile_definitions(divesim_render_test_support PRIVATE DIVESIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 divesim_gtest(test_render_maths SOURCES test_render_maths.cpp LIBS divesim_render_test_support LABELS render)

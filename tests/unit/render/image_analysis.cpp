@@ -1,10 +1,22 @@
 #include "image_analysis.hpp"
 
+#include <stb_image.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
 
 namespace divesim::render::testing {
+
+Image read_png(const std::filesystem::path& file) {
+  Image image;
+  int channels = 0;
+  unsigned char* data = stbi_load(file.c_str(), &image.width, &image.height, &channels, 3);
+  if (data == nullptr) return image;
+  image.rgb.assign(data, data + static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3U);
+  stbi_image_free(data);
+  return image;
+}
 
 bool is_hull_colour(const std::uint8_t* p) {
   const int r = p[0], g = p[1], b = p[2];

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <vector>
 
 namespace divesim::render::testing {
@@ -13,6 +14,9 @@ struct Image {
     return rgb.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3U;
   }
 };
+
+// A PNG file as RGB (empty when it cannot be read).
+Image read_png(const std::filesystem::path& file);
 
 // The hull's saturated yellow (hull_albedo under any underwater lighting): red and green well above blue,
 // green close to red.

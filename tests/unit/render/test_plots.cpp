@@ -1,10 +1,10 @@
 // Every run gets the figure set; each figure is a picture with the series drawn in their colours.
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
 #include <set>
 
 #include "gl_test_context.hpp"
+#include "image_analysis.hpp"
 #include "render/plots.hpp"
 #include "synthetic_telemetry.hpp"
 
@@ -13,23 +13,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Loaded {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;
-};
-
-Loaded load(const fs::path& file) {
-  Loaded image;
-  int channels = 0;
-  unsigned char* data = stbi_load(file.c_str(), &image.width, &image.height, &channels, 3);
-  if (data == nullptr) return image;
-  image.rgb.assign(data, data + static_cast<std::size_t>(image.width * image.height * 3));
-  stbi_image_free(data);
-  return image;
-}
+using testing::read_png;
 
 // Pixels close to a colour (anti-aliasing blends the edges, so the line cores are what is counted).
-std::size_t count_colour(const Loaded& image, int r, int g, int b) {
+std::size_t count_colour(const testing::Image& image, int r, int g, int b) {
   std::size_t n = 0;
   for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
     if (std::abs(image.rgb[i] - r) < 30 && std::abs(image.rgb[i + 1] - g) < 30 && std::abs(image.rgb[i + 2] - b) < 30) {
@@ -53,14 +40,14 @@ TEST(Plots, WritesTheThesisFigureSetWithTheSeriesDrawn) {
   }
   EXPECT_FALSE(names.count("rudder.png")) << "no rudder figure when the rudder never moves";
 
-  const auto depth = load(dir / "depth.png");
+  const auto depth = read_png(dir / "depth.png");
   ASSERT_EQ(depth.width, 1600);
   ASSERT_EQ(depth.height, 900);
   EXPECT_GT(count_colour(depth, 255, 255, 255), 1600U * 900U / 2U);  // white paper
   EXPECT_GT(count_colour(depth, 0, 114, 178), 1500U);               // the depth curve (blue)
   EXPECT_GT(count_colour(depth, 213, 94, 0), 800U);                  // the dashed reference (vermillion)
   EXPECT_GT(count_colour(depth, 20, 20, 20), 3000U);                 // axes, ticks, numbers, labels
-  const auto signals = load(dir / "signals.png");
+  const auto signals = read_png(dir / "signals.png");
   EXPECT_GT(count_colour(signals, 0, 114, 178), 1000U);
   EXPECT_GT(count_colour(signals, 213, 94, 0), 1000U);
 }

@@ -10,6 +10,8 @@
 
 #include "ffprobe.hpp"
 #include "gl_test_context.hpp"
+#include "image_analysis.hpp"
+#include "render/frame_renderer.hpp"
 #include "render/dive_video.hpp"
 #include "render/png_sequence.hpp"
 #include "render/video_writer.hpp"
@@ -154,6 +156,41 @@ TEST(DiveVideo, RendersTheSpanAtTheRequestedSpeedIntoAVideo) {
   EXPECT_EQ(facts.frames, 51);
   EXPECT_EQ(facts.width, 320);
   EXPECT_NEAR(facts.duration_s, 5.1, 0.05);
+}
+
+// The video path draws frame k + 1 before reading frame k back (FrameSettings::overlap_frames): every
+// written frame must still be the state at its own time, in order, and the last one must not be lost.
+TEST(DiveVideo, EachFrameShowsTheStateAtItsTimeInOrder) {
+  testing::ensure_gl();
+  const auto dir = fresh_dir("frame_order");
+  const auto telemetry = testing::synthetic_dive(30.0, 10.0);
+  DiveVideoJob job;
+  job.frames_dir = dir / "frames";
+  job.frame.width = 160;
+  job.frame.height = 90;
+  job.fps = 2.0;
+  job.speed = 5.0;  // 2.5 s of dive between frames: each one differs from its neighbours
+  job.t0 = 0.0;
+  job.t1 = 10.0;
+  job.progress = false;
+  const auto result = render_dive_video(telemetry, job);
+  ASSERT_EQ(result.frames, 5U);
+
+  FrameRenderer direct(job.frame);  // one framebuffer, read right after drawing
+  const Timeline timeline(telemetry, job.speed);
+  CameraSettings camera;
+  camera.mode = job.camera;
+  camera.tripod = tripod_for(timeline.at(0.0));
+  camera.orbit_period_s = 20.0 * job.speed;
+  for (std::size_t k = 0; k < result.frames; ++k) {
+    const double video_time = static_cast<double>(k) / job.fps;
+    direct.render(timeline, video_time * job.speed, camera, video_time, static_cast<float>(1.0 / job.fps));
+    testing::Image expected{job.frame.width, job.frame.height, {}};
+    direct.read_rgb(expected.rgb);
+    const testing::Image written = testing::read_png(job.frames_dir / PngSequence::frame_name(k));
+    ASSERT_EQ(written.rgb.size(), expected.rgb.size()) << "frame " << k;
+    EXPECT_EQ(written.rgb, expected.rgb) << "frame " << k << " is not the state at t = " << video_time * job.speed << " s";
+  }
 }
 
 TEST(DiveVideo, FallsBackToPngFramesWithoutAnEncoder) {
