@@ -37,6 +37,7 @@ add_library(divesim_render STATIC
   osmesa_context.cpp
   gl_loader.cpp
   shader_program.cpp
+  indexed_triangles.cpp
   mesh_buffer.cpp
   level_grid.cpp
   hull_mesh.cpp

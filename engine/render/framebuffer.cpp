@@ -14,8 +14,8 @@ namespace {
 // (2.7 MB at 720p, every video frame). Not in glad's core-only loader, hence the enum's value here.
 constexpr GLenum kPackInvertMesa = 0x8758;
 
-// Asked of the current context each time: a process may hold contexts of different drivers (the
-// window test compares a GLFW window with OSMesa), and the ~200 names take microseconds to scan.
+// Asked of the current context: a process may hold contexts of different drivers (the window test
+// compares a GLFW window with OSMesa). A Framebuffer asks once, in the context it belongs to.
 bool has_pack_invert() {
   GLint count = 0;
   glGetIntegerv(GL_NUM_EXTENSIONS, &count);
@@ -24,6 +24,25 @@ bool has_pack_invert() {
     if (name != nullptr && std::strcmp(name, "GL_MESA_pack_invert") == 0) return true;
   }
   return false;
+}
+
+// The bound read framebuffer as RGB rows, top row first.
+void read_rows_top_down(int width, int height, bool pack_invert, std::vector<std::uint8_t>& rgb) {
+  const auto row = static_cast<std::size_t>(width) * 3U;
+  const auto rows = static_cast<std::size_t>(height);
+  rgb.resize(row * rows);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  if (pack_invert) {
+    glPixelStorei(kPackInvertMesa, GL_TRUE);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    glPixelStorei(kPackInvertMesa, GL_FALSE);
+    return;
+  }
+  std::vector<std::uint8_t> bottom_up(rgb.size());
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  for (std::size_t y = 0; y < rows; ++y) {
+    std::memcpy(rgb.data() + y * row, bottom_up.data() + (rows - 1 - y) * row, row);
+  }
 }
 
 void check_complete(const char* what) {
@@ -50,7 +69,7 @@ void make_renderbuffers(int width, int height, int samples, unsigned& fbo, unsig
 }  // namespace
 
 Framebuffer::Framebuffer(int width, int height, int samples)
-    : width_(width), height_(height), samples_(samples > 1 ? samples : 1) {
+    : width_(width), height_(height), samples_(samples > 1 ? samples : 1), pack_invert_(has_pack_invert()) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("framebuffer size must be positive");
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -93,25 +112,11 @@ void Framebuffer::resolve() const {
 
 void Framebuffer::read_rgb(std::vector<std::uint8_t>& rgb) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_);
-  read_rgb_top_down(width_, height_, rgb);
+  read_rows_top_down(width_, height_, pack_invert_, rgb);
 }
 
 void read_rgb_top_down(int width, int height, std::vector<std::uint8_t>& rgb) {
-  const auto row = static_cast<std::size_t>(width) * 3U;
-  const auto rows = static_cast<std::size_t>(height);
-  rgb.resize(row * rows);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  if (has_pack_invert()) {
-    glPixelStorei(kPackInvertMesa, GL_TRUE);
-    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-    glPixelStorei(kPackInvertMesa, GL_FALSE);
-    return;
-  }
-  std::vector<std::uint8_t> bottom_up(rgb.size());
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-  for (std::size_t y = 0; y < rows; ++y) {
-    std::memcpy(rgb.data() + y * row, bottom_up.data() + (rows - 1 - y) * row, row);
-  }
+  read_rows_top_down(width, height, has_pack_invert(), rgb);
 }
 
 void Framebuffer::blit_to(unsigned target, int target_width, int target_height) const {

@@ -31,6 +31,7 @@ class Framebuffer {
 
  private:
   int width_, height_, samples_;
+  bool pack_invert_;  // GL_MESA_pack_invert in this framebuffer's context
   unsigned resolved_fbo_ = 0, resolved_color_ = 0, resolved_depth_ = 0;
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
 };

@@ -5,20 +5,18 @@
 // way to shade a floor that covers most of the screen. Attribute 0: vec2 corner, as the quad shaders read.
 #pragma once
 
+#include "render/indexed_triangles.hpp"
+
 namespace divesim::render {
 
 class LevelGrid {
  public:
   explicit LevelGrid(int cells);  // needs a current GL context
-  ~LevelGrid();
-  LevelGrid(const LevelGrid&) = delete;
-  LevelGrid& operator=(const LevelGrid&) = delete;
 
-  void draw() const;
+  void draw() const { triangles_.draw(); }
 
  private:
-  unsigned vao_ = 0, vbo_ = 0, ebo_ = 0;
-  int index_count_ = 0;
+  IndexedTriangles triangles_;
 };
 
 }  // namespace divesim::render

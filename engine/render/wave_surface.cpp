@@ -4,7 +4,6 @@
 #include <complex>
 #include <cstdint>
 
-#include "render/gl.hpp"
 
 namespace divesim::render {
 
@@ -61,33 +60,11 @@ std::vector<std::uint32_t> grid_cell_indices(std::size_t n) {
 }
 
 WaveSurface::WaveSurface(std::vector<SurfaceWave> waves, double half_size, int cells)
-    : waves_(std::move(waves)), half_size_(half_size), cells_(cells) {
-  const auto n = static_cast<std::size_t>(cells) + 1;
-  vertices_.resize(n * n * 6);
-  const std::vector<std::uint32_t> indices = grid_cell_indices(n);
-  index_count_ = static_cast<int>(indices.size());
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &vbo_);
-  glGenBuffers(1, &ebo_);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(float)), nullptr, GL_STREAM_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
-               indices.data(), GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                        reinterpret_cast<const void*>(3 * sizeof(float)));  // NOLINT: GL's offset-as-pointer
-  glBindVertexArray(0);
-}
-
-WaveSurface::~WaveSurface() {
-  glDeleteBuffers(1, &vbo_);
-  glDeleteBuffers(1, &ebo_);
-  glDeleteVertexArrays(1, &vao_);
-}
+    : waves_(std::move(waves)),
+      half_size_(half_size),
+      cells_(cells),
+      vertices_(static_cast<std::size_t>(cells + 1) * static_cast<std::size_t>(cells + 1) * 6),
+      triangles_(vertices_, {3, 3}, grid_cell_indices(static_cast<std::size_t>(cells) + 1), true) {}
 
 void WaveSurface::draw(double centre_x, double centre_y, double t) {
   const std::vector<double> xs = wave_grid_axis(centre_x, half_size_, cells_);
@@ -109,10 +86,8 @@ void WaveSurface::draw(double centre_x, double centre_y, double t) {
       v[5] = static_cast<float>(normal.z());
     }
   }
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(vertices_.size() * sizeof(float)), vertices_.data());
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  triangles_.update(vertices_);
+  triangles_.draw();
 }
 
 }  // namespace divesim::render

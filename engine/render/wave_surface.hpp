@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "render/indexed_triangles.hpp"
+
 namespace divesim::render {
 
 struct SurfaceWave {
@@ -40,9 +42,6 @@ class WaveSurface {
  public:
   // Needs a current GL context. cells per side of the grid, half_size [m].
   WaveSurface(std::vector<SurfaceWave> waves, double half_size, int cells);
-  ~WaveSurface();
-  WaveSurface(const WaveSurface&) = delete;
-  WaveSurface& operator=(const WaveSurface&) = delete;
 
   // Recomputes the mesh around (x, y) NED at sim time t and draws it (attribute 0: NED position with
   // z = -zeta, 1: unit normal pointing down into the water).
@@ -53,8 +52,7 @@ class WaveSurface {
   double half_size_;
   int cells_;
   std::vector<float> vertices_;  // interleaved position, normal
-  unsigned vao_ = 0, vbo_ = 0, ebo_ = 0;
-  int index_count_ = 0;
+  IndexedTriangles triangles_;
 };
 
 }  // namespace divesim::render
