@@ -2,6 +2,7 @@ in vec3 v_world;
 flat in vec3 v_light;
 flat in vec3 v_caustic;
 in vec4 v_fog;
+in float v_lod;
 uniform sampler2D u_texture;
 uniform float u_tile_m;  // texture repeat [m]
 out vec4 frag_colour;
@@ -13,7 +14,7 @@ float caustics(vec2 p) {
   return c * c * c;
 }
 void main() {
-  vec3 albedo = texture(u_texture, v_world.xy / u_tile_m).rgb;
+  vec3 albedo = textureLod(u_texture, v_world.xy / u_tile_m, v_lod).rgb;
   vec3 c = albedo * (v_light + v_caustic * caustics(v_world.xy));
   frag_colour = vec4(mix(c, v_fog.rgb, v_fog.a), 1.0);
 }

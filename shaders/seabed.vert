@@ -6,12 +6,18 @@ layout(location = 0) in vec2 a_corner;  // in [-1, 1]^2
 uniform vec3 u_centre;                  // NED [m]
 uniform float u_half_size;              // [m]
 uniform mat4 u_view_projection;
+uniform float u_texels_per_m;  // the texture's width over its repeat
+uniform float u_focal_px;      // frame height / (2 tan(fov_y / 2))
 out vec3 v_world;
 // Both depend on the depth only, so they are the same at every vertex of the level floor: flat, which
 // spares the rasterizer interpolating them per pixel.
 flat out vec3 v_light;    // sunlight times the Lambert term plus ambient, on a level floor
 flat out vec3 v_caustic;  // strength of the moving caustics (shallow water only)
 out vec4 v_fog;       // fog colour and amount (fog_at)
+// The texture's mip level, as the sampler would pick it from the pixel's footprint (texels along its
+// longer side: distance over focal length, stretched by 1 / cos of the angle to the floor's normal). It
+// changes slowly over the grid, and giving it spares the sampler the per-pixel derivatives.
+out float v_lod;
 void main() {
   v_world = u_centre + vec3(a_corner * u_half_size, 0.0);
   vec3 sun = sunlight_at(v_world.z);
@@ -20,5 +26,9 @@ void main() {
   v_light = ambient + sun * 0.95 * max(dot(up, -kSunDir), 0.0);
   v_caustic = sun * 0.9 * exp(-v_world.z / 25.0);
   v_fog = fog_at(v_world);
+  vec3 to_vertex = v_world - u_camera_pos;
+  float distance = length(to_vertex);
+  float cos_incidence = max(abs(to_vertex.z) / max(distance, 1e-4), 0.02);
+  v_lod = log2(max(u_texels_per_m * distance / (u_focal_px * cos_incidence), 1e-6));
   gl_Position = u_view_projection * vec4(v_world, 1.0);
 }

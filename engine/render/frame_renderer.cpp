@@ -29,10 +29,12 @@ void FrameRenderer::render(const Timeline& timeline, double t, const CameraSetti
   input.animation_time_s = animation_time_s;
   input.width = settings_.width;
   input.height = settings_.height;
-  const auto labels = scene_.draw(input);
   HudOptions hud = hud_override != nullptr ? *hud_override : settings_.hud;
   if (!settings_.draw_hud) hud.panels = hud.charts = false;
-  hud_.draw(timeline, input.now, labels, hud, settings_.width, settings_.height, dt);
+  const HudLayout layout = hud_.layout(timeline, input.now, hud, settings_.width, settings_.height);
+  input.panels = layout.opaque_panels();
+  const auto labels = scene_.draw(input);
+  hud_.draw(timeline, input.now, labels, layout, hud, settings_.width, settings_.height, dt);
   target.resolve();
   // Hands the frame to llvmpipe's threads now, not at the next read: they rasterise it while this thread
   // draws the next frame into the other target.

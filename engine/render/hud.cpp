@@ -15,7 +15,8 @@ namespace divesim::render {
 namespace {
 
 constexpr const char* kDegSign = "\xC2\xB0";
-const ImU32 kPanel = IM_COL32(6, 18, 30, 175);
+// Opaque: about what the translucent panels of before showed over open water, a little darker.
+const Eigen::Vector3f kPanel(10.0F / 255.0F, 27.0F / 255.0F, 40.0F / 255.0F);
 const ImU32 kPanelEdge = IM_COL32(120, 190, 220, 90);
 const ImU32 kLabel = IM_COL32(150, 185, 205, 255);
 const ImU32 kValue = IM_COL32(245, 250, 255, 255);
@@ -64,7 +65,66 @@ struct Row {
   std::string label, value, extra;
 };
 
+PixelRect whole_pixels(float x, float y, float width, float height) {
+  return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)), static_cast<int>(std::lround(width)),
+          static_cast<int>(std::lround(height))};
+}
+
+ImVec2 top_left(const PixelRect& r) { return {static_cast<float>(r.x), static_cast<float>(r.y)}; }
+ImVec2 bottom_right(const PixelRect& r) {
+  return {static_cast<float>(r.x + r.width), static_cast<float>(r.y + r.height)};
+}
+
+bool overlaps(const PixelRect& r, ImVec2 min, ImVec2 max) {
+  return min.x < static_cast<float>(r.x + r.width) && max.x > static_cast<float>(r.x) &&
+         min.y < static_cast<float>(r.y + r.height) && max.y > static_cast<float>(r.y);
+}
+
+// The state panel's rows.
+std::vector<Row> state_rows(const sim::Sample& now) {
+  return {
+      {"time", number(now.t, 1, " s"), ""},
+      {"depth", number(now.z, 2, " m"), std::isfinite(now.depth_ref) ? number(now.depth_ref, 2, " m", false, "ref ") : ""},
+      {"pitch", number(now.pitch * sim::kDegPerRad, 2, kDegSign, true),
+       std::isfinite(now.pitch_cmd) ? number(now.pitch_cmd * sim::kDegPerRad, 2, kDegSign, true, "cmd ") : ""},
+      {"stern plane", number(now.stern * sim::kDegPerRad, 1, kDegSign, true), number(now.stern_cmd * sim::kDegPerRad, 1, kDegSign, true, "cmd ")},
+      {"rudder", number(now.rudder * sim::kDegPerRad, 1, kDegSign, true), ""},
+      {"speed u", number(now.u, 3, " m/s"),
+       std::isfinite(now.speed_ref) ? number(now.speed_ref, 2, " m/s", false, "ref ") : ""},
+      {"heave w", number(now.w, 3, " m/s", true), ""},
+      {"thrust", number(now.thrust, 1, " N"), ""},
+  };
+}
+
+// The controller panel's rows: up to 9 gains, then up to 7 internal signals at this state.
+std::vector<Row> control_rows(const sim::Telemetry& telemetry, const sim::Sample& now) {
+  std::vector<Row> rows;
+  for (const auto& [name, value] : telemetry.gains) {
+    if (rows.size() >= 9) break;
+    rows.push_back({name, general(value), ""});
+  }
+  for (std::size_t k = 0; k < telemetry.signal_names.size() && k < now.signals.size() && k < 7; ++k) {
+    rows.push_back({telemetry.signal_names[k], general(now.signals[k]), ""});
+  }
+  if (rows.empty()) rows.push_back({"no gains or signals recorded", "", ""});
+  return rows;
+}
+
+bool shows_stop_warning(const Timeline& timeline, const sim::Sample& now) {
+  return !timeline.telemetry().complete && now.t >= timeline.end_time() - 1e-9;
+}
+
+std::string stop_warning(const sim::Telemetry& telemetry) { return "run stopped early: " + telemetry.stop_reason; }
+
 }  // namespace
+
+std::vector<OpaquePanel> HudLayout::opaque_panels() const {
+  std::vector<OpaquePanel> panels;
+  for (const auto& rect : {state, control, warning, depth_chart, pitch_chart}) {
+    if (rect) panels.push_back({*rect, kPanel});
+  }
+  return panels;
+}
 
 struct Hud::Impl {
   float scale;
@@ -88,16 +148,22 @@ struct Hud::Impl {
     }
   }
 
-  // A panel of label / value / extra rows; returns its height.
-  float panel(ImDrawList* list, ImVec2 at, float width, const std::string& title, const std::string& subtitle,
-              const std::vector<Row>& rows) const {
+  float pad() const { return 10.0F * scale; }
+  float line() const { return imgui.fonts().regular->FontSize * 1.32F; }
+  float panel_height(bool subtitle, std::size_t rows) const {
+    return pad() * 2.0F + imgui.fonts().large->FontSize * 1.25F + (subtitle ? line() : 0.0F) +
+           line() * static_cast<float>(rows);
+  }
+
+  // The contents of a panel of label / value / extra rows, and its outline (the scene filled it).
+  void panel(ImDrawList* list, const PixelRect& rect, const std::string& title, const std::string& subtitle,
+             const std::vector<Row>& rows) const {
     const Fonts& f = imgui.fonts();
-    const float pad = 10.0F * scale;
-    const float line = f.regular->FontSize * 1.32F;
-    const float height = pad * 2.0F + f.large->FontSize * 1.25F + (subtitle.empty() ? 0.0F : line) +
-                         line * static_cast<float>(rows.size());
-    list->AddRectFilled(at, ImVec2(at.x + width, at.y + height), kPanel, 6.0F * scale);
-    list->AddRect(at, ImVec2(at.x + width, at.y + height), kPanelEdge, 6.0F * scale);
+    const float pad = this->pad();
+    const float line = this->line();
+    const ImVec2 at = top_left(rect);
+    const auto width = static_cast<float>(rect.width);
+    list->AddRect(at, bottom_right(rect), kPanelEdge);
     float y = at.y + pad;
     list->AddText(f.large, f.large->FontSize, ImVec2(at.x + pad, y), kHeading, title.c_str());
     y += f.large->FontSize * 1.25F;
@@ -118,7 +184,6 @@ struct Hud::Impl {
       }
       y += line;
     }
-    return height;
   }
 
   ChartStyle chart_style() const {
@@ -127,12 +192,12 @@ struct Hud::Impl {
     style.title_font = f.bold;
     style.label_font = f.small;
     style.tick_font = f.small;
-    style.background = kPanel;
+    style.background = IM_COL32(0, 0, 0, 0);  // the scene filled the panel
     style.plot_background = IM_COL32(0, 0, 0, 0);  // none: one translucent layer is enough (and cheaper)
     style.frame = IM_COL32(150, 185, 205, 200);
     style.grid = IM_COL32(120, 160, 190, 60);
     style.text = IM_COL32(220, 235, 245, 255);
-    style.legend_background = IM_COL32(6, 18, 30, 200);
+    style.legend_background = IM_COL32(6, 18, 30, 170);
     style.padding = 8.0F * scale;
     style.tick_length = 4.0F * scale;
     style.rounding = 6.0F * scale;
@@ -143,65 +208,76 @@ struct Hud::Impl {
 Hud::Hud(int frame_height) : impl_(std::make_unique<Impl>(frame_height)) {}
 Hud::~Hud() = default;
 
+HudLayout Hud::layout(const Timeline& timeline, const sim::Sample& now, const HudOptions& options, int width,
+                      int height) const {
+  const Impl& m = *impl_;
+  const float s = m.scale;
+  const float margin = 14.0F * s;
+  const auto w = static_cast<float>(width);
+  const auto h = static_cast<float>(height);
+  HudLayout layout;
+  if (options.panels) {
+    layout.state = whole_pixels(margin, margin, 360.0F * s, m.panel_height(false, state_rows(now).size()));
+    const float control_width = 320.0F * s;
+    layout.control = whole_pixels(w - margin - control_width, margin, control_width,
+                                  m.panel_height(true, control_rows(timeline.telemetry(), now).size()));
+    if (shows_stop_warning(timeline, now)) {
+      const ImFont* bold = m.imgui.fonts().bold;
+      const std::string text = stop_warning(timeline.telemetry());
+      const ImVec2 size = bold->CalcTextSizeA(bold->FontSize, 1e9F, 0.0F, text.c_str());
+      layout.warning = whole_pixels(0.5F * (w - size.x) - 8.0F * s, margin - 4.0F * s, size.x + 16.0F * s,
+                                    size.y + 8.0F * s);
+    }
+  }
+  if (options.charts) {
+    const float chart_h = 0.25F * h;
+    const float chart_w = 0.5F * (w - 3.0F * margin);
+    const float y0 = h - margin - chart_h;
+    layout.depth_chart = whole_pixels(margin, y0, chart_w, chart_h);
+    layout.pitch_chart = whole_pixels(2.0F * margin + chart_w, y0, chart_w, chart_h);
+  }
+  return layout;
+}
+
 void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vector<ScreenLabel>& labels,
-               const HudOptions& options, int width, int height, float dt) {
+               const HudLayout& layout, const HudOptions& options, int width, int height, float dt) {
   Impl& m = *impl_;
   const sim::Telemetry& telemetry = timeline.telemetry();
   m.imgui.begin_frame(width, height, dt);
   ImDrawList* list = m.imgui.foreground();
   const Fonts& fonts = m.imgui.fonts();
   const float s = m.scale;
-  const float margin = 14.0F * s;
+  const auto panels = layout.opaque_panels();
 
   for (const auto& label : labels) {  // the depth ruler's numbers, with a shadow to read over any background
+    const ImVec2 at(label.pixel.x(), label.pixel.y() - 0.5F * fonts.small->FontSize);
+    const ImVec2 size = fonts.small->CalcTextSizeA(fonts.small->FontSize, 1e9F, 0.0F, label.text.c_str());
+    const ImVec2 end(at.x + size.x + 1.0F, at.y + size.y + 1.0F);
+    if (std::any_of(panels.begin(), panels.end(), [&](const OpaquePanel& p) { return overlaps(p.rect, at, end); })) {
+      continue;
+    }
     const ImU32 colour = ImGui::ColorConvertFloat4ToU32(ImVec4(label.colour[0], label.colour[1], label.colour[2],
                                                                label.colour[3]));
-    const ImVec2 at(label.pixel.x(), label.pixel.y() - 0.5F * fonts.small->FontSize);
     list->AddText(fonts.small, fonts.small->FontSize, ImVec2(at.x + 1.0F, at.y + 1.0F), IM_COL32(0, 0, 0, 160),
                   label.text.c_str());
     list->AddText(fonts.small, fonts.small->FontSize, at, colour, label.text.c_str());
   }
 
-  if (options.panels) {
-    std::vector<Row> state = {
-        {"time", number(now.t, 1, " s"), ""},
-        {"depth", number(now.z, 2, " m"), std::isfinite(now.depth_ref) ? number(now.depth_ref, 2, " m", false, "ref ") : ""},
-        {"pitch", number(now.pitch * sim::kDegPerRad, 2, kDegSign, true),
-         std::isfinite(now.pitch_cmd) ? number(now.pitch_cmd * sim::kDegPerRad, 2, kDegSign, true, "cmd ") : ""},
-        {"stern plane", number(now.stern * sim::kDegPerRad, 1, kDegSign, true), number(now.stern_cmd * sim::kDegPerRad, 1, kDegSign, true, "cmd ")},
-        {"rudder", number(now.rudder * sim::kDegPerRad, 1, kDegSign, true), ""},
-        {"speed u", number(now.u, 3, " m/s"),
-         std::isfinite(now.speed_ref) ? number(now.speed_ref, 2, " m/s", false, "ref ") : ""},
-        {"heave w", number(now.w, 3, " m/s", true), ""},
-        {"thrust", number(now.thrust, 1, " N"), ""},
-    };
-    m.panel(list, ImVec2(margin, margin), 360.0F * s, telemetry.scenario.empty() ? "DiveSim" : telemetry.scenario,
-            "", state);
-
-    std::vector<Row> control;
-    for (const auto& [name, value] : telemetry.gains) {
-      if (control.size() >= 9) break;
-      control.push_back({name, general(value), ""});
-    }
-    for (std::size_t k = 0; k < telemetry.signal_names.size() && k < now.signals.size() && k < 7; ++k) {
-      control.push_back({telemetry.signal_names[k], general(now.signals[k]), ""});
-    }
-    if (control.empty()) control.push_back({"no gains or signals recorded", "", ""});
-    const float panel_width = 320.0F * s;
-    m.panel(list, ImVec2(static_cast<float>(width) - margin - panel_width, margin), panel_width, "Controller",
-            telemetry.controller.empty() ? "open_loop" : telemetry.controller, control);
-
-    if (!telemetry.complete && now.t >= timeline.end_time() - 1e-9) {
-      const std::string text = "run stopped early: " + telemetry.stop_reason;
-      const ImVec2 size = fonts.bold->CalcTextSizeA(fonts.bold->FontSize, 1e9F, 0.0F, text.c_str());
-      const ImVec2 at(0.5F * (static_cast<float>(width) - size.x), margin);
-      list->AddRectFilled(ImVec2(at.x - 8 * s, at.y - 4 * s), ImVec2(at.x + size.x + 8 * s, at.y + size.y + 4 * s),
-                          kPanel, 4.0F * s);
-      list->AddText(fonts.bold, fonts.bold->FontSize, at, kWarning, text.c_str());
-    }
+  if (layout.state) {
+    m.panel(list, *layout.state, telemetry.scenario.empty() ? "DiveSim" : telemetry.scenario, "", state_rows(now));
+  }
+  if (layout.control) {
+    m.panel(list, *layout.control, "Controller", telemetry.controller.empty() ? "open_loop" : telemetry.controller,
+            control_rows(telemetry, now));
+  }
+  if (layout.warning) {
+    const PixelRect& r = *layout.warning;
+    list->AddText(fonts.bold, fonts.bold->FontSize,
+                  ImVec2(static_cast<float>(r.x) + 8.0F * s, static_cast<float>(r.y) + 4.0F * s), kWarning,
+                  stop_warning(telemetry).c_str());
   }
 
-  if (options.charts) {
+  if (layout.depth_chart && layout.pitch_chart) {
     m.whole_run_ranges(telemetry);
     const double t_lo = std::max(timeline.start_time(), now.t - options.chart_window_s);
     const double t_hi = t_lo + options.chart_window_s;
@@ -225,9 +301,6 @@ void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vect
     depth.y.push_back(now.z);
     pitch.y.push_back(now.pitch * sim::kDegPerRad);
 
-    const float chart_h = 0.25F * static_cast<float>(height);
-    const float chart_w = 0.5F * (static_cast<float>(width) - 3.0F * margin);
-    const float y0 = static_cast<float>(height) - margin - chart_h;
     auto spec_of = [&](const char* title, const char* y_label, const ValueRange& r, bool inverted,
                        std::vector<ChartSeries> series) {
       ChartSpec spec;
@@ -245,10 +318,13 @@ void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vect
     if (has_ref) depth_series.push_back(depth_ref);
     std::vector<ChartSeries> pitch_series{pitch};
     if (has_cmd) pitch_series.push_back(pitch_cmd);
-    draw_chart(list, ImVec2(margin, y0), ImVec2(margin + chart_w, y0 + chart_h),
+    draw_chart(list, top_left(*layout.depth_chart), bottom_right(*layout.depth_chart),
                spec_of("Depth", "z [m]", m.depth_range, true, depth_series), style);
-    draw_chart(list, ImVec2(2.0F * margin + chart_w, y0), ImVec2(2.0F * margin + 2.0F * chart_w, y0 + chart_h),
+    draw_chart(list, top_left(*layout.pitch_chart), bottom_right(*layout.pitch_chart),
                spec_of("Pitch", "\xCE\xB8 [\xC2\xB0]", m.pitch_range, false, pitch_series), style);
+    for (const auto& chart : {*layout.depth_chart, *layout.pitch_chart}) {
+      list->AddRect(top_left(chart), bottom_right(chart), kPanelEdge);
+    }
   }
   m.imgui.render();
 }

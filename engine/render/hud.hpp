@@ -2,10 +2,13 @@
 // command, stern plane (commanded and applied), speed, heave rate and thrust; the controller's name, gains
 // and internal signals (from Telemetry); strip charts of depth and pitch. Also prints the depth ruler's
 // labels that the scene returns. Everything is drawn with draw lists from the current state only, so the
-// first frame already looks like every other one (ImGui windows take a frame to size themselves).
+// first frame already looks like every other one (ImGui windows take a frame to size themselves). The
+// panels are opaque, square and on whole pixels: the scene fills them before it draws (HudLayout), which
+// spares shading the ~45 % of a frame they cover, and ImGui draws only their outlines and contents.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "render/scene_renderer.hpp"
@@ -19,6 +22,13 @@ struct HudOptions {
   double chart_window_s = 120;  // sim seconds shown by the strip charts
 };
 
+// Where the HUD's panels are in one frame. They are opaque: FrameRenderer has the scene fill them first,
+// so nothing behind them is shaded.
+struct HudLayout {
+  std::optional<PixelRect> state, control, warning, depth_chart, pitch_chart;
+  std::vector<OpaquePanel> opaque_panels() const;  // those present, in the panel colour
+};
+
 class Hud {
  public:
   // Font sizes scale with the frame height (15 px at 720p).
@@ -27,9 +37,14 @@ class Hud {
   Hud(const Hud&) = delete;
   Hud& operator=(const Hud&) = delete;
 
-  // Draws into the bound framebuffer. dt: video seconds per frame (ImGui's clock; nothing depends on it).
+  // The panels for this state (the warning of a run stopped early shows on its last frame only).
+  HudLayout layout(const Timeline& timeline, const sim::Sample& now, const HudOptions& options, int width,
+                   int height) const;
+  // Draws the panels' contents into the bound framebuffer, over the panels the scene filled; ruler labels
+  // that a panel would cover are left out, like the ruler behind it. dt: video seconds per frame (ImGui's
+  // clock; nothing depends on it).
   void draw(const Timeline& timeline, const sim::Sample& now, const std::vector<ScreenLabel>& labels,
-            const HudOptions& options, int width, int height, float dt);
+            const HudLayout& layout, const HudOptions& options, int width, int height, float dt);
 
  private:
   struct Impl;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace divesim::render {
 namespace {
@@ -19,20 +20,30 @@ float signed_pow(float value, float exponent) {
   return std::copysign(std::pow(std::abs(value), exponent), value);
 }
 
-// Grid of rings along a centre line: ring i at station x_i, point j at angle 2*pi*j/around, a superellipse
-// of half sizes (half_y, half_z) * scale(x). Normals come from the grid's own tangents so they are smooth,
-// and they are turned outward from the centre line.
-void add_superellipse_loft(Mesh& mesh, const Vector3f& centre, float x_start, float x_end, int stations, int around,
+// n stations from x0 to x1, bunched toward the ends that curve: toward both (`tip_only` false) or
+// toward x1 only (a nose closing to a point).
+std::vector<float> stations_between(float x0, float x1, int n, bool tip_only) {
+  std::vector<float> x;
+  for (int i = 0; i < n; ++i) {
+    const float u = static_cast<float>(i) / static_cast<float>(n - 1);
+    const float s = tip_only ? std::sin(0.5F * kPi * u) : 0.5F - 0.5F * std::cos(kPi * u);
+    x.push_back(x0 + (x1 - x0) * s);
+  }
+  return x;
+}
+
+// Grid of rings along a centre line: ring i at station x[i] (ascending), point j at angle 2*pi*j/around, a
+// superellipse of half sizes (half_y, half_z) * scale(x). Normals come from the grid's own tangents so they
+// are smooth, and they are turned outward from the centre line.
+void add_superellipse_loft(Mesh& mesh, const Vector3f& centre, const std::vector<float>& x, int around,
                            float half_y, float half_z, float exponent, float (*scale)(float, float, float),
                            const Vector3f& color) {
   const auto first = mesh.next_index();
+  const int stations = static_cast<int>(x.size());
   auto point = [&](int i, int j) {
-    // Stations bunch up at both ends (cosine spacing), where the curvature is.
-    const float s = 0.5F - 0.5F * std::cos(kPi * static_cast<float>(i) / static_cast<float>(stations - 1));
-    const float x = x_start + (x_end - x_start) * s;
     const float phi = 2.0F * kPi * static_cast<float>(j) / static_cast<float>(around);
-    const float k = scale(x, x_start, x_end);
-    return Vector3f(x, centre.y() + k * half_y * signed_pow(std::cos(phi), 2.0F / exponent),
+    const float k = scale(x[i], x.front(), x.back());
+    return Vector3f(x[i], centre.y() + k * half_y * signed_pow(std::cos(phi), 2.0F / exponent),
                     centre.z() + k * half_z * signed_pow(std::sin(phi), 2.0F / exponent));
   };
   for (int i = 0; i < stations; ++i) {
@@ -54,19 +65,29 @@ void add_superellipse_loft(Mesh& mesh, const Vector3f& centre, float x_start, fl
   auto index = [&](int i, int j) { return first + static_cast<std::uint32_t>(i * around + (j % around)); };
   for (int i = 0; i + 1 < stations; ++i) {
     for (int j = 0; j < around; ++j) {
-      mesh.add_triangle(index(i, j), index(i + 1, j), index(i + 1, j + 1));
-      mesh.add_triangle(index(i, j), index(i + 1, j + 1), index(i, j + 1));
+      mesh.add_triangle(index(i, j), index(i + 1, j + 1), index(i + 1, j));
+      mesh.add_triangle(index(i, j), index(i, j + 1), index(i + 1, j + 1));
     }
   }
-  // Flat cap on the aft end (the propeller boss sits against it).
-  const auto cap_centre = mesh.next_index();
-  const Vector3f aft = point(0, 0);
-  mesh.vertices.push_back({Vector3f(aft.x(), centre.y(), centre.z()), Vector3f(-1, 0, 0), color});
-  const auto ring = mesh.next_index();
-  for (int j = 0; j < around; ++j) mesh.vertices.push_back({point(0, j), Vector3f(-1, 0, 0), color});
-  for (int j = 0; j < around; ++j) {
-    mesh.add_triangle(cap_centre, ring + static_cast<std::uint32_t>((j + 1) % around),
-                      ring + static_cast<std::uint32_t>(j));
+  // Flat caps where a ring has not closed to a point (the aft end, where the propeller boss sits), so
+  // every loft is a closed surface and its back faces can be culled.
+  for (const int i : {0, stations - 1}) {
+    const Vector3f end = point(i, 0);
+    if (std::abs(end.y() - centre.y()) < 1e-6F && std::abs(end.z() - centre.z()) < 1e-6F) continue;
+    const float outward = i == 0 ? -1.0F : 1.0F;
+    const auto cap_centre = mesh.next_index();
+    mesh.vertices.push_back({Vector3f(end.x(), centre.y(), centre.z()), Vector3f(outward, 0, 0), color});
+    const auto ring = mesh.next_index();
+    for (int j = 0; j < around; ++j) mesh.vertices.push_back({point(i, j), Vector3f(outward, 0, 0), color});
+    for (int j = 0; j < around; ++j) {
+      const auto a = ring + static_cast<std::uint32_t>(j);
+      const auto b = ring + static_cast<std::uint32_t>((j + 1) % around);
+      if (i == 0) {
+        mesh.add_triangle(cap_centre, b, a);
+      } else {
+        mesh.add_triangle(cap_centre, a, b);
+      }
+    }
   }
 }
 
@@ -86,8 +107,14 @@ void add_box(Mesh& mesh, const Vector3f& half, const Eigen::Affine3f& placement,
         p[v] = b * half[v];
         mesh.vertices.push_back({placement * p, (placement.linear() * n).normalized(), color});
       }
-      mesh.add_triangle(first, first + 1, first + 2);
-      mesh.add_triangle(first, first + 2, first + 3);
+      // (u, v, axis) is right-handed, so the corners above go counter-clockwise seen from +axis.
+      if (side > 0.0F) {
+        mesh.add_triangle(first, first + 1, first + 2);
+        mesh.add_triangle(first, first + 2, first + 3);
+      } else {
+        mesh.add_triangle(first, first + 2, first + 1);
+        mesh.add_triangle(first, first + 3, first + 2);
+      }
     }
   }
 }
@@ -99,9 +126,11 @@ void add_box(Mesh& mesh, const Vector3f& lo, const Vector3f& hi, const Vector3f&
 }
 
 // Pod radius along x: an elliptic nose, a long parallel body and a tail tapering to 45 % for the propeller.
+constexpr float kPodNose = 0.75F;  // [m]
+constexpr float kPodTail = 1.25F;  // [m]
 float pod_scale(float x, float x_aft, float x_fore) {
-  constexpr float nose = 0.75F;
-  constexpr float tail = 1.25F;
+  constexpr float nose = kPodNose;
+  constexpr float tail = kPodTail;
   if (x > x_fore - nose) {
     const float t = std::min(1.0F, (x - (x_fore - nose)) / nose);
     return std::sqrt(std::max(0.0F, 1.0F - t * t));
@@ -121,8 +150,8 @@ float hub_scale(float x, float x_aft, float x_fore) {
 
 Mesh propeller(float hub_radius, float blade_radius) {
   Mesh mesh;
-  add_superellipse_loft(mesh, Vector3f::Zero(), -0.12F, 0.0F, 6, 12, hub_radius, hub_radius, 2.0F, &hub_scale,
-                        kBrass);
+  add_superellipse_loft(mesh, Vector3f::Zero(), stations_between(-0.12F, 0.0F, 6, false), 12, hub_radius,
+                        hub_radius, 2.0F, &hub_scale, kBrass);
   for (int blade = 0; blade < 3; ++blade) {
     const float angle = 2.0F * kPi * static_cast<float>(blade) / 3.0F;
     Eigen::Affine3f placement = Eigen::Affine3f::Identity();
@@ -147,11 +176,15 @@ std::vector<VehiclePart> make_infante_model(const VehicleGeometry& g) {
   const float x_aft = -half_length;
   const float x_fore = half_length;
 
+  // Rings where the pod curves, the tail and the nose; the parallel body between needs none (each
+  // triangle costs llvmpipe the same set-up whatever its size).
+  std::vector<float> pod_stations = stations_between(x_aft, x_aft + kPodTail, 9, false);
+  for (const float x : stations_between(x_fore - kPodNose, x_fore, 8, true)) pod_stations.push_back(x);
   std::vector<VehiclePart> parts;
   VehiclePart body;
   body.pivot = Vector3f::Zero();
   for (float side : {-1.0F, 1.0F}) {
-    add_superellipse_loft(body.mesh, Vector3f(0.0F, side * pod_offset_y, 0.0F), x_aft, x_fore, 24, 20, pod_half_y,
+    add_superellipse_loft(body.mesh, Vector3f(0.0F, side * pod_offset_y, 0.0F), pod_stations, 20, pod_half_y,
                           pod_half_z, 3.5F, &pod_scale, hull_albedo());
   }
   // The deck that makes the twin hull one vehicle, and the mast with the antennas.

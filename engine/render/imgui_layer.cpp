@@ -42,6 +42,7 @@ ImGuiLayer::ImGuiLayer(float base_px) {
   fonts_.bold = add_font(io, kBoldFont, base_px);
   fonts_.large = add_font(io, kBoldFont, 1.3F * base_px);
   io.FontDefault = fonts_.regular;
+  io.Fonts->Build();  // glyph metrics now: the HUD lays out its panels before the first frame begins
   ImGui::StyleColorsDark();
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
     ImGui::DestroyContext(context_);

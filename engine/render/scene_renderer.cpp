@@ -70,6 +70,23 @@ Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const sim::Sample& 
   return hinge.matrix();
 }
 
+// Each panel's pixels get its colour and the nearest depth, so every later draw (depth test LEQUAL,
+// geometry beyond the near plane) fails there before its fragment shader runs. A scissored clear is
+// the cheapest fill there is: no shader, no blending.
+void fill_panels(const std::vector<OpaquePanel>& panels, int frame_height) {
+  if (panels.empty()) return;
+  glEnable(GL_SCISSOR_TEST);
+  glClearDepth(0.0);
+  for (const auto& panel : panels) {
+    const PixelRect& r = panel.rect;
+    glScissor(r.x, frame_height - r.y - r.height, r.width, r.height);  // GL's rows count from the bottom
+    glClearColor(panel.colour.x(), panel.colour.y(), panel.colour.z(), 1.0F);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  glClearDepth(1.0);
+  glDisable(GL_SCISSOR_TEST);
+}
+
 }  // namespace
 
 struct SceneRenderer::Impl {
@@ -176,6 +193,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
   glClear(GL_DEPTH_BUFFER_BIT);
+  fill_panels(in.panels, in.height);
 
   // Opaque geometry front to back (the vehicle, then seabed and surface) so llvmpipe's early depth test
   // skips shading hidden pixels; open water last, only where nothing else was drawn. Shading is what a
@@ -187,14 +205,22 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   body.block<3, 1>(0, 3) = p.cast<float>();
   if (m.options.vehicle) {
     Impl::common_uniforms(m.lit, vp, eye, time);
+    // Every part is a closed surface wound counter-clockwise seen from outside (hull_mesh.hpp): the faces
+    // turned away are hidden anyway, and culling them spares llvmpipe setting up and rasterising half the
+    // vehicle's triangles (~1.4 ms of a 720p frame).
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
     for (const auto& part : m.parts) {
       m.lit.set("u_model", Eigen::Matrix4f(body * part_transform(part, s, in.propeller_angle)));
       part.buffer.draw();
     }
+    glDisable(GL_CULL_FACE);
   }
 
   Impl::common_uniforms(m.seabed, vp, eye, time);
   m.seabed.set("u_tile_m", static_cast<float>(kSeabedTile));
+  m.seabed.set("u_texels_per_m", static_cast<float>(m.seabed_texture.width() / kSeabedTile));
+  m.seabed.set("u_focal_px", static_cast<float>(0.5 * in.height / std::tan(0.5 * in.camera.fov_y)));
   m.seabed.set("u_texture", 0);
   m.seabed_texture.bind(0);
   m.draw_grid(m.seabed, m.seabed_grid, Vector3d(p.x(), p.y(), seabed_z), kQuadHalfSize);

@@ -27,6 +27,23 @@ struct SceneOptions {
   std::vector<SurfaceWave> waves;
 };
 
+// A rectangle of the frame in whole pixels, top-left origin (ImGui's).
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool contains(float px, float py) const {
+    return px >= static_cast<float>(x) && px < static_cast<float>(x + width) && py >= static_cast<float>(y) &&
+           py < static_cast<float>(y + height);
+  }
+};
+
+// Part of the frame an opaque overlay (a HUD panel) covers. The scene fills it with the colour and keeps
+// everything behind it out of the depth test: on a CPU rasterizer, shading is what a frame costs, and the
+// HUD covers ~45 % of a 720p frame.
+struct OpaquePanel {
+  PixelRect rect;
+  Eigen::Vector3f colour;  // linear 0-1 RGB
+};
+
 struct SceneInput {
   const Timeline* timeline = nullptr;
   sim::Sample now;              // the interpolated state to draw
@@ -34,6 +51,7 @@ struct SceneInput {
   CameraPose camera;
   double animation_time_s = 0.0;  // drives caustics and ripples
   int width = 0, height = 0;      // [px]
+  std::vector<OpaquePanel> panels;  // filled first; nothing behind them is drawn
 };
 
 struct ScreenLabel {

@@ -3,7 +3,10 @@
 // the state.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "gl_test_context.hpp"
@@ -136,6 +139,30 @@ TEST_F(FrameContent, HudDrawsItsPanelsAndCharts) {
   EXPECT_LT(region(480, 260, 800, 420), 0.01);
 }
 
+// The panels are opaque: what the scene would draw behind them never shows (FrameRenderer has the scene
+// fill them first and shade nothing there). Checked where the state panel has no text at 720p (right of
+// the values of its last two rows, heave and thrust), in two frames whose scenes differ there.
+TEST_F(FrameContent, HudPanelsAreOpaque) {
+  const auto telemetry = testing::synthetic_dive();
+  FrameRenderer renderer(settings(1280, 720, true));
+  const Image early = render(renderer, telemetry, 5.0, CameraMode::chase, "hud_opaque_chase_t5.png");
+  const Image late = render(renderer, telemetry, 110.0, CameraMode::side, "hud_opaque_side_t110.png");
+  FrameRenderer scene_only(settings(1280, 720, false));
+  const Image early_scene = render(scene_only, telemetry, 5.0, CameraMode::chase);
+  const Image late_scene = render(scene_only, telemetry, 110.0, CameraMode::side);
+  EXPECT_GT(testing::differing_pixels(early_scene, late_scene, 280, 172, 362, 206), 82U * 34U / 2U);
+  std::size_t other = 0;
+  for (const Image* image : {&early, &late}) {
+    for (int y = 172; y < 206; ++y) {
+      for (int x = 280; x < 362; ++x) {
+        const std::uint8_t* p = &image->rgb[(static_cast<std::size_t>(y) * 1280U + static_cast<std::size_t>(x)) * 3U];
+        other += p[0] != 10 || p[1] != 27 || p[2] != 40;  // the panel colour (hud.cpp)
+      }
+    }
+  }
+  EXPECT_EQ(other, 0U);
+}
+
 TEST_F(FrameContent, SceneFollowsTheState) {
   const auto telemetry = testing::synthetic_dive();
   FrameRenderer renderer(settings(640, 360, false));
@@ -172,6 +199,35 @@ TEST(HullModel, StaysWithinTheTriangleBudgetAndHasEveryMovingPart) {
   EXPECT_NEAR(size.x(), 4.5F, 0.05F);
   EXPECT_NEAR(size.y(), 1.1F, 0.05F);
   EXPECT_NEAR(size.z(), 0.6F + 0.28F, 0.05F);
+}
+
+// What culling back faces relies on: each part is closed (every edge, by position, is walked once each
+// way) and each triangle's winding gives the outward side its vertex normals point to.
+TEST(HullModel, EveryPartIsClosedAndWoundCounterClockwiseFromOutside) {
+  for (const auto& part : make_infante_model()) {
+    const auto& v = part.mesh.vertices;
+    const auto& idx = part.mesh.indices;
+    std::map<std::pair<std::array<float, 3>, std::array<float, 3>>, int> walked;  // directed edge -> count
+    auto key = [&](std::uint32_t i) { return std::array<float, 3>{v[i].position.x(), v[i].position.y(), v[i].position.z()}; };
+    std::size_t wound_outward = 0, proper = 0;
+    for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+      const std::uint32_t a = idx[t], b = idx[t + 1], c = idx[t + 2];
+      ++walked[{key(a), key(b)}];
+      ++walked[{key(b), key(c)}];
+      ++walked[{key(c), key(a)}];
+      const Eigen::Vector3f face = (v[b].position - v[a].position).cross(v[c].position - v[a].position);
+      if (face.norm() < 1e-9F) continue;  // the collapsed ring at a nose tip
+      ++proper;
+      wound_outward += face.dot(v[a].normal + v[b].normal + v[c].normal) > 0.0F;
+    }
+    EXPECT_EQ(wound_outward, proper) << "part with motion " << static_cast<int>(part.motion);
+    std::size_t open_edges = 0;
+    for (const auto& [edge, count] : walked) {
+      const auto back = walked.find({edge.second, edge.first});
+      open_edges += back == walked.end() || back->second != count;
+    }
+    EXPECT_EQ(open_edges, 0U) << "part with motion " << static_cast<int>(part.motion);
+  }
 }
 
 }  // namespace
