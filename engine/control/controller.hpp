@@ -41,11 +41,18 @@ struct ActuatorFeedback {
   double stern_applied = 0;      // [rad]
 };
 
+enum class ParamKind {
+  Real,     // any value in [min, max]
+  Integer,  // a whole number in [min, max]
+  Flag,     // 0 (off) or 1 (on)
+};
+
 struct ParamInfo {
   std::string name;         // e.g. "gamma", "k_z"
   std::string unit;         // e.g. "1/s", "rad/m", "-"
   std::string description;  // one line for --help and GUI tooltips
   double min = 0, max = 0;  // valid range (checked when set)
+  ParamKind kind = ParamKind::Real;  // the GUI shows a flag as a checkbox, an integer as a whole-step slider
 };
 
 struct SignalInfo {

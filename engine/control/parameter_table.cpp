@@ -13,8 +13,7 @@ void ParameterTable::add(std::string name, std::string unit, std::string descrip
   if (contains(name)) throw std::logic_error(owner_ + ": parameter '" + name + "' declared twice");
   if (!(min <= max) || !(*value >= min && *value <= max))
     throw std::logic_error(owner_ + ": default of parameter '" + name + "' is outside its range");
-  entries_.push_back({ParamInfo{std::move(name), std::move(unit), std::move(description), min, max}, value,
-                      kind});
+  entries_.push_back({ParamInfo{std::move(name), std::move(unit), std::move(description), min, max, kind}, value});
 }
 
 std::vector<ParamInfo> ParameterTable::infos() const {
@@ -53,8 +52,8 @@ void ParameterTable::set(std::string_view name, double value) {
   };
   if (!std::isfinite(value)) fail("is not a finite number; expected a value in");
   if (value < e.info.min || value > e.info.max) fail("is outside its range");
-  if (e.kind == ParamKind::Integer && value != std::round(value)) fail("must be a whole number in");
-  if (e.kind == ParamKind::Flag && value != 0.0 && value != 1.0) fail("is a flag: expected 0 or 1 in");
+  if (e.info.kind == ParamKind::Integer && value != std::round(value)) fail("must be a whole number in");
+  if (e.info.kind == ParamKind::Flag && value != 0.0 && value != 1.0) fail("is a flag: expected 0 or 1 in");
   *e.value = value;
 }
 

@@ -13,12 +13,6 @@
 
 namespace divesim::control {
 
-enum class ParamKind {
-  Real,     // any value in [min, max]
-  Integer,  // a whole number in [min, max]
-  Flag,     // 0 (off) or 1 (on)
-};
-
 class ParameterTable {
  public:
   // owner names the controller in error messages.
@@ -42,7 +36,6 @@ class ParameterTable {
   struct Entry {
     ParamInfo info;
     double* value;
-    ParamKind kind;
   };
   const Entry& find(std::string_view name) const;
 

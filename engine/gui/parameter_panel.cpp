@@ -19,6 +19,15 @@ SliderRange slider_range(double min, double max, double value) {
   return {lo, hi, logarithmic};
 }
 
+double snap_to_kind(control::ParamKind kind, double value) {
+  switch (kind) {
+    case control::ParamKind::Real: return value;
+    case control::ParamKind::Integer: return std::round(value);
+    case control::ParamKind::Flag: return value >= 0.5 ? 1.0 : 0.0;
+  }
+  return value;
+}
+
 std::optional<ParameterEdit> draw_parameter_panel(const control::Controller& controller) {
   std::optional<ParameterEdit> edit;
   const auto params = controller.parameters();
@@ -30,6 +39,13 @@ std::optional<ParameterEdit> draw_parameter_panel(const control::Controller& con
   for (const auto& p : params) {
     ImGui::PushID(p.name.c_str());
     double value = controller.get(p.name);
+    if (p.kind == control::ParamKind::Flag) {
+      bool on = value != 0.0;
+      if (ImGui::Checkbox(p.name.c_str(), &on)) edit = ParameterEdit{p.name, on ? 1.0 : 0.0};
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.description.c_str());
+      ImGui::PopID();
+      continue;
+    }
     const SliderRange r = slider_range(p.min, p.max, value);
     ImGui::TextUnformatted(p.name.c_str());
     ImGui::SameLine();
@@ -38,8 +54,10 @@ std::optional<ParameterEdit> draw_parameter_panel(const control::Controller& con
     double slider = value;
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - field_width - ImGui::GetStyle().ItemSpacing.x);
     const ImGuiSliderFlags flags = ImGuiSliderFlags_NoInput | (r.logarithmic ? static_cast<int>(ImGuiSliderFlags_Logarithmic) : 0);
-    if (ImGui::SliderScalar("##slider", ImGuiDataType_Double, &slider, &r.lo, &r.hi, "%.4g", flags)) {
-      edit = ParameterEdit{p.name, std::clamp(slider, p.min, p.max)};
+    const char* format = p.kind == control::ParamKind::Integer ? "%.0f" : "%.4g";
+    if (ImGui::SliderScalar("##slider", ImGuiDataType_Double, &slider, &r.lo, &r.hi, format, flags)) {
+      const double snapped = snap_to_kind(p.kind, std::clamp(slider, p.min, p.max));
+      if (snapped != value) edit = ParameterEdit{p.name, snapped};
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\nrange %g .. %g %s", p.description.c_str(), p.min, p.max, p.unit.c_str());
     ImGui::SameLine();

@@ -1,14 +1,14 @@
 // The active controller's tunable parameters, generated from Controller::parameters() (names, units,
-// ranges, descriptions): a slider over the valid range and a field for exact entry per parameter, so
-// every registered controller gets its panel without any code of its own.
+// ranges, descriptions, kinds): a checkbox for a flag, otherwise a slider over the valid range (whole steps
+// for an integer) and a field for exact entry, so every registered controller gets its panel without any
+// code of its own.
 #pragma once
 
 #include <optional>
 #include <string>
 
-namespace divesim::control {
-class Controller;
-}
+#include "control/controller.hpp"
+
 
 namespace divesim::gui {
 
@@ -27,5 +27,9 @@ struct SliderRange {
   bool logarithmic;
 };
 SliderRange slider_range(double min, double max, double value);
+
+// What a slider position means for a parameter of this kind: an integer moves in whole steps, a flag is
+// off (0) below one half and on (1) from there.
+double snap_to_kind(control::ParamKind kind, double value);
 
 }  // namespace divesim::gui

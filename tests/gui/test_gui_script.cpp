@@ -1,6 +1,7 @@
 // The --script format: what parses, what is refused (with file:line), and when actions fall due.
 #include <gtest/gtest.h>
 
+#include "control/registry.hpp"
 #include "gui/gui_script.hpp"
 #include "gui/parameter_panel.hpp"
 #include "gui/run_pace.hpp"
@@ -127,6 +128,31 @@ TEST(ParameterPanel, SliderSpansTheValidRangeOrAroundTheValue) {
   const SliderRange both = slider_range(-inf, inf, -2.0);
   EXPECT_EQ(both.lo, -22.0);
   EXPECT_EQ(both.hi, 18.0);
+}
+
+TEST(ParameterPanel, SliderPositionsSnapToTheParameterKind) {
+  EXPECT_EQ(snap_to_kind(control::ParamKind::Real, 2.6), 2.6);
+  EXPECT_EQ(snap_to_kind(control::ParamKind::Integer, 2.6), 3.0);
+  EXPECT_EQ(snap_to_kind(control::ParamKind::Integer, 2.4), 2.0);
+  EXPECT_EQ(snap_to_kind(control::ParamKind::Flag, 0.7), 1.0);
+  EXPECT_EQ(snap_to_kind(control::ParamKind::Flag, 0.2), 0.0);
+}
+
+// The kind a controller declares reaches the panel through Controller::parameters(), also through a
+// cascade's prefixed names.
+TEST(ParameterPanel, FlagsAndIntegersKeepTheirKindThroughTheCascade) {
+  const auto controller = control::create_controller("fuzzy_mrac");
+  bool saw_flag = false;
+  for (const auto& p : controller->parameters()) {
+    if (p.name == "inner.freeze_when_saturated") {
+      saw_flag = true;
+      EXPECT_EQ(p.kind, control::ParamKind::Flag);
+    }
+    if (p.name == "inner.gamma") {
+      EXPECT_EQ(p.kind, control::ParamKind::Real);
+    }
+  }
+  EXPECT_TRUE(saw_flag);
 }
 
 }  // namespace

@@ -151,6 +151,21 @@ TEST_F(GuiWindow, InjectedClickOnPauseStopsTheRun) {
   EXPECT_NEAR(session.samples.back().t, 3.0, 0.051) << "paused at the click";
 }
 
+TEST_F(GuiWindow, AFlagParameterIsACheckboxThatAClickTurnsOff) {
+  // In a 1280 x 1200 window the whole parameter list fits; inner.freeze_when_saturated (a flag, on by
+  // default) is a checkbox at (918, 783). Clicking it switches the MIT rule's anti-windup off.
+  ASSERT_EQ(gui("at 1 click 918 783\n"
+                "at 2 save tuned.toml\n"
+                "at 2 screenshot flags.png\n"
+                "at 2 quit\n",
+                "--size 1280x1200"),
+            0)
+      << read_text(dir_ / "stderr.txt");
+  const std::string toml = read_text(dir_ / "tuned.toml");
+  EXPECT_NE(toml.find("inner.freeze_when_saturated = 0\n"), std::string::npos) << toml;
+  EXPECT_EQ(toml.find("inner.schedule_theta_max = 0"), std::string::npos) << "the checkbox below is left alone";
+}
+
 TEST_F(GuiWindow, TheOutcomeOfAnActionShowsUnderTheRunControls) {
   // fuzzy_mrac's parameter list runs past the bottom of a 720 px panel: a message at the end of the
   // panel is never seen. It belongs under the run controls, in the panel's light-blue message colour.
