@@ -42,8 +42,9 @@ void add_superellipse_loft(Mesh& mesh, const Vector3f& centre, const std::vector
   const int stations = static_cast<int>(x.size());
   auto point = [&](int i, int j) {
     const float phi = 2.0F * kPi * static_cast<float>(j) / static_cast<float>(around);
-    const float k = scale(x[i], x.front(), x.back());
-    return Vector3f(x[i], centre.y() + k * half_y * signed_pow(std::cos(phi), 2.0F / exponent),
+    const float xi = x[static_cast<std::size_t>(i)];
+    const float k = scale(xi, x.front(), x.back());
+    return Vector3f(xi, centre.y() + k * half_y * signed_pow(std::cos(phi), 2.0F / exponent),
                     centre.z() + k * half_z * signed_pow(std::sin(phi), 2.0F / exponent));
   };
   for (int i = 0; i < stations; ++i) {

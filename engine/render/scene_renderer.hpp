@@ -30,10 +30,6 @@ struct SceneOptions {
 // A rectangle of the frame in whole pixels, top-left origin (ImGui's).
 struct PixelRect {
   int x = 0, y = 0, width = 0, height = 0;
-  bool contains(float px, float py) const {
-    return px >= static_cast<float>(x) && px < static_cast<float>(x + width) && py >= static_cast<float>(y) &&
-           py < static_cast<float>(y + height);
-  }
 };
 
 // Part of the frame an opaque overlay (a HUD panel) covers. The scene fills it with the colour and keeps
