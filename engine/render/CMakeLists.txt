@@ -56,6 +56,7 @@ add_library(divesim_render STATIC
   figure_grid.cpp
   hud.cpp
   plots.cpp
+  rule_map.cpp
   image_file.cpp
   frame_queue.cpp
   video_writer.cpp

@@ -12,6 +12,7 @@
 #include "render/gl.hpp"
 #include "render/image_file.hpp"
 #include "render/imgui_layer.hpp"
+#include "render/rule_map.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/number_format.hpp"
 
@@ -60,6 +61,12 @@ std::pair<std::string, std::string> split_unit(const std::string& name) {
   return {name.substr(0, open), name.substr(open)};
 }
 
+// A caption naming the run, so a figure taken out of its folder still says what it shows.
+std::string caption_of(const sim::Telemetry& t) {
+  return t.scenario + "  \xC2\xB7  " + (t.controller.empty() ? "open_loop" : t.controller) +
+         (t.complete ? "" : "  \xC2\xB7  stopped early: " + t.stop_reason);
+}
+
 class FigureWriter {
  public:
   FigureWriter(const sim::Telemetry& telemetry, const std::filesystem::path& dir, const PlotOptions& options)
@@ -85,10 +92,7 @@ class FigureWriter {
     style.tick_length = 8.0F;
     const auto w = static_cast<float>(options_.width);
     const auto h = static_cast<float>(options_.height);
-    // A caption naming the run, so a figure taken out of its folder still says what it shows.
-    const std::string caption = telemetry_.scenario + "  \xC2\xB7  " +
-                                (telemetry_.controller.empty() ? "open_loop" : telemetry_.controller) +
-                                (telemetry_.complete ? "" : "  \xC2\xB7  stopped early: " + telemetry_.stop_reason);
+    const std::string caption = caption_of(telemetry_);
     const float caption_h = f.small->FontSize + 12.0F;
     list->AddText(f.small, f.small->FontSize, ImVec2(18.0F, h - caption_h + 2.0F), IM_COL32(110, 110, 110, 255),
                   caption.c_str());
@@ -240,7 +244,14 @@ std::vector<std::filesystem::path> write_plots(const sim::Telemetry& t, const st
     }
     figures.write(figure == 1 ? "signals.png" : "signals_" + std::to_string(figure) + ".png", charts);
   }
-  return figures.written();
+  auto written = figures.written();
+  if (const auto rules = rule_activity(t)) {  // a fuzzy loop: which rules of its table did the work
+    const auto path = dir / "rules.png";
+    write_rule_map(*rules, "Fuzzy rule activity (" + t.controller + ")", caption_of(t), path, options.width,
+                   options.height);
+    written.push_back(path);
+  }
+  return written;
 }
 
 }  // namespace divesim::render

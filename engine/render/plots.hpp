@@ -1,6 +1,7 @@
 // The thesis' figure set for every run, as PNG files an engineer can put in a talk: depth vs reference,
 // pitch vs command, heave rate, stern plane (commanded and applied), rudder (when used), surge speed, the
-// x-z and x-y trajectories, and the controller's internal signals (adaptive parameters etc.) when present.
+// x-z and x-y trajectories, the controller's internal signals (adaptive parameters etc.) when present,
+// and for a fuzzy depth loop its rule table shaded by each rule's mean firing (rules.png, rule_map.hpp).
 // Drawn with the same chart code as the HUD (ImGui draw lists, DejaVu Sans) on the current GL context.
 #pragma once
 

@@ -1,11 +1,16 @@
 // Every run gets the figure set; each figure is a picture with the series drawn in their colours.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
 #include "render/plots.hpp"
+#include "render/rule_map.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::render {
@@ -39,6 +44,7 @@ TEST(Plots, WritesTheThesisFigureSetWithTheSeriesDrawn) {
     EXPECT_TRUE(names.count(expected)) << expected;
   }
   EXPECT_FALSE(names.count("rudder.png")) << "no rudder figure when the rudder never moves";
+  EXPECT_FALSE(names.count("rules.png")) << "no rule table without a fuzzy loop's firing signals";
 
   const auto depth = read_png(dir / "depth.png");
   ASSERT_EQ(depth.width, 1600);
@@ -61,6 +67,65 @@ TEST(Plots, RudderFigureAppearsWhenTheRudderIsUsed) {
   const auto written = write_plots(telemetry, dir);
   EXPECT_TRUE(fs::exists(dir / "rudder.png"));
   EXPECT_FALSE(fs::exists(dir / "signals.png"));  // no controller signals recorded
+}
+
+// A fuzzy loop's firing signals (fire_<error term>_<rate term>) become its rule table, each cell shaded by
+// the rule's mean firing over the run: the strongest rule in the figures' blue, a rule never fired white.
+TEST(RuleMap, EachRuleCellIsShadedByItsMeanFiring) {
+  testing::ensure_gl();
+  const auto dir = testing::artifact_dir() / "rule_map";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto telemetry = testing::synthetic_dive(100.0, 10.0);
+  const std::vector<std::string> terms = {"N", "Z", "P"};
+  telemetry.signal_names = {"outer.e_n[-]"};
+  for (const auto& e : terms) {
+    for (const auto& r : terms) telemetry.signal_names.push_back("outer.fire_" + e + "_" + r + "[-]");
+  }
+  telemetry.signal_names.push_back("inner.fire_rule3[-]");  // outside the two-input table
+  std::size_t halves = 0;
+  for (std::size_t i = 0; i < telemetry.samples.size(); ++i) {
+    auto& signals = telemetry.samples[i].signals;
+    signals.assign(telemetry.signal_names.size(), 0.0);
+    signals[0] = 0.3;
+    signals[1 + 4] = 1.0;                         // Z, Z: always fully
+    signals[1 + 2] = i % 2 == 0 ? 0.5 : 0.0;     // N, P: half the time at one half
+    halves += i % 2 == 0;
+    signals[10] = 1.0;
+  }
+  const auto activity = rule_activity(telemetry);
+  ASSERT_TRUE(activity.has_value());
+  EXPECT_EQ(activity->prefix, "outer.");
+  EXPECT_EQ(activity->error_terms, terms);
+  EXPECT_EQ(activity->rate_terms, terms);
+  EXPECT_DOUBLE_EQ(activity->at(1, 1), 1.0);
+  EXPECT_DOUBLE_EQ(activity->at(0, 2), 0.5 * static_cast<double>(halves) / static_cast<double>(telemetry.samples.size()));
+  EXPECT_EQ(activity->at(2, 0), 0.0);
+
+  const auto frame = write_rule_map(*activity, "Fuzzy rule activity", "test", dir / "rules.png");
+  const auto image = read_png(dir / "rules.png");
+  ASSERT_EQ(image.width, 1600);
+  ASSERT_GT(frame.cell_width, 50.0F);
+  // A point in each cell away from its number (which sits in the middle).
+  const auto pixel = [&](std::size_t row, std::size_t column) {
+    const int x = static_cast<int>(frame.left + (static_cast<float>(column) + 0.15F) * frame.cell_width);
+    const int y = static_cast<int>(frame.top + (static_cast<float>(row) + 0.15F) * frame.cell_height);
+    const std::uint8_t* p = &image.rgb[(static_cast<std::size_t>(y) * 1600U + static_cast<std::size_t>(x)) * 3U];
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  const auto near = [](std::array<int, 3> a, std::array<int, 3> b) {
+    return std::abs(a[0] - b[0]) <= 3 && std::abs(a[1] - b[1]) <= 3 && std::abs(a[2] - b[2]) <= 3;
+  };
+  EXPECT_TRUE(near(pixel(1, 1), {0, 114, 178})) << "the strongest rule";
+  EXPECT_TRUE(near(pixel(2, 0), {255, 255, 255})) << "a rule that never fired";
+  const double t = activity->at(0, 2);  // a quarter of the strongest: a quarter of the way to the blue
+  EXPECT_TRUE(near(pixel(0, 2), {static_cast<int>(std::lround(255.0 * (1.0 - t))),
+                                 static_cast<int>(std::lround(255.0 - t * (255.0 - 114.0))),
+                                 static_cast<int>(std::lround(255.0 - t * (255.0 - 178.0)))}));
+
+  telemetry.signal_names = {"outer.e_n[-]"};
+  for (auto& s : telemetry.samples) s.signals.assign(1, 0.3);
+  EXPECT_FALSE(rule_activity(telemetry).has_value());
 }
 
 }  // namespace
