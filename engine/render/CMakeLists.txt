@@ -54,6 +54,7 @@ add_library(divesim_render STATIC
   ticks.cpp
   chart.cpp
   figure_grid.cpp
+  figure_page.cpp
   hud.cpp
   plots.cpp
   rule_map.cpp

@@ -13,7 +13,6 @@
 namespace divesim::render {
 namespace {
 
-
 // Okabe-Ito, one per controller (cycled past seven).
 const ImU32 kControllerColours[] = {IM_COL32(0, 114, 178, 255),  IM_COL32(213, 94, 0, 255),
                                     IM_COL32(0, 158, 115, 255),  IM_COL32(204, 121, 167, 255),

@@ -6,60 +6,48 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "render/framebuffer.hpp"
-#include "render/gl.hpp"
-#include "render/image_file.hpp"
-#include "render/imgui_layer.hpp"
+#include "render/figure_page.hpp"
 
 namespace divesim::render {
 
 std::vector<ChartFrame> write_figure_grid(const FigureGrid& figure, const std::filesystem::path& file) {
   if (figure.panels.empty() || figure.columns < 1) throw std::invalid_argument("a figure grid needs panels");
-  // 4x MSAA and fonts scaled with the height, as the thesis' figures (plots.cpp).
-  Framebuffer framebuffer(figure.width, figure.height, 4);
   // Text scaled with the height, but never below what reads at 100 % zoom.
-  ImGuiLayer imgui(std::max(17.0F, std::round(static_cast<float>(figure.height) / 1000.0F * 22.0F)));
-  framebuffer.bind_for_drawing();
-  glClearColor(1.0F, 1.0F, 1.0F, 1.0F);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  imgui.begin_frame(figure.width, figure.height, 1.0F / 30.0F);
-  ImDrawList* list = imgui.background();
-  const Fonts& f = imgui.fonts();
-  ChartStyle style;
-  style.title_font = f.bold;
-  style.label_font = f.regular;
-  style.tick_font = f.small;
-  style.padding = 14.0F;
-  style.tick_length = 7.0F;
-
-  const auto w = static_cast<float>(figure.width);
-  const auto h = static_cast<float>(figure.height);
-  const float title_h = figure.title.empty() ? 0.0F : f.large->FontSize + 20.0F;
-  if (!figure.title.empty()) {
-    const ImVec2 size = f.large->CalcTextSizeA(f.large->FontSize, 1e9F, 0.0F, figure.title.c_str());
-    list->AddText(f.large, f.large->FontSize, ImVec2(0.5F * (w - size.x), 10.0F), IM_COL32(20, 20, 20, 255),
-                  figure.title.c_str());
-  }
-  const float caption_h = figure.caption.empty() ? 0.0F : f.small->FontSize + 12.0F;
-  if (!figure.caption.empty()) {
-    list->AddText(f.small, f.small->FontSize, ImVec2(14.0F, h - caption_h + 2.0F), IM_COL32(110, 110, 110, 255),
-                  figure.caption.c_str());
-  }
-  const auto columns = static_cast<std::size_t>(figure.columns);
-  const std::size_t rows = (figure.panels.size() + columns - 1) / columns;
-  const float cell_w = w / static_cast<float>(columns);
-  const float cell_h = (h - title_h - caption_h) / static_cast<float>(rows);
+  FigurePage page(figure.width, figure.height,
+                  std::max(17.0F, std::round(static_cast<float>(figure.height) / 1000.0F * 22.0F)));
   std::vector<ChartFrame> frames;
-  for (std::size_t i = 0; i < figure.panels.size(); ++i) {
-    const float x0 = static_cast<float>(i % columns) * cell_w;
-    const float y0 = title_h + static_cast<float>(i / columns) * cell_h;
-    frames.push_back(draw_chart(list, ImVec2(x0, y0), ImVec2(x0 + cell_w, y0 + cell_h), figure.panels[i], style));
-  }
-  imgui.render();
-  framebuffer.resolve();
-  std::vector<std::uint8_t> rgb;
-  framebuffer.read_rgb(rgb);
-  write_png(file, figure.width, figure.height, rgb);
+  page.write(file, [&](ImDrawList* list, const Fonts& f) {
+    ChartStyle style;
+    style.title_font = f.bold;
+    style.label_font = f.regular;
+    style.tick_font = f.small;
+    style.padding = 14.0F;
+    style.tick_length = 7.0F;
+
+    const auto w = static_cast<float>(figure.width);
+    const auto h = static_cast<float>(figure.height);
+    const float title_h = figure.title.empty() ? 0.0F : f.large->FontSize + 20.0F;
+    if (!figure.title.empty()) {
+      const ImVec2 size = f.large->CalcTextSizeA(f.large->FontSize, 1e9F, 0.0F, figure.title.c_str());
+      list->AddText(f.large, f.large->FontSize, ImVec2(0.5F * (w - size.x), 10.0F), IM_COL32(20, 20, 20, 255),
+                    figure.title.c_str());
+    }
+    const float caption_h = figure.caption.empty() ? 0.0F : f.small->FontSize + 12.0F;
+    if (!figure.caption.empty()) {
+      list->AddText(f.small, f.small->FontSize, ImVec2(14.0F, h - caption_h + 2.0F),
+                    IM_COL32(110, 110, 110, 255), figure.caption.c_str());
+    }
+    const auto columns = static_cast<std::size_t>(figure.columns);
+    const std::size_t rows = (figure.panels.size() + columns - 1) / columns;
+    const float cell_w = w / static_cast<float>(columns);
+    const float cell_h = (h - title_h - caption_h) / static_cast<float>(rows);
+    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+      const float x0 = static_cast<float>(i % columns) * cell_w;
+      const float y0 = title_h + static_cast<float>(i / columns) * cell_h;
+      frames.push_back(
+          draw_chart(list, ImVec2(x0, y0), ImVec2(x0 + cell_w, y0 + cell_h), figure.panels[i], style));
+    }
+  });
   return frames;
 }
 

@@ -8,10 +8,7 @@
 #include <string>
 
 #include "render/chart.hpp"
-#include "render/framebuffer.hpp"
-#include "render/gl.hpp"
-#include "render/image_file.hpp"
-#include "render/imgui_layer.hpp"
+#include "render/figure_page.hpp"
 #include "render/rule_map.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/number_format.hpp"
@@ -72,40 +69,39 @@ class FigureWriter {
   FigureWriter(const sim::Telemetry& telemetry, const std::filesystem::path& dir, const PlotOptions& options)
       : telemetry_(telemetry),
         dir_(dir),
-        options_(options),
-        framebuffer_(options.width, options.height, 4),
-        imgui_(std::round(static_cast<float>(options.height) / 900.0F * 24.0F)) {}
+        page_(options.width, options.height,
+              std::round(static_cast<float>(options.height) / 900.0F * 24.0F)) {}
 
   // One figure with the given charts stacked vertically.
   void write(const std::string& file, const std::vector<ChartSpec>& charts) {
-    framebuffer_.bind_for_drawing();
-    glClearColor(1.0F, 1.0F, 1.0F, 1.0F);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    imgui_.begin_frame(options_.width, options_.height, 1.0F / 30.0F);
-    ImDrawList* list = imgui_.background();
-    const Fonts& f = imgui_.fonts();
-    ChartStyle style;
-    style.title_font = f.large;
-    style.label_font = f.regular;
-    style.tick_font = f.small;
-    style.padding = 18.0F;
-    style.tick_length = 8.0F;
-    const auto w = static_cast<float>(options_.width);
-    const auto h = static_cast<float>(options_.height);
-    const std::string caption = caption_of(telemetry_);
-    const float caption_h = f.small->FontSize + 12.0F;
-    list->AddText(f.small, f.small->FontSize, ImVec2(18.0F, h - caption_h + 2.0F), IM_COL32(110, 110, 110, 255),
-                  caption.c_str());
-    const float chart_h = (h - caption_h) / static_cast<float>(charts.size());
-    for (std::size_t i = 0; i < charts.size(); ++i) {
-      const float y0 = static_cast<float>(i) * chart_h;
-      draw_chart(list, ImVec2(0.0F, y0), ImVec2(w, y0 + chart_h), charts[i], style);
-    }
-    imgui_.render();
-    framebuffer_.resolve();
-    framebuffer_.read_rgb(rgb_);
     const auto path = dir_ / file;
-    write_png(path, options_.width, options_.height, rgb_);
+    page_.write(path, [&](ImDrawList* list, const Fonts& f) {
+      ChartStyle style;
+      style.title_font = f.large;
+      style.label_font = f.regular;
+      style.tick_font = f.small;
+      style.padding = 18.0F;
+      style.tick_length = 8.0F;
+      const auto w = static_cast<float>(page_.width());
+      const auto h = static_cast<float>(page_.height());
+      const std::string caption = caption_of(telemetry_);
+      const float caption_h = f.small->FontSize + 12.0F;
+      list->AddText(f.small, f.small->FontSize, ImVec2(18.0F, h - caption_h + 2.0F),
+                    IM_COL32(110, 110, 110, 255), caption.c_str());
+      const float chart_h = (h - caption_h) / static_cast<float>(charts.size());
+      for (std::size_t i = 0; i < charts.size(); ++i) {
+        const float y0 = static_cast<float>(i) * chart_h;
+        draw_chart(list, ImVec2(0.0F, y0), ImVec2(w, y0 + chart_h), charts[i], style);
+      }
+    });
+    written_.push_back(path);
+  }
+
+  // The rule table of a fuzzy depth loop, shaded by use (rule_map.hpp), on the same page.
+  void write_rules(const RuleActivity& rules) {
+    const auto path = dir_ / "rules.png";
+    write_rule_map(rules, "Fuzzy rule activity (" + telemetry_.controller + ")", caption_of(telemetry_), path,
+                   page_);
     written_.push_back(path);
   }
 
@@ -114,10 +110,7 @@ class FigureWriter {
  private:
   const sim::Telemetry& telemetry_;
   std::filesystem::path dir_;
-  PlotOptions options_;
-  Framebuffer framebuffer_;
-  ImGuiLayer imgui_;
-  std::vector<std::uint8_t> rgb_;
+  FigurePage page_;
   std::vector<std::filesystem::path> written_;
 };
 
@@ -244,14 +237,9 @@ std::vector<std::filesystem::path> write_plots(const sim::Telemetry& t, const st
     }
     figures.write(figure == 1 ? "signals.png" : "signals_" + std::to_string(figure) + ".png", charts);
   }
-  auto written = figures.written();
-  if (const auto rules = rule_activity(t)) {  // a fuzzy loop: which rules of its table did the work
-    const auto path = dir / "rules.png";
-    write_rule_map(*rules, "Fuzzy rule activity (" + t.controller + ")", caption_of(t), path, options.width,
-                   options.height);
-    written.push_back(path);
-  }
-  return written;
+  if (const auto rules = rule_activity(t))
+    figures.write_rules(*rules);  // a fuzzy loop: which rules did the work
+  return figures.written();
 }
 
 }  // namespace divesim::render

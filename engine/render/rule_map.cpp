@@ -8,11 +8,6 @@
 #include <limits>
 #include <map>
 
-#include "render/framebuffer.hpp"
-#include "render/gl.hpp"
-#include "render/image_file.hpp"
-#include "render/imgui_layer.hpp"
-
 namespace divesim::render {
 namespace {
 
@@ -92,88 +87,84 @@ std::optional<RuleActivity> rule_activity(const sim::Telemetry& telemetry) {
         ++count;
       }
     }
-    if (count > 0) activity.mean[cell.first * activity.rate_terms.size() + cell.second] = sum / static_cast<double>(count);
+    if (count > 0)
+      activity.mean[cell.first * activity.rate_terms.size() + cell.second] = sum / static_cast<double>(count);
   }
   return activity;
 }
 
-RuleMapFrame write_rule_map(const RuleActivity& activity, const std::string& title, const std::string& caption,
-                            const std::filesystem::path& file, int width, int height) {
-  Framebuffer framebuffer(width, height, 4);  // 4x MSAA and fonts scaled with the height, as the figures
-  ImGuiLayer imgui(std::round(static_cast<float>(height) / 900.0F * 24.0F));
-  framebuffer.bind_for_drawing();
-  glClearColor(1.0F, 1.0F, 1.0F, 1.0F);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  imgui.begin_frame(width, height, 1.0F / 30.0F);
-  ImDrawList* list = imgui.background();
-  const Fonts& f = imgui.fonts();
-  const auto w = static_cast<float>(width);
-  const auto h = static_cast<float>(height);
-
-  text_centred_at(list, f.large, ImVec2(0.5F * w, 18.0F + 0.5F * f.large->FontSize), kMapInk, title);
-  text_centred_at(list, f.regular, ImVec2(0.5F * w, 30.0F + 1.5F * f.large->FontSize), kMapGrey,
-               "rows: depth error term e, columns: its rate de/dt; each cell: the rule's mean firing strength");
-  const float caption_h = f.small->FontSize + 12.0F;
-  list->AddText(f.small, f.small->FontSize, ImVec2(18.0F, h - caption_h + 2.0F), kMapGrey, caption.c_str());
-
-  const auto rows = static_cast<float>(activity.error_terms.size());
-  const auto columns = static_cast<float>(activity.rate_terms.size());
-  const float top = 2.0F * f.large->FontSize + 3.0F * f.regular->FontSize + 40.0F;  // title, subtitle, headers
-  const float bar_w = 0.16F * w;                                                    // colour bar and its labels
-  const float label_w = 3.0F * f.bold->FontSize;
-  const float cell = std::min((h - top - caption_h - 20.0F) / rows, (w - label_w - bar_w - 40.0F) / columns);
+RuleMapFrame write_rule_map(const RuleActivity& activity, const std::string& title,
+                            const std::string& caption, const std::filesystem::path& file, FigurePage& page) {
   RuleMapFrame frame;
-  frame.cell_width = frame.cell_height = cell;
-  frame.left = std::round(0.5F * (w - bar_w - columns * cell) + 0.5F * label_w);
-  frame.top = std::round(top);
+  page.write(file, [&](ImDrawList* list, const Fonts& f) {
+    const auto w = static_cast<float>(page.width());
+    const auto h = static_cast<float>(page.height());
 
-  double strongest = 0.0;
-  for (const double v : activity.mean) {
-    if (std::isfinite(v)) strongest = std::max(strongest, v);
-  }
-  // The corner of a rule table, then the column and row headers.
-  text_centred_at(list, f.small, ImVec2(frame.left - 0.5F * label_w, frame.top - 0.9F * f.bold->FontSize), kMapGrey,
-               "e \\ de/dt");
-  for (std::size_t c = 0; c < activity.rate_terms.size(); ++c) {
-    text_centred_at(list, f.bold,
-                 ImVec2(frame.left + (static_cast<float>(c) + 0.5F) * cell, frame.top - 0.9F * f.bold->FontSize), kMapInk,
-                 activity.rate_terms[c]);
-  }
-  for (std::size_t r = 0; r < activity.error_terms.size(); ++r) {
-    const float y = frame.top + static_cast<float>(r) * cell;
-    text_centred_at(list, f.bold, ImVec2(frame.left - 0.5F * label_w, y + 0.5F * cell), kMapInk, activity.error_terms[r]);
-    for (std::size_t c = 0; c < activity.rate_terms.size(); ++c) {
-      const ImVec2 a(frame.left + static_cast<float>(c) * cell, y);
-      const ImVec2 b(a.x + cell, a.y + cell);
-      const double v = activity.at(r, c);
-      if (!std::isfinite(v)) {
-        list->AddRectFilled(a, b, IM_COL32(235, 235, 235, 255));
-        text_centred_at(list, f.regular, ImVec2(a.x + 0.5F * cell, a.y + 0.5F * cell), kMapGrey, "\xE2\x80\x93");
-      } else {
-        const float t = strongest > 0.0 ? static_cast<float>(v / strongest) : 0.0F;
-        list->AddRectFilled(a, b, mix_colour(kMapWhite, kMapBlue, t));
-        text_centred_at(list, f.regular, ImVec2(a.x + 0.5F * cell, a.y + 0.5F * cell), t > 0.55F ? kMapWhite : kMapInk,
-                     firing_percent(v));
-      }
-      list->AddRect(a, b, kMapGrid);
+    text_centred_at(list, f.large, ImVec2(0.5F * w, 18.0F + 0.5F * f.large->FontSize), kMapInk, title);
+    text_centred_at(
+        list, f.regular, ImVec2(0.5F * w, 30.0F + 1.5F * f.large->FontSize), kMapGrey,
+        "rows: depth error term e, columns: its rate de/dt; each cell: the rule's mean firing strength");
+    const float caption_h = f.small->FontSize + 12.0F;
+    list->AddText(f.small, f.small->FontSize, ImVec2(18.0F, h - caption_h + 2.0F), kMapGrey, caption.c_str());
+
+    const auto rows = static_cast<float>(activity.error_terms.size());
+    const auto columns = static_cast<float>(activity.rate_terms.size());
+    const float top =
+        2.0F * f.large->FontSize + 3.0F * f.regular->FontSize + 40.0F;  // title, subtitle, headers
+    const float bar_w = 0.16F * w;                                      // colour bar and its labels
+    const float label_w = 3.0F * f.bold->FontSize;
+    const float cell =
+        std::min((h - top - caption_h - 20.0F) / rows, (w - label_w - bar_w - 40.0F) / columns);
+    frame.cell_width = frame.cell_height = cell;
+    frame.left = std::round(0.5F * (w - bar_w - columns * cell) + 0.5F * label_w);
+    frame.top = std::round(top);
+
+    double strongest = 0.0;
+    for (const double v : activity.mean) {
+      if (std::isfinite(v)) strongest = std::max(strongest, v);
     }
-  }
-  // The colour scale: white at 0, the blue at the strongest rule's mean.
-  const float bar_x = frame.left + columns * cell + 0.25F * bar_w;
-  const float bar_bottom = frame.top + rows * cell;
-  const ImVec2 bar_min(bar_x, frame.top), bar_max(bar_x + 0.12F * bar_w, bar_bottom);
-  list->AddRectFilledMultiColor(bar_min, bar_max, kMapBlue, kMapBlue, kMapWhite, kMapWhite);
-  list->AddRect(bar_min, bar_max, kMapGrid);
-  const float label_x = bar_max.x + 8.0F;
-  list->AddText(f.small, f.small->FontSize, ImVec2(label_x, bar_min.y), kMapInk, firing_percent(strongest).c_str());
-  list->AddText(f.small, f.small->FontSize, ImVec2(label_x, bar_max.y - f.small->FontSize), kMapInk, "0");
-  list->AddText(f.small, f.small->FontSize, ImVec2(bar_min.x, bar_max.y + 6.0F), kMapGrey, "mean firing");
-
-  imgui.render();
-  framebuffer.resolve();
-  std::vector<std::uint8_t> rgb;
-  framebuffer.read_rgb(rgb);
-  write_png(file, width, height, rgb);
+    // The corner of a rule table, then the column and row headers.
+    text_centred_at(list, f.small, ImVec2(frame.left - 0.5F * label_w, frame.top - 0.9F * f.bold->FontSize),
+                    kMapGrey, "e \\ de/dt");
+    for (std::size_t c = 0; c < activity.rate_terms.size(); ++c) {
+      text_centred_at(
+          list, f.bold,
+          ImVec2(frame.left + (static_cast<float>(c) + 0.5F) * cell, frame.top - 0.9F * f.bold->FontSize),
+          kMapInk, activity.rate_terms[c]);
+    }
+    for (std::size_t r = 0; r < activity.error_terms.size(); ++r) {
+      const float y = frame.top + static_cast<float>(r) * cell;
+      text_centred_at(list, f.bold, ImVec2(frame.left - 0.5F * label_w, y + 0.5F * cell), kMapInk,
+                      activity.error_terms[r]);
+      for (std::size_t c = 0; c < activity.rate_terms.size(); ++c) {
+        const ImVec2 a(frame.left + static_cast<float>(c) * cell, y);
+        const ImVec2 b(a.x + cell, a.y + cell);
+        const double v = activity.at(r, c);
+        if (!std::isfinite(v)) {
+          list->AddRectFilled(a, b, IM_COL32(235, 235, 235, 255));
+          text_centred_at(list, f.regular, ImVec2(a.x + 0.5F * cell, a.y + 0.5F * cell), kMapGrey,
+                          "\xE2\x80\x93");
+        } else {
+          const float t = strongest > 0.0 ? static_cast<float>(v / strongest) : 0.0F;
+          list->AddRectFilled(a, b, mix_colour(kMapWhite, kMapBlue, t));
+          text_centred_at(list, f.regular, ImVec2(a.x + 0.5F * cell, a.y + 0.5F * cell),
+                          t > 0.55F ? kMapWhite : kMapInk, firing_percent(v));
+        }
+        list->AddRect(a, b, kMapGrid);
+      }
+    }
+    // The colour scale: white at 0, the blue at the strongest rule's mean.
+    const float bar_x = frame.left + columns * cell + 0.25F * bar_w;
+    const float bar_bottom = frame.top + rows * cell;
+    const ImVec2 bar_min(bar_x, frame.top), bar_max(bar_x + 0.12F * bar_w, bar_bottom);
+    list->AddRectFilledMultiColor(bar_min, bar_max, kMapBlue, kMapBlue, kMapWhite, kMapWhite);
+    list->AddRect(bar_min, bar_max, kMapGrid);
+    const float label_x = bar_max.x + 8.0F;
+    list->AddText(f.small, f.small->FontSize, ImVec2(label_x, bar_min.y), kMapInk,
+                  firing_percent(strongest).c_str());
+    list->AddText(f.small, f.small->FontSize, ImVec2(label_x, bar_max.y - f.small->FontSize), kMapInk, "0");
+    list->AddText(f.small, f.small->FontSize, ImVec2(bar_min.x, bar_max.y + 6.0F), kMapGrey, "mean firing");
+  });
   return frame;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "render/figure_page.hpp"
 #include "sim/telemetry.hpp"
 
 namespace divesim::render {
@@ -30,9 +31,8 @@ struct RuleMapFrame {
   float left = 0, top = 0, cell_width = 0, cell_height = 0;
 };
 
-// Writes the figure (atomically). Needs a current GL context with the loader filled. Throws
-// sim::OutputError when the file cannot be written.
-RuleMapFrame write_rule_map(const RuleActivity& activity, const std::string& title, const std::string& caption,
-                            const std::filesystem::path& file, int width = 1600, int height = 900);
+// Writes the figure on the page (atomically). Throws sim::OutputError when the file cannot be written.
+RuleMapFrame write_rule_map(const RuleActivity& activity, const std::string& title,
+                            const std::string& caption, const std::filesystem::path& file, FigurePage& page);
 
 }  // namespace divesim::render

@@ -37,7 +37,7 @@ struct PixelRect {
 // HUD covers ~45 % of a 720p frame.
 struct OpaquePanel {
   PixelRect rect;
-  Eigen::Vector3f colour;  // linear 0-1 RGB
+  Eigen::Vector3f colour;  // RGB in [0, 1], as glClearColor takes it
 };
 
 struct SceneInput {

@@ -4,7 +4,6 @@
 #include <complex>
 #include <cstdint>
 
-
 namespace divesim::render {
 
 std::vector<double> wave_grid_axis(double centre, double half_size, int cells) {

@@ -102,7 +102,8 @@ TEST(RuleMap, EachRuleCellIsShadedByItsMeanFiring) {
   EXPECT_DOUBLE_EQ(activity->at(0, 2), 0.5 * static_cast<double>(halves) / static_cast<double>(telemetry.samples.size()));
   EXPECT_EQ(activity->at(2, 0), 0.0);
 
-  const auto frame = write_rule_map(*activity, "Fuzzy rule activity", "test", dir / "rules.png");
+  FigurePage page(1600, 900, 24.0F);  // the figure set's page (plots.cpp)
+  const auto frame = write_rule_map(*activity, "Fuzzy rule activity", "test", dir / "rules.png", page);
   const auto image = read_png(dir / "rules.png");
   ASSERT_EQ(image.width, 1600);
   ASSERT_GT(frame.cell_width, 50.0F);

@@ -30,6 +30,18 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
+// A small, quiet dive-video job: frame size, frame rate, sim seconds per video second; the whole run
+// unless t0 / t1 are set by the test.
+DiveVideoJob small_job(int width, int height, double fps, double speed) {
+  DiveVideoJob job;
+  job.frame.width = width;
+  job.frame.height = height;
+  job.fps = fps;
+  job.speed = speed;
+  job.progress = false;
+  return job;
+}
+
 // A frame whose content moves, so the encoder has real work and frames differ.
 std::vector<std::uint8_t> pattern(int width, int height, int k) {
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width * height * 3));
@@ -140,15 +152,10 @@ TEST(DiveVideo, RendersTheSpanAtTheRequestedSpeedIntoAVideo) {
   testing::ensure_gl();
   const auto dir = fresh_dir("dive");
   const auto telemetry = testing::synthetic_dive(30.0, 10.0);
-  DiveVideoJob job;
+  DiveVideoJob job = small_job(320, 180, 10.0, 2.0);
   job.video = dir / "dive.mp4";
-  job.frame.width = 320;
-  job.frame.height = 180;
-  job.fps = 10.0;
-  job.speed = 2.0;
   job.t0 = 4.0;
   job.t1 = 14.0;
-  job.progress = false;
   const auto result = render_dive_video(telemetry, job);
   EXPECT_EQ(result.frames, 51U);  // 10 s at 2x is 5 s of video at 10 fps, both ends shown
   const auto facts = testing::probe(job.video);
@@ -164,15 +171,10 @@ TEST(DiveVideo, EachFrameShowsTheStateAtItsTimeInOrder) {
   testing::ensure_gl();
   const auto dir = fresh_dir("frame_order");
   const auto telemetry = testing::synthetic_dive(30.0, 10.0);
-  DiveVideoJob job;
+  DiveVideoJob job = small_job(160, 90, 2.0, 5.0);  // 2.5 s of dive between frames: each differs from the next
   job.frames_dir = dir / "frames";
-  job.frame.width = 160;
-  job.frame.height = 90;
-  job.fps = 2.0;
-  job.speed = 5.0;  // 2.5 s of dive between frames: each one differs from its neighbours
   job.t0 = 0.0;
   job.t1 = 10.0;
-  job.progress = false;
   const auto result = render_dive_video(telemetry, job);
   ASSERT_EQ(result.frames, 5U);
 
@@ -196,14 +198,9 @@ TEST(DiveVideo, EachFrameShowsTheStateAtItsTimeInOrder) {
 TEST(DiveVideo, FallsBackToPngFramesWithoutAnEncoder) {
   testing::ensure_gl();
   const auto dir = fresh_dir("fallback");
-  DiveVideoJob job;
+  DiveVideoJob job = small_job(160, 90, 5.0, 10.0);
   job.video = dir / "dive.mp4";
-  job.frame.width = 160;
-  job.frame.height = 90;
-  job.fps = 5.0;
-  job.speed = 10.0;
   job.encoding.ffmpeg = "/nonexistent/ffmpeg";
-  job.progress = false;
   const auto result = render_dive_video(testing::synthetic_dive(20.0, 10.0), job);
   EXPECT_FALSE(result.video_written);
   EXPECT_FALSE(fs::exists(job.video));
