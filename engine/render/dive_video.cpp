@@ -62,11 +62,11 @@ DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVid
   FrameSettings frame = job.frame;
   frame.overlap_frames = true;  // frame k is read back while frame k + 1 is being drawn
   FrameRenderer renderer(frame);
-  std::vector<std::uint8_t> rgb;
+  std::vector<std::uint8_t> rgbx;
   Progress progress("rendering", result.frames);
   const auto dt = static_cast<float>(1.0 / job.fps);
   auto write_frame = [&](std::size_t done) {
-    for (auto& sink : sinks) sink->write(rgb);
+    for (auto& sink : sinks) sink->write(rgbx);
     if (job.progress) progress.update(done);
   };
   std::size_t rendered = 0;
@@ -80,13 +80,13 @@ DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVid
     const double t = std::min(result.t0 + video_time * result.speed, result.t1);
     renderer.render(timeline, t, camera, video_time, dt);
     if (rendered > 0) {
-      renderer.read_previous_rgb(rgb);
+      renderer.read_previous_rgbx(rgbx);
       write_frame(rendered);
     }
     result.last_frame_t = t;
   }
   if (rendered > 0) {  // the last frame drawn, stopped or not
-    renderer.read_rgb(rgb);
+    renderer.read_rgbx(rgbx);
     write_frame(rendered);
   }
   result.frames = rendered;

@@ -43,9 +43,14 @@ void FrameRenderer::render(const Timeline& timeline, double t, const CameraSetti
 
 void FrameRenderer::read_rgb(std::vector<std::uint8_t>& rgb) const { targets_[current_]->read_rgb(rgb); }
 
-void FrameRenderer::read_previous_rgb(std::vector<std::uint8_t>& rgb) const {
-  if (!settings_.overlap_frames) throw std::logic_error("read_previous_rgb needs FrameSettings::overlap_frames");
-  targets_[current_ ^ 1U]->read_rgb(rgb);
+void FrameRenderer::read_rgbx(std::vector<std::uint8_t>& rgbx) const {
+  targets_[current_]->read_rgbx(rgbx);
+}
+
+void FrameRenderer::read_previous_rgbx(std::vector<std::uint8_t>& rgbx) const {
+  if (!settings_.overlap_frames)
+    throw std::logic_error("read_previous_rgbx needs FrameSettings::overlap_frames");
+  targets_[current_ ^ 1U]->read_rgbx(rgbx);
 }
 
 }  // namespace divesim::render

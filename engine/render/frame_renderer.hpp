@@ -22,7 +22,7 @@ struct FrameSettings {
   HudOptions hud;
   bool draw_hud = true;  // false: the scene and its ruler labels only
   // Two framebuffers used in turn (videos): llvmpipe's threads rasterise the frame just drawn while this
-  // thread draws the next one, and read_previous_rgb() reads the one before, finished by then.
+  // thread draws the next one, and read_previous_rgbx() reads the one before, finished by then.
   bool overlap_frames = false;
 };
 
@@ -39,10 +39,11 @@ class FrameRenderer {
   // any playback speed).
   void render(const Timeline& timeline, double t, const CameraSettings& camera, double animation_time_s,
               float dt, const HudOptions* hud_override = nullptr);
-  // The frame rendered last.
+  // The frame rendered last, as RGB or as RGBX (Framebuffer::read_rgbx).
   void read_rgb(std::vector<std::uint8_t>& rgb) const;
-  // The frame rendered before the last one (overlap_frames only).
-  void read_previous_rgb(std::vector<std::uint8_t>& rgb) const;
+  void read_rgbx(std::vector<std::uint8_t>& rgbx) const;
+  // The frame rendered before the last one, as RGBX (overlap_frames only).
+  void read_previous_rgbx(std::vector<std::uint8_t>& rgbx) const;
   const Framebuffer& framebuffer() const { return *targets_[current_]; }
   const FrameSettings& settings() const { return settings_; }
   std::size_t vehicle_triangles() const { return scene_.vehicle_triangles(); }

@@ -14,9 +14,10 @@ class FrameSink {
   FrameSink(const FrameSink&) = delete;
   FrameSink& operator=(const FrameSink&) = delete;
 
-  // Queues one frame (width*height*3 RGB bytes, top row first); waits only when the queue is full.
-  // Throws when the output has already failed.
-  virtual void write(const std::vector<std::uint8_t>& rgb) = 0;
+  // Queues one frame (width*height*4 bytes, top row first: RGBX, red, green, blue and a byte that is
+  // ignored, as Framebuffer::read_rgbx gives it); waits only when the queue is full. Throws when the
+  // output has already failed.
+  virtual void write(const std::vector<std::uint8_t>& rgbx) = 0;
   // Flushes everything and publishes the output under its final name. Throws on any failure, leaving no
   // partial output under the final name.
   virtual void finish() = 0;

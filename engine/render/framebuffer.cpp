@@ -26,22 +26,24 @@ bool has_pack_invert() {
   return false;
 }
 
-// The bound read framebuffer as RGB rows, top row first.
-void read_rows_top_down(int width, int height, bool pack_invert, std::vector<std::uint8_t>& rgb) {
-  const auto row = static_cast<std::size_t>(width) * 3U;
+// The bound read framebuffer as RGB (3 bytes a pixel) or RGBA (4) rows, top row first.
+void read_rows_top_down(int width, int height, std::size_t channels, bool pack_invert,
+                        std::vector<std::uint8_t>& pixels) {
+  const auto row = static_cast<std::size_t>(width) * channels;
   const auto rows = static_cast<std::size_t>(height);
-  rgb.resize(row * rows);
+  const GLenum format = channels == 4 ? GL_RGBA : GL_RGB;
+  pixels.resize(row * rows);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   if (pack_invert) {
     glPixelStorei(kPackInvertMesa, GL_TRUE);
-    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    glReadPixels(0, 0, width, height, format, GL_UNSIGNED_BYTE, pixels.data());
     glPixelStorei(kPackInvertMesa, GL_FALSE);
     return;
   }
-  std::vector<std::uint8_t> bottom_up(rgb.size());
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  std::vector<std::uint8_t> bottom_up(pixels.size());
+  glReadPixels(0, 0, width, height, format, GL_UNSIGNED_BYTE, bottom_up.data());
   for (std::size_t y = 0; y < rows; ++y) {
-    std::memcpy(rgb.data() + y * row, bottom_up.data() + (rows - 1 - y) * row, row);
+    std::memcpy(pixels.data() + y * row, bottom_up.data() + (rows - 1 - y) * row, row);
   }
 }
 
@@ -112,11 +114,16 @@ void Framebuffer::resolve() const {
 
 void Framebuffer::read_rgb(std::vector<std::uint8_t>& rgb) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_);
-  read_rows_top_down(width_, height_, pack_invert_, rgb);
+  read_rows_top_down(width_, height_, 3, pack_invert_, rgb);
+}
+
+void Framebuffer::read_rgbx(std::vector<std::uint8_t>& rgbx) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_);
+  read_rows_top_down(width_, height_, 4, pack_invert_, rgbx);
 }
 
 void read_rgb_top_down(int width, int height, std::vector<std::uint8_t>& rgb) {
-  read_rows_top_down(width, height, has_pack_invert(), rgb);
+  read_rows_top_down(width, height, 3, has_pack_invert(), rgb);
 }
 
 void Framebuffer::blit_to(unsigned target, int target_width, int target_height) const {

@@ -46,14 +46,17 @@ void PngSequence::writer_loop() {
   }
 }
 
-void PngSequence::write(const std::vector<std::uint8_t>& rgb) {
+void PngSequence::write(const std::vector<std::uint8_t>& rgbx) {
   if (failed_) throw sim::OutputError(failure_);
   FrameQueue::Frame* frame = queue_.acquire();
-  if (rgb.size() != frame->size()) {
+  if (rgbx.size() != frame->size() / 3U * 4U) {
     queue_.release(frame);
     throw std::invalid_argument("frame size does not match the PNG sequence size");
   }
-  std::memcpy(frame->data(), rgb.data(), rgb.size());
+  // Queued as RGB, which the PNG stores: the fourth byte is not part of the picture.
+  const std::size_t pixels = frame->size() / 3U;
+  std::uint8_t* out = frame->data();
+  for (std::size_t i = 0; i < pixels; ++i) std::memcpy(out + 3U * i, rgbx.data() + 4U * i, 3U);
   queue_.submit(frame);
   ++submitted_;
 }

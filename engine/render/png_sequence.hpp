@@ -18,7 +18,7 @@ class PngSequence final : public FrameSink {
   PngSequence(std::filesystem::path dir, int width, int height);
   ~PngSequence() override;
 
-  void write(const std::vector<std::uint8_t>& rgb) override;
+  void write(const std::vector<std::uint8_t>& rgbx) override;
   void finish() override;
 
   static std::string frame_name(std::size_t index);

@@ -33,7 +33,7 @@ std::string fps_text(double fps) {
 VideoWriter::VideoWriter(std::filesystem::path target, int width, int height, double fps,
                          const VideoEncoding& encoding)
     : target_(std::move(target)),
-      frame_bytes_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3U),
+      frame_bytes_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4U),
       queue_(kQueueFrames, frame_bytes_) {
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
     throw std::invalid_argument("video size must be positive and even (yuv420p), got " + std::to_string(width) +
@@ -42,13 +42,39 @@ VideoWriter::VideoWriter(std::filesystem::path target, int width, int height, do
   if (!(fps > 0.0)) throw std::invalid_argument("video fps must be positive");
   temp_ = std::make_unique<sim::AtomicFile>(target_);
 
-  const std::vector<std::string> args = {
-      encoding.ffmpeg, "-hide_banner", "-loglevel", "error", "-y",
-      "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", std::to_string(width) + "x" + std::to_string(height),
-      "-r", fps_text(fps), "-i", "pipe:0", "-an",
-      "-c:v", "libx264", "-preset", encoding.preset, "-crf", std::to_string(encoding.crf),
-      "-threads", std::to_string(encoding.threads), "-pix_fmt", "yuv420p",
-      "-fflags", "+bitexact", "-movflags", "+faststart", "-f", "mp4", temp_->temp_path().string()};
+  const std::vector<std::string> args = {encoding.ffmpeg,
+                                         "-hide_banner",
+                                         "-loglevel",
+                                         "error",
+                                         "-y",
+                                         "-f",
+                                         "rawvideo",
+                                         "-pix_fmt",
+                                         "rgb0",
+                                         "-s",
+                                         std::to_string(width) + "x" + std::to_string(height),
+                                         "-r",
+                                         fps_text(fps),
+                                         "-i",
+                                         "pipe:0",
+                                         "-an",
+                                         "-c:v",
+                                         "libx264",
+                                         "-preset",
+                                         encoding.preset,
+                                         "-crf",
+                                         std::to_string(encoding.crf),
+                                         "-threads",
+                                         std::to_string(encoding.threads),
+                                         "-pix_fmt",
+                                         "yuv420p",
+                                         "-fflags",
+                                         "+bitexact",
+                                         "-movflags",
+                                         "+faststart",
+                                         "-f",
+                                         "mp4",
+                                         temp_->temp_path().string()};
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -130,12 +156,12 @@ void VideoWriter::writer_loop() {
   stdin_fd_ = -1;
 }
 
-void VideoWriter::write(const std::vector<std::uint8_t>& rgb) {
+void VideoWriter::write(const std::vector<std::uint8_t>& rgbx) {
   if (finished_) throw std::logic_error("VideoWriter::write after finish");
-  if (rgb.size() != frame_bytes_) throw std::invalid_argument("frame size does not match the video size");
+  if (rgbx.size() != frame_bytes_) throw std::invalid_argument("frame size does not match the video size");
   if (failed_) throw sim::OutputError("video " + target_.string() + ": " + failure_ + "\n" + encoder_log_);
   FrameQueue::Frame* frame = queue_.acquire();
-  std::memcpy(frame->data(), rgb.data(), frame_bytes_);
+  std::memcpy(frame->data(), rgbx.data(), frame_bytes_);
   queue_.submit(frame);
   ++frames_;
 }

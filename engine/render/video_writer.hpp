@@ -1,7 +1,9 @@
-// Streams RGB frames into Debian's ffmpeg (libx264, yuv420p) through a pipe, from a writer thread with a
-// small bounded queue, so the GL thread renders the next frame while x264 encodes this one. ffmpeg writes a
-// temporary file beside the target, renamed on success; on any failure (ffmpeg missing, killed, bad exit
-// status, unwritable directory) the temporary is removed and nothing appears under the final name.
+// Streams RGBX frames (ffmpeg's rgb0: the fourth byte is ignored, and the same MP4 bytes as from RGB, with
+// less repacking in the renderer) into Debian's ffmpeg (libx264, yuv420p) through a pipe, from a writer
+// thread with a small bounded queue, so the GL thread renders the next frame while x264 encodes this one.
+// ffmpeg writes a temporary file beside the target, renamed on success; on any failure (ffmpeg missing,
+// killed, bad exit status, unwritable directory) the temporary is removed and nothing appears under the final
+// name.
 #pragma once
 
 #include <atomic>
@@ -44,7 +46,7 @@ class VideoWriter final : public FrameSink {
   VideoWriter(std::filesystem::path target, int width, int height, double fps, const VideoEncoding& encoding = {});
   ~VideoWriter() override;  // without finish(): stops ffmpeg and removes the temporary
 
-  void write(const std::vector<std::uint8_t>& rgb) override;
+  void write(const std::vector<std::uint8_t>& rgbx) override;
   void finish() override;
 
   int encoder_pid() const { return pid_; }  // for tests that kill the encoder

@@ -57,13 +57,13 @@ void render_frames(benchmark::State& state, const render::FrameSettings& setting
   render::FrameRenderer renderer(settings);
   const render::Timeline timeline(dive());
   render::CameraSettings camera;
-  std::vector<std::uint8_t> rgb;
+  std::vector<std::uint8_t> rgbx;  // as a video reads its frames
   double t = 0.0;
   const double cpu_start = process_cpu_ms();
   for (auto _ : state) {
     renderer.render(timeline, t, camera, t, 1.0F / 30.0F);
-    renderer.read_rgb(rgb);
-    benchmark::DoNotOptimize(rgb.data());
+    renderer.read_rgbx(rgbx);
+    benchmark::DoNotOptimize(rgbx.data());
     t = t + 1.0 / 30.0 > 60.0 ? 0.0 : t + 1.0 / 30.0;
   }
   state.counters["cpu_ms_per_frame"] = (process_cpu_ms() - cpu_start) / static_cast<double>(state.iterations());
@@ -102,8 +102,8 @@ void BM_FrameWithout720p(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameWithout720p)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
 
-// The readback alone (GL to top-down RGB), part of every frame's cost above.
-void BM_ReadRgb720p(benchmark::State& state) {
+// The readback alone, part of every frame's cost above: /0 as RGB (stills, tests), /1 as RGBX (videos).
+void BM_Read720p(benchmark::State& state) {
   ensure_gl();
   render::FrameSettings settings;
   settings.width = kWidth;
@@ -111,15 +111,20 @@ void BM_ReadRgb720p(benchmark::State& state) {
   render::FrameRenderer renderer(settings);
   const render::Timeline timeline(dive());
   renderer.render(timeline, 10.0, render::CameraSettings{}, 10.0, 1.0F / 30.0F);
-  std::vector<std::uint8_t> rgb;
+  std::vector<std::uint8_t> pixels;
   const double cpu_start = process_cpu_ms();
   for (auto _ : state) {
-    renderer.read_rgb(rgb);
-    benchmark::DoNotOptimize(rgb.data());
+    if (state.range(0) == 0) {
+      renderer.read_rgb(pixels);
+    } else {
+      renderer.read_rgbx(pixels);
+    }
+    benchmark::DoNotOptimize(pixels.data());
   }
   state.counters["cpu_ms_per_frame"] = (process_cpu_ms() - cpu_start) / static_cast<double>(state.iterations());
+  state.SetLabel(state.range(0) == 0 ? "RGB" : "RGBX");
 }
-BENCHMARK(BM_ReadRgb720p)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
+BENCHMARK(BM_Read720p)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
 
 // Frames rendered once, then only encoded: what ffmpeg alone needs for them.
 void BM_EncodeOnly720p(benchmark::State& state) {
@@ -133,7 +138,7 @@ void BM_EncodeOnly720p(benchmark::State& state) {
     for (int k = 0; k < kFrames; ++k) {
       frames.emplace_back();
       renderer.render(timeline, k / 30.0, camera, k / 30.0, 1.0F / 30.0F);
-      renderer.read_rgb(frames.back());
+      renderer.read_rgbx(frames.back());
     }
   }
   render::VideoEncoding encoding;
@@ -161,23 +166,23 @@ void BM_RenderAndEncode720p(benchmark::State& state) {
   render::CameraSettings camera;
   render::VideoEncoding encoding;
   encoding.preset = kPresets[state.range(0)];
-  std::vector<std::uint8_t> rgb;
+  std::vector<std::uint8_t> rgbx;
   const double cpu_start = process_cpu_ms();
   for (auto _ : state) {
     render::VideoWriter video(scratch("pipeline.mp4"), kWidth, kHeight, 30.0, encoding);
     for (int k = 0; k < kFrames; ++k) {
       renderer.render(timeline, k / 30.0, camera, k / 30.0, 1.0F / 30.0F);
       if (!settings.overlap_frames) {
-        renderer.read_rgb(rgb);
-        video.write(rgb);
+        renderer.read_rgbx(rgbx);
+        video.write(rgbx);
       } else if (k > 0) {
-        renderer.read_previous_rgb(rgb);
-        video.write(rgb);
+        renderer.read_previous_rgbx(rgbx);
+        video.write(rgbx);
       }
     }
     if (settings.overlap_frames) {
-      renderer.read_rgb(rgb);
-      video.write(rgb);
+      renderer.read_rgbx(rgbx);
+      video.write(rgbx);
     }
     video.finish();
   }

@@ -43,17 +43,19 @@ DiveVideoJob small_job(int width, int height, double fps, double speed) {
 }
 
 // A frame whose content moves, so the encoder has real work and frames differ.
+// RGBX, as the sinks take frames; the fourth byte varies too, and must not matter.
 std::vector<std::uint8_t> pattern(int width, int height, int k) {
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width * height * 3));
+  std::vector<std::uint8_t> rgbx(static_cast<std::size_t>(width * height * 4));
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      auto* p = rgb.data() + (y * width + x) * 3;
+      auto* p = rgbx.data() + (y * width + x) * 4;
       p[0] = static_cast<std::uint8_t>((x + 3 * k) & 255);
       p[1] = static_cast<std::uint8_t>((y * 2 + k) & 255);
       p[2] = static_cast<std::uint8_t>(((x ^ y) + k) & 255);
+      p[3] = static_cast<std::uint8_t>((x * y + k) & 255);
     }
   }
-  return rgb;
+  return rgbx;
 }
 
 std::size_t files_in(const fs::path& dir) {
@@ -92,6 +94,19 @@ TEST(VideoWriter, SameFramesGiveTheSameBytes) {
   const auto dir = fresh_dir("reproducible");
   write_video(dir / "a.mp4", 20);
   write_video(dir / "b.mp4", 20);
+  EXPECT_EQ(bytes_of(dir / "a.mp4"), bytes_of(dir / "b.mp4"));
+}
+
+TEST(VideoWriter, TheFourthByteOfAPixelIsIgnored) {
+  const auto dir = fresh_dir("rgbx");
+  write_video(dir / "a.mp4", 12);
+  VideoWriter video(dir / "b.mp4", 320, 240, 30.0);
+  for (int k = 0; k < 12; ++k) {
+    auto frame = pattern(320, 240, k);
+    for (std::size_t i = 3; i < frame.size(); i += 4) frame[i] = 0;
+    video.write(frame);
+  }
+  video.finish();
   EXPECT_EQ(bytes_of(dir / "a.mp4"), bytes_of(dir / "b.mp4"));
 }
 
