@@ -66,7 +66,11 @@ DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVid
   Progress progress("rendering", result.frames);
   const auto dt = static_cast<float>(1.0 / job.fps);
   auto write_frame = [&](std::size_t done) {
-    for (auto& sink : sinks) sink->write(rgbx);
+    if (sinks.size() == 1) {
+      sinks.front()->take(rgbx);  // no copy: rgbx gets a free buffer of the sink's back
+    } else {
+      for (auto& sink : sinks) sink->write(rgbx);
+    }
     if (job.progress) progress.update(done);
   };
   std::size_t rendered = 0;

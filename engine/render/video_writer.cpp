@@ -156,12 +156,23 @@ void VideoWriter::writer_loop() {
   stdin_fd_ = -1;
 }
 
-void VideoWriter::write(const std::vector<std::uint8_t>& rgbx) {
+FrameQueue::Frame* VideoWriter::free_frame_for(const std::vector<std::uint8_t>& rgbx) {
   if (finished_) throw std::logic_error("VideoWriter::write after finish");
   if (rgbx.size() != frame_bytes_) throw std::invalid_argument("frame size does not match the video size");
   if (failed_) throw sim::OutputError("video " + target_.string() + ": " + failure_ + "\n" + encoder_log_);
-  FrameQueue::Frame* frame = queue_.acquire();
+  return queue_.acquire();
+}
+
+void VideoWriter::write(const std::vector<std::uint8_t>& rgbx) {
+  FrameQueue::Frame* frame = free_frame_for(rgbx);
   std::memcpy(frame->data(), rgbx.data(), frame_bytes_);
+  queue_.submit(frame);
+  ++frames_;
+}
+
+void VideoWriter::take(std::vector<std::uint8_t>& rgbx) {
+  FrameQueue::Frame* frame = free_frame_for(rgbx);
+  frame->swap(rgbx);
   queue_.submit(frame);
   ++frames_;
 }

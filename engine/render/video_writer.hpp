@@ -47,12 +47,14 @@ class VideoWriter final : public FrameSink {
   ~VideoWriter() override;  // without finish(): stops ffmpeg and removes the temporary
 
   void write(const std::vector<std::uint8_t>& rgbx) override;
+  void take(std::vector<std::uint8_t>& rgbx) override;
   void finish() override;
 
   int encoder_pid() const { return pid_; }  // for tests that kill the encoder
   std::size_t frames_written() const { return frames_; }
 
  private:
+  FrameQueue::Frame* free_frame_for(const std::vector<std::uint8_t>& rgbx);  // checks, then waits for one
   void writer_loop();
   void abort_encoder();
   std::string wait_for_encoder();  // empty when ffmpeg exited 0, else why not

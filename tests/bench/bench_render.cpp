@@ -174,15 +174,15 @@ void BM_RenderAndEncode720p(benchmark::State& state) {
       renderer.render(timeline, k / 30.0, camera, k / 30.0, 1.0F / 30.0F);
       if (!settings.overlap_frames) {
         renderer.read_rgbx(rgbx);
-        video.write(rgbx);
+        video.take(rgbx);
       } else if (k > 0) {
         renderer.read_previous_rgbx(rgbx);
-        video.write(rgbx);
+        video.take(rgbx);
       }
     }
     if (settings.overlap_frames) {
       renderer.read_rgbx(rgbx);
-      video.write(rgbx);
+      video.take(rgbx);
     }
     video.finish();
   }

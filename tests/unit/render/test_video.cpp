@@ -110,6 +110,20 @@ TEST(VideoWriter, TheFourthByteOfAPixelIsIgnored) {
   EXPECT_EQ(bytes_of(dir / "a.mp4"), bytes_of(dir / "b.mp4"));
 }
 
+TEST(VideoWriter, TakingFramesGivesTheSameVideoAsCopyingThem) {
+  const auto dir = fresh_dir("take");
+  write_video(dir / "a.mp4", 12);
+  VideoWriter video(dir / "b.mp4", 320, 240, 30.0);
+  std::vector<std::uint8_t> frame;
+  for (int k = 0; k < 12; ++k) {
+    frame = pattern(320, 240, k);
+    video.take(frame);
+    ASSERT_EQ(frame.size(), 320U * 240U * 4U) << "take hands back a buffer of the frame's size";
+  }
+  video.finish();
+  EXPECT_EQ(bytes_of(dir / "a.mp4"), bytes_of(dir / "b.mp4"));
+}
+
 TEST(VideoWriter, UnwritableDirectoryLeavesNoFile) {
   const auto dir = fresh_dir("unwritable");
   std::ofstream(dir / "not_a_dir") << "x";
