@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cfloat>
-#include <cstring>
 
 #include "render/gl.hpp"
 
@@ -38,67 +37,7 @@ bool drawn_inside(const ImDrawList& list, PixelRect r) {
   });
 }
 
-// Some of a frame's lists, drawn as the frame would draw them.
-ImDrawData subset(const ImDrawData& frame, std::vector<ImDrawList*>& lists) {
-  ImDrawData d;
-  d.Valid = true;
-  d.CmdLists = lists.data();
-  d.CmdListsCount = static_cast<int>(lists.size());
-  for (const ImDrawList* l : lists) {
-    d.TotalVtxCount += l->VtxBuffer.Size;
-    d.TotalIdxCount += l->IdxBuffer.Size;
-  }
-  d.DisplayPos = frame.DisplayPos;
-  d.DisplaySize = frame.DisplaySize;
-  d.FramebufferScale = frame.FramebufferScale;
-  return d;
-}
-
-template <typename T>
-void append_bytes(std::vector<std::uint8_t>& out, const T& value) {
-  const auto* bytes = reinterpret_cast<const std::uint8_t*>(&value);
-  out.insert(out.end(), bytes, bytes + sizeof(T));
-}
-
-std::vector<std::uint8_t> command_bytes(const std::vector<ImDrawList*>& lists) {
-  std::vector<std::uint8_t> out;
-  for (const ImDrawList* l : lists) {
-    append_bytes(out, l->VtxBuffer.Size);
-    for (const ImDrawCmd& c : l->CmdBuffer) {
-      append_bytes(out, c.ClipRect);
-      append_bytes(out, c.TextureId);
-      append_bytes(out, c.VtxOffset);
-      append_bytes(out, c.IdxOffset);
-      append_bytes(out, c.ElemCount);
-    }
-  }
-  return out;
-}
-
 }  // namespace
-
-bool PanelPicture::same_as_last(const std::vector<ImDrawList*>& lists) const {
-  std::size_t vtx = 0, idx = 0;
-  for (const ImDrawList* l : lists) {
-    const auto nv = static_cast<std::size_t>(l->VtxBuffer.Size), ni = static_cast<std::size_t>(l->IdxBuffer.Size);
-    if (vtx + nv > vertices_.size() || idx + ni > indices_.size()) return false;
-    if (std::memcmp(vertices_.data() + vtx, l->VtxBuffer.Data, nv * sizeof(ImDrawVert)) != 0) return false;
-    if (std::memcmp(indices_.data() + idx, l->IdxBuffer.Data, ni * sizeof(ImDrawIdx)) != 0) return false;
-    vtx += nv;
-    idx += ni;
-  }
-  return vtx == vertices_.size() && idx == indices_.size() && command_bytes(lists) == commands_;
-}
-
-void PanelPicture::remember(const std::vector<ImDrawList*>& lists) {
-  vertices_.clear();
-  indices_.clear();
-  for (const ImDrawList* l : lists) {
-    vertices_.insert(vertices_.end(), l->VtxBuffer.Data, l->VtxBuffer.Data + l->VtxBuffer.Size);
-    indices_.insert(indices_.end(), l->IdxBuffer.Data, l->IdxBuffer.Data + l->IdxBuffer.Size);
-  }
-  commands_ = command_bytes(lists);
-}
 
 bool PanelPicture::render(const ImDrawData& frame, PixelRect panel, int window_height) {
   // ImGui's order is kept within each group; the other lists (text over the 3D view, a tooltip reaching
@@ -114,8 +53,9 @@ bool PanelPicture::render(const ImDrawData& frame, PixelRect panel, int window_h
   const int window_width = static_cast<int>(frame.DisplaySize.x * frame.FramebufferScale.x);
   const int y0 = window_height - panel.y - panel.height;  // GL rows count from the bottom
   const bool redraw = !picture_ || picture_->width() != window_width || picture_->height() != window_height ||
-                      panel.x != drawn_rect_.x || panel.y != drawn_rect_.y || panel.width != drawn_rect_.width ||
-                      panel.height != drawn_rect_.height || !same_as_last(in_panel);
+                      panel.x != drawn_rect_.x || panel.y != drawn_rect_.y ||
+                      panel.width != drawn_rect_.width || panel.height != drawn_rect_.height ||
+                      !drawn_.same_as(in_panel);
   if (redraw) {
     // Window-sized, drawn in window coordinates: the very transform and rasterisation of a direct draw.
     if (!picture_ || picture_->width() != window_width || picture_->height() != window_height)
@@ -126,9 +66,9 @@ bool PanelPicture::render(const ImDrawData& frame, PixelRect panel, int window_h
     glClearColor(kClear[0], kClear[1], kClear[2], 1.0F);
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
-    ImDrawData data = subset(frame, in_panel);
+    ImDrawData data = render::draw_data_of(frame, in_panel);
     ImGui_ImplOpenGL3_RenderDrawData(&data);
-    remember(in_panel);
+    drawn_.take(in_panel);
     drawn_rect_ = panel;
   }
   picture_->resolve();  // bound for reading
@@ -138,7 +78,7 @@ bool PanelPicture::render(const ImDrawData& frame, PixelRect panel, int window_h
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(window_fbo));
 
   if (!elsewhere.empty()) {
-    ImDrawData data = subset(frame, elsewhere);
+    ImDrawData data = render::draw_data_of(frame, elsewhere);
     ImGui_ImplOpenGL3_RenderDrawData(&data);
   }
   return redraw;

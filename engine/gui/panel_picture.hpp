@@ -8,10 +8,10 @@
 
 #include <imgui.h>
 
-#include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "render/draw_list_snapshot.hpp"
 #include "render/framebuffer.hpp"
 
 namespace divesim::gui {
@@ -29,16 +29,9 @@ class PanelPicture {
   bool render(const ImDrawData& frame, PixelRect panel, int window_height);
 
  private:
-  bool same_as_last(const std::vector<ImDrawList*>& lists) const;
-  void remember(const std::vector<ImDrawList*>& lists);
-
   std::unique_ptr<render::Framebuffer> picture_;
   PixelRect drawn_rect_;
-  // The last picture's draw lists, flattened: vertices, indices, and per command the clip rectangle,
-  // texture, offsets and count, which together decide every pixel the backend draws.
-  std::vector<ImDrawVert> vertices_;
-  std::vector<ImDrawIdx> indices_;
-  std::vector<std::uint8_t> commands_;
+  render::DrawListSnapshot drawn_;  // the last picture's draw lists
 };
 
 }  // namespace divesim::gui

@@ -51,6 +51,8 @@ add_library(divesim_render STATIC
   wave_surface.cpp
   frame_renderer.cpp
   imgui_layer.cpp
+  draw_list_snapshot.cpp
+  hud_layer_cache.cpp
   ticks.cpp
   chart.cpp
   figure_grid.cpp

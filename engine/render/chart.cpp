@@ -199,6 +199,13 @@ void add_vertical_text(ImDrawList* list, ImFont* font, ImVec2 centre, ImU32 colo
 }
 
 ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec& spec, const ChartStyle& style) {
+  return draw_chart(ChartLists{list, list}, min, max, spec, style);
+}
+
+ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const ChartSpec& spec,
+                      const ChartStyle& style) {
+  ImDrawList* list = lists.axes;
+  ImDrawList* data = lists.data;
   ImFont* title_font = or_default(style.title_font);
   ImFont* label_font = or_default(style.label_font);
   ImFont* tick_font = or_default(style.tick_font);
@@ -272,18 +279,18 @@ ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec&
                       style.text, spec.y.label);
   }
   // Data, clipped to the plot area.
-  list->PushClipRect(f.plot_min, f.plot_max, true);
-  for (const auto& b : spec.bands) add_band(list, f, b);
+  data->PushClipRect(f.plot_min, f.plot_max, true);
+  for (const auto& b : spec.bands) add_band(data, f, b);
   for (const auto& s : spec.series) {
     const auto points = simplify(decimate(f, s), 0.25F);
     if (s.dashed) {
-      add_dashed_polyline(list, points, s.colour, s.thickness);
+      add_dashed_polyline(data, points, s.colour, s.thickness);
     } else {
-      add_polyline(list, points, s.colour, s.thickness);
+      add_polyline(data, points, s.colour, s.thickness);
     }
   }
-  list->PopClipRect();
-  list->AddRect(f.plot_min, f.plot_max, style.frame, 0.0F, ImDrawFlags_None, 1.0F);
+  data->PopClipRect();
+  data->AddRect(f.plot_min, f.plot_max, style.frame, 0.0F, ImDrawFlags_None, 1.0F);
 
   // Legend in the top-right corner of the plot.
   std::vector<const ChartSeries*> labelled;
@@ -308,28 +315,29 @@ ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec&
     const float box_h = line * static_cast<float>(labelled.size() + labelled_bands.size()) + pad * 0.6F;
     const ImVec2 box_max(f.plot_max.x - pad * 0.6F, f.plot_min.y + pad * 0.6F + box_h);
     const ImVec2 box_min(box_max.x - box_w, f.plot_min.y + pad * 0.6F);
-    list->AddRectFilled(box_min, box_max, style.legend_background, 3.0F);
-    list->AddRect(box_min, box_max, style.grid, 3.0F);
+    data->AddRectFilled(box_min, box_max, style.legend_background, 3.0F);
+    data->AddRect(box_min, box_max, style.grid, 3.0F);
     float y = box_min.y + pad * 0.3F;
     for (const auto* s : labelled) {
       const float mid = y + 0.5F * line;
       const ImVec2 a(box_min.x + pad * 0.6F, mid);
       const ImVec2 b(a.x + swatch, mid);
       if (s->dashed) {
-        add_dashed_polyline(list, {a, b}, s->colour, s->thickness);
+        add_dashed_polyline(data, {a, b}, s->colour, s->thickness);
       } else {
-        list->AddLine(a, b, s->colour, s->thickness);
+        data->AddLine(a, b, s->colour, s->thickness);
       }
-      list->AddText(tick_font, tick_font->FontSize, ImVec2(b.x + pad * 0.6F, mid - 0.5F * tick_font->FontSize),
-                    style.text, s->label.c_str());
+      data->AddText(tick_font, tick_font->FontSize,
+                    ImVec2(b.x + pad * 0.6F, mid - 0.5F * tick_font->FontSize), style.text, s->label.c_str());
       y += line;
     }
     for (const auto* band : labelled_bands) {
       const ImVec2 a(box_min.x + pad * 0.6F, y + 0.2F * line);
       const ImVec2 b(a.x + swatch, y + 0.8F * line);
-      list->AddRectFilled(a, b, band->colour);
-      list->AddText(tick_font, tick_font->FontSize, ImVec2(b.x + pad * 0.6F, y + 0.5F * line - 0.5F * tick_font->FontSize),
-                    style.text, band->label.c_str());
+      data->AddRectFilled(a, b, band->colour);
+      data->AddText(tick_font, tick_font->FontSize,
+                    ImVec2(b.x + pad * 0.6F, y + 0.5F * line - 0.5F * tick_font->FontSize), style.text,
+                    band->label.c_str());
       y += line;
     }
   }

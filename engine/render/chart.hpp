@@ -82,6 +82,16 @@ struct ChartFrame {
 
 ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec& spec, const ChartStyle& style);
 
+// The same onto two lists: `axes` gets what depends on the axes only (title, grid, ticks and their
+// numbers, axis labels), `data` the rest, drawn after it (bands, series, the plot's frame over them, the
+// legend). The HUD keeps its axes from frame to frame (HudLayerCache).
+struct ChartLists {
+  ImDrawList* axes;
+  ImDrawList* data;
+};
+ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const ChartSpec& spec,
+                      const ChartStyle& style);
+
 // Text turned 90 degrees counter-clockwise (for y-axis labels), centred on `centre`.
 void add_vertical_text(ImDrawList* list, ImFont* font, ImVec2 centre, ImU32 colour, const std::string& text);
 

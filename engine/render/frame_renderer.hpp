@@ -47,6 +47,7 @@ class FrameRenderer {
   const Framebuffer& framebuffer() const { return *targets_[current_]; }
   const FrameSettings& settings() const { return settings_; }
   std::size_t vehicle_triangles() const { return scene_.vehicle_triangles(); }
+  const Hud& hud() const { return hud_; }
 
  private:
   FrameSettings settings_;

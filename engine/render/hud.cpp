@@ -8,6 +8,7 @@
 #include <string>
 
 #include "render/chart.hpp"
+#include "render/hud_layer_cache.hpp"
 #include "render/imgui_layer.hpp"
 #include "sim/number_format.hpp"
 
@@ -63,6 +64,7 @@ std::string fitted(ImFont* font, const std::string& text, float width) {
 
 struct Row {
   std::string label, value, extra;
+  bool fixed_value = false;  // the same all run (a gain): drawn with the fixed layer
 };
 
 PixelRect whole_pixels(float x, float y, float width, float height) {
@@ -101,7 +103,7 @@ std::vector<Row> control_rows(const sim::Telemetry& telemetry, const sim::Sample
   std::vector<Row> rows;
   for (const auto& [name, value] : telemetry.gains) {
     if (rows.size() >= 9) break;
-    rows.push_back({name, general(value), ""});
+    rows.push_back({name, general(value), "", true});
   }
   for (std::size_t k = 0; k < telemetry.signal_names.size() && k < now.signals.size() && k < 7; ++k) {
     rows.push_back({telemetry.signal_names[k], general(now.signals[k]), ""});
@@ -129,6 +131,8 @@ std::vector<OpaquePanel> HudLayout::opaque_panels() const {
 struct Hud::Impl {
   float scale;
   ImGuiLayer imgui;
+  HudLayerCache fixed_layer;
+  std::size_t fixed_layer_draws = 0;
   const sim::Telemetry* ranges_for = nullptr;
   ValueRange depth_range, pitch_range;
 
@@ -155,20 +159,21 @@ struct Hud::Impl {
            line() * static_cast<float>(rows);
   }
 
-  // The contents of a panel of label / value / extra rows, and its outline (the scene filled it).
-  void panel(ImDrawList* list, const PixelRect& rect, const std::string& title, const std::string& subtitle,
-             const std::vector<Row>& rows) const {
+  // The contents of a panel of label / value / extra rows, and its outline (the scene filled it): what
+  // stays the same all run onto `fixed`, the values that change onto `changing`.
+  void panel(ImDrawList* fixed, ImDrawList* changing, const PixelRect& rect, const std::string& title,
+             const std::string& subtitle, const std::vector<Row>& rows) const {
     const Fonts& f = imgui.fonts();
     const float pad = this->pad();
     const float line = this->line();
     const ImVec2 at = top_left(rect);
     const auto width = static_cast<float>(rect.width);
-    list->AddRect(at, bottom_right(rect), kPanelEdge);
+    fixed->AddRect(at, bottom_right(rect), kPanelEdge);
     float y = at.y + pad;
-    list->AddText(f.large, f.large->FontSize, ImVec2(at.x + pad, y), kHeading, title.c_str());
+    fixed->AddText(f.large, f.large->FontSize, ImVec2(at.x + pad, y), kHeading, title.c_str());
     y += f.large->FontSize * 1.25F;
     if (!subtitle.empty()) {
-      list->AddText(f.regular, f.regular->FontSize, ImVec2(at.x + pad, y), kLabel, subtitle.c_str());
+      fixed->AddText(f.regular, f.regular->FontSize, ImVec2(at.x + pad, y), kLabel, subtitle.c_str());
       y += line;
     }
     const float value_x = at.x + pad + 0.36F * width;
@@ -177,10 +182,11 @@ struct Hud::Impl {
       // A row without a value (a note such as "no gains or signals recorded") has the panel's whole width.
       const float label_width = row.value.empty() ? width - 2.0F * pad : value_x - at.x - pad - 0.5F * pad;
       const std::string label = fitted(f.regular, row.label, label_width);
-      list->AddText(f.regular, f.regular->FontSize, ImVec2(at.x + pad, y), kLabel, label.c_str());
-      list->AddText(f.bold, f.bold->FontSize, ImVec2(value_x, y), kValue, row.value.c_str());
+      fixed->AddText(f.regular, f.regular->FontSize, ImVec2(at.x + pad, y), kLabel, label.c_str());
+      (row.fixed_value ? fixed : changing)
+          ->AddText(f.bold, f.bold->FontSize, ImVec2(value_x, y), kValue, row.value.c_str());
       if (!row.extra.empty()) {
-        list->AddText(f.regular, f.regular->FontSize, ImVec2(extra_x, y), kLabel, row.extra.c_str());
+        changing->AddText(f.regular, f.regular->FontSize, ImVec2(extra_x, y), kLabel, row.extra.c_str());
       }
       y += line;
     }
@@ -207,6 +213,10 @@ struct Hud::Impl {
 
 Hud::Hud(int frame_height) : impl_(std::make_unique<Impl>(frame_height)) {}
 Hud::~Hud() = default;
+
+std::size_t Hud::fixed_layer_draws() const {
+  return impl_->fixed_layer_draws;
+}
 
 HudLayout Hud::layout(const Timeline& timeline, const sim::Sample& now, const HudOptions& options, int width,
                       int height) const {
@@ -244,6 +254,9 @@ void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vect
   Impl& m = *impl_;
   const sim::Telemetry& telemetry = timeline.telemetry();
   m.imgui.begin_frame(width, height, dt);
+  // Two layers: what stays the same from frame to frame, kept by HudLayerCache, and what changes, drawn
+  // over it. No item of one covers a pixel of an item of the other, so the order between them is free.
+  ImDrawList* fixed = m.imgui.background();
   ImDrawList* list = m.imgui.foreground();
   const Fonts& fonts = m.imgui.fonts();
   const float s = m.scale;
@@ -264,11 +277,12 @@ void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vect
   }
 
   if (layout.state) {
-    m.panel(list, *layout.state, telemetry.scenario.empty() ? "DiveSim" : telemetry.scenario, "", state_rows(now));
+    m.panel(fixed, list, *layout.state, telemetry.scenario.empty() ? "DiveSim" : telemetry.scenario, "",
+            state_rows(now));
   }
   if (layout.control) {
-    m.panel(list, *layout.control, "Controller", telemetry.controller.empty() ? "open_loop" : telemetry.controller,
-            control_rows(telemetry, now));
+    m.panel(fixed, list, *layout.control, "Controller",
+            telemetry.controller.empty() ? "open_loop" : telemetry.controller, control_rows(telemetry, now));
   }
   if (layout.warning) {
     const PixelRect& r = *layout.warning;
@@ -318,15 +332,21 @@ void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vect
     if (has_ref) depth_series.push_back(depth_ref);
     std::vector<ChartSeries> pitch_series{pitch};
     if (has_cmd) pitch_series.push_back(pitch_cmd);
-    draw_chart(list, top_left(*layout.depth_chart), bottom_right(*layout.depth_chart),
+    draw_chart({fixed, list}, top_left(*layout.depth_chart), bottom_right(*layout.depth_chart),
                spec_of("Depth", "z [m]", m.depth_range, true, depth_series), style);
-    draw_chart(list, top_left(*layout.pitch_chart), bottom_right(*layout.pitch_chart),
+    draw_chart({fixed, list}, top_left(*layout.pitch_chart), bottom_right(*layout.pitch_chart),
                spec_of("Pitch", "\xCE\xB8 [\xC2\xB0]", m.pitch_range, false, pitch_series), style);
     for (const auto& chart : {*layout.depth_chart, *layout.pitch_chart}) {
-      list->AddRect(top_left(chart), bottom_right(chart), kPanelEdge);
+      fixed->AddRect(top_left(chart), bottom_right(chart), kPanelEdge);
     }
   }
-  m.imgui.render();
+  const ImDrawData& frame = m.imgui.end_frame();
+  if (options.cache_fixed_layer) {
+    m.fixed_layer_draws += m.fixed_layer.compose(frame, fixed, panels) ? 1U : 0U;
+    m.imgui.draw({list});
+  } else {
+    m.imgui.draw({fixed, list});
+  }
 }
 
 }  // namespace divesim::render

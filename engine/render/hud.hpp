@@ -7,6 +7,7 @@
 // spares shading the ~45 % of a frame they cover, and ImGui draws only their outlines and contents.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -20,6 +21,9 @@ struct HudOptions {
   bool panels = true;           // the text panels
   bool charts = true;           // the strip charts
   double chart_window_s = 120;  // sim seconds shown by the strip charts
+  // The fixed layer kept from frame to frame (HudLayerCache); false: drawn into every frame, the same
+  // pixels at more cost (what the cache saves, and the reference it is tested against).
+  bool cache_fixed_layer = true;
 };
 
 // Where the HUD's panels are in one frame. They are opaque: FrameRenderer has the scene fill them first,
@@ -45,6 +49,8 @@ class Hud {
   // clock; nothing depends on it).
   void draw(const Timeline& timeline, const sim::Sample& now, const std::vector<ScreenLabel>& labels,
             const HudLayout& layout, const HudOptions& options, int width, int height, float dt);
+  // How many times the fixed layer was rasterised into its cache.
+  std::size_t fixed_layer_draws() const;
 
  private:
   struct Impl;

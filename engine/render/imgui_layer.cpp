@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "render/draw_list_snapshot.hpp"
+
 namespace divesim::render {
 namespace {
 
@@ -70,9 +72,20 @@ ImDrawList* ImGuiLayer::background() const { return ImGui::GetBackgroundDrawList
 ImDrawList* ImGuiLayer::foreground() const { return ImGui::GetForegroundDrawList(); }
 
 void ImGuiLayer::render() {
+  end_frame();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+const ImDrawData& ImGuiLayer::end_frame() {
   ImGui::SetCurrentContext(context_);
   ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  return *ImGui::GetDrawData();
+}
+
+void ImGuiLayer::draw(std::vector<ImDrawList*> lists) {
+  ImGui::SetCurrentContext(context_);
+  ImDrawData data = draw_data_of(*ImGui::GetDrawData(), lists);
+  ImGui_ImplOpenGL3_RenderDrawData(&data);
 }
 
 }  // namespace divesim::render

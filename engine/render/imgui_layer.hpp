@@ -3,9 +3,12 @@
 // (no clock, no imgui.ini). The HUD and the figures each own one, at their own font sizes.
 #pragma once
 
+#include <vector>
+
 struct ImGuiContext;
 struct ImFont;
 struct ImDrawList;
+struct ImDrawData;
 
 namespace divesim::render {
 
@@ -32,6 +35,10 @@ class ImGuiLayer {
   ImDrawList* foreground() const;
   // Renders the frame into the bound framebuffer.
   void render();
+  // Or ends it without drawing, for callers that draw its lists apart (the HUD's fixed layer), then draws
+  // some of them into the bound framebuffer.
+  const ImDrawData& end_frame();
+  void draw(std::vector<ImDrawList*> lists);
 
   const Fonts& fonts() const { return fonts_; }
 

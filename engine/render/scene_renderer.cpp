@@ -73,6 +73,9 @@ Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const sim::Sample& 
 // Each panel's pixels get its colour and the nearest depth, so every later draw (depth test LEQUAL,
 // geometry beyond the near plane) fails there before its fragment shader runs. A scissored clear is
 // the cheapest fill there is: no shader, no blending.
+
+}  // namespace
+
 void fill_panels(const std::vector<OpaquePanel>& panels, int frame_height) {
   if (panels.empty()) return;
   glEnable(GL_SCISSOR_TEST);
@@ -86,8 +89,6 @@ void fill_panels(const std::vector<OpaquePanel>& panels, int frame_height) {
   glClearDepth(1.0);
   glDisable(GL_SCISSOR_TEST);
 }
-
-}  // namespace
 
 struct SceneRenderer::Impl {
   SceneOptions options;

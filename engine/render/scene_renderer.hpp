@@ -40,6 +40,9 @@ struct OpaquePanel {
   Eigen::Vector3f colour;  // RGB in [0, 1], as glClearColor takes it
 };
 
+// Fills each panel of the bound framebuffer (frame_height rows) with its colour and the nearest depth.
+void fill_panels(const std::vector<OpaquePanel>& panels, int frame_height);
+
 struct SceneInput {
   const Timeline* timeline = nullptr;
   sim::Sample now;              // the interpolated state to draw

@@ -83,8 +83,9 @@ BENCHMARK(BM_RenderFrame720p)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->Us
 // What the parts of a frame cost: the same frames with one part left out (0: none), compared with
 // BM_RenderFrame720p/0 in the same run.
 void BM_FrameWithout720p(benchmark::State& state) {
-  static const char* const kLeftOut[] = {"nothing", "text panels", "strip charts", "reference", "trail",
-                                         "depth ruler", "vehicle"};
+  static const char* const kLeftOut[] = {
+      "nothing", "text panels", "strip charts", "reference",
+      "trail",   "depth ruler", "vehicle",      "the HUD's fixed-layer cache"};
   render::FrameSettings settings;
   settings.width = kWidth;
   settings.height = kHeight;
@@ -95,12 +96,19 @@ void BM_FrameWithout720p(benchmark::State& state) {
     case 4: settings.scene.trail = false; break;
     case 5: settings.scene.ruler = false; break;
     case 6: settings.scene.vehicle = false; break;
+    case 7:
+      settings.hud.cache_fixed_layer = false;
+      break;
     default: break;
   }
   render_frames(state, settings);
   state.SetLabel(std::string("without ") + kLeftOut[state.range(0)]);
 }
-BENCHMARK(BM_FrameWithout720p)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
+BENCHMARK(BM_FrameWithout720p)
+    ->DenseRange(0, 7)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(kFrames);
 
 // The readback alone, part of every frame's cost above: /0 as RGB (stills, tests), /1 as RGBX (videos).
 void BM_Read720p(benchmark::State& state) {

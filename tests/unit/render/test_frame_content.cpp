@@ -163,6 +163,23 @@ TEST_F(FrameContent, HudPanelsAreOpaque) {
   EXPECT_EQ(other, 0U);
 }
 
+// The HUD's fixed layer (outlines, titles, labels, gains, the charts' axes) is rasterised once and copied
+// into the later frames, which are the same bytes as frames with every item drawn into them.
+TEST_F(FrameContent, HudFixedLayerIsDrawnOnceAndCopiedIntoTheSamePixels) {
+  const auto telemetry = testing::synthetic_dive();  // 120 s: the charts' time axis stays put
+  FrameRenderer cached(settings(1280, 720, true));
+  FrameSettings every_frame = settings(1280, 720, true);
+  every_frame.hud.cache_fixed_layer = false;
+  FrameRenderer direct(every_frame);
+  for (const double t : {20.0, 45.0, 70.0}) {
+    const Image copied = render(cached, telemetry, t, CameraMode::chase);
+    const Image drawn = render(direct, telemetry, t, CameraMode::chase);
+    EXPECT_EQ(testing::differing_pixels(copied, drawn, 0, 0, 1280, 720), 0U) << "t = " << t << " s";
+  }
+  EXPECT_EQ(cached.hud().fixed_layer_draws(), 1U);
+  EXPECT_EQ(direct.hud().fixed_layer_draws(), 0U);
+}
+
 TEST_F(FrameContent, SceneFollowsTheState) {
   const auto telemetry = testing::synthetic_dive();
   FrameRenderer renderer(settings(640, 360, false));
