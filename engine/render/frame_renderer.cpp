@@ -33,6 +33,7 @@ void FrameRenderer::render(const Timeline& timeline, double t, const CameraSetti
   if (!settings_.draw_hud) hud.panels = hud.charts = false;
   const HudLayout layout = hud_.layout(timeline, input.now, hud, settings_.width, settings_.height);
   input.panels = layout.opaque_panels();
+  input.view = layout.scene_view(settings_.width);
   const auto labels = scene_.draw(input);
   hud_.draw(timeline, input.now, labels, layout, hud, settings_.width, settings_.height, dt);
   target.resolve();

@@ -122,10 +122,15 @@ std::string stop_warning(const sim::Telemetry& telemetry) { return "run stopped 
 
 std::vector<OpaquePanel> HudLayout::opaque_panels() const {
   std::vector<OpaquePanel> panels;
-  for (const auto& rect : {state, control, warning, depth_chart, pitch_chart}) {
+  for (const auto& rect : {state, control, warning, chart_strip}) {
     if (rect) panels.push_back({*rect, kPanel});
   }
   return panels;
+}
+
+std::optional<PixelRect> HudLayout::scene_view(int width) const {
+  if (!chart_strip) return std::nullopt;
+  return PixelRect{0, 0, width, chart_strip->y};
 }
 
 struct Hud::Impl {
@@ -245,6 +250,8 @@ HudLayout Hud::layout(const Timeline& timeline, const sim::Sample& now, const Hu
     const float y0 = h - margin - chart_h;
     layout.depth_chart = whole_pixels(margin, y0, chart_w, chart_h);
     layout.pitch_chart = whole_pixels(2.0F * margin + chart_w, y0, chart_w, chart_h);
+    const int strip_top = layout.depth_chart->y - static_cast<int>(std::lround(margin));
+    layout.chart_strip = PixelRect{0, strip_top, width, height - strip_top};
   }
   return layout;
 }
@@ -338,6 +345,10 @@ void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vect
                spec_of("Pitch", "\xCE\xB8 [\xC2\xB0]", m.pitch_range, false, pitch_series), style);
     for (const auto& chart : {*layout.depth_chart, *layout.pitch_chart}) {
       fixed->AddRect(top_left(chart), bottom_right(chart), kPanelEdge);
+    }
+    if (layout.chart_strip) {  // the strip's edge against the scene
+      const auto y = static_cast<float>(layout.chart_strip->y) + 0.5F;
+      fixed->AddLine(ImVec2(0.0F, y), ImVec2(static_cast<float>(width), y), kPanelEdge);
     }
   }
   const ImDrawData& frame = m.imgui.end_frame();

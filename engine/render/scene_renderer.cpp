@@ -195,6 +195,10 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   glDisable(GL_BLEND);
   glClear(GL_DEPTH_BUFFER_BIT);
   fill_panels(in.panels, in.height);
+  if (in.view) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(in.view->x, in.height - in.view->y - in.view->height, in.view->width, in.view->height);
+  }
 
   // Opaque geometry front to back (the vehicle, then seabed and surface) so llvmpipe's early depth test
   // skips shading hidden pixels; open water last, only where nothing else was drawn. Shading is what a
@@ -316,6 +320,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
     glDepthMask(GL_TRUE);
   }
   glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);
   return labels;
 }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,11 @@ struct SceneInput {
   double animation_time_s = 0.0;  // drives caustics and ripples
   int width = 0, height = 0;      // [px]
   std::vector<OpaquePanel> panels;  // filled first; nothing behind them is drawn
+  // The part of the frame the scene draws into when a HUD strip takes the rest (unset: all of it). The
+  // projection stays the whole frame's: this only clips, and llvmpipe then skips the strip's tiles
+  // altogether, where a panel only fails the depth test pixel block by pixel block (~1.5 ms a 720p frame
+  // for the charts' strip, paired).
+  std::optional<PixelRect> view;
 };
 
 struct ScreenLabel {
