@@ -13,12 +13,11 @@
 
 #include "render/draw_list_snapshot.hpp"
 #include "render/framebuffer.hpp"
+#include "render/pixel_rect.hpp"
 
 namespace divesim::gui {
 
-struct PixelRect {
-  int x = 0, y = 0, width = 0, height = 0;  // window pixels, top-left origin (as ImGui)
-};
+using render::PixelRect;  // window pixels
 
 class PanelPicture {
  public:

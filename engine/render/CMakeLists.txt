@@ -53,6 +53,7 @@ add_library(divesim_render STATIC
   imgui_layer.cpp
   draw_list_snapshot.cpp
   hud_layer_cache.cpp
+  uncovered_area.cpp
   ticks.cpp
   chart.cpp
   figure_grid.cpp

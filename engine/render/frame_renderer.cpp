@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "render/gl.hpp"
+#include "render/uncovered_area.hpp"
 
 namespace divesim::render {
 
@@ -33,7 +34,9 @@ void FrameRenderer::render(const Timeline& timeline, double t, const CameraSetti
   if (!settings_.draw_hud) hud.panels = hud.charts = false;
   const HudLayout layout = hud_.layout(timeline, input.now, hud, settings_.width, settings_.height);
   input.panels = layout.opaque_panels();
-  input.view = layout.scene_view(settings_.width);
+  std::vector<PixelRect> covered;
+  for (const auto& panel : input.panels) covered.push_back(panel.rect);
+  input.open_areas = uncovered_area(settings_.width, settings_.height, covered);
   const auto labels = scene_.draw(input);
   hud_.draw(timeline, input.now, labels, layout, hud, settings_.width, settings_.height, dt);
   target.resolve();

@@ -128,11 +128,6 @@ std::vector<OpaquePanel> HudLayout::opaque_panels() const {
   return panels;
 }
 
-std::optional<PixelRect> HudLayout::scene_view(int width) const {
-  if (!chart_strip) return std::nullopt;
-  return PixelRect{0, 0, width, chart_strip->y};
-}
-
 struct Hud::Impl {
   float scale;
   ImGuiLayer imgui;

@@ -30,10 +30,9 @@ struct HudOptions {
 // so nothing behind them is shaded.
 struct HudLayout {
   std::optional<PixelRect> state, control, warning, depth_chart, pitch_chart;
-  // The strip charts sit in one panel across the bottom of the frame; the scene is clipped above it.
+  // The strip charts sit in one panel across the bottom of the frame, which the scene never touches.
   std::optional<PixelRect> chart_strip;
   std::vector<OpaquePanel> opaque_panels() const;  // those present, in the panel colour
-  std::optional<PixelRect> scene_view(int width) const;  // above the strip; unset: the whole frame
 };
 
 class Hud {

@@ -13,6 +13,7 @@
 #include "render/shader_program.hpp"
 #include "render/texture.hpp"
 #include "render/transforms.hpp"
+#include "render/uncovered_area.hpp"
 #include "sim/paths.hpp"
 
 namespace divesim::render {
@@ -76,13 +77,44 @@ Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const sim::Sample& 
 
 }  // namespace
 
+namespace {
+
+void scissor(const PixelRect& r, int frame_height) {
+  glScissor(r.x, frame_height - r.y - r.height, r.width, r.height);  // GL's rows count from the bottom
+}
+
+// Scissors draws to the frame's open areas (SceneInput::open_areas): all of them at once, or one at a time.
+struct OpenAreas {
+  const std::vector<PixelRect>& rects;
+  int frame_height;
+  void scissor_to_all() const {
+    if (rects.empty()) return;
+    glEnable(GL_SCISSOR_TEST);
+    scissor(bounding_rect(rects), frame_height);
+  }
+  // Runs draw once per area (once, unscissored, without any), then scissors to all of them again.
+  template <typename Draw>
+  void each(Draw&& draw) const {
+    if (rects.empty()) {
+      draw();
+      return;
+    }
+    for (const PixelRect& r : rects) {
+      scissor(r, frame_height);
+      draw();
+    }
+    scissor(bounding_rect(rects), frame_height);
+  }
+};
+
+}  // namespace
+
 void fill_panels(const std::vector<OpaquePanel>& panels, int frame_height) {
   if (panels.empty()) return;
   glEnable(GL_SCISSOR_TEST);
   glClearDepth(0.0);
   for (const auto& panel : panels) {
-    const PixelRect& r = panel.rect;
-    glScissor(r.x, frame_height - r.y - r.height, r.width, r.height);  // GL's rows count from the bottom
+    scissor(panel.rect, frame_height);
     glClearColor(panel.colour.x(), panel.colour.y(), panel.colour.z(), 1.0F);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
@@ -195,10 +227,8 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   glDisable(GL_BLEND);
   glClear(GL_DEPTH_BUFFER_BIT);
   fill_panels(in.panels, in.height);
-  if (in.view) {
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(in.view->x, in.height - in.view->y - in.view->height, in.view->width, in.view->height);
-  }
+  const OpenAreas open{in.open_areas, in.height};
+  open.scissor_to_all();
 
   // Opaque geometry front to back (the vehicle, then seabed and surface) so llvmpipe's early depth test
   // skips shading hidden pixels; open water last, only where nothing else was drawn. Shading is what a
@@ -232,10 +262,10 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
 
   if (m.waves) {
     Impl::common_uniforms(*m.wave_shader, vp, eye, time);
-    m.waves->draw(p.x(), p.y(), s.t);  // the sea at the sim time of the state shown
+    open.each([&] { m.waves->draw(p.x(), p.y(), s.t); });  // the sea at the sim time of the state shown
   } else {
     Impl::common_uniforms(m.surface, vp, eye, time);
-    m.draw_quad(m.surface, Vector3d(p.x(), p.y(), 0.0), kQuadHalfSize);
+    open.each([&] { m.draw_quad(m.surface, Vector3d(p.x(), p.y(), 0.0), kQuadHalfSize); });
   }
 
   m.background.use();
@@ -244,7 +274,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   m.background.set("u_time", time);
   glDepthMask(GL_FALSE);
   glBindVertexArray(m.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  open.each([] { glDrawArrays(GL_TRIANGLES, 0, 3); });
   glDepthMask(GL_TRUE);
 
   // Lines: trail, reference line, ruler.

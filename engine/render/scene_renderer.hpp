@@ -6,11 +6,11 @@
 
 #include <Eigen/Core>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "render/camera.hpp"
+#include "render/pixel_rect.hpp"
 #include "render/timeline.hpp"
 #include "render/wave_surface.hpp"
 
@@ -29,9 +29,6 @@ struct SceneOptions {
 };
 
 // A rectangle of the frame in whole pixels, top-left origin (ImGui's).
-struct PixelRect {
-  int x = 0, y = 0, width = 0, height = 0;
-};
 
 // Part of the frame an opaque overlay (a HUD panel) covers. The scene fills it with the colour and keeps
 // everything behind it out of the depth test: on a CPU rasterizer, shading is what a frame costs, and the
@@ -52,11 +49,13 @@ struct SceneInput {
   double animation_time_s = 0.0;  // drives caustics and ripples
   int width = 0, height = 0;      // [px]
   std::vector<OpaquePanel> panels;  // filled first; nothing behind them is drawn
-  // The part of the frame the scene draws into when a HUD strip takes the rest (unset: all of it). The
-  // projection stays the whole frame's: this only clips, and llvmpipe then skips the strip's tiles
-  // altogether, where a panel only fails the depth test pixel block by pixel block (~1.5 ms a 720p frame
-  // for the charts' strip, paired).
-  std::optional<PixelRect> view;
+  // The frame outside the panels as disjoint rectangles (uncovered_area; empty: the whole frame). The
+  // scene is scissored to their bounding box, so llvmpipe skips the chart strip's tiles (-1.8 ms a 720p
+  // frame), where a panel's nearest depth only fails the depth test block by block; the surface and open
+  // water, a few large triangles that reach into the top panels, are drawn once per rectangle (-0.26 ms).
+  // Not the seabed and reference grids: setting up their hundreds of triangles once per rectangle cost
+  // what it saved. The same pixels either way.
+  std::vector<PixelRect> open_areas;
 };
 
 struct ScreenLabel {

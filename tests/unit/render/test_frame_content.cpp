@@ -12,8 +12,11 @@
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/framebuffer.hpp"
 #include "render/hull_mesh.hpp"
 #include "render/image_file.hpp"
+#include "render/scene_renderer.hpp"
+#include "render/uncovered_area.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::render {
@@ -178,6 +181,38 @@ TEST_F(FrameContent, HudFixedLayerIsDrawnOnceAndCopiedIntoTheSamePixels) {
   }
   EXPECT_EQ(cached.hud().fixed_layer_draws(), 1U);
   EXPECT_EQ(direct.hud().fixed_layer_draws(), 0U);
+}
+
+// Scissoring the scene to the open areas between the panels (and drawing open water and the surface once
+// per area) leaves out only what the panels hide: the same bytes as the scene drawn over the whole frame.
+TEST_F(FrameContent, SceneScissoredToTheOpenAreasDrawsTheSamePixels) {
+  const auto telemetry = testing::synthetic_dive();
+  const Timeline timeline(telemetry);
+  const int w = 640, h = 360;
+  SceneInput in;
+  in.timeline = &timeline;
+  in.now = timeline.at(30.0);
+  in.camera = camera_pose(CameraSettings{}, in.now);
+  in.width = w;
+  in.height = h;
+  const Eigen::Vector3f colour(0.04F, 0.1F, 0.16F);
+  in.panels = {{{7, 7, 180, 100}, colour}, {{473, 7, 160, 190}, colour}, {{0, 256, 640, 104}, colour}};
+  SceneRenderer scene(SceneOptions{});
+  Framebuffer target(w, h, 0);
+  std::array<Image, 2> images;
+  std::vector<PixelRect> covered;
+  for (const auto& panel : in.panels) covered.push_back(panel.rect);
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    in.open_areas = k == 0 ? std::vector<PixelRect>{} : uncovered_area(w, h, covered);
+    if (k == 1) {
+      ASSERT_GT(in.open_areas.size(), 3U);
+    }
+    target.bind_for_drawing();
+    scene.draw(in);
+    images[k] = Image{w, h, {}};
+    target.read_rgb(images[k].rgb);
+  }
+  EXPECT_EQ(testing::differing_pixels(images[0], images[1], 0, 0, w, h), 0U);
 }
 
 TEST_F(FrameContent, SceneFollowsTheState) {

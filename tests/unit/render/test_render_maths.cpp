@@ -1,17 +1,68 @@
-// The renderer's pure parts: axis ticks, telemetry interpolation and propeller spin, camera rigs.
+// The renderer's pure parts: axis ticks, telemetry interpolation and propeller spin, camera rigs, the
+// frame left uncovered by the HUD's panels.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "render/camera.hpp"
 #include "render/ticks.hpp"
 #include "render/timeline.hpp"
 #include "render/transforms.hpp"
+#include "render/uncovered_area.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::render {
 namespace {
+
+// How many of the rectangles hold each pixel of a width x height frame.
+std::vector<int> coverage(int width, int height, const std::vector<PixelRect>& rects) {
+  std::vector<int> count(static_cast<std::size_t>(width * height), 0);
+  for (const PixelRect& r : rects) {
+    for (int y = std::max(r.y, 0); y < std::min(r.y + r.height, height); ++y) {
+      for (int x = std::max(r.x, 0); x < std::min(r.x + r.width, width); ++x)
+        ++count[static_cast<std::size_t>(y * width + x)];
+    }
+  }
+  return count;
+}
+
+TEST(UncoveredArea, CoversEveryPixelOutsideThePanelsExactlyOnce) {
+  const int w = 320, h = 180;
+  const std::vector<std::vector<PixelRect>> cases = {
+      {},                                                          // the whole frame
+      {{4, 4, 90, 50}, {236, 4, 80, 95}, {0, 128, 320, 52}},       // the HUD's layout at this size
+      {{-20, -10, 60, 40}, {300, 170, 50, 50}, {10, 10, 40, 40}},  // out of the frame, overlapping
+      {{0, 0, 320, 180}},                                          // nothing left
+      {{100, 20, 10, 140}, {130, 60, 10, 10}, {100, 20, 10, 140}, {0, 90, 320, 1}},
+  };
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const auto open = uncovered_area(w, h, cases[k]);
+    const auto panels = coverage(w, h, cases[k]);
+    const auto pieces = coverage(w, h, open);
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < pieces.size(); ++i) wrong += pieces[i] != (panels[i] == 0 ? 1 : 0);
+    EXPECT_EQ(wrong, 0U) << "case " << k;
+    for (const PixelRect& r : open) {
+      EXPECT_TRUE(r.width > 0 && r.height > 0 && r.x >= 0 && r.y >= 0 && r.x + r.width <= w &&
+                  r.y + r.height <= h)
+          << "case " << k;
+    }
+  }
+}
+
+TEST(UncoveredArea, MergesBandsIntoFewRectangles) {
+  // The 720p HUD: state and controller panels in the top corners, the chart strip across the bottom.
+  const auto open = uncovered_area(1280, 720, {{14, 14, 360, 203}, {946, 14, 320, 381}, {0, 513, 1280, 207}});
+  EXPECT_LE(open.size(), 8U);
+  const PixelRect box = bounding_rect(open);
+  EXPECT_EQ(box.x, 0);
+  EXPECT_EQ(box.y, 0);
+  EXPECT_EQ(box.width, 1280);
+  EXPECT_EQ(box.height, 513);
+  EXPECT_EQ(bounding_rect({}).width, 0);
+}
 
 TEST(Ticks, LandOnNiceNumbersCoveringTheRange) {
   const auto t = nice_ticks(0.3, 9.7, 5);
