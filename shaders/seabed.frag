@@ -1,20 +1,26 @@
-in vec3 v_world;
+in vec2 v_uv;  // texture coordinates: world x, y over the repeat
 flat in vec3 v_light;
 flat in vec3 v_caustic;
 in vec4 v_fog;
 in float v_lod;
 uniform sampler2D u_texture;
-uniform float u_tile_m;  // texture repeat [m]
 out vec4 frag_colour;
 // Moving caustics: two drifting interference patterns, sharpened (cubed) into bright filaments.
-float caustics(vec2 p) {
-  float a = sin(p.x * 1.7 + u_time * 0.9) * sin(p.y * 1.3 - u_time * 0.7);
-  float b = sin((p.x + p.y) * 1.1 - u_time * 1.1);
+in vec3 v_phase;  // in turns
+// sin(2 pi t) to within 0.056: a parabola per half turn.
+vec3 wave(vec3 t) {
+  vec3 s = fract(t) * 2.0 - 1.0;
+  return -4.0 * s * (1.0 - abs(s));
+}
+float caustics() {
+  vec3 w = wave(v_phase);
+  float a = w.x * w.y;
+  float b = w.z;
   float c = clamp(0.5 + 0.25 * (a + b), 0.0, 1.0);
   return c * c * c;
 }
 void main() {
-  vec3 albedo = textureLod(u_texture, v_world.xy / u_tile_m, v_lod).rgb;
-  vec3 c = albedo * (v_light + v_caustic * caustics(v_world.xy));
+  vec3 albedo = textureLod(u_texture, v_uv, v_lod).rgb;
+  vec3 c = albedo * (v_light + v_caustic * caustics());
   frag_colour = vec4(mix(c, v_fog.rgb, v_fog.a), 1.0);
 }

@@ -8,7 +8,8 @@ uniform float u_half_size;              // [m]
 uniform mat4 u_view_projection;
 uniform float u_texels_per_m;  // the texture's width over its repeat
 uniform float u_focal_px;      // frame height / (2 tan(fov_y / 2))
-out vec3 v_world;
+uniform float u_tile_m;  // texture repeat [m]
+out vec2 v_uv;         // texture coordinates (affine in the world's x, y: exact when interpolated)
 // Both depend on the depth only, so they are the same at every vertex of the level floor: flat, which
 // spares the rasterizer interpolating them per pixel.
 flat out vec3 v_light;    // sunlight times the Lambert term plus ambient, on a level floor
@@ -18,17 +19,20 @@ out vec4 v_fog;       // fog colour and amount (fog_at)
 // longer side: distance over focal length, stretched by 1 / cos of the angle to the floor's normal). It
 // changes slowly over the grid, and giving it spares the sampler the per-pixel derivatives.
 out float v_lod;
+out vec3 v_phase;
 void main() {
-  v_world = u_centre + vec3(a_corner * u_half_size, 0.0);
-  vec3 sun = sunlight_at(v_world.z);
+  vec3 world = u_centre + vec3(a_corner * u_half_size, 0.0);
+  v_uv = world.xy / u_tile_m;
+  vec3 sun = sunlight_at(world.z);
   vec3 up = vec3(0.0, 0.0, -1.0);
-  vec3 ambient = mix(vec3(0.36), water_colour(up, v_world.z) * 1.6, 0.3);
+  vec3 ambient = mix(vec3(0.36), water_colour(up, world.z) * 1.6, 0.3);
   v_light = ambient + sun * 0.95 * max(dot(up, -kSunDir), 0.0);
-  v_caustic = sun * 0.9 * exp(-v_world.z / 25.0);
-  v_fog = fog_at(v_world);
-  vec3 to_vertex = v_world - u_camera_pos;
+  v_caustic = sun * 0.9 * exp(-world.z / 25.0);
+  v_fog = fog_at(world);
+  vec3 to_vertex = world - u_camera_pos;
   float distance = length(to_vertex);
   float cos_incidence = max(abs(to_vertex.z) / max(distance, 1e-4), 0.02);
   v_lod = log2(max(u_texels_per_m * distance / (u_focal_px * cos_incidence), 1e-6));
-  gl_Position = u_view_projection * vec4(v_world, 1.0);
+  v_phase = vec3(world.x * 1.7 + u_time * 0.9, world.y * 1.3 - u_time * 0.7, (world.x + world.y) * 1.1 - u_time * 1.1) / 6.2831853;
+  gl_Position = u_view_projection * vec4(world, 1.0);
 }
