@@ -7,11 +7,6 @@ uniform sampler2D u_texture;
 out vec4 frag_colour;
 // Moving caustics: two drifting interference patterns, sharpened (cubed) into bright filaments.
 in vec3 v_phase;  // in turns
-// sin(2 pi t) to within 0.056: a parabola per half turn.
-vec3 wave(vec3 t) {
-  vec3 s = fract(t) * 2.0 - 1.0;
-  return -4.0 * s * (1.0 - abs(s));
-}
 float caustics() {
   vec3 w = wave(v_phase);
   float a = w.x * w.y;

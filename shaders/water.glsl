@@ -10,6 +10,13 @@ const vec3 kSunColour = vec3(1.0, 0.97, 0.90);
 const vec3 kSunDir = normalize(vec3(0.35, 0.25, 1.0)); // direction the light travels (down, NED)
 const float kFogDensity = 0.016;                       // [1/m]: about 60 m visibility
 
+// sin(2 pi t) for t in turns, to within 0.056: a parabola per half turn, a few operations where llvmpipe's
+// sin() costs dozens (the seabed's caustics and the calm surface's ripples).
+vec3 wave(vec3 t) {
+  vec3 s = fract(t) * 2.0 - 1.0;
+  return -4.0 * s * (1.0 - abs(s));
+}
+
 vec3 sunlight_at(float depth) {
   return kSunColour * exp(-kAttenuation * max(depth, 0.0));
 }

@@ -126,7 +126,7 @@ struct SceneRenderer::Impl {
   SceneOptions options;
   ShaderProgram lit{{"lit.vert"}, {"water.glsl", "lit.frag"}};
   ShaderProgram seabed{{"water.glsl", "seabed.vert"}, {"water.glsl", "seabed.frag"}};
-  ShaderProgram surface{{"quad.vert"}, {"water.glsl", "surface.glsl", "surface.frag"}};
+  ShaderProgram surface{{"water.glsl", "surface.glsl", "surface.vert"}, {"water.glsl", "surface.glsl", "surface.frag"}};
   std::unique_ptr<ShaderProgram> wave_shader;  // only with waves
   std::unique_ptr<WaveSurface> waves;
   ShaderProgram plane{{"water.glsl", "reference_plane.vert"}, {"reference_plane.frag"}};
