@@ -75,10 +75,6 @@ Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const sim::Sample& 
 // geometry beyond the near plane) fails there before its fragment shader runs. A scissored clear is
 // the cheapest fill there is: no shader, no blending.
 
-}  // namespace
-
-namespace {
-
 void scissor(const PixelRect& r, int frame_height) {
   glScissor(r.x, frame_height - r.y - r.height, r.width, r.height);  // GL's rows count from the bottom
 }
@@ -262,7 +258,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
 
   if (m.waves) {
     Impl::common_uniforms(*m.wave_shader, vp, eye, time);
-    open.each([&] { m.waves->draw(p.x(), p.y(), s.t); });  // the sea at the sim time of the state shown
+    m.waves->draw(p.x(), p.y(), s.t);  // the sea at the sim time of the state shown; once: 18k triangles
   } else {
     Impl::common_uniforms(m.surface, vp, eye, time);
     open.each([&] { m.draw_quad(m.surface, Vector3d(p.x(), p.y(), 0.0), kQuadHalfSize); });
