@@ -66,11 +66,9 @@ DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVid
   Progress progress("rendering", result.frames);
   const auto dt = static_cast<float>(1.0 / job.fps);
   auto write_frame = [&](std::size_t done) {
-    if (sinks.size() == 1) {
-      sinks.front()->take(rgbx);  // no copy: rgbx gets a free buffer of the sink's back
-    } else {
-      for (auto& sink : sinks) sink->write(rgbx);
-    }
+    // The last sink may take the buffer (no copy: rgbx gets a free one of the sink's back).
+    for (std::size_t k = 0; k + 1 < sinks.size(); ++k) sinks[k]->write(rgbx);
+    sinks.back()->take(rgbx);
     if (job.progress) progress.update(done);
   };
   std::size_t rendered = 0;

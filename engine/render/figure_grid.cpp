@@ -17,12 +17,7 @@ std::vector<ChartFrame> write_figure_grid(const FigureGrid& figure, const std::f
                   std::max(17.0F, std::round(static_cast<float>(figure.height) / 1000.0F * 22.0F)));
   std::vector<ChartFrame> frames;
   page.write(file, [&](ImDrawList* list, const Fonts& f) {
-    ChartStyle style;
-    style.title_font = f.bold;
-    style.label_font = f.regular;
-    style.tick_font = f.small;
-    style.padding = 14.0F;
-    style.tick_length = 7.0F;
+    const ChartStyle style = FigurePage::chart_style(f, f.bold, 14.0F, 7.0F);
 
     const auto w = static_cast<float>(figure.width);
     const auto h = static_cast<float>(figure.height);

@@ -10,6 +10,16 @@ namespace divesim::render {
 FigurePage::FigurePage(int width, int height, float font_px)
     : width_(width), height_(height), framebuffer_(width, height, 4), imgui_(font_px) {}
 
+ChartStyle FigurePage::chart_style(const Fonts& fonts, ImFont* title_font, float padding, float tick_length) {
+  ChartStyle style;
+  style.title_font = title_font;
+  style.label_font = fonts.regular;
+  style.tick_font = fonts.small;
+  style.padding = padding;
+  style.tick_length = tick_length;
+  return style;
+}
+
 void FigurePage::write(const std::filesystem::path& file,
                        const std::function<void(ImDrawList*, const Fonts&)>& draw) {
   framebuffer_.bind_for_drawing();

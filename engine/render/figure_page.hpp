@@ -9,6 +9,7 @@
 #include <functional>
 #include <vector>
 
+#include "render/chart.hpp"
 #include "render/framebuffer.hpp"
 #include "render/imgui_layer.hpp"
 
@@ -21,6 +22,10 @@ class FigurePage {
   // Clears the page to white, lets draw fill it, and writes it to file (write_png: atomically). Throws
   // sim::OutputError when the file cannot be written.
   void write(const std::filesystem::path& file, const std::function<void(ImDrawList*, const Fonts&)>& draw);
+
+  // The charts' style on this page: its fonts (the title in title_font), black on white, with the given
+  // padding and tick length [px].
+  static ChartStyle chart_style(const Fonts& fonts, ImFont* title_font, float padding, float tick_length);
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -23,8 +23,8 @@ class Framebuffer {
   // Reads the resolved frame as tightly packed RGB rows, top row first (GL returns bottom-up rows).
   void read_rgb(std::vector<std::uint8_t>& rgb) const;
   // The same as 4 bytes a pixel, RGB and a byte to ignore (whatever alpha the frame holds): what the
-  // framebuffer stores, so llvmpipe copies rows instead of repacking every pixel (0.25 against 0.87 ms at
-  // 720p). Videos are piped like this.
+  // framebuffer stores, so llvmpipe copies rows instead of repacking every pixel (bench_render
+  // Read720p/1 against /0: 0.09 against 0.74 ms at 720p). Videos are piped like this.
   void read_rgbx(std::vector<std::uint8_t>& rgbx) const;
   // Copies the resolved frame to another framebuffer (0: a window's back buffer).
   void blit_to(unsigned target, int target_width, int target_height) const;

@@ -76,12 +76,7 @@ class FigureWriter {
   void write(const std::string& file, const std::vector<ChartSpec>& charts) {
     const auto path = dir_ / file;
     page_.write(path, [&](ImDrawList* list, const Fonts& f) {
-      ChartStyle style;
-      style.title_font = f.large;
-      style.label_font = f.regular;
-      style.tick_font = f.small;
-      style.padding = 18.0F;
-      style.tick_length = 8.0F;
+      const ChartStyle style = FigurePage::chart_style(f, f.large, 18.0F, 8.0F);
       const auto w = static_cast<float>(page_.width());
       const auto h = static_cast<float>(page_.height());
       const std::string caption = caption_of(telemetry_);

@@ -83,10 +83,11 @@ void scissor(const PixelRect& r, int frame_height) {
 struct OpenAreas {
   const std::vector<PixelRect>& rects;
   int frame_height;
+  PixelRect all = bounding_rect(rects);
   void scissor_to_all() const {
     if (rects.empty()) return;
     glEnable(GL_SCISSOR_TEST);
-    scissor(bounding_rect(rects), frame_height);
+    scissor(all, frame_height);
   }
   // Runs draw once per area (once, unscissored, without any), then scissors to all of them again.
   template <typename Draw>
@@ -99,7 +100,7 @@ struct OpenAreas {
       scissor(r, frame_height);
       draw();
     }
-    scissor(bounding_rect(rects), frame_height);
+    scissor(all, frame_height);
   }
 };
 
