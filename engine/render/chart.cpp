@@ -248,14 +248,16 @@ ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const Cha
                   ImVec2(0.5F * (f.plot_min.x + f.plot_max.x - size.x), min.y + pad), style.text, spec.title.c_str());
   }
   // Grid and ticks.
+  ImDrawList* x_axis = lists.x_axis != nullptr ? lists.x_axis : list;
   for (double v : xt.values) {
     const float x = f.to_screen(v, yt.lo).x;
-    list->AddLine(ImVec2(x, f.plot_min.y), ImVec2(x, f.plot_max.y), style.grid, 1.0F);
-    list->AddLine(ImVec2(x, f.plot_max.y), ImVec2(x, f.plot_max.y + style.tick_length), style.frame, 1.0F);
+    x_axis->AddLine(ImVec2(x, f.plot_min.y), ImVec2(x, f.plot_max.y), style.grid, 1.0F);
+    x_axis->AddLine(ImVec2(x, f.plot_max.y), ImVec2(x, f.plot_max.y + style.tick_length), style.frame, 1.0F);
     const auto text = format_tick(v, xt.step);
     const ImVec2 size = tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, text.c_str());
-    list->AddText(tick_font, tick_font->FontSize, ImVec2(x - 0.5F * size.x, f.plot_max.y + style.tick_length + 3.0F),
-                  style.text, text.c_str());
+    x_axis->AddText(tick_font, tick_font->FontSize,
+                    ImVec2(x - 0.5F * size.x, f.plot_max.y + style.tick_length + 3.0F), style.text,
+                    text.c_str());
   }
   for (double v : yt.values) {
     const float y = f.to_screen(xt.lo, v).y;

@@ -84,10 +84,13 @@ ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec&
 
 // The same onto two lists: `axes` gets what depends on the axes only (title, grid, ticks and their
 // numbers, axis labels), `data` the rest, drawn after it (bands, series, the plot's frame over them, the
-// legend). The HUD keeps its axes from frame to frame (HudLayerCache).
+// legend). The HUD keeps its axes from frame to frame (HudLayerCache). `x_axis`, when set, gets the x
+// axis's grid lines, ticks and numbers instead of `axes`: the HUD's time axis scrolls with every frame
+// once a run is longer than its window, and the rest of the axes stay put.
 struct ChartLists {
   ImDrawList* axes;
   ImDrawList* data;
+  ImDrawList* x_axis = nullptr;
 };
 ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const ChartSpec& spec,
                       const ChartStyle& style);

@@ -334,9 +334,12 @@ void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vect
     if (has_ref) depth_series.push_back(depth_ref);
     std::vector<ChartSeries> pitch_series{pitch};
     if (has_cmd) pitch_series.push_back(pitch_cmd);
-    draw_chart({fixed, list}, top_left(*layout.depth_chart), bottom_right(*layout.depth_chart),
+    // Once the window scrolls, the time axis moves every frame: it goes with the changing layer, so that
+    // the fixed one (HudLayerCache) is not drawn again for every frame of a long run.
+    const ChartLists lists{fixed, list, t_lo > timeline.start_time() ? list : fixed};
+    draw_chart(lists, top_left(*layout.depth_chart), bottom_right(*layout.depth_chart),
                spec_of("Depth", "z [m]", m.depth_range, true, depth_series), style);
-    draw_chart({fixed, list}, top_left(*layout.pitch_chart), bottom_right(*layout.pitch_chart),
+    draw_chart(lists, top_left(*layout.pitch_chart), bottom_right(*layout.pitch_chart),
                spec_of("Pitch", "\xCE\xB8 [\xC2\xB0]", m.pitch_range, false, pitch_series), style);
     for (const auto& chart : {*layout.depth_chart, *layout.pitch_chart}) {
       fixed->AddRect(top_left(chart), bottom_right(chart), kPanelEdge);

@@ -50,21 +50,29 @@ std::filesystem::path scratch(const std::string& name) {
   return dir / name;
 }
 
-// Renders and reads back one frame per iteration, stepping through the dive; reports the process's
-// CPU per frame besides the wall time.
-void render_frames(benchmark::State& state, const render::FrameSettings& settings) {
+// A dive long enough for the HUD's strip charts to scroll: past their 120 s window, every frame's time
+// axis differs from the last one's.
+const sim::Telemetry& long_dive() {
+  static const sim::Telemetry telemetry = render::testing::synthetic_dive(300.0, 10.0);
+  return telemetry;
+}
+
+// Renders and reads back one frame per iteration, stepping through 60 s of the dive from t0; reports
+// the process's CPU per frame besides the wall time.
+void render_frames(benchmark::State& state, const render::FrameSettings& settings,
+                   const sim::Telemetry& telemetry = dive(), double t0 = 0.0) {
   ensure_gl();
   render::FrameRenderer renderer(settings);
-  const render::Timeline timeline(dive());
+  const render::Timeline timeline(telemetry);
   render::CameraSettings camera;
   std::vector<std::uint8_t> rgbx;  // as a video reads its frames
-  double t = 0.0;
+  double t = t0;
   const double cpu_start = process_cpu_ms();
   for (auto _ : state) {
     renderer.render(timeline, t, camera, t, 1.0F / 30.0F);
     renderer.read_rgbx(rgbx);
     benchmark::DoNotOptimize(rgbx.data());
-    t = t + 1.0 / 30.0 > 60.0 ? 0.0 : t + 1.0 / 30.0;
+    t = t + 1.0 / 30.0 > t0 + 60.0 ? t0 : t + 1.0 / 30.0;
   }
   state.counters["cpu_ms_per_frame"] = (process_cpu_ms() - cpu_start) / static_cast<double>(state.iterations());
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -79,6 +87,18 @@ void BM_RenderFrame720p(benchmark::State& state) {
   state.SetLabel(settings.msaa > 1 ? "4x MSAA" : "no MSAA");
 }
 BENCHMARK(BM_RenderFrame720p)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
+
+// The same frames 150-210 s into a 300 s dive, where the strip charts' time axis scrolls.
+void BM_RenderFrameScrollingCharts720p(benchmark::State& state) {
+  render::FrameSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  render_frames(state, settings, long_dive(), 150.0);
+}
+BENCHMARK(BM_RenderFrameScrollingCharts720p)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(kFrames);
 
 // What the parts of a frame cost: the same frames with one part left out (0: none), compared with
 // BM_RenderFrame720p/0 in the same run.

@@ -183,6 +183,22 @@ TEST_F(FrameContent, HudFixedLayerIsDrawnOnceAndCopiedIntoTheSamePixels) {
   EXPECT_EQ(direct.hud().fixed_layer_draws(), 0U);
 }
 
+// Past the charts' 120 s window their time axis scrolls with every frame: it moves to the changing layer,
+// and the fixed one is still drawn once (it was drawn again for every frame of a long run).
+TEST_F(FrameContent, ScrollingChartAxesLeaveTheHudFixedLayerDrawnOnce) {
+  const auto telemetry = testing::synthetic_dive(300.0, 10.0);
+  FrameRenderer cached(settings(1280, 720, true));
+  FrameSettings every_frame = settings(1280, 720, true);
+  every_frame.hud.cache_fixed_layer = false;
+  FrameRenderer direct(every_frame);
+  for (const double t : {150.0, 175.0, 200.0}) {
+    const Image copied = render(cached, telemetry, t, CameraMode::chase);
+    const Image drawn = render(direct, telemetry, t, CameraMode::chase);
+    EXPECT_EQ(testing::differing_pixels(copied, drawn, 0, 0, 1280, 720), 0U) << "t = " << t << " s";
+  }
+  EXPECT_EQ(cached.hud().fixed_layer_draws(), 1U);
+}
+
 // Scissoring the scene to the open areas between the panels (and drawing open water and the surface once
 // per area) leaves out only what the panels hide: the same bytes as the scene drawn over the whole frame.
 TEST_F(FrameContent, SceneScissoredToTheOpenAreasDrawsTheSamePixels) {
