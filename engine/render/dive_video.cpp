@@ -59,9 +59,9 @@ DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVid
   }
   if (sinks.empty()) throw std::invalid_argument("nothing to write: neither a video nor a frames directory");
 
-  FrameSettings frame = job.frame;
-  frame.overlap_frames = true;  // frame k is read back while frame k + 1 is being drawn
-  FrameRenderer renderer(frame);
+  // One frame at a time: llvmpipe's readback waits for everything queued, so drawing the next frame
+  // before reading this one back gains nothing (engine/render/README.md, "Speed", sixth session).
+  FrameRenderer renderer(job.frame);
   std::vector<std::uint8_t> rgbx;
   Progress progress("rendering", result.frames);
   const auto dt = static_cast<float>(1.0 / job.fps);
@@ -81,15 +81,9 @@ DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVid
     const double video_time = static_cast<double>(rendered) / job.fps;
     const double t = std::min(result.t0 + video_time * result.speed, result.t1);
     renderer.render(timeline, t, camera, video_time, dt);
-    if (rendered > 0) {
-      renderer.read_previous_rgbx(rgbx);
-      write_frame(rendered);
-    }
-    result.last_frame_t = t;
-  }
-  if (rendered > 0) {  // the last frame drawn, stopped or not
     renderer.read_rgbx(rgbx);
-    write_frame(rendered);
+    write_frame(rendered + 1);
+    result.last_frame_t = t;
   }
   result.frames = rendered;
   result.video_seconds = static_cast<double>(rendered) / job.fps;

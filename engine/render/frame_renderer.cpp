@@ -1,27 +1,20 @@
 #include "render/frame_renderer.hpp"
 
-#include <algorithm>
-#include <stdexcept>
-
-#include "render/gl.hpp"
 #include "render/uncovered_area.hpp"
 
 namespace divesim::render {
 
 FrameRenderer::FrameRenderer(const FrameSettings& settings)
-    : settings_(settings), scene_(settings.scene), hud_(settings.height) {
-  for (std::size_t k = 0; k < (settings.overlap_frames ? 2U : 1U); ++k) {
-    targets_[k] = std::make_unique<Framebuffer>(settings.width, settings.height, settings.msaa);
-  }
-}
+    : settings_(settings),
+      target_(settings.width, settings.height, settings.msaa),
+      scene_(settings.scene),
+      hud_(settings.height) {}
 
 FrameRenderer::~FrameRenderer() = default;
 
 void FrameRenderer::render(const Timeline& timeline, double t, const CameraSettings& camera,
                            double animation_time_s, float dt, const HudOptions* hud_override) {
-  if (settings_.overlap_frames) current_ ^= 1U;
-  const Framebuffer& target = *targets_[current_];
-  target.bind_for_drawing();
+  target_.bind_for_drawing();
   SceneInput input;
   input.timeline = &timeline;
   input.now = timeline.at(t);
@@ -39,22 +32,15 @@ void FrameRenderer::render(const Timeline& timeline, double t, const CameraSetti
   input.open_areas = uncovered_area(settings_.width, settings_.height, covered);
   const auto labels = scene_.draw(input);
   hud_.draw(timeline, input.now, labels, layout, hud, settings_.width, settings_.height, dt);
-  target.resolve();
-  // Hands the frame to llvmpipe's threads now, not at the next read: they rasterise it while this thread
-  // draws the next frame into the other target.
-  if (settings_.overlap_frames) glFlush();
+  target_.resolve();
 }
 
-void FrameRenderer::read_rgb(std::vector<std::uint8_t>& rgb) const { targets_[current_]->read_rgb(rgb); }
+void FrameRenderer::read_rgb(std::vector<std::uint8_t>& rgb) const {
+  target_.read_rgb(rgb);
+}
 
 void FrameRenderer::read_rgbx(std::vector<std::uint8_t>& rgbx) const {
-  targets_[current_]->read_rgbx(rgbx);
-}
-
-void FrameRenderer::read_previous_rgbx(std::vector<std::uint8_t>& rgbx) const {
-  if (!settings_.overlap_frames)
-    throw std::logic_error("read_previous_rgbx needs FrameSettings::overlap_frames");
-  targets_[current_ ^ 1U]->read_rgbx(rgbx);
+  target_.read_rgbx(rgbx);
 }
 
 }  // namespace divesim::render

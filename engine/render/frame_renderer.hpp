@@ -2,7 +2,6 @@
 // PNG, tests) or shown in a window. The single code path for OSMesa and GLFW.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -21,9 +20,6 @@ struct FrameSettings {
   SceneOptions scene;
   HudOptions hud;
   bool draw_hud = true;  // false: the scene and its ruler labels only
-  // Two framebuffers used in turn (videos): llvmpipe's threads rasterise the frame just drawn while this
-  // thread draws the next one, and read_previous_rgbx() reads the one before, finished by then.
-  bool overlap_frames = false;
 };
 
 class FrameRenderer {
@@ -42,17 +38,14 @@ class FrameRenderer {
   // The frame rendered last, as RGB or as RGBX (Framebuffer::read_rgbx).
   void read_rgb(std::vector<std::uint8_t>& rgb) const;
   void read_rgbx(std::vector<std::uint8_t>& rgbx) const;
-  // The frame rendered before the last one, as RGBX (overlap_frames only).
-  void read_previous_rgbx(std::vector<std::uint8_t>& rgbx) const;
-  const Framebuffer& framebuffer() const { return *targets_[current_]; }
+  const Framebuffer& framebuffer() const { return target_; }
   const FrameSettings& settings() const { return settings_; }
   std::size_t vehicle_triangles() const { return scene_.vehicle_triangles(); }
   const Hud& hud() const { return hud_; }
 
  private:
   FrameSettings settings_;
-  std::array<std::unique_ptr<Framebuffer>, 2> targets_;  // the second only with overlap_frames
-  std::size_t current_ = 0;
+  Framebuffer target_;
   SceneRenderer scene_;
   Hud hud_;
 };

@@ -1,6 +1,6 @@
 // Renderer speed (not in ctest): one 720p frame (scene + HUD + readback) with and without MSAA, x264
-// encoding alone, and rendering overlapped with encoding, per x264 preset. The figures behind the choice
-// of the default preset (README "Rendering speed"). Run:
+// encoding alone, and rendering overlapped with encoding (on ffmpeg's own thread), per x264 preset. The
+// figures behind the choice of the default preset (README "Rendering speed"). Run:
 //   ./build/<dir>/tests/bench/bench_render --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 #include <time.h>
@@ -182,14 +182,11 @@ void BM_EncodeOnly720p(benchmark::State& state) {
 }
 BENCHMARK(BM_EncodeOnly720p)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
-// The real pipeline: render on this thread, encode on ffmpeg's, overlapped through the writer queue.
-// Second argument 1: as `divesim render` does it (FrameSettings::overlap_frames, frame k read back while
-// frame k + 1 is drawn); 0: each frame read right after it is drawn.
+// The real pipeline, as `divesim render` runs it: render and read back on this thread, encode on
+// ffmpeg's, overlapped through the writer queue.
 void BM_RenderAndEncode720p(benchmark::State& state) {
   ensure_gl();
-  render::FrameSettings settings;
-  settings.overlap_frames = state.range(1) != 0;
-  render::FrameRenderer renderer(settings);
+  render::FrameRenderer renderer(render::FrameSettings{});
   const render::Timeline timeline(dive());
   render::CameraSettings camera;
   render::VideoEncoding encoding;
@@ -200,15 +197,6 @@ void BM_RenderAndEncode720p(benchmark::State& state) {
     render::VideoWriter video(scratch("pipeline.mp4"), kWidth, kHeight, 30.0, encoding);
     for (int k = 0; k < kFrames; ++k) {
       renderer.render(timeline, k / 30.0, camera, k / 30.0, 1.0F / 30.0F);
-      if (!settings.overlap_frames) {
-        renderer.read_rgbx(rgbx);
-        video.take(rgbx);
-      } else if (k > 0) {
-        renderer.read_previous_rgbx(rgbx);
-        video.take(rgbx);
-      }
-    }
-    if (settings.overlap_frames) {
       renderer.read_rgbx(rgbx);
       video.take(rgbx);
     }
@@ -218,10 +206,10 @@ void BM_RenderAndEncode720p(benchmark::State& state) {
       (process_cpu_ms() - cpu_start) / (static_cast<double>(state.iterations()) * kFrames);
   state.counters["fps"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * kFrames, benchmark::Counter::kIsRate);
-  state.SetLabel(std::string(encoding.preset) + (settings.overlap_frames ? ", overlapped frames" : ""));
+  state.SetLabel(encoding.preset);
 }
 BENCHMARK(BM_RenderAndEncode720p)
-    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
+    ->DenseRange(0, 3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(2);

@@ -194,8 +194,8 @@ TEST(DiveVideo, RendersTheSpanAtTheRequestedSpeedIntoAVideo) {
   EXPECT_NEAR(facts.duration_s, 5.1, 0.05);
 }
 
-// The video path draws frame k + 1 before reading frame k back (FrameSettings::overlap_frames): every
-// written frame must still be the state at its own time, in order, and the last one must not be lost.
+// Every written frame is the state at its own time, in order, the last one included: the same pixels as
+// a renderer drawing and reading each frame on its own.
 TEST(DiveVideo, EachFrameShowsTheStateAtItsTimeInOrder) {
   testing::ensure_gl();
   const auto dir = fresh_dir("frame_order");
