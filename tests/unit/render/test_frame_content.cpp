@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <numbers>
 
@@ -166,15 +167,14 @@ TEST_F(FrameContent, HudPanelsAreOpaque) {
   EXPECT_EQ(other, 0U);
 }
 
-// The HUD's fixed layer (outlines, titles, labels, gains, the charts' axes) is rasterised once and copied
-// into the later frames, which are the same bytes as frames with every item drawn into them.
-TEST_F(FrameContent, HudFixedLayerIsDrawnOnceAndCopiedIntoTheSamePixels) {
-  const auto telemetry = testing::synthetic_dive();  // 120 s: the charts' time axis stays put
+// Frames at `times` with the HUD's fixed layer cached are the same bytes as frames with every item drawn
+// into them, and the cache rasterised the layer once.
+void expect_fixed_layer_drawn_once(const sim::Telemetry& telemetry, std::initializer_list<double> times) {
   FrameRenderer cached(settings(1280, 720, true));
   FrameSettings every_frame = settings(1280, 720, true);
   every_frame.hud.cache_fixed_layer = false;
   FrameRenderer direct(every_frame);
-  for (const double t : {20.0, 45.0, 70.0}) {
+  for (const double t : times) {
     const Image copied = render(cached, telemetry, t, CameraMode::chase);
     const Image drawn = render(direct, telemetry, t, CameraMode::chase);
     EXPECT_EQ(testing::differing_pixels(copied, drawn, 0, 0, 1280, 720), 0U) << "t = " << t << " s";
@@ -183,20 +183,16 @@ TEST_F(FrameContent, HudFixedLayerIsDrawnOnceAndCopiedIntoTheSamePixels) {
   EXPECT_EQ(direct.hud().fixed_layer_draws(), 0U);
 }
 
+// The HUD's fixed layer (outlines, titles, labels, gains, the charts' axes) is rasterised once and copied
+// into the later frames.
+TEST_F(FrameContent, HudFixedLayerIsDrawnOnceAndCopiedIntoTheSamePixels) {
+  expect_fixed_layer_drawn_once(testing::synthetic_dive(), {20.0, 45.0, 70.0});  // 120 s: the axes stay put
+}
+
 // Past the charts' 120 s window their time axis scrolls with every frame: it moves to the changing layer,
 // and the fixed one is still drawn once (it was drawn again for every frame of a long run).
 TEST_F(FrameContent, ScrollingChartAxesLeaveTheHudFixedLayerDrawnOnce) {
-  const auto telemetry = testing::synthetic_dive(300.0, 10.0);
-  FrameRenderer cached(settings(1280, 720, true));
-  FrameSettings every_frame = settings(1280, 720, true);
-  every_frame.hud.cache_fixed_layer = false;
-  FrameRenderer direct(every_frame);
-  for (const double t : {150.0, 175.0, 200.0}) {
-    const Image copied = render(cached, telemetry, t, CameraMode::chase);
-    const Image drawn = render(direct, telemetry, t, CameraMode::chase);
-    EXPECT_EQ(testing::differing_pixels(copied, drawn, 0, 0, 1280, 720), 0U) << "t = " << t << " s";
-  }
-  EXPECT_EQ(cached.hud().fixed_layer_draws(), 1U);
+  expect_fixed_layer_drawn_once(testing::synthetic_dive(300.0, 10.0), {150.0, 175.0, 200.0});
 }
 
 // Scissoring the scene to the open areas between the panels (and drawing open water and the surface once
