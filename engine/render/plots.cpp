@@ -213,27 +213,35 @@ std::vector<std::filesystem::path> write_plots(const sim::Telemetry& t, const st
     figures.write("trajectory_xy.png", {xy});
   }
 
-  // Controller internals, a few per figure.
-  const std::size_t n = t.signal_names.size();
+  // Controller internals, a few per figure. A fuzzy loop's rule firings are its rule table instead: 49
+  // stacked charts, most of them flat at zero, would say less than the table's one page.
+  const auto rules = rule_activity(t);
+  std::vector<std::size_t> shown;
+  for (std::size_t k = 0; k < t.signal_names.size(); ++k) {
+    if (!rules || std::find(rules->signals.begin(), rules->signals.end(), k) == rules->signals.end()) {
+      shown.push_back(k);
+    }
+  }
+  const std::size_t n = shown.size();
   const auto per = static_cast<std::size_t>(std::max(options.signals_per_figure, 1));
   for (std::size_t first = 0, figure = 1; first < n; first += per, ++figure) {
     std::vector<ChartSpec> charts;
-    for (std::size_t k = first; k < std::min(n, first + per); ++k) {
+    for (std::size_t i = first; i < std::min(n, first + per); ++i) {
+      const std::size_t k = shown[i];
       const auto [name, unit] = split_unit(t.signal_names[k]);
-      auto spec = time_chart(t0, t1, first == k ? "Controller signals (" + t.controller + ")" : "", name + " " + unit, false,
-                             {series_of(t, time,
-                                        [k](const sim::Sample& s) {
-                                          return k < s.signals.size() ? s.signals[k] : std::nan("");
-                                        },
-                                        kSeries[k % std::size(kSeries)], false, name, thick)});
+      auto spec = time_chart(
+          t0, t1, first == i ? "Controller signals (" + t.controller + ")" : "", name + " " + unit, false,
+          {series_of(
+              t, time,
+              [k](const sim::Sample& s) { return k < s.signals.size() ? s.signals[k] : std::nan(""); },
+              kSeries[i % std::size(kSeries)], false, name, thick)});
       spec.y.ticks = 4;
-      if (k + 1 < std::min(n, first + per)) spec.x.label.clear();
+      if (i + 1 < std::min(n, first + per)) spec.x.label.clear();
       charts.push_back(spec);
     }
     figures.write(figure == 1 ? "signals.png" : "signals_" + std::to_string(figure) + ".png", charts);
   }
-  if (const auto rules = rule_activity(t))
-    figures.write_rules(*rules);  // a fuzzy loop: which rules did the work
+  if (rules) figures.write_rules(*rules);  // a fuzzy loop: which rules did the work
   return figures.written();
 }
 

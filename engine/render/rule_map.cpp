@@ -73,7 +73,7 @@ std::optional<RuleActivity> rule_activity(const sim::Telemetry& telemetry) {
     activity.prefix = rule->prefix;
     const std::size_t row = term_index(activity.error_terms, rule->error_term);
     const std::size_t column = term_index(activity.rate_terms, rule->rate_term);
-    signal_of.emplace(std::pair{row, column}, k);
+    if (signal_of.emplace(std::pair{row, column}, k).second) activity.signals.push_back(k);
   }
   if (signal_of.empty()) return std::nullopt;
   activity.mean.assign(activity.error_terms.size() * activity.rate_terms.size(),

@@ -18,6 +18,7 @@ struct RuleActivity {
   std::string prefix;                                // "outer." in a cascade, "" for the fuzzy loop alone
   std::vector<std::string> error_terms, rate_terms;  // rows and columns, in the order the rules list them
   std::vector<double> mean;  // row-major, error_terms x rate_terms; NaN where the table has no such rule
+  std::vector<std::size_t> signals;  // the telemetry's signal columns the table stands for
   double at(std::size_t error, std::size_t rate) const { return mean[error * rate_terms.size() + rate]; }
 };
 

@@ -69,6 +69,29 @@ TEST(Plots, RudderFigureAppearsWhenTheRudderIsUsed) {
   EXPECT_FALSE(fs::exists(dir / "signals.png"));  // no controller signals recorded
 }
 
+// A fuzzy loop's telemetry: a depth error signal, the firings of a 3 x 3 rule table (Z, Z always fully; N,
+// P at one half every other sample; the rest never) and a rule outside the two-input table.
+const std::vector<std::string> kTerms = {"N", "Z", "P"};
+sim::Telemetry fuzzy_loop_run(std::size_t& halves) {
+  auto telemetry = testing::synthetic_dive(100.0, 10.0);
+  telemetry.signal_names = {"outer.e_n[-]"};
+  for (const auto& e : kTerms) {
+    for (const auto& r : kTerms) telemetry.signal_names.push_back("outer.fire_" + e + "_" + r + "[-]");
+  }
+  telemetry.signal_names.push_back("inner.fire_rule3[-]");  // outside the two-input table
+  halves = 0;
+  for (std::size_t i = 0; i < telemetry.samples.size(); ++i) {
+    auto& signals = telemetry.samples[i].signals;
+    signals.assign(telemetry.signal_names.size(), 0.0);
+    signals[0] = 0.3;
+    signals[1 + 4] = 1.0;                     // Z, Z: always fully
+    signals[1 + 2] = i % 2 == 0 ? 0.5 : 0.0;  // N, P: half the time at one half
+    halves += i % 2 == 0;
+    signals[10] = 1.0;
+  }
+  return telemetry;
+}
+
 // A fuzzy loop's firing signals (fire_<error term>_<rate term>) become its rule table, each cell shaded by
 // the rule's mean firing over the run: the strongest rule in the figures' blue, a rule never fired white.
 TEST(RuleMap, EachRuleCellIsShadedByItsMeanFiring) {
@@ -76,26 +99,13 @@ TEST(RuleMap, EachRuleCellIsShadedByItsMeanFiring) {
   const auto dir = testing::artifact_dir() / "rule_map";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  auto telemetry = testing::synthetic_dive(100.0, 10.0);
-  const std::vector<std::string> terms = {"N", "Z", "P"};
-  telemetry.signal_names = {"outer.e_n[-]"};
-  for (const auto& e : terms) {
-    for (const auto& r : terms) telemetry.signal_names.push_back("outer.fire_" + e + "_" + r + "[-]");
-  }
-  telemetry.signal_names.push_back("inner.fire_rule3[-]");  // outside the two-input table
   std::size_t halves = 0;
-  for (std::size_t i = 0; i < telemetry.samples.size(); ++i) {
-    auto& signals = telemetry.samples[i].signals;
-    signals.assign(telemetry.signal_names.size(), 0.0);
-    signals[0] = 0.3;
-    signals[1 + 4] = 1.0;                         // Z, Z: always fully
-    signals[1 + 2] = i % 2 == 0 ? 0.5 : 0.0;     // N, P: half the time at one half
-    halves += i % 2 == 0;
-    signals[10] = 1.0;
-  }
+  auto telemetry = fuzzy_loop_run(halves);
+  const std::vector<std::string>& terms = kTerms;
   const auto activity = rule_activity(telemetry);
   ASSERT_TRUE(activity.has_value());
   EXPECT_EQ(activity->prefix, "outer.");
+  EXPECT_EQ(activity->signals, (std::vector<std::size_t>{1, 2, 3, 4, 5, 6, 7, 8, 9}));  // not e_n, not rule3
   EXPECT_EQ(activity->error_terms, terms);
   EXPECT_EQ(activity->rate_terms, terms);
   EXPECT_DOUBLE_EQ(activity->at(1, 1), 1.0);
@@ -127,6 +137,20 @@ TEST(RuleMap, EachRuleCellIsShadedByItsMeanFiring) {
   telemetry.signal_names = {"outer.e_n[-]"};
   for (auto& s : telemetry.samples) s.signals.assign(1, 0.3);
   EXPECT_FALSE(rule_activity(telemetry).has_value());
+}
+
+// The figure set shows the rule firings as the rule table only: the other signals (here the depth error
+// and a rule outside the table) fill the stacked signal figures, 4 a page, so one page instead of three.
+TEST(Plots, RuleFiringsGoToTheRuleTableNotToTheSignalFigures) {
+  testing::ensure_gl();
+  const auto dir = testing::artifact_dir() / "plots_rule_firings";
+  fs::remove_all(dir);
+  std::size_t halves = 0;
+  const auto telemetry = fuzzy_loop_run(halves);
+  write_plots(telemetry, dir);
+  EXPECT_TRUE(fs::exists(dir / "rules.png"));
+  EXPECT_TRUE(fs::exists(dir / "signals.png"));
+  EXPECT_FALSE(fs::exists(dir / "signals_2.png"));
 }
 
 }  // namespace
