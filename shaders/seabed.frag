@@ -1,10 +1,9 @@
+// The near seabed: the sand's texture under moving caustics, both fading to their means as the fog
+// thickens (v_detail_fade), so that the far part (seabed_far.frag) continues it without a seam.
 in vec2 v_uv;  // texture coordinates: world x, y over the repeat
-flat in vec3 v_light;
-flat in vec3 v_caustic;
-in vec4 v_fog;
 in float v_lod;
+in float v_detail_fade;
 uniform sampler2D u_texture;
-out vec4 frag_colour;
 // Moving caustics: two drifting interference patterns, sharpened (cubed) into bright filaments.
 in vec3 v_phase;  // in turns
 float caustics() {
@@ -15,7 +14,6 @@ float caustics() {
   return c * c * c;
 }
 void main() {
-  vec3 albedo = textureLod(u_texture, v_uv, v_lod).rgb;
-  vec3 c = albedo * (v_light + v_caustic * caustics());
-  frag_colour = vec4(mix(c, v_fog.rgb, v_fog.a), 1.0);
+  vec3 albedo = mix(textureLod(u_texture, v_uv, v_lod).rgb, u_mean_albedo, v_detail_fade);
+  frag_colour = seabed_colour(albedo, mix(caustics(), kCausticsMean, v_detail_fade));
 }

@@ -40,6 +40,7 @@ add_library(divesim_render STATIC
   indexed_triangles.cpp
   mesh_buffer.cpp
   level_grid.cpp
+  seabed_rings.cpp
   hull_mesh.cpp
   texture.cpp
   framebuffer.cpp

@@ -50,8 +50,14 @@ void IndexedTriangles::update(std::span<const float> vertices) const {
 }
 
 void IndexedTriangles::draw() const {
+  draw_range(0, index_count_);
+}
+
+void IndexedTriangles::draw_range(std::size_t first_index, std::size_t count) const {
   glBindVertexArray(vao_);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  glDrawElements(
+      GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+      reinterpret_cast<const void*>(first_index * sizeof(std::uint32_t)));  // NOLINT: GL's offset-as-pointer
 }
 
 }  // namespace divesim::render

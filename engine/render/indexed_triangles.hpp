@@ -24,6 +24,7 @@ class IndexedTriangles {
   // New vertex data of the size given at construction.
   void update(std::span<const float> vertices) const;
   void draw() const;
+  void draw_range(std::size_t first_index, std::size_t count) const;  // count indices from first_index
   std::size_t index_count() const { return index_count_; }
 
  private:

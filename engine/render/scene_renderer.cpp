@@ -10,6 +10,7 @@
 #include "render/level_grid.hpp"
 #include "render/line_batch.hpp"
 #include "render/mesh_buffer.hpp"
+#include "render/seabed_rings.hpp"
 #include "render/shader_program.hpp"
 #include "render/texture.hpp"
 #include "render/transforms.hpp"
@@ -43,14 +44,15 @@ constexpr double kQuadHalfSize = 400.0;  // [m]; fog hides the edges long before
 // costs a blend per pixel it covers.
 constexpr double kReferencePlaneHalfSize = 20.0;  // [m]
 constexpr double kSeabedTile = 9.0;      // texture repeat [m]
+// The seabed's rings reach this far from the camera, inside the far clip plane (900 m): the fog has made
+// the floor the water's colour long before, so where it ends does not show.
+constexpr double kSeabedRadius = 800.0;  // [m]
 // The wave grid: as far as the flat surface reaches, 96 x 96 cells spaced ~0.1 m at the vehicle,
 // ~7 m at 30 m and ~12 m at 100 m (the fog's visibility is ~60 m).
 constexpr int kWaveGridCells = 96;
-// The level grids carrying the seabed's fog and the sheet's fade per vertex: each triangle costs
-// llvmpipe ~1 us to set up (48 x 48 cells on the seabed cost more than the per-pixel fog they saved), and
-// fog and fade change slowly enough for 16 x 16 (cells ~6 m at the vehicle, ~20 m at 20 m from it) and
-// 8 x 8 (1.3 m to 9 m on the 40 m sheet): the pixels stay within 2 levels of the per-pixel terms.
-constexpr int kSeabedGridCells = 16;
+// The level grid carrying the sheet's fade per vertex: each triangle costs llvmpipe ~1 us to set up (48 x
+// 48 cells on the seabed cost more than the per-pixel fog they saved), and the fade changes slowly enough
+// for 8 x 8 (1.3 m to 9 m on the 40 m sheet): the pixels stay within 2 levels of the per-pixel terms.
 constexpr int kSheetGridCells = 8;
 
 Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const sim::Sample& s, double propeller_angle) {
@@ -122,7 +124,8 @@ void fill_panels(const std::vector<OpaquePanel>& panels, int frame_height) {
 struct SceneRenderer::Impl {
   SceneOptions options;
   ShaderProgram lit{{"lit.vert"}, {"water.glsl", "lit.frag"}};
-  ShaderProgram seabed{{"water.glsl", "seabed.vert"}, {"water.glsl", "seabed.frag"}};
+  ShaderProgram seabed{{"water.glsl", "seabed.vert"}, {"water.glsl", "seabed.glsl", "seabed.frag"}};
+  ShaderProgram seabed_far{{"water.glsl", "seabed.vert"}, {"water.glsl", "seabed.glsl", "seabed_far.frag"}};
   ShaderProgram surface{{"water.glsl", "surface.glsl", "surface.vert"}, {"water.glsl", "surface.glsl", "surface.frag"}};
   std::unique_ptr<ShaderProgram> wave_shader;  // only with waves
   std::unique_ptr<WaveSurface> waves;
@@ -132,7 +135,7 @@ struct SceneRenderer::Impl {
   Texture seabed_texture{sim::data_path("assets/textures/seabed.png")};
   std::vector<DrawnVehiclePart> parts;
   LineBatch lines;
-  LevelGrid seabed_grid{kSeabedGridCells};
+  SeabedRings seabed_rings;
   LevelGrid sheet_grid{kSheetGridCells};
   unsigned quad_vao = 0, quad_vbo = 0, empty_vao = 0;
 
@@ -249,13 +252,28 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
     glDisable(GL_CULL_FACE);
   }
 
-  Impl::common_uniforms(m.seabed, vp, eye, time);
+  // The seabed around the camera: the textured near part first (nearer, so it hides more of what follows
+  // from the depth test), then the flat far part.
+  const Vector3d seabed_centre(in.camera.eye.x(), in.camera.eye.y(), seabed_z);
+  const SeabedDetail& detail = m.options.seabed_detail;
+  m.seabed_rings.update(seabed_z - in.camera.eye.z(), kSeabedRadius, detail);
+  const Eigen::Vector2f fade(static_cast<float>(detail.fade_start_m), static_cast<float>(detail.fade_end_m));
+  const auto& mean = m.seabed_texture.mean_rgb();
+  const auto seabed_uniforms = [&](const ShaderProgram& program) {
+    Impl::common_uniforms(program, vp, eye, time);
+    Impl::place_level(program, seabed_centre, 1.0);  // the rings' corners are in metres
+    program.set("u_mean_albedo", Eigen::Vector3f(mean[0], mean[1], mean[2]));
+  };
+  seabed_uniforms(m.seabed);
+  m.seabed.set("u_detail_fade_m", fade);
   m.seabed.set("u_tile_m", static_cast<float>(kSeabedTile));
   m.seabed.set("u_texels_per_m", static_cast<float>(m.seabed_texture.width() / kSeabedTile));
   m.seabed.set("u_focal_px", static_cast<float>(0.5 * in.height / std::tan(0.5 * in.camera.fov_y)));
   m.seabed.set("u_texture", 0);
   m.seabed_texture.bind(0);
-  m.draw_grid(m.seabed, m.seabed_grid, Vector3d(p.x(), p.y(), seabed_z), kQuadHalfSize);
+  m.seabed_rings.draw_near();
+  if (detail.flat_far_part) seabed_uniforms(m.seabed_far);
+  m.seabed_rings.draw_far();
 
   if (m.waves) {
     Impl::common_uniforms(*m.wave_shader, vp, eye, time);

@@ -11,6 +11,7 @@
 
 #include "render/camera.hpp"
 #include "render/pixel_rect.hpp"
+#include "render/seabed_rings.hpp"
 #include "render/timeline.hpp"
 #include "render/wave_surface.hpp"
 
@@ -26,6 +27,7 @@ struct SceneOptions {
   bool vehicle = true;  // off only to check what the scene looks like without it (tests)
   // The scenario's wave components (the physics' field); empty: a calm, level surface.
   std::vector<SurfaceWave> waves;
+  SeabedDetail seabed_detail;  // where the seabed's texture gives way to its mean colour
 };
 
 // A rectangle of the frame in whole pixels, top-left origin (ImGui's).

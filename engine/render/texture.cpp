@@ -2,6 +2,7 @@
 
 #include <stb_image.h>  // implementation lives in Debian's libstb
 
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 
@@ -16,6 +17,13 @@ Texture::Texture(const std::filesystem::path& file) {
   if (!pixels) {
     throw std::runtime_error("cannot load texture " + file.string() + ": " + stbi_failure_reason());
   }
+  const std::size_t texels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  std::array<double, 3> sum{};
+  for (std::size_t i = 0; i < texels; ++i) {
+    for (std::size_t c = 0; c < 3; ++c) sum[c] += pixels.get()[i * 3 + c];
+  }
+  for (std::size_t c = 0; c < 3; ++c)
+    mean_rgb_[c] = static_cast<float>(sum[c] / (255.0 * static_cast<double>(texels)));
   glGenTextures(1, &id_);
   glBindTexture(GL_TEXTURE_2D, id_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

@@ -227,6 +227,49 @@ TEST_F(FrameContent, SceneScissoredToTheOpenAreasDrawsTheSamePixels) {
   EXPECT_EQ(testing::differing_pixels(images[0], images[1], 0, 0, w, h), 0U);
 }
 
+// The seabed beyond SeabedDetail's fade is drawn flat with the texture's and caustics' means, which the
+// textured part has faded to there: the same pixels as the textured shader all the way (no seam), and
+// different ones only from a seabed textured everywhere, by what the fog leaves of the sand's detail.
+TEST_F(FrameContent, FarSeabedContinuesTheTexturedOneWithoutASeam) {
+  const auto telemetry = testing::synthetic_dive();
+  const Timeline timeline(telemetry);
+  const int w = 640, h = 360;
+  for (const CameraMode mode : {CameraMode::chase, CameraMode::side}) {
+    SceneInput in;
+    in.timeline = &timeline;
+    in.now = timeline.at(30.0);
+    CameraSettings camera;
+    camera.mode = mode;
+    in.camera = camera_pose(camera, in.now);
+    in.width = w;
+    in.height = h;
+    const auto draw = [&](const SeabedDetail& detail) {
+      SceneOptions options;
+      options.vehicle = options.trail = options.reference = options.ruler = false;  // the floor alone
+      options.seabed_detail = detail;
+      SceneRenderer scene(options);
+      Framebuffer target(w, h, 0);
+      target.bind_for_drawing();
+      scene.draw(in);
+      Image image{w, h, {}};
+      target.read_rgb(image.rgb);
+      return image;
+    };
+    const Image split = draw(SeabedDetail{});
+    SeabedDetail textured_far;
+    textured_far.flat_far_part = false;
+    SeabedDetail no_fade;
+    no_fade.fade_start_m = 1.0e4;
+    no_fade.fade_end_m = 2.0e4;
+    write_png(testing::artifact_dir() / (mode == CameraMode::chase ? "seabed_chase.png" : "seabed_side.png"),
+              w, h, split.rgb);
+    EXPECT_EQ(testing::differing_pixels(split, draw(textured_far), 0, 0, w, h, 1), 0U);
+    const Image full = draw(no_fade);
+    EXPECT_GT(testing::differing_pixels(split, full, 0, 0, w, h, 0), static_cast<std::size_t>(w * h / 50));
+    EXPECT_LT(testing::differing_pixels(split, full, 0, 0, w, h, 12), static_cast<std::size_t>(w * h / 1000));
+  }
+}
+
 TEST_F(FrameContent, SceneFollowsTheState) {
   const auto telemetry = testing::synthetic_dive();
   FrameRenderer renderer(settings(640, 360, false));

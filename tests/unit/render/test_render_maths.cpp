@@ -1,12 +1,14 @@
 // The renderer's pure parts: axis ticks, telemetry interpolation and propeller spin, camera rigs, the
-// frame left uncovered by the HUD's panels.
+// frame left uncovered by the HUD's panels, the seabed's rings.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
 #include "render/camera.hpp"
+#include "render/seabed_rings.hpp"
 #include "render/ticks.hpp"
 #include "render/timeline.hpp"
 #include "render/transforms.hpp"
@@ -62,6 +64,60 @@ TEST(UncoveredArea, MergesBandsIntoFewRectangles) {
   EXPECT_EQ(box.width, 1280);
   EXPECT_EQ(box.height, 513);
   EXPECT_EQ(bounding_rect({}).width, 0);
+}
+
+// The triangle's signed area [m^2] from the layout's corners (> 0: counter-clockwise), and a vertex's radius.
+double triangle_area(const SeabedRingLayout& l, std::size_t first) {
+  const auto x = [&](std::size_t k) { return static_cast<double>(l.corners[2 * l.indices[first + k]]); };
+  const auto y = [&](std::size_t k) { return static_cast<double>(l.corners[2 * l.indices[first + k] + 1]); };
+  return 0.5 * ((x(1) - x(0)) * (y(2) - y(0)) - (x(2) - x(0)) * (y(1) - y(0)));
+}
+double vertex_radius(const SeabedRingLayout& l, std::uint32_t v) {
+  return std::hypot(static_cast<double>(l.corners[2 * v]), static_cast<double>(l.corners[2 * v + 1]));
+}
+
+TEST(SeabedRings, NearAndFarPartsMeetAtTheSplitRadiusAndTileTheDisc) {
+  const double split = 130.0, outer = 800.0;
+  const SeabedRingLayout l = seabed_ring_layout(split, outer);
+  ASSERT_EQ(l.radii.size(), static_cast<std::size_t>(kSeabedNearRings + kSeabedFarRings));
+  EXPECT_DOUBLE_EQ(l.radii[kSeabedNearRings - 1], split);
+  EXPECT_DOUBLE_EQ(l.radii.back(), outer);
+  for (std::size_t k = 1; k < l.radii.size(); ++k) EXPECT_GT(l.radii[k], l.radii[k - 1]);
+  ASSERT_EQ(l.indices.size() % 3, 0U);
+  ASSERT_GT(l.near_index_count, 0U);
+  ASSERT_LT(l.near_index_count, l.indices.size());
+  // Every near triangle lies within the split radius, every far one outside it (float corners: 1e-3 m).
+  for (std::size_t i = 0; i < l.indices.size(); ++i) {
+    const double r = vertex_radius(l, l.indices[i]);
+    if (i < l.near_index_count) {
+      EXPECT_LE(r, split + 1e-3) << "near index " << i;
+    } else {
+      EXPECT_GE(r, split - 1e-3) << "far index " << i;
+    }
+  }
+  // No gap, no overlap: the triangles' areas add up to the polygons' (the near part's to the polygon at
+  // the split radius, all to the one at the outer radius), all wound alike and none degenerate.
+  const auto polygon_area = [](double r) {
+    return 0.5 * kSeabedSectors * r * r * std::sin(2.0 * std::numbers::pi / kSeabedSectors);
+  };
+  double near_area = 0.0, all_area = 0.0;
+  for (std::size_t i = 0; i < l.indices.size(); i += 3) {
+    const double a = triangle_area(l, i);
+    EXPECT_GT(a, 0.0) << "triangle " << i / 3;
+    (i < l.near_index_count ? near_area : all_area) += a;
+  }
+  all_area += near_area;
+  EXPECT_NEAR(near_area / polygon_area(split), 1.0, 1e-5);
+  EXPECT_NEAR(all_area / polygon_area(outer), 1.0, 1e-5);
+}
+
+TEST(SeabedRings, SplitRadiusIsWhereTheFloorIsTheFadesEndAway) {
+  EXPECT_DOUBLE_EQ(ring_radius_at_distance(140.0, 0.0), 140.0);
+  EXPECT_NEAR(ring_radius_at_distance(130.0, 50.0), 120.0, 1e-9);  // 50-120-130
+  EXPECT_DOUBLE_EQ(ring_radius_at_distance(100.0, 150.0), 0.0);    // the floor itself is further
+  // The layout keeps a usable split: at least 1 m, at most half the outer radius.
+  EXPECT_DOUBLE_EQ(seabed_ring_layout(0.0, 800.0).radii[kSeabedNearRings - 1], 1.0);
+  EXPECT_DOUBLE_EQ(seabed_ring_layout(600.0, 800.0).radii[kSeabedNearRings - 1], 400.0);
 }
 
 TEST(Ticks, LandOnNiceNumbersCoveringTheRange) {
