@@ -41,6 +41,7 @@ add_library(divesim_render STATIC
   mesh_buffer.cpp
   level_grid.cpp
   seabed_rings.cpp
+  open_water_band.cpp
   hull_mesh.cpp
   texture.cpp
   framebuffer.cpp

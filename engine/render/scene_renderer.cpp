@@ -4,12 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <optional>
 
 #include "render/gl.hpp"
 #include "render/hull_mesh.hpp"
 #include "render/level_grid.hpp"
 #include "render/line_batch.hpp"
 #include "render/mesh_buffer.hpp"
+#include "render/open_water_band.hpp"
 #include "render/seabed_rings.hpp"
 #include "render/shader_program.hpp"
 #include "render/texture.hpp"
@@ -47,6 +50,10 @@ constexpr double kSeabedTile = 9.0;      // texture repeat [m]
 // The seabed's rings reach this far from the camera, inside the far clip plane (900 m): the fog has made
 // the floor the water's colour long before, so where it ends does not show.
 constexpr double kSeabedRadius = 800.0;  // [m]
+// Open water is drawn on a band of a cylinder this far from the camera: beyond the seabed's rings and
+// the surface's reach, inside the far clip plane; its faces, 2 pi / 64 apart, stay outside the rings.
+constexpr double kOpenWaterRadius = 860.0;  // [m]
+constexpr int kOpenWaterSegments = 64;
 // The wave grid: as far as the flat surface reaches, 96 x 96 cells spaced ~0.1 m at the vehicle,
 // ~7 m at 30 m and ~12 m at 100 m (the fog's visibility is ~60 m).
 constexpr int kWaveGridCells = 96;
@@ -129,6 +136,8 @@ struct SceneRenderer::Impl {
   ShaderProgram surface{{"water.glsl", "surface.glsl", "surface.vert"}, {"water.glsl", "surface.glsl", "surface.frag"}};
   std::unique_ptr<ShaderProgram> wave_shader;  // only with waves
   std::unique_ptr<WaveSurface> waves;
+  double wave_lift = 0.0;  // [m]: the highest the waves' crests can rise above z = 0 (sum of amplitudes)
+  bool drew_open_water_band = false;
   ShaderProgram plane{{"water.glsl", "reference_plane.vert"}, {"reference_plane.frag"}};
   ShaderProgram background{{"water.glsl", "background.vert"}, {"water.glsl", "background.frag"}};
   ShaderProgram line{{"line.vert"}, {"water.glsl", "line.frag"}};
@@ -145,6 +154,7 @@ struct SceneRenderer::Impl {
                                                     std::initializer_list<std::string_view>{"water.glsl", "surface.glsl",
                                                                                             "wave_surface.frag"});
       waves = std::make_unique<WaveSurface>(options.waves, kQuadHalfSize, kWaveGridCells);
+      for (const auto& wave : options.waves) wave_lift += std::abs(wave.amplitude);
     }
     for (auto& part : make_infante_model()) {
       parts.push_back({MeshBuffer(part.mesh), part.pivot, part.motion, part.spin_sign});
@@ -209,6 +219,10 @@ std::size_t SceneRenderer::vehicle_triangles() const {
   std::size_t n = 0;
   for (const auto& part : impl_->parts) n += part.buffer.triangle_count();
   return n;
+}
+
+bool SceneRenderer::drew_open_water_band() const {
+  return impl_->drew_open_water_band;
 }
 
 std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
@@ -283,13 +297,33 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
     open.each([&] { m.draw_quad(m.surface, Vector3d(p.x(), p.y(), 0.0), kQuadHalfSize); });
   }
 
-  m.background.use();
+  Impl::common_uniforms(m.background, vp, eye, time);
   m.background.set("u_inverse_view_projection", Eigen::Matrix4f(vp.inverse()));
-  m.background.set("u_camera_pos", eye);
-  m.background.set("u_time", time);
+  OpenWaterBounds bounds;
+  bounds.seabed_z = seabed_z;
+  bounds.seabed_reach = kSeabedRadius * std::cos(std::numbers::pi / kSeabedSectors);  // the rings' inner edge
+  // The surface is a square around the vehicle: it covers the disc around the camera that fits inside it.
+  bounds.surface_reach = kQuadHalfSize - (in.camera.eye - p).head<2>().cwiseAbs().maxCoeff();
+  bounds.surface_lift = m.wave_lift;
+  bounds.band_radius = kOpenWaterRadius;
+  const std::optional<OpenWaterBand> band =
+      m.options.open_water_band ? open_water_band(in.camera.eye, bounds) : std::nullopt;
+  m.drew_open_water_band = band.has_value();
+  m.background.set("u_band_segments", band ? kOpenWaterSegments : 0);
+  if (band) {
+    m.background.set("u_band",
+                     Eigen::Vector3f(static_cast<float>(band->radius), static_cast<float>(band->top_z),
+                                     static_cast<float>(band->bottom_z)));
+  }
   glDepthMask(GL_FALSE);
   glBindVertexArray(m.empty_vao);
-  open.each([] { glDrawArrays(GL_TRIANGLES, 0, 3); });
+  open.each([&] {
+    if (band) {
+      glDrawArrays(GL_TRIANGLE_STRIP, 0, 2 * (kOpenWaterSegments + 1));
+    } else {
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+  });
   glDepthMask(GL_TRUE);
 
   // Lines: trail, reference line, ruler.

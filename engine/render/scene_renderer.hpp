@@ -28,6 +28,9 @@ struct SceneOptions {
   // The scenario's wave components (the physics' field); empty: a calm, level surface.
   std::vector<SurfaceWave> waves;
   SeabedDetail seabed_detail;  // where the seabed's texture gives way to its mean colour
+  // Open water only on the band where it can show (open_water_band.hpp); false: over the whole screen, as
+  // when the camera is not between surface and seabed (tests compare the two).
+  bool open_water_band = true;
 };
 
 // A rectangle of the frame in whole pixels, top-left origin (ImGui's).
@@ -75,6 +78,8 @@ class SceneRenderer {
 
   // Draws into the bound framebuffer (its viewport already set) and returns the ruler's labels.
   std::vector<ScreenLabel> draw(const SceneInput& input);
+  // Whether the last frame drew open water on the band only (SceneOptions::open_water_band; tests).
+  bool drew_open_water_band() const;
   std::size_t vehicle_triangles() const;
 
  private:

@@ -14,6 +14,7 @@
 #include "image_analysis.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/framebuffer.hpp"
+#include "render/gl.hpp"
 #include "render/hull_mesh.hpp"
 #include "render/image_file.hpp"
 #include "render/scene_renderer.hpp"
@@ -267,6 +268,56 @@ TEST_F(FrameContent, FarSeabedContinuesTheTexturedOneWithoutASeam) {
     const Image full = draw(no_fade);
     EXPECT_GT(testing::differing_pixels(split, full, 0, 0, w, h, 0), static_cast<std::size_t>(w * h / 50));
     EXPECT_LT(testing::differing_pixels(split, full, 0, 0, w, h, 12), static_cast<std::size_t>(w * h / 1000));
+  }
+}
+
+// Open water drawn only on the band around the horizon where it can show gives the same pixels as open
+// water over the whole screen, from every camera, over a calm and a wavy sea, with the seabed near and
+// far; a camera among the waves gets the whole screen.
+TEST_F(FrameContent, OpenWaterBandDrawsTheSamePixelsAsTheWholeScreen) {
+  const auto telemetry = testing::synthetic_dive();
+  const Timeline timeline(telemetry);
+  const int w = 480, h = 270;
+  struct Case {
+    CameraMode mode;
+    double t;
+    double seabed_depth_m;
+    bool waves;
+    bool band;  // false: the camera is among the waves, open water is drawn over the whole screen
+  };
+  const Case cases[] = {{CameraMode::chase, 30.0, 0.0, false, true},
+                        {CameraMode::side, 5.0, 0.0, false, true},
+                        {CameraMode::orbit, 60.0, 30.0, true, true},
+                        {CameraMode::fixed, 110.0, 0.0, false, true},
+                        {CameraMode::chase, 1.0, 60.0, true, false}};
+  for (const Case& c : cases) {
+    SceneInput in;
+    in.timeline = &timeline;
+    in.now = timeline.at(c.t);
+    CameraSettings camera;
+    camera.mode = c.mode;
+    camera.tripod = tripod_for(timeline.at(0.0));
+    in.camera = camera_pose(camera, in.now);
+    in.width = w;
+    in.height = h;
+    std::array<Image, 2> images;
+    for (std::size_t k = 0; k < images.size(); ++k) {
+      SceneOptions options;
+      options.seabed_depth_m = c.seabed_depth_m;
+      if (c.waves) options.waves = {{0.6, 0.9, 0.083, 0.4, 0.0}, {0.3, 1.4, 0.2, -1.0, 1.0}};
+      options.open_water_band = k == 0;
+      SceneRenderer scene(options);
+      Framebuffer target(w, h, 0);
+      target.bind_for_drawing();
+      glClearColor(1.0F, 0.0F, 1.0F, 1.0F);  // what a pixel left out would show
+      glClear(GL_COLOR_BUFFER_BIT);
+      scene.draw(in);
+      EXPECT_EQ(scene.drew_open_water_band(), k == 0 && c.band) << to_string(c.mode) << " at t = " << c.t;
+      images[k] = Image{w, h, {}};
+      target.read_rgb(images[k].rgb);
+    }
+    EXPECT_EQ(testing::differing_pixels(images[0], images[1], 0, 0, w, h, 1), 0U)
+        << to_string(c.mode) << " at t = " << c.t;
   }
 }
 

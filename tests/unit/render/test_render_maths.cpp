@@ -1,5 +1,5 @@
 // The renderer's pure parts: axis ticks, telemetry interpolation and propeller spin, camera rigs, the
-// frame left uncovered by the HUD's panels, the seabed's rings.
+// frame left uncovered by the HUD's panels, the seabed's rings, the band where open water can show.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/camera.hpp"
+#include "render/open_water_band.hpp"
 #include "render/seabed_rings.hpp"
 #include "render/ticks.hpp"
 #include "render/timeline.hpp"
@@ -118,6 +119,45 @@ TEST(SeabedRings, SplitRadiusIsWhereTheFloorIsTheFadesEndAway) {
   // The layout keeps a usable split: at least 1 m, at most half the outer radius.
   EXPECT_DOUBLE_EQ(seabed_ring_layout(0.0, 800.0).radii[kSeabedNearRings - 1], 1.0);
   EXPECT_DOUBLE_EQ(seabed_ring_layout(600.0, 800.0).radii[kSeabedNearRings - 1], 400.0);
+}
+
+TEST(OpenWaterBand, EveryRayAboveOrBelowItMeetsTheSurfaceOrTheSeabedWithinReach) {
+  OpenWaterBounds b;
+  b.seabed_z = 30.0;
+  b.seabed_reach = 790.0;
+  b.surface_reach = 380.0;
+  b.surface_lift = 0.9;
+  b.band_radius = 860.0;
+  const Eigen::Vector3d eye(12.0, -4.0, 6.0);
+  const auto band = open_water_band(eye, b);
+  ASSERT_TRUE(band.has_value());
+  EXPECT_DOUBLE_EQ(band->radius, 860.0);
+  EXPECT_LT(band->top_z, eye.z());
+  EXPECT_GT(band->bottom_z, eye.z());
+  // Slopes (rise over run) of the rays through the band's top and bottom edges, and just beyond them.
+  const double up = (eye.z() - band->top_z) / band->radius, down = (band->bottom_z - eye.z()) / band->radius;
+  for (const double s : {up, 1.01 * up, 3.0 * up}) {
+    EXPECT_LE((eye.z() + b.surface_lift) / s, b.surface_reach);  // passes the crests' level within reach
+  }
+  for (const double s : {down, 1.01 * down, 3.0 * down})
+    EXPECT_LE((b.seabed_z - eye.z()) / s, b.seabed_reach);
+  // The band is not much wider than it needs to be (its margin is 10 %).
+  EXPECT_NEAR(up * b.surface_reach / (eye.z() + b.surface_lift), 1.1, 1e-12);
+  EXPECT_NEAR(down * b.seabed_reach / (b.seabed_z - eye.z()), 1.1, 1e-12);
+}
+
+TEST(OpenWaterBand, NoneWhenTheCameraIsNotBetweenSurfaceAndSeabed) {
+  OpenWaterBounds b;
+  b.seabed_z = 30.0;
+  b.seabed_reach = 790.0;
+  b.surface_reach = 380.0;
+  b.surface_lift = 0.9;
+  b.band_radius = 860.0;
+  EXPECT_FALSE(open_water_band(Eigen::Vector3d(0, 0, -2.0), b).has_value());  // above the water
+  EXPECT_FALSE(open_water_band(Eigen::Vector3d(0, 0, 0.5), b).has_value());   // among the waves
+  EXPECT_FALSE(open_water_band(Eigen::Vector3d(0, 0, 31.0), b).has_value());  // under the seabed
+  b.surface_reach = -5.0;                                                     // outside the surface's square
+  EXPECT_FALSE(open_water_band(Eigen::Vector3d(0, 0, 6.0), b).has_value());
 }
 
 TEST(Ticks, LandOnNiceNumbersCoveringTheRange) {
