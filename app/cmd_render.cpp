@@ -190,6 +190,7 @@ void render(const RenderOptions& opt) {
 
   // One offscreen context for figures and video; the renderer draws into its own framebuffers, so the
   // context's own buffer can stay tiny.
+  render::reserve_cores_for_encoder(render::VideoEncoding{}.threads);
   render::OsmesaContext context(16, 16);
   const render::GlInfo gl = render::load_gl(context);
   if (opt.msaa > gl.max_samples) {

@@ -2,9 +2,9 @@
 // the camera every direction steeper than the seabed's edge meets the seabed (a disc around the camera);
 // above it every direction steeper than the surface's reach meets the surface. Between the two lies a
 // band around the horizon, and the open water (background.frag) is drawn on a cylinder spanning just
-// that band instead of over the whole screen: llvmpipe runs a fragment shader over every block a
-// triangle covers, even where the depth test then rejects every pixel, and the whole-screen triangle cost
-// ~1.3 ms of a 720p frame for the few rows of open water a dive shows.
+// that band instead of a triangle over the whole screen: llvmpipe pays for every block a triangle covers
+// (rasterising, interpolating, testing depth) even where the depth test then rejects every pixel. Paired
+// bench_render runs: 0.3-0.5 ms of a 720p frame less (engine/render/README.md "Speed").
 #pragma once
 
 #include <Eigen/Core>

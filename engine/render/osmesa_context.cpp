@@ -2,9 +2,12 @@
 
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace divesim::render {
 
@@ -18,6 +21,12 @@ namespace {
 GlProc osmesa_proc(const char* name) { return OSMesaGetProcAddress(name); }
 
 }  // namespace
+
+void reserve_cores_for_encoder(int encoder_threads) {
+  const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  const int rasteriser_threads = std::max(0, cores - 1 - encoder_threads);
+  setenv("LP_NUM_THREADS", std::to_string(rasteriser_threads).c_str(), 0);  // 0: the user's setting wins
+}
 
 OsmesaContext::OsmesaContext(int width, int height) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("OSMesa buffer size must be positive");

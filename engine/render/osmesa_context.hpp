@@ -9,6 +9,14 @@
 
 namespace divesim::render {
 
+// For a process that renders frames while ffmpeg encodes them on `encoder_threads` threads of its own:
+// gives llvmpipe the cores left besides those and the drawing thread (LP_NUM_THREADS; 0 on two cores, the
+// rasteriser then runs in the drawing thread itself), unless LP_NUM_THREADS is set already. llvmpipe never
+// rasterises while the drawing thread issues GL calls (engine/render/README.md "Speed"), so on two cores a
+// rasteriser thread only adds its hand-overs and takes the encoder's core. The pixels are the same for
+// any count (platform.md §6). Call before the first context is created: Mesa reads it once.
+void reserve_cores_for_encoder(int encoder_threads);
+
 class OsmesaContext final : public GlContext {
  public:
   // Creates a core-profile context (3.3 requested; Mesa gives 4.5) with a width x height RGBA buffer.
