@@ -121,13 +121,19 @@ TEST(SeabedRings, SplitRadiusIsWhereTheFloorIsTheFadesEndAway) {
   EXPECT_DOUBLE_EQ(seabed_ring_layout(600.0, 800.0).radii[kSeabedNearRings - 1], 400.0);
 }
 
-TEST(OpenWaterBand, EveryRayAboveOrBelowItMeetsTheSurfaceOrTheSeabedWithinReach) {
+// A seabed 30 m deep reaching 790 m, waves up to 0.9 m over a surface reaching 380 m, the band at 860 m.
+OpenWaterBounds sea_30m_deep() {
   OpenWaterBounds b;
   b.seabed_z = 30.0;
   b.seabed_reach = 790.0;
   b.surface_reach = 380.0;
   b.surface_lift = 0.9;
   b.band_radius = 860.0;
+  return b;
+}
+
+TEST(OpenWaterBand, EveryRayAboveOrBelowItMeetsTheSurfaceOrTheSeabedWithinReach) {
+  const OpenWaterBounds b = sea_30m_deep();
   const Eigen::Vector3d eye(12.0, -4.0, 6.0);
   const auto band = open_water_band(eye, b);
   ASSERT_TRUE(band.has_value());
@@ -147,12 +153,7 @@ TEST(OpenWaterBand, EveryRayAboveOrBelowItMeetsTheSurfaceOrTheSeabedWithinReach)
 }
 
 TEST(OpenWaterBand, NoneWhenTheCameraIsNotBetweenSurfaceAndSeabed) {
-  OpenWaterBounds b;
-  b.seabed_z = 30.0;
-  b.seabed_reach = 790.0;
-  b.surface_reach = 380.0;
-  b.surface_lift = 0.9;
-  b.band_radius = 860.0;
+  OpenWaterBounds b = sea_30m_deep();
   EXPECT_FALSE(open_water_band(Eigen::Vector3d(0, 0, -2.0), b).has_value());  // above the water
   EXPECT_FALSE(open_water_band(Eigen::Vector3d(0, 0, 0.5), b).has_value());   // among the waves
   EXPECT_FALSE(open_water_band(Eigen::Vector3d(0, 0, 31.0), b).has_value());  // under the seabed
