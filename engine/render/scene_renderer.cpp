@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <optional>
 
 #include "render/gl.hpp"
@@ -301,7 +300,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   m.background.set("u_inverse_view_projection", Eigen::Matrix4f(vp.inverse()));
   OpenWaterBounds bounds;
   bounds.seabed_z = seabed_z;
-  bounds.seabed_reach = kSeabedRadius * std::cos(std::numbers::pi / kSeabedSectors);  // the rings' inner edge
+  bounds.seabed_reach = seabed_reach(kSeabedRadius);
   // The surface is a square around the vehicle: it covers the disc around the camera that fits inside it.
   bounds.surface_reach = kQuadHalfSize - (in.camera.eye - p).head<2>().cwiseAbs().maxCoeff();
   bounds.surface_lift = m.wave_lift;

@@ -48,6 +48,9 @@ inline constexpr int kSeabedFarRings = 3;
 // clamped to [1 m, outer_radius / 2].
 SeabedRingLayout seabed_ring_layout(double split_radius, double outer_radius);
 
+// The radius of the disc around the camera the rings cover whole: the outer ring's polygon's inner edge.
+double seabed_reach(double outer_radius);
+
 // The horizontal radius at which a floor `height` below the camera is `slant_distance` away (0 when the
 // floor itself is further).
 double ring_radius_at_distance(double slant_distance, double height);

@@ -110,6 +110,15 @@ TEST(SeabedRings, NearAndFarPartsMeetAtTheSplitRadiusAndTileTheDisc) {
   all_area += near_area;
   EXPECT_NEAR(near_area / polygon_area(split), 1.0, 1e-5);
   EXPECT_NEAR(all_area / polygon_area(outer), 1.0, 1e-5);
+  // seabed_reach: the outer polygon's edges pass no nearer to the centre than it (to float precision).
+  const std::size_t last_ring = 1 + (l.radii.size() - 1) * kSeabedSectors;
+  for (std::size_t s = 0; s < kSeabedSectors; ++s) {
+    const std::uint32_t a = static_cast<std::uint32_t>(last_ring + s);
+    const std::uint32_t b = static_cast<std::uint32_t>(last_ring + (s + 1) % kSeabedSectors);
+    const auto at = [&](std::size_t i) { return static_cast<double>(l.corners[i]); };
+    const double mid_x = 0.5 * (at(2 * a) + at(2 * b)), mid_y = 0.5 * (at(2 * a + 1) + at(2 * b + 1));
+    EXPECT_NEAR(std::hypot(mid_x, mid_y), seabed_reach(outer), 1e-3) << "edge " << s;
+  }
 }
 
 TEST(SeabedRings, SplitRadiusIsWhereTheFloorIsTheFadesEndAway) {
