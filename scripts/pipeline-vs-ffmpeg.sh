@@ -45,7 +45,7 @@ for ((i = 1; i <= runs; ++i)); do
   read -r wall user sys rss <"$work/render.time"
   after=$(alone)
   ratio=$(awk -v w="$wall" -v a="$before" -v b="$after" 'BEGIN { printf "%.2f", w / ((a + b) / 2) }')
-  echo "ffmpeg alone $before s, render + encode $wall s (CPU $user + $sys s, peak RSS $((rss / 1024)) MB), ffmpeg alone $after s: $ratio x"
+  echo "ffmpeg alone $before s, render + encode $wall s (CPU $user + $sys s, peak RSS $((rss / 1000)) MB), ffmpeg alone $after s: $ratio x"
   echo "$ratio" >>"$work/ratios"
   before=$after
 done
