@@ -6,9 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "sim/atomic_file.hpp"
-#include "sim/input_error.hpp"
-#include "sim/paths.hpp"
+#include "common/atomic_file.hpp"
+#include "common/input_error.hpp"
+#include "common/paths.hpp"
 
 namespace divesim::app {
 
@@ -23,10 +23,10 @@ int run_cli(CLI::App& app, int argc, char** argv) {
     return kExitBadInput;
   } catch (const Exit& e) {
     return e.status();
-  } catch (const sim::InputError& e) {
+  } catch (const common::InputError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
-  } catch (const sim::OutputError& e) {
+  } catch (const common::OutputError& e) {
     std::cerr << "divesim: " << e.what() << "\n";
     return kExitFailure;
   } catch (const std::exception& e) {
@@ -41,7 +41,7 @@ std::filesystem::path resolve_scenario(const std::string& argument) {
   if (std::filesystem::exists(p, ec) || argument.find('/') != std::string::npos) return p;
   const std::string file = p.has_extension() ? argument : argument + ".toml";
   try {
-    return sim::data_path("assets/scenarios/" + file);
+    return common::data_path("assets/scenarios/" + file);
   } catch (const std::runtime_error&) {
     return p;  // not a shipped name either: let the loader say the file does not exist
   }

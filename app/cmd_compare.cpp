@@ -13,13 +13,13 @@
 #include "app/commands.hpp"
 #include "app/metrics_report.hpp"
 #include "control/registry.hpp"
-#include "sim/atomic_file.hpp"
-#include "sim/metrics.hpp"
+#include "common/atomic_file.hpp"
+#include "telemetry/metrics.hpp"
 #include "sim/closed_loop_source.hpp"
-#include "sim/scenario_file.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
-#include "sim/suggest.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "common/suggest.hpp"
+#include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::app {
 namespace {
@@ -49,7 +49,7 @@ std::map<std::string, double> carried_model_parameters(const std::map<std::strin
 }
 
 // The scenario for one controller, checked the way load_scenario checks [control].
-sim::Scenario scenario_for(const sim::Scenario& base, const std::string& name) {
+scenario::Scenario scenario_for(const scenario::Scenario& base, const std::string& name) {
   std::vector<std::string> names;
   const control::ControllerDescription* found = nullptr;
   const auto registered = control::registered_controllers();
@@ -59,7 +59,7 @@ sim::Scenario scenario_for(const sim::Scenario& base, const std::string& name) {
   }
   if (!found) {
     std::string message = "unknown controller '" + name + "'";
-    if (const auto best = sim::closest_match(name, names)) message += "; did you mean '" + *best + "'?";
+    if (const auto best = common::closest_match(name, names)) message += "; did you mean '" + *best + "'?";
     bad_input("compare", message + " (`divesim controllers` lists them)");
   }
   if (found->role == control::ControllerRole::DepthOuter)
@@ -68,7 +68,7 @@ sim::Scenario scenario_for(const sim::Scenario& base, const std::string& name) {
     bad_input("compare", "'" + name + "' is a pitch loop and the scenario has no [[reference.pitch]]");
   if (found->role != control::ControllerRole::Pitch && base.reference.depth.empty())
     bad_input("compare", "'" + name + "' is a depth controller and the scenario has no [[reference.depth]]");
-  sim::Scenario s = base;
+  scenario::Scenario s = base;
   if (s.control->controller != name) {
     s.control->controller = name;
     s.control->params = carried_model_parameters(base.control->params, name, base.control->rule_base);
@@ -77,16 +77,16 @@ sim::Scenario scenario_for(const sim::Scenario& base, const std::string& name) {
 }
 
 void compare(const CompareOptions& opt) {
-  const sim::Scenario base = sim::load_scenario(resolve_scenario(opt.scenario));
+  const scenario::Scenario base = scenario::load_scenario(resolve_scenario(opt.scenario));
   if (!base.control) bad_input("compare", base.source.string() + " is open loop: compare needs a [control] and a [reference] section");
   if (opt.controllers.empty()) bad_input("compare", "--controllers needs at least one name");
-  std::vector<sim::Scenario> runs;
+  std::vector<scenario::Scenario> runs;
   for (const auto& name : opt.controllers) runs.push_back(scenario_for(base, name));
   const std::filesystem::path dir(opt.output);
   try {
-    sim::ensure_writable_directory(dir);
-    for (const auto& name : opt.controllers) sim::ensure_writable_directory(dir / name);
-  } catch (const sim::OutputError& e) {
+    common::ensure_writable_directory(dir);
+    for (const auto& name : opt.controllers) common::ensure_writable_directory(dir / name);
+  } catch (const common::OutputError& e) {
     bad_input("compare", e.what());
   }
 
@@ -103,11 +103,11 @@ void compare(const CompareOptions& opt) {
     sim::Simulation simulation(s);
     const sim::RunStatus status = simulation.run();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const sim::Telemetry& telemetry = simulation.telemetry();
-    const sim::RunMetrics metrics = sim::compute_metrics(telemetry, s.actuators.limits.stern.angle_limit);
-    sim::write_telemetry_csv(telemetry, dir / name / "telemetry.csv");
-    sim::write_atomically(dir / name / "metrics.json", sim::metrics_json(metrics));
-    sim::write_atomically(dir / name / "scenario.toml", sim::scenario_to_toml(s));
+    const telemetry::Telemetry& telemetry = simulation.telemetry();
+    const telemetry::RunMetrics metrics = telemetry::compute_metrics(telemetry, s.actuators.limits.stern.angle_limit);
+    telemetry::write_telemetry_csv(telemetry, dir / name / "telemetry.csv");
+    common::write_atomically(dir / name / "metrics.json", telemetry::metrics_json(metrics));
+    common::write_atomically(dir / name / "scenario.toml", scenario::scenario_to_toml(s));
     if (status == sim::RunStatus::Failed) {
       std::cerr << "divesim compare: " << name << " stopped early: " << telemetry.stop_reason << "\n";
       all_complete = false;

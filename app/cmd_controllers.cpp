@@ -7,7 +7,7 @@
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
 #include "control/registry.hpp"
-#include "sim/number_format.hpp"
+#include "common/number_format.hpp"
 
 namespace divesim::app {
 namespace {
@@ -40,8 +40,8 @@ void list(const std::string& name) {
   }
   std::cout << name << " parameters ([control.params] keys):\n";
   for (const auto& p : c->parameters())
-    std::cout << "  " << p.name << " = " << sim::format_number(c->get(p.name)) << " " << (p.unit == "-" ? "" : p.unit)
-              << "  [" << sim::format_number(p.min) << ", " << sim::format_number(p.max) << "]  " << p.description << "\n";
+    std::cout << "  " << p.name << " = " << common::format_number(c->get(p.name)) << " " << (p.unit == "-" ? "" : p.unit)
+              << "  [" << common::format_number(p.min) << ", " << common::format_number(p.max) << "]  " << p.description << "\n";
   std::cout << name << " signals (telemetry columns):\n";
   for (const auto& s : c->signals()) std::cout << "  " << s.name << " [" << s.unit << "]  " << s.description << "\n";
 }

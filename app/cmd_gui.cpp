@@ -9,7 +9,7 @@
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
 #include "gui/gui_app.hpp"
-#include "sim/scenario_file.hpp"
+#include "scenario/scenario_file.hpp"
 
 namespace divesim::app {
 namespace {
@@ -38,7 +38,7 @@ void run_gui_command(const GuiCommandOptions& opt) {
   options.hidden = opt.hidden;
   if (!opt.script.empty()) options.script = opt.script;
 
-  const sim::Scenario scenario = sim::load_scenario(resolve_scenario(opt.scenario));
+  const scenario::Scenario scenario = scenario::load_scenario(resolve_scenario(opt.scenario));
   gui::GuiResult result;
   try {
     result = gui::run_gui(scenario, options);

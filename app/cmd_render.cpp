@@ -18,13 +18,13 @@
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/plots.hpp"
-#include "sim/atomic_file.hpp"
-#include "sim/input_error.hpp"
-#include "sim/number_format.hpp"
-#include "sim/scenario_file.hpp"
+#include "common/atomic_file.hpp"
+#include "common/input_error.hpp"
+#include "common/number_format.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 #include "sim/surroundings.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::app {
 namespace {
@@ -63,7 +63,7 @@ Size parse_size(const std::string& text) {
 }
 
 // The scenario's seabed for the scene (which draws a visual floor instead when it is too deep to be seen).
-double visible_seabed(const sim::Scenario* scenario) {
+double visible_seabed(const scenario::Scenario* scenario) {
   if (scenario == nullptr || !scenario->physics.seabed) return 0.0;
   return scenario->physics.seabed_depth;
 }
@@ -73,10 +73,10 @@ void print_line(bool quiet, const std::string& text) {
 }
 
 // The physics' wave components for the rendered surface (none in still water).
-std::vector<render::SurfaceWave> surface_waves(const env::Environment* environment) {
+std::vector<render::SurfaceWave> surface_waves(const world::Environment* environment) {
   std::vector<render::SurfaceWave> waves;
   if (environment == nullptr) return waves;
-  for (const env::WaveComponent& c : environment->waves().components()) {
+  for (const world::WaveComponent& c : environment->waves().components()) {
     waves.push_back({c.amplitude, c.omega, c.wavenumber, c.direction, c.phase});
   }
   return waves;
@@ -85,21 +85,21 @@ std::vector<render::SurfaceWave> surface_waves(const env::Environment* environme
 // A replay's sea comes from its scenario: the one named on the command line, else the scenario.toml
 // that `divesim run` and `render` write beside telemetry.csv (the resolved input, seed included, so
 // the same wave phases). Without either the surface is drawn calm, and the user is told.
-std::optional<sim::Scenario> replay_scenario(const RenderOptions& opt, std::optional<sim::Scenario> given) {
+std::optional<scenario::Scenario> replay_scenario(const RenderOptions& opt, std::optional<scenario::Scenario> given) {
   if (given) return given;
   const auto beside = std::filesystem::path(opt.from).parent_path() / "scenario.toml";
   if (std::filesystem::exists(beside)) {
     print_line(opt.quiet, "scenario   " + beside.string() + " (beside the telemetry: its waves and seabed)");
-    return sim::load_scenario(beside);
+    return scenario::load_scenario(beside);
   }
   return std::nullopt;
 }
 
 // Drops the samples after t and marks the telemetry incomplete with the reason.
-void cut_at(sim::Telemetry& telemetry, double t, const std::string& reason) {
+void cut_at(telemetry::Telemetry& telemetry, double t, const std::string& reason) {
   auto& samples = telemetry.samples;
   samples.erase(std::upper_bound(samples.begin(), samples.end(), t,
-                                 [](double time, const sim::Sample& s) { return time < s.t; }),
+                                 [](double time, const telemetry::Sample& s) { return time < s.t; }),
                 samples.end());
   telemetry.complete = false;
   telemetry.stop_reason = reason;
@@ -119,23 +119,23 @@ void render(const RenderOptions& opt) {
   if (opt.t0 && opt.t1 && !(*opt.t1 > *opt.t0)) bad_input("render", "--t1 must be later than --t0");
   if (opt.scenario.empty() && opt.from.empty()) bad_input("render", "give a SCENARIO to simulate, or --from telemetry.csv");
 
-  std::optional<sim::Scenario> scenario;
-  if (!opt.scenario.empty()) scenario = sim::load_scenario(resolve_scenario(opt.scenario));
-  std::optional<sim::Telemetry> replay;
+  std::optional<scenario::Scenario> scenario;
+  if (!opt.scenario.empty()) scenario = scenario::load_scenario(resolve_scenario(opt.scenario));
+  std::optional<telemetry::Telemetry> replay;
   if (!opt.from.empty()) {
-    replay = sim::read_telemetry_csv(opt.from);
+    replay = telemetry::read_telemetry_csv(opt.from);
     scenario = replay_scenario(opt, std::move(scenario));
   }
 
   const std::filesystem::path dir(opt.output);
   try {
-    sim::ensure_writable_directory(dir);
-  } catch (const sim::OutputError& e) {
+    common::ensure_writable_directory(dir);
+  } catch (const common::OutputError& e) {
     bad_input("render", e.what());
   }
 
   // Telemetry: replayed, or simulated now and written like `divesim run` does.
-  sim::Telemetry telemetry;
+  telemetry::Telemetry telemetry;
   bool stopped_early = false;
   std::vector<render::SurfaceWave> waves;
   if (replay) {
@@ -171,10 +171,10 @@ void render(const RenderOptions& opt) {
       if (tty) std::fputc('\n', stderr);
       telemetry.complete = false;
       telemetry.stop_reason = "interrupted by " + interrupt_name(stop_signal) + " at t = " +
-                              sim::format_number(simulation.time()) + " s (while simulating; no video)";
+                              common::format_number(simulation.time()) + " s (while simulating; no video)";
     }
-    sim::write_telemetry_csv(telemetry, dir / "telemetry.csv");
-    sim::write_atomically(dir / "scenario.toml", sim::scenario_to_toml(*scenario));
+    telemetry::write_telemetry_csv(telemetry, dir / "telemetry.csv");
+    common::write_atomically(dir / "scenario.toml", scenario::scenario_to_toml(*scenario));
     print_line(opt.quiet, "simulated  " + scenario->name + ": " + std::to_string(telemetry.samples.size()) +
                               " samples -> " + (dir / "telemetry.csv").string());
     if (stop_signal != 0) {
@@ -238,13 +238,13 @@ void render(const RenderOptions& opt) {
   if (result.stopped) {
     const int sig = interrupt_signal();
     std::cerr << "divesim render: interrupted by " << interrupt_name(sig) << ": the video ends at t = "
-              << sim::format_number(result.last_frame_t) << " s after " << result.frames << " frames\n";
+              << common::format_number(result.last_frame_t) << " s after " << result.frames << " frames\n";
     if (!replay) {
       // The telemetry written beside it ends where the video does, marked as cut short. A replayed
       // file is input and is left alone.
       cut_at(telemetry, result.last_frame_t, "interrupted by " + interrupt_name(sig) + " at t = " +
-                                                 sim::format_number(result.last_frame_t) + " s (while rendering)");
-      sim::write_telemetry_csv(telemetry, dir / "telemetry.csv");
+                                                 common::format_number(result.last_frame_t) + " s (while rendering)");
+      telemetry::write_telemetry_csv(telemetry, dir / "telemetry.csv");
       std::cerr << "(telemetry.csv ends there too and is marked complete: false)\n";
     }
     throw Exit(kExitInterrupted);

@@ -11,13 +11,13 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "app/metrics_report.hpp"
-#include "sim/atomic_file.hpp"
-#include "sim/metrics.hpp"
-#include "sim/number_format.hpp"
-#include "sim/run_summary.hpp"
-#include "sim/scenario_file.hpp"
+#include "common/atomic_file.hpp"
+#include "telemetry/metrics.hpp"
+#include "common/number_format.hpp"
+#include "telemetry/run_summary.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::app {
 namespace {
@@ -28,14 +28,14 @@ struct RunOptions {
   bool quiet = false;
 };
 
-void print_summary(const sim::Scenario& sc, const sim::Simulation& sim, const sim::RunSummary& r, double wall_s,
+void print_summary(const scenario::Scenario& sc, const sim::Simulation& sim, const telemetry::RunSummary& r, double wall_s,
                    const std::filesystem::path& dir) {
   const auto& p = sc.physics;
   const std::int64_t physics_steps = sim.control_tick() * p.physics_steps_per_control;
-  std::cout << "scenario   " << sc.name << " (" << p.plant << " plant; physics " << sim::format_number(1.0 / p.step)
-            << " Hz, control " << sim::format_number(p.control_rate) << " Hz, output " << sim::format_number(p.output_rate)
+  std::cout << "scenario   " << sc.name << " (" << p.plant << " plant; physics " << common::format_number(1.0 / p.step)
+            << " Hz, control " << common::format_number(p.control_rate) << " Hz, output " << common::format_number(p.output_rate)
             << " Hz)\n";
-  std::cout << "simulated  " << sim::format_number(r.t_end) << " s of " << sim::format_number(sc.duration) << " s: "
+  std::cout << "simulated  " << common::format_number(r.t_end) << " s of " << common::format_number(sc.duration) << " s: "
             << sim.control_tick() << " control ticks, " << physics_steps << " physics steps; wall " << fixed(wall_s, 3)
             << " s";
   if (wall_s > 0) std::cout << " (" << fixed(r.t_end / wall_s, 0) << "x real time)";
@@ -43,8 +43,8 @@ void print_summary(const sim::Scenario& sc, const sim::Simulation& sim, const si
   std::cout << "depth      " << fixed(r.start_depth, 3) << " -> " << fixed(r.final_depth, 3) << " m (change "
             << fixed(r.depth_change, 3, true) << " m); dz/dt over the last quarter " << fixed(r.late_depth_rate, 4, true)
             << " m/s\n";
-  std::cout << "pitch      final " << fixed(sim::rad_to_deg(r.final_pitch), 2) << " deg, min "
-            << fixed(sim::rad_to_deg(r.min_pitch), 2) << " deg, max " << fixed(sim::rad_to_deg(r.max_pitch), 2) << " deg\n";
+  std::cout << "pitch      final " << fixed(common::rad_to_deg(r.final_pitch), 2) << " deg, min "
+            << fixed(common::rad_to_deg(r.min_pitch), 2) << " deg, max " << fixed(common::rad_to_deg(r.max_pitch), 2) << " deg\n";
   std::cout << "speed      final u " << fixed(r.final_speed, 3) << " m/s\n";
   std::cout << "outputs    " << (dir / "telemetry.csv").string() << " (" << r.samples << " samples), "
             << (dir / "scenario.toml").string() << ", " << (dir / "metrics.json").string() << "\n";
@@ -53,11 +53,11 @@ void print_summary(const sim::Scenario& sc, const sim::Simulation& sim, const si
 void run(const RunOptions& opt) {
   install_interrupt_handlers();
   // Everything that can be wrong with the input is found before anything is created.
-  const sim::Scenario scenario = sim::load_scenario(resolve_scenario(opt.scenario));
+  const scenario::Scenario scenario = scenario::load_scenario(resolve_scenario(opt.scenario));
   const std::filesystem::path dir(opt.output);
   try {
-    sim::ensure_writable_directory(dir);
-  } catch (const sim::OutputError& e) {
+    common::ensure_writable_directory(dir);
+  } catch (const common::OutputError& e) {
     std::cerr << "divesim run: " << e.what() << "\n";
     throw Exit(kExitBadInput);
   }
@@ -72,7 +72,7 @@ void run(const RunOptions& opt) {
     if (percent == last_percent) return;
     last_percent = percent;
     std::fprintf(stderr, "\r%s: %3d %%  t = %s / %s s", scenario.name.c_str(), percent, fixed(p.t, 1).c_str(),
-                 sim::format_number(p.duration).c_str());
+                 common::format_number(p.duration).c_str());
     if (percent == 100) std::fputc('\n', stderr);
   };
   // Tick by tick rather than Simulation::run, so a signal stops the run between two control ticks.
@@ -88,17 +88,17 @@ void run(const RunOptions& opt) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (show_progress && status != sim::RunStatus::Finished) std::fputc('\n', stderr);
 
-  sim::Telemetry telemetry = simulation.take_telemetry();
+  telemetry::Telemetry telemetry = simulation.take_telemetry();
   if (stop_signal != 0) {
     telemetry.complete = false;
     telemetry.stop_reason = "interrupted by " + interrupt_name(stop_signal) + " at t = " +
-                            sim::format_number(simulation.time()) + " s";
+                            common::format_number(simulation.time()) + " s";
   }
-  sim::write_telemetry_csv(telemetry, dir / "telemetry.csv");
-  sim::write_atomically(dir / "scenario.toml", sim::scenario_to_toml(scenario));
-  const sim::RunMetrics metrics = sim::compute_metrics(telemetry, scenario.actuators.limits.stern.angle_limit);
-  sim::write_atomically(dir / "metrics.json", sim::metrics_json(metrics));
-  print_summary(scenario, simulation, sim::summarize(telemetry), wall, dir);
+  telemetry::write_telemetry_csv(telemetry, dir / "telemetry.csv");
+  common::write_atomically(dir / "scenario.toml", scenario::scenario_to_toml(scenario));
+  const telemetry::RunMetrics metrics = telemetry::compute_metrics(telemetry, scenario.actuators.limits.stern.angle_limit);
+  common::write_atomically(dir / "metrics.json", telemetry::metrics_json(metrics));
+  print_summary(scenario, simulation, telemetry::summarize(telemetry), wall, dir);
   std::cout << metrics_line(metrics);
 
   if (status == sim::RunStatus::Failed) {

@@ -5,15 +5,15 @@
 
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
-#include "sim/input_error.hpp"
-#include "sim/paths.hpp"
-#include "sim/scenario_file.hpp"
+#include "common/input_error.hpp"
+#include "common/paths.hpp"
+#include "scenario/scenario_file.hpp"
 
 namespace divesim::app {
 namespace {
 
 void list_scenarios() {
-  const std::filesystem::path dir = sim::data_path("assets/scenarios");
+  const std::filesystem::path dir = common::data_path("assets/scenarios");
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.is_regular_file() && entry.path().extension() == ".toml") files.push_back(entry.path());
@@ -26,9 +26,9 @@ void list_scenarios() {
   for (const auto& f : files) {
     std::string line;
     try {
-      const sim::Scenario s = sim::load_scenario(f);
+      const scenario::Scenario s = scenario::load_scenario(f);
       line = s.description;
-    } catch (const sim::InputError& e) {
+    } catch (const common::InputError& e) {
       all_valid = false;
       line = "INVALID: " + e.messages().front();
     }

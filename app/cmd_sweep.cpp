@@ -17,15 +17,15 @@
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
-#include "sim/atomic_file.hpp"
-#include "sim/metrics.hpp"
-#include "sim/number_format.hpp"
-#include "sim/scenario_file.hpp"
-#include "sim/sweep_definition.hpp"
-#include "sim/sweep_output.hpp"
-#include "sim/sweep_run.hpp"
-#include "sim/sweep_summary.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "common/atomic_file.hpp"
+#include "telemetry/metrics.hpp"
+#include "common/number_format.hpp"
+#include "scenario/scenario_file.hpp"
+#include "sweep/definition.hpp"
+#include "sweep/output.hpp"
+#include "sweep/run.hpp"
+#include "sweep/summary.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #ifdef DIVESIM_HAVE_RENDER
 #include "render/envelope_figures.hpp"
 #include "render/gl_loader.hpp"
@@ -52,43 +52,43 @@ struct MergeOptions {
 
 void prepare_output(const std::filesystem::path& dir) {
   try {
-    sim::ensure_writable_directory(dir);
-  } catch (const sim::OutputError& e) {
+    common::ensure_writable_directory(dir);
+  } catch (const common::OutputError& e) {
     bad_input("sweep", e.what());
   }
 }
 
 std::size_t metric(std::string_view name) {
-  const auto& names = sim::run_metric_names();
+  const auto& names = sweep::run_metric_names();
   return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
 }
 
 // The table a person reads first: per controller, failures and the medians that matter, then the
 // pooled comparisons.
-void print_summary(const sim::SweepPlan& plan, const sim::SweepSummary& s) {
+void print_summary(const sweep::SweepPlan& plan, const sweep::SweepSummary& s) {
   std::printf("%-24s %6s %7s %10s %10s %12s %12s\n", "controller", "runs", "failed", "t90 p50", "IAE p50",
               "|e_ss| p95", "pitch p95");
   std::printf("%-24s %6s %7s %10s %10s %12s %12s\n", "", "", "", "[s]", "[m s]", "[m]", "[deg]");
-  for (const sim::GroupSummary& g : s.controllers) {
+  for (const sweep::GroupSummary& g : s.controllers) {
     std::printf("%-24s %6zu %7zu %10s %10s %12s %12s\n", g.controller.c_str(), g.runs, g.failed,
                 fixed(g.metrics[metric("t90_s")].p50, 1).c_str(), fixed(g.metrics[metric("iae_m_s")].p50, 0).c_str(),
                 fixed(g.metrics[metric("abs_steady_error_m")].p95, 3).c_str(),
-                fixed(sim::rad_to_deg(g.metrics[metric("pitch_excursion_rad")].p95), 2).c_str());
+                fixed(common::rad_to_deg(g.metrics[metric("pitch_excursion_rad")].p95), 2).c_str());
   }
-  for (const sim::ComparisonSummary& c : s.comparisons) {
+  for (const sweep::ComparisonSummary& c : s.comparisons) {
     if (c.manoeuvre != "*" || c.disturbance != "*") continue;
     std::printf("%s vs %s on %s: lower in %zu of %zu paired runs (%zu higher, %zu equal); median %s vs %s, "
                 "median difference %s\n",
                 c.better.c_str(), c.baseline.c_str(), c.metric.c_str(), c.wins, c.pairs, c.losses, c.ties,
-                sim::format_number(c.better_median).c_str(), sim::format_number(c.baseline_median).c_str(),
-                sim::format_number(c.difference.p50).c_str());
+                common::format_number(c.better_median).c_str(), common::format_number(c.baseline_median).c_str(),
+                common::format_number(c.difference.p50).c_str());
   }
   (void)plan;
 }
 
 // envelope_depth.png and envelope_pitch.png beside envelopes.csv, when this build can draw them.
-void write_envelope_figures(const std::filesystem::path& dir, const sim::SweepPlan& plan,
-                            std::span<const sim::RunRecord> records) {
+void write_envelope_figures(const std::filesystem::path& dir, const sweep::SweepPlan& plan,
+                            std::span<const sweep::RunRecord> records) {
 #ifdef DIVESIM_HAVE_RENDER
   render::OsmesaContext context(16, 16);
   render::load_gl(context);
@@ -107,16 +107,16 @@ unsigned thread_count(unsigned requested) {
 }
 
 // One run with everything `divesim run` would write.
-void write_single_run(const sim::SweepDefinition& def, std::int64_t index, const std::filesystem::path& dir) {
+void write_single_run(const sweep::SweepDefinition& def, std::int64_t index, const std::filesystem::path& dir) {
   if (index >= def.run_count())
     bad_input("sweep", "--run " + std::to_string(index) + ": the sweep has runs 0.." + std::to_string(def.run_count() - 1));
-  const sim::Scenario scenario = sim::run_scenario(def, index);
-  sim::Telemetry telemetry;
-  const sim::RunRecord r = sim::run_one(def, index, &telemetry);
-  sim::write_telemetry_csv(telemetry, dir / "telemetry.csv");
-  sim::write_atomically(dir / "scenario.toml", sim::scenario_to_toml(scenario));
-  sim::write_atomically(dir / "metrics.json",
-                        sim::metrics_json(sim::compute_metrics(telemetry, scenario.actuators.limits.stern.angle_limit,
+  const scenario::Scenario scenario = sweep::run_scenario(def, index);
+  telemetry::Telemetry telemetry;
+  const sweep::RunRecord r = sweep::run_one(def, index, &telemetry);
+  telemetry::write_telemetry_csv(telemetry, dir / "telemetry.csv");
+  common::write_atomically(dir / "scenario.toml", scenario::scenario_to_toml(scenario));
+  common::write_atomically(dir / "metrics.json",
+                        telemetry::metrics_json(telemetry::compute_metrics(telemetry, scenario.actuators.limits.stern.angle_limit,
                                                                def.final_window)));
   std::cout << "run " << index << ": case " << def.cases[r.case_index].id << ", sample " << r.sample << ", seed "
             << r.seed << (r.failures.empty() ? "" : ", failed:");
@@ -128,12 +128,12 @@ void write_single_run(const sim::SweepDefinition& def, std::int64_t index, const
 
 void run(const SweepOptions& opt) {
   install_interrupt_handlers();
-  sim::SweepDefinition def = sim::load_sweep(opt.sweep);
+  sweep::SweepDefinition def = sweep::load_sweep(opt.sweep);
   if (opt.samples > 0) def.samples = opt.samples;
-  std::optional<sim::ShardSpec> shard;
+  std::optional<sweep::ShardSpec> shard;
   if (!opt.shard.empty()) {
     try {
-      shard = sim::parse_shard(opt.shard);
+      shard = sweep::parse_shard(opt.shard);
     } catch (const std::invalid_argument& e) {
       bad_input("sweep", std::string("--shard: ") + e.what());
     }
@@ -142,7 +142,7 @@ void run(const SweepOptions& opt) {
   prepare_output(dir);
   if (opt.run >= 0) return write_single_run(def, opt.run, dir);
 
-  const std::vector<std::int64_t> indices = sim::shard_indices(def.run_count(), shard.value_or(sim::ShardSpec{}));
+  const std::vector<std::int64_t> indices = sweep::shard_indices(def.run_count(), shard.value_or(sweep::ShardSpec{}));
   const unsigned threads = thread_count(opt.threads);
   const bool show_progress = !opt.quiet && ::isatty(STDERR_FILENO);
   std::cout << "sweep " << def.name << ": " << def.controllers.size() << " controllers x " << def.manoeuvres.size()
@@ -152,15 +152,15 @@ void run(const SweepOptions& opt) {
   std::cout << " on " << threads << " threads\n";
 
   const auto start = std::chrono::steady_clock::now();
-  std::vector<sim::RunRecord> records;
+  std::vector<sweep::RunRecord> records;
   try {
-    records = sim::run_sweep(
+    records = sweep::run_sweep(
         def, indices, threads,
         [&](std::size_t done, std::size_t total) {
           if (show_progress) std::fprintf(stderr, "\r%s: %zu / %zu runs", def.name.c_str(), done, total);
         },
         [] { return interrupt_signal() != 0; });
-  } catch (const sim::SweepInterrupted&) {
+  } catch (const sweep::SweepInterrupted&) {
     if (show_progress) std::fputc('\n', stderr);
     std::cerr << "divesim sweep: interrupted by " << interrupt_name(interrupt_signal())
               << "; nothing written (a shard of the sweep, --shard K/N, is a shorter piece of work)\n";
@@ -169,13 +169,13 @@ void run(const SweepOptions& opt) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (show_progress) std::fputc('\n', stderr);
 
-  const sim::SweepFiles files = sim::sweep_files(def);
+  const sweep::SweepFiles files = sweep::sweep_files(def);
   if (shard) {
-    sim::write_sweep_shard(dir, files, *shard, records);
+    sweep::write_sweep_shard(dir, files, *shard, records);
   } else {
-    sim::write_sweep_result(dir, files, records);
+    sweep::write_sweep_result(dir, files, records);
     write_envelope_figures(dir, files.plan, records);
-    print_summary(files.plan, sim::summarize_sweep(files.plan, records));
+    print_summary(files.plan, sweep::summarize_sweep(files.plan, records));
   }
   std::size_t failed = 0;
   for (const auto& r : records) failed += r.failures.empty() ? 0u : 1u;
@@ -185,12 +185,12 @@ void run(const SweepOptions& opt) {
 
 void merge(const MergeOptions& opt) {
   std::vector<std::filesystem::path> dirs(opt.shards.begin(), opt.shards.end());
-  const sim::MergedSweep merged = sim::read_shards(dirs);
+  const sweep::MergedSweep merged = sweep::read_shards(dirs);
   const std::filesystem::path dir(opt.output);
   prepare_output(dir);
-  sim::write_sweep_result(dir, merged.files, merged.records);
+  sweep::write_sweep_result(dir, merged.files, merged.records);
   write_envelope_figures(dir, merged.files.plan, merged.records);
-  print_summary(merged.files.plan, sim::summarize_sweep(merged.files.plan, merged.records));
+  print_summary(merged.files.plan, sweep::summarize_sweep(merged.files.plan, merged.records));
   std::cout << "merged " << dirs.size() << " shards, " << merged.records.size() << " runs, into " << dir.string() << "\n";
 }
 

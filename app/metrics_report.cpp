@@ -5,33 +5,33 @@
 #include <sstream>
 
 #include "app/cli_support.hpp"
-#include "sim/number_format.hpp"
+#include "common/number_format.hpp"
 
 namespace divesim::app {
 namespace {
 
-const sim::StepResponse* step_of(const sim::RunMetrics& m, bool& is_depth) {
+const telemetry::StepResponse* step_of(const telemetry::RunMetrics& m, bool& is_depth) {
   is_depth = m.depth.has_value();
   return m.depth ? &*m.depth : (m.pitch ? &*m.pitch : nullptr);
 }
 
 }  // namespace
 
-std::string metrics_line(const sim::RunMetrics& m) {
+std::string metrics_line(const telemetry::RunMetrics& m) {
   bool depth = false;
-  const sim::StepResponse* s = step_of(m, depth);
+  const telemetry::StepResponse* s = step_of(m, depth);
   if (!s) return "";
   std::ostringstream o;
-  const double scale = depth ? 1.0 : 180.0 / sim::kPi;
+  const double scale = depth ? 1.0 : 180.0 / common::kPi;
   const char* unit = depth ? "m" : "deg";
   o << (depth ? "depth      " : "pitch      ") << "t90 " << fixed(s->rise_time, 1) << " s, settled 5 % "
     << fixed(s->settling_time_5, 1) << " s, 2 % " << fixed(s->settling_time_2, 1) << " s, overshoot "
     << fixed(s->overshoot, 1) << " %, steady error " << fixed(s->steady_state_error * scale, 3, true) << " " << unit
     << ", IAE " << fixed(s->iae * scale, 1) << " " << unit << " s, RMS error " << fixed(s->rms_error * scale, 3)
     << " " << unit << ", max " << fixed(s->max_error * scale, 2) << " " << unit << "\n";
-  o << "stern      travel " << fixed(sim::rad_to_deg(m.stern_travel), 0) << " deg, at its limit "
+  o << "stern      travel " << fixed(common::rad_to_deg(m.stern_travel), 0) << " deg, at its limit "
     << fixed(m.stern_time_saturated, 1) << " s (" << fixed(100 * m.stern_saturated_fraction, 1) << " %); max |pitch| "
-    << fixed(sim::rad_to_deg(m.pitch_excursion), 2) << " deg\n";
+    << fixed(common::rad_to_deg(m.pitch_excursion), 2) << " deg\n";
   return o.str();
 }
 
@@ -47,8 +47,8 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows) {
   for (const auto& r : rows) {
     const auto& m = r.metrics;
     bool depth = false;
-    const sim::StepResponse* s = step_of(m, depth);
-    const double scale = depth ? 1.0 : 180.0 / sim::kPi;
+    const telemetry::StepResponse* s = step_of(m, depth);
+    const double scale = depth ? 1.0 : 180.0 / common::kPi;
     const std::string unit = depth ? " m" : " deg";
     const auto value = [&](double v, int d) { return s ? fixed(v, d) : std::string("-"); };
     cols[0].cells.push_back(m.controller + (m.complete ? "" : " (stopped)"));
@@ -59,8 +59,8 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows) {
     cols[5].cells.push_back(s ? fixed(s->steady_state_error * scale, 3, true) + unit : "-");
     cols[6].cells.push_back(s ? fixed(s->iae * scale, 1) : "-");
     cols[7].cells.push_back(s ? fixed(s->rms_error * scale, 3) + unit : "-");
-    cols[8].cells.push_back(fixed(sim::rad_to_deg(m.pitch_excursion), 2));
-    cols[9].cells.push_back(fixed(sim::rad_to_deg(m.stern_travel), 0));
+    cols[8].cells.push_back(fixed(common::rad_to_deg(m.pitch_excursion), 2));
+    cols[9].cells.push_back(fixed(common::rad_to_deg(m.stern_travel), 0));
     cols[10].cells.push_back(fixed(m.stern_time_saturated, 1));
     cols[11].cells.push_back(fixed(r.wall_s, 2));
   }

@@ -5,16 +5,16 @@
 #include <string>
 #include <vector>
 
-#include "sim/metrics.hpp"
+#include "telemetry/metrics.hpp"
 
 namespace divesim::app {
 
 // "depth      t90 323.5 s, 5 % 392.7 s, 2 % 420.1 s, overshoot 0.0 %, steady error +0.002 m, ..."
 // Empty when the run tracked no reference.
-std::string metrics_line(const sim::RunMetrics& m);
+std::string metrics_line(const telemetry::RunMetrics& m);
 
 struct ComparisonRow {
-  sim::RunMetrics metrics;
+  telemetry::RunMetrics metrics;
   double wall_s = 0;
 };
 

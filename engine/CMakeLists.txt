@@ -1,13 +1,18 @@
-# Dependency rule (design.md §3): model and control use only Eigen and the standard library;
-# physics adds Bullet; sim adds toml++; render uses sim's data types and GL, never Bullet.
-foreach(module model physics control sim render gui)
-  if(module STREQUAL "render" AND NOT DIVESIM_RENDER)
-    continue()
-  endif()
-  if(module STREQUAL "gui" AND NOT DIVESIM_GUI)
-    continue()
-  endif()
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+# One folder per job, one CMake target per folder, dependencies one way (docs/design.md §3):
+#   common <- model <- {physics, control, world} <- scenario <- sim <- sweep
+#   telemetry <- common;  render <- {telemetry, common};  gui <- {render, sim}
+add_subdirectory(common)
+add_subdirectory(model)
+add_subdirectory(physics)
+add_subdirectory(control)
+add_subdirectory(world)
+add_subdirectory(telemetry)
+add_subdirectory(scenario)
+add_subdirectory(sim)
+add_subdirectory(sweep)
+if(DIVESIM_RENDER)
+  add_subdirectory(render)
+endif()
+if(DIVESIM_GUI)
+  add_subdirectory(gui)
+endif()

@@ -30,8 +30,8 @@
 #include "render/imgui_layer.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/timeline.hpp"
-#include "sim/input_error.hpp"
-#include "sim/number_format.hpp"
+#include "common/input_error.hpp"
+#include "common/number_format.hpp"
 
 namespace divesim::gui {
 namespace {
@@ -82,7 +82,7 @@ ImGuiContext* context_of(const render::ImGuiLayer&, ImGuiContext* before) {
 
 class GuiApp {
  public:
-  GuiApp(const sim::Scenario& scenario, const GuiOptions& options)
+  GuiApp(const scenario::Scenario& scenario, const GuiOptions& options)
       : options_(options),
         window_(open_window(options)),
         gl_(render::load_gl(*window_)),
@@ -213,7 +213,7 @@ class GuiApp {
         const std::string& name = c.args[0];
         if (name == "reference.depth") session_.set_depth_reference(number(1));
         else if (name == "reference.speed") session_.set_speed_reference(number(1));
-        else if (name == "reference.pitch_deg") session_.set_pitch_reference(sim::deg_to_rad(number(1)));
+        else if (name == "reference.pitch_deg") session_.set_pitch_reference(common::deg_to_rad(number(1)));
         else session_.set_parameter(name, number(1));
         report(name + " = " + c.args[1] + " at t = " + number_text(session_.time()) + " s");
         break;
@@ -246,7 +246,7 @@ class GuiApp {
         camera_.mode = *render::parse_camera_mode(c.args[0]);
         view_.clear();
         break;
-      case Verb::orbit: view_.yaw += sim::deg_to_rad(number(0)), view_.pitch += sim::deg_to_rad(number(1)); break;
+      case Verb::orbit: view_.yaw += common::deg_to_rad(number(0)), view_.pitch += common::deg_to_rad(number(1)); break;
       case Verb::zoom: view_.zoom *= number(0); break;
       case Verb::environment: session_.set_environment(c.args[0] == "on"); break;
       case Verb::sensors: session_.set_sensors(c.args[0] == "on"); break;
@@ -267,7 +267,7 @@ class GuiApp {
   }
 
   void render_video(const std::filesystem::path& file) {
-    const sim::Telemetry& telemetry = session_.simulation().telemetry();
+    const telemetry::Telemetry& telemetry = session_.simulation().telemetry();
     if (telemetry.samples.size() < 2) throw std::invalid_argument("video: nothing recorded yet");
     render::DiveVideoJob job;
     job.video = file;
@@ -294,7 +294,7 @@ class GuiApp {
 
     // The 3D view: the renderer's scene for the current state.
     follow_the_run();
-    const sim::Telemetry& telemetry = session_.simulation().telemetry();
+    const telemetry::Telemetry& telemetry = session_.simulation().telemetry();
     const render::Timeline timeline(telemetry);
     render::SceneInput in;
     in.timeline = &timeline;
@@ -421,7 +421,7 @@ class GuiApp {
 
 }  // namespace
 
-GuiResult run_gui(const sim::Scenario& scenario, const GuiOptions& options) {
+GuiResult run_gui(const scenario::Scenario& scenario, const GuiOptions& options) {
   GuiApp app(scenario, options);
   return app.run();
 }

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace divesim::gui {
 
@@ -45,6 +45,6 @@ struct GuiResult {
 
 // Runs until the window is closed or the script quits. Throws NoDisplayError, ScriptError, or
 // sim::InputError for a bad script.
-GuiResult run_gui(const sim::Scenario& scenario, const GuiOptions& options);
+GuiResult run_gui(const scenario::Scenario& scenario, const GuiOptions& options);
 
 }  // namespace divesim::gui

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <utility>
 
-#include "sim/input_error.hpp"
+#include "common/input_error.hpp"
 
 namespace divesim::gui {
 namespace {
@@ -128,13 +128,13 @@ Script parse_script(std::string_view text, const std::string& display_name, cons
     }
     script.actions.push_back(std::move(a));
   }
-  if (!errors.empty()) throw sim::InputError(errors);
+  if (!errors.empty()) throw common::InputError(errors);
   return script;
 }
 
 Script load_script(const std::filesystem::path& file) {
   std::ifstream in(file);
-  if (!in) throw sim::InputError({file.string() + ": cannot read the script"});
+  if (!in) throw common::InputError({file.string() + ": cannot read the script"});
   std::ostringstream text;
   text << in.rdbuf();
   return parse_script(text.str(), file.string(), file.parent_path());

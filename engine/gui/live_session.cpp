@@ -4,10 +4,10 @@
 #include <stdexcept>
 
 #include "control/registry.hpp"
-#include "sim/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "sim/reference_profile.hpp"
-#include "sim/scenario_file.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "scenario/scenario_file.hpp"
+#include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::gui {
 namespace {
@@ -20,22 +20,22 @@ control::ControllerRole role_of(const std::string& name) {
 
 // An open-loop scenario gets the default controller holding its initial depth; the schedule keeps only
 // its rudder, because in closed loop the controller owns the stern plane and the speed hold the thrust.
-void close_the_loop(sim::Scenario& s) {
+void close_the_loop(scenario::Scenario& s) {
   if (s.control) return;
-  sim::ControlConfig c;
+  scenario::ControlConfig c;
   c.controller = kDefaultController;
   s.control = c;
   for (auto& e : s.schedule) e.stern.reset(), e.thrust.reset();
-  std::erase_if(s.schedule, [](const sim::ScheduleEntry& e) { return !e.rudder; });
+  std::erase_if(s.schedule, [](const scenario::ScheduleEntry& e) { return !e.rudder; });
 }
 
 // A controller needs a reference of its own kind; without one it holds the initial depth (pitch).
-void give_reference_for(control::ControllerRole role, sim::Scenario& s) {
+void give_reference_for(control::ControllerRole role, scenario::Scenario& s) {
   const auto& eta = s.initial.state.eta;
   if (role == control::ControllerRole::Pitch && s.reference.pitch.empty())
-    s.reference.pitch.push_back(sim::PitchPoint{0.0, eta[4]});
+    s.reference.pitch.push_back(scenario::PitchPoint{0.0, eta[4]});
   if (role != control::ControllerRole::Pitch && s.reference.depth.empty())
-    s.reference.depth.push_back(sim::DepthPoint{0.0, eta[2], std::nullopt});
+    s.reference.depth.push_back(scenario::DepthPoint{0.0, eta[2], std::nullopt});
 }
 
 // Drops the profile's points from t on, so a new point at t stays the last one.
@@ -46,7 +46,7 @@ void cut_from(std::vector<Point>& points, double t) {
 
 }  // namespace
 
-LiveSession::LiveSession(sim::Scenario scenario)
+LiveSession::LiveSession(scenario::Scenario scenario)
     : edited_(std::move(scenario)),
       original_environment_(edited_.environment),
       original_sensors_(edited_.sensors) {
@@ -59,7 +59,7 @@ void LiveSession::rebuild() {
   // Through the file text: the run is then the one `divesim run` makes of the saved file.
   const std::filesystem::path base = edited_.source.empty() ? std::filesystem::current_path()
                                                            : edited_.source.parent_path();
-  sim::Scenario reloaded = sim::parse_scenario(sim::scenario_to_toml(edited_), edited_.name + " (as edited)", base);
+  scenario::Scenario reloaded = scenario::parse_scenario(scenario::scenario_to_toml(edited_), edited_.name + " (as edited)", base);
   reloaded.source = edited_.source;
   auto source = std::make_unique<sim::ClosedLoopSource>(reloaded);
   source_ = source.get();
@@ -118,25 +118,25 @@ double LiveSession::speed_reference() const {
 void LiveSession::set_depth_reference(double depth_m) {
   if (!(depth_m >= 0.0)) throw std::invalid_argument("reference.depth: expected a depth >= 0 m");
   if (at_start()) {
-    edited_.reference.depth = {sim::DepthPoint{0.0, depth_m, std::nullopt}};
+    edited_.reference.depth = {scenario::DepthPoint{0.0, depth_m, std::nullopt}};
     rebuild();
     return;
   }
   const double t = next_edit_time();
   cut_from(edited_.reference.depth, t);
-  edited_.reference.depth.push_back(sim::DepthPoint{t, depth_m, std::nullopt});
+  edited_.reference.depth.push_back(scenario::DepthPoint{t, depth_m, std::nullopt});
   source_->set_reference(edited_.reference, edited_.initial.state);
 }
 
 void LiveSession::set_pitch_reference(double pitch_rad) {
   if (at_start()) {
-    edited_.reference.pitch = {sim::PitchPoint{0.0, pitch_rad}};
+    edited_.reference.pitch = {scenario::PitchPoint{0.0, pitch_rad}};
     rebuild();
     return;
   }
   const double t = next_edit_time();
   cut_from(edited_.reference.pitch, t);
-  edited_.reference.pitch.push_back(sim::PitchPoint{t, pitch_rad});
+  edited_.reference.pitch.push_back(scenario::PitchPoint{t, pitch_rad});
   source_->set_reference(edited_.reference, edited_.initial.state);
 }
 
@@ -158,18 +158,18 @@ void LiveSession::set_environment(bool on) {
 }
 
 void LiveSession::set_sensors(bool on) {
-  edited_.sensors = on ? original_sensors_ : sim::SensorsConfig{};
+  edited_.sensors = on ? original_sensors_ : scenario::SensorsConfig{};
   rebuild();
 }
 
-std::string LiveSession::scenario_toml() const { return sim::scenario_to_toml(edited_); }
+std::string LiveSession::scenario_toml() const { return scenario::scenario_to_toml(edited_); }
 
 void LiveSession::save_scenario(const std::filesystem::path& file) const {
-  sim::write_atomically(file, scenario_toml());
+  common::write_atomically(file, scenario_toml());
 }
 
 void LiveSession::save_telemetry(const std::filesystem::path& file) const {
-  sim::write_telemetry_csv(simulation_->telemetry(), file);
+  telemetry::write_telemetry_csv(simulation_->telemetry(), file);
 }
 
 }  // namespace divesim::gui

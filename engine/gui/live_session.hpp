@@ -17,7 +17,7 @@
 
 #include "control/controller.hpp"
 #include "sim/closed_loop_source.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 
 namespace divesim::gui {
@@ -29,9 +29,9 @@ class LiveSession {
  public:
   // Adds a [control] section (kDefaultController, holding the initial depth) to an open-loop scenario.
   // Throws sim::InputError when the scenario does not survive its own TOML round trip.
-  explicit LiveSession(sim::Scenario scenario);
+  explicit LiveSession(scenario::Scenario scenario);
 
-  const sim::Scenario& scenario() const { return edited_; }
+  const scenario::Scenario& scenario() const { return edited_; }
   const sim::Simulation& simulation() const { return *simulation_; }
   const control::Controller& controller() const { return source_->controller(); }
   control::ControllerRole role() const { return role_; }
@@ -80,9 +80,9 @@ class LiveSession {
   double next_edit_time() const;  // half a control period after now
   void note_live_edit();
 
-  sim::Scenario edited_;
-  sim::EnvironmentConfig original_environment_;
-  sim::SensorsConfig original_sensors_;
+  scenario::Scenario edited_;
+  scenario::EnvironmentConfig original_environment_;
+  scenario::SensorsConfig original_sensors_;
   std::unique_ptr<sim::Simulation> simulation_;
   sim::ClosedLoopSource* source_ = nullptr;  // owned by simulation_
   control::ControllerRole role_ = control::ControllerRole::Depth;

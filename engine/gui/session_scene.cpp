@@ -2,16 +2,16 @@
 
 #include <algorithm>
 
-#include "sim/env/environment.hpp"
+#include "world/environment.hpp"
 
 namespace divesim::gui {
 
 render::SceneOptions scene_options_for(const LiveSession& session) {
-  const sim::Scenario& s = session.scenario();
+  const scenario::Scenario& s = session.scenario();
   render::SceneOptions o;
   o.seabed_depth_m = s.physics.seabed ? s.physics.seabed_depth : 0.0;
-  if (const env::Environment* environment = session.simulation().surroundings().environment()) {
-    for (const env::WaveComponent& c : environment->waves().components())
+  if (const world::Environment* environment = session.simulation().surroundings().environment()) {
+    for (const world::WaveComponent& c : environment->waves().components())
       o.waves.push_back({c.amplitude, c.omega, c.wavenumber, c.direction, c.phase});
   }
   return o;

@@ -9,7 +9,7 @@
 
 #include "control/registry.hpp"
 #include "gui/parameter_panel.hpp"
-#include "sim/number_format.hpp"
+#include "common/number_format.hpp"
 
 namespace divesim::gui {
 
@@ -76,7 +76,7 @@ void reference_section(const PanelState& s, std::vector<UiCommand>& out) {
   const LiveSession& session = *s.session;
   const float width = ImGui::GetContentRegionAvail().x * 0.55F;
   if (session.role() == control::ControllerRole::Pitch) {
-    double pitch_deg = session.pitch_reference() * sim::kDegPerRad;
+    double pitch_deg = session.pitch_reference() * common::kDegPerRad;
     ImGui::SetNextItemWidth(width);
     if (ImGui::InputDouble("pitch [\xC2\xB0]", &pitch_deg, 1.0, 5.0, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue))
       out.push_back({Verb::set, {"reference.pitch_deg", number_text(pitch_deg)}});

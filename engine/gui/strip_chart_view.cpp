@@ -20,7 +20,7 @@ StripChartView::StripChartView() {
   ImGui::SetCurrentContext(current);  // ImGuiLayer leaves its own current when there was none
 }
 
-bool StripChartView::update(const sim::Telemetry& telemetry, std::size_t run, const StripChartOptions& options,
+bool StripChartView::update(const telemetry::Telemetry& telemetry, std::size_t run, const StripChartOptions& options,
                             int width, int height, double wall_s, bool latest) {
   Content now{run, telemetry.samples.size(), options.window_s, options.signals, width, height};
   if (picture_ && now == drawn_) return false;

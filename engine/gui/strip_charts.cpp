@@ -8,7 +8,7 @@
 #include <string>
 
 #include "render/chart.hpp"
-#include "sim/number_format.hpp"
+#include "common/number_format.hpp"
 
 namespace divesim::gui {
 namespace {
@@ -35,7 +35,7 @@ render::ChartStyle dark_style(const render::Fonts& fonts) {
 
 // The samples within [t_lo, now] as x/y series of one quantity.
 template <typename Get>
-render::ChartSeries series_of(const std::vector<sim::Sample>& samples, std::size_t first, Get get, ImU32 colour,
+render::ChartSeries series_of(const std::vector<telemetry::Sample>& samples, std::size_t first, Get get, ImU32 colour,
                               bool dashed, std::string label) {
   render::ChartSeries s;
   s.colour = colour;
@@ -53,7 +53,7 @@ render::ChartSeries series_of(const std::vector<sim::Sample>& samples, std::size
 
 }  // namespace
 
-void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const sim::Telemetry& telemetry,
+void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const telemetry::Telemetry& telemetry,
                        const StripChartOptions& options, const render::Fonts& fonts) {
   const auto& samples = telemetry.samples;
   if (samples.empty()) return;
@@ -61,7 +61,7 @@ void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const sim::Tele
   const double t_lo = std::max(samples.front().t, t_now - options.window_s);
   const double t_hi = std::max(t_lo + options.window_s, t_now);
   const auto first = static_cast<std::size_t>(
-      std::lower_bound(samples.begin(), samples.end(), t_lo, [](const sim::Sample& s, double t) { return s.t < t; }) -
+      std::lower_bound(samples.begin(), samples.end(), t_lo, [](const telemetry::Sample& s, double t) { return s.t < t; }) -
       samples.begin());
 
   auto spec = [&](const char* title, const char* y_label, bool inverted, std::vector<render::ChartSeries> series) {
@@ -77,18 +77,18 @@ void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const sim::Tele
   const ImU32 green = IM_COL32(110, 220, 140, 255), orange = IM_COL32(255, 170, 70, 255);
   std::vector<render::ChartSpec> charts;
   charts.push_back(spec("Depth", "z [m]", true,
-                        {series_of(samples, first, [](const sim::Sample& s) { return s.z; }, blue, false, "depth"),
-                         series_of(samples, first, [](const sim::Sample& s) { return s.depth_ref; }, white, true,
+                        {series_of(samples, first, [](const telemetry::Sample& s) { return s.z; }, blue, false, "depth"),
+                         series_of(samples, first, [](const telemetry::Sample& s) { return s.depth_ref; }, white, true,
                                    "reference")}));
   charts.push_back(spec("Pitch", "\xCE\xB8 [\xC2\xB0]", false,
-                        {series_of(samples, first, [](const sim::Sample& s) { return s.pitch * sim::kDegPerRad; }, green, false,
+                        {series_of(samples, first, [](const telemetry::Sample& s) { return s.pitch * common::kDegPerRad; }, green, false,
                                    "pitch"),
-                         series_of(samples, first, [](const sim::Sample& s) { return s.pitch_cmd * sim::kDegPerRad; }, white,
+                         series_of(samples, first, [](const telemetry::Sample& s) { return s.pitch_cmd * common::kDegPerRad; }, white,
                                    true, "command")}));
   charts.push_back(spec("Stern plane", "\xCE\xB4s [\xC2\xB0]", false,
-                        {series_of(samples, first, [](const sim::Sample& s) { return s.stern * sim::kDegPerRad; }, orange, false,
+                        {series_of(samples, first, [](const telemetry::Sample& s) { return s.stern * common::kDegPerRad; }, orange, false,
                                    "applied"),
-                         series_of(samples, first, [](const sim::Sample& s) { return s.stern_cmd * sim::kDegPerRad; }, white,
+                         series_of(samples, first, [](const telemetry::Sample& s) { return s.stern_cmd * common::kDegPerRad; }, white,
                                    true, "command")}));
   std::vector<render::ChartSeries> signal_series;
   for (std::size_t k = 0; k < options.signals.size(); ++k) {
@@ -96,7 +96,7 @@ void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const sim::Tele
     if (index >= telemetry.signal_names.size()) continue;
     signal_series.push_back(series_of(
         samples, first,
-        [index](const sim::Sample& s) {
+        [index](const telemetry::Sample& s) {
           return index < s.signals.size() ? s.signals[index] : std::numeric_limits<double>::quiet_NaN();
         },
         kSignalColours[k % kSignalColours.size()], false, telemetry.signal_names[index]));

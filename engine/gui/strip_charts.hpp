@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "render/imgui_layer.hpp"
-#include "sim/telemetry.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace divesim::gui {
 
@@ -19,7 +19,7 @@ struct StripChartOptions {
 };
 
 // Four charts in a 2 x 2 grid filling [min, max] of the list's window.
-void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const sim::Telemetry& telemetry,
+void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const telemetry::Telemetry& telemetry,
                        const StripChartOptions& options, const render::Fonts& fonts);
 
 }  // namespace divesim::gui

@@ -77,15 +77,9 @@ if(DIVESIM_GUI)
   target_compile_definitions(divesim_render PUBLIC DIVESIM_HAVE_GLFW=1 GLFW_INCLUDE_NONE)
 endif()
 target_include_directories(divesim_render PUBLIC ${PROJECT_SOURCE_DIR}/engine)
-# Only sim's file-level part (telemetry, paths, atomic outputs) when it is a library of its own: the
-# renderer never needs physics or the controllers.
-if(TARGET divesim_sim_data)
-  set(_render_sim divesim_sim_data)
-else()
-  set(_render_sim divesim_sim)
-endif()
+# The renderer draws telemetry; it never needs the simulation, physics or the controllers.
 target_link_libraries(divesim_render
-  PUBLIC ${_render_sim} divesim_imgui_gl3 divesim_glad Eigen3::Eigen Threads::Threads
+  PUBLIC divesim_telemetry divesim_common divesim_imgui_gl3 divesim_glad Eigen3::Eigen Threads::Threads
   PRIVATE PkgConfig::OSMESA PkgConfig::STB divesim_warnings)
 
 # The sweep's envelope figures (divesim sweep): charts of sweep records, a library of its own so the

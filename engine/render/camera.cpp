@@ -29,7 +29,7 @@ std::string to_string(CameraMode mode) {
   return "chase";
 }
 
-CameraPose camera_pose(const CameraSettings& s, const sim::Sample& vehicle) {
+CameraPose camera_pose(const CameraSettings& s, const telemetry::Sample& vehicle) {
   const Eigen::Vector3d p(vehicle.x, vehicle.y, vehicle.z);
   CameraPose pose{p, p, kUp, 0.7};
   switch (s.mode) {
@@ -69,7 +69,7 @@ CameraPose camera_pose(const CameraSettings& s, const sim::Sample& vehicle) {
   return pose;
 }
 
-Eigen::Vector3d tripod_for(const sim::Sample& start) {
+Eigen::Vector3d tripod_for(const telemetry::Sample& start) {
   const Eigen::Vector3d heading(std::cos(start.yaw), std::sin(start.yaw), 0.0);
   const Eigen::Vector3d starboard(-heading.y(), heading.x(), 0.0);
   Eigen::Vector3d tripod = Eigen::Vector3d(start.x, start.y, start.z) + 10.0 * heading + 14.0 * starboard;

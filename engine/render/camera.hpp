@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "sim/telemetry.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace divesim::render {
 
@@ -42,8 +42,8 @@ struct CameraSettings {
 };
 
 // A tripod 10 m ahead of and 14 m to starboard of the start, 3 m above it (kept below the surface).
-Eigen::Vector3d tripod_for(const sim::Sample& start);
+Eigen::Vector3d tripod_for(const telemetry::Sample& start);
 
-CameraPose camera_pose(const CameraSettings& settings, const sim::Sample& vehicle);
+CameraPose camera_pose(const CameraSettings& settings, const telemetry::Sample& vehicle);
 
 }  // namespace divesim::render

@@ -18,7 +18,7 @@ std::size_t frame_count(double span_s, double speed, double fps) {
   return static_cast<std::size_t>(std::floor(span_s * fps / speed + 1e-9)) + 1U;
 }
 
-DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVideoJob& job) {
+DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job) {
   if (telemetry.samples.empty()) throw std::invalid_argument("telemetry has no samples to render");
   DiveVideoResult result;
   result.t0 = std::max(job.t0.value_or(telemetry.samples.front().t), telemetry.samples.front().t);

@@ -10,7 +10,7 @@
 #include "render/camera.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/video_writer.hpp"
-#include "sim/telemetry.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace divesim::render {
 
@@ -52,6 +52,6 @@ std::size_t frame_count(double span_s, double speed, double fps);
 // Throws std::invalid_argument on a bad span, sim::OutputError when output fails (no partial video is
 // left under its final name). When ffmpeg cannot be started it says so on stderr and writes PNG frames
 // to `frames_dir` (or video's directory / "frames") instead.
-DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVideoJob& job);
+DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job);
 
 }  // namespace divesim::render

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "render/figure_grid.hpp"
-#include "sim/number_format.hpp"
+#include "common/number_format.hpp"
 
 namespace divesim::render {
 namespace {
@@ -33,7 +33,7 @@ struct Quantity {
   const char* axis;
   bool inverted;
   double scale;  // from the record's unit to the axis'
-  std::function<const sim::Band&(const sim::Envelope&)> band;
+  std::function<const sweep::Band&(const sweep::Envelope&)> band;
   bool with_reference;
 };
 
@@ -45,33 +45,33 @@ std::vector<double> scaled(const std::vector<double>& v, double k) {
 
 }  // namespace
 
-sim::Envelope controller_envelope(const sim::SweepPlan& plan, std::span<const sim::RunRecord> records,
+sweep::Envelope controller_envelope(const sweep::SweepPlan& plan, std::span<const sweep::RunRecord> records,
                                   std::size_t controller, std::size_t manoeuvre) {
   // case_envelope takes the runs of one case: hand it this controller's runs of the manoeuvre under
   // every disturbance as if they were the runs of its first-disturbance case (same grid, reference).
   const std::size_t first_case = (controller * plan.manoeuvres.size() + manoeuvre) * plan.disturbances.size();
-  std::vector<sim::RunRecord> pooled;
-  for (const sim::RunRecord& r : records) {
+  std::vector<sweep::RunRecord> pooled;
+  for (const sweep::RunRecord& r : records) {
     if (plan.controller_of(r.case_index) != controller || plan.manoeuvre_of(r.case_index) != manoeuvre) continue;
     pooled.push_back(r);
     pooled.back().case_index = first_case;
   }
-  return sim::case_envelope(plan, pooled, first_case);
+  return sweep::case_envelope(plan, pooled, first_case);
 }
 
-std::vector<EnvelopeFigure> write_envelope_figures(const sim::SweepPlan& plan, std::span<const sim::RunRecord> records,
+std::vector<EnvelopeFigure> write_envelope_figures(const sweep::SweepPlan& plan, std::span<const sweep::RunRecord> records,
                                                    const std::filesystem::path& dir) {
   const std::size_t controllers = plan.controllers.size();
   const std::size_t manoeuvres = plan.manoeuvres.size();
-  std::vector<sim::Envelope> envelopes;  // row-major, as the panels
+  std::vector<sweep::Envelope> envelopes;  // row-major, as the panels
   for (std::size_t m = 0; m < manoeuvres; ++m) {
     for (std::size_t c = 0; c < controllers; ++c) envelopes.push_back(controller_envelope(plan, records, c, m));
   }
   const Quantity quantities[] = {
       {"envelope_depth.png", "Depth envelopes", "depth z [m]", true, 1.0,
-       [](const sim::Envelope& e) -> const sim::Band& { return e.depth; }, true},
-      {"envelope_pitch.png", "Pitch envelopes", "pitch \xCE\xB8 [\xC2\xB0]", false, sim::kDegPerRad,
-       [](const sim::Envelope& e) -> const sim::Band& { return e.pitch; }, false},
+       [](const sweep::Envelope& e) -> const sweep::Band& { return e.depth; }, true},
+      {"envelope_pitch.png", "Pitch envelopes", "pitch \xCE\xB8 [\xC2\xB0]", false, common::kDegPerRad,
+       [](const sweep::Envelope& e) -> const sweep::Band& { return e.pitch; }, false},
   };
   std::vector<EnvelopeFigure> written;
   for (const Quantity& q : quantities) {
@@ -88,8 +88,8 @@ std::vector<EnvelopeFigure> write_envelope_figures(const sim::SweepPlan& plan, s
       // One y range per row, over every band and the reference, so the panels of a row compare.
       double lo = 1e300, hi = -1e300;
       for (std::size_t c = 0; c < controllers; ++c) {
-        const sim::Envelope& e = envelopes[m * controllers + c];
-        const sim::Band& b = q.band(e);
+        const sweep::Envelope& e = envelopes[m * controllers + c];
+        const sweep::Band& b = q.band(e);
         for (const auto* v : {&b.min, &b.max, q.with_reference ? &e.reference : &b.min}) {
           for (double x : *v) {
             if (std::isfinite(x)) {
@@ -102,8 +102,8 @@ std::vector<EnvelopeFigure> write_envelope_figures(const sim::SweepPlan& plan, s
       if (!(hi >= lo)) lo = hi = 0.0;  // no run reached any time: an empty, still labelled panel
       const double pad = 0.04 * std::max(hi - lo, 1e-3);
       for (std::size_t c = 0; c < controllers; ++c) {
-        const sim::Envelope& e = envelopes[m * controllers + c];
-        const sim::Band& b = q.band(e);
+        const sweep::Envelope& e = envelopes[m * controllers + c];
+        const sweep::Band& b = q.band(e);
         const ImU32 colour = kControllerColours[c % std::size(kControllerColours)];
         ChartSpec spec;
         spec.title = plan.controllers[c] + " \xC2\xB7 " + plan.manoeuvres[m] + " (" + std::to_string(e.runs) + " runs)";

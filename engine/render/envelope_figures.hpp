@@ -11,15 +11,15 @@
 #include <vector>
 
 #include "render/chart.hpp"
-#include "sim/sweep_plan.hpp"
-#include "sim/sweep_run.hpp"
-#include "sim/sweep_summary.hpp"
+#include "sweep/plan.hpp"
+#include "sweep/run.hpp"
+#include "sweep/summary.hpp"
 
 namespace divesim::render {
 
 // The bands of one controller on one manoeuvre, over all its runs of every disturbance (the same
 // statistics as envelopes.csv, whose rows are per disturbance).
-sim::Envelope controller_envelope(const sim::SweepPlan& plan, std::span<const sim::RunRecord> records,
+sweep::Envelope controller_envelope(const sweep::SweepPlan& plan, std::span<const sweep::RunRecord> records,
                                   std::size_t controller, std::size_t manoeuvre);
 
 struct EnvelopeFigure {
@@ -29,7 +29,7 @@ struct EnvelopeFigure {
 
 // Writes DIR/envelope_depth.png and DIR/envelope_pitch.png (atomically) from all of a sweep's
 // records. Throws sim::OutputError when a file cannot be written.
-std::vector<EnvelopeFigure> write_envelope_figures(const sim::SweepPlan& plan, std::span<const sim::RunRecord> records,
+std::vector<EnvelopeFigure> write_envelope_figures(const sweep::SweepPlan& plan, std::span<const sweep::RunRecord> records,
                                                    const std::filesystem::path& dir);
 
 }  // namespace divesim::render

@@ -10,7 +10,7 @@
 #include "render/chart.hpp"
 #include "render/hud_layer_cache.hpp"
 #include "render/imgui_layer.hpp"
-#include "sim/number_format.hpp"
+#include "common/number_format.hpp"
 
 namespace divesim::render {
 namespace {
@@ -83,14 +83,14 @@ bool overlaps(const PixelRect& r, ImVec2 min, ImVec2 max) {
 }
 
 // The state panel's rows.
-std::vector<Row> state_rows(const sim::Sample& now) {
+std::vector<Row> state_rows(const telemetry::Sample& now) {
   return {
       {"time", number(now.t, 1, " s"), ""},
       {"depth", number(now.z, 2, " m"), std::isfinite(now.depth_ref) ? number(now.depth_ref, 2, " m", false, "ref ") : ""},
-      {"pitch", number(now.pitch * sim::kDegPerRad, 2, kDegSign, true),
-       std::isfinite(now.pitch_cmd) ? number(now.pitch_cmd * sim::kDegPerRad, 2, kDegSign, true, "cmd ") : ""},
-      {"stern plane", number(now.stern * sim::kDegPerRad, 1, kDegSign, true), number(now.stern_cmd * sim::kDegPerRad, 1, kDegSign, true, "cmd ")},
-      {"rudder", number(now.rudder * sim::kDegPerRad, 1, kDegSign, true), ""},
+      {"pitch", number(now.pitch * common::kDegPerRad, 2, kDegSign, true),
+       std::isfinite(now.pitch_cmd) ? number(now.pitch_cmd * common::kDegPerRad, 2, kDegSign, true, "cmd ") : ""},
+      {"stern plane", number(now.stern * common::kDegPerRad, 1, kDegSign, true), number(now.stern_cmd * common::kDegPerRad, 1, kDegSign, true, "cmd ")},
+      {"rudder", number(now.rudder * common::kDegPerRad, 1, kDegSign, true), ""},
       {"speed u", number(now.u, 3, " m/s"),
        std::isfinite(now.speed_ref) ? number(now.speed_ref, 2, " m/s", false, "ref ") : ""},
       {"heave w", number(now.w, 3, " m/s", true), ""},
@@ -99,7 +99,7 @@ std::vector<Row> state_rows(const sim::Sample& now) {
 }
 
 // The controller panel's rows: up to 9 gains, then up to 7 internal signals at this state.
-std::vector<Row> control_rows(const sim::Telemetry& telemetry, const sim::Sample& now) {
+std::vector<Row> control_rows(const telemetry::Telemetry& telemetry, const telemetry::Sample& now) {
   std::vector<Row> rows;
   for (const auto& [name, value] : telemetry.gains) {
     if (rows.size() >= 9) break;
@@ -112,11 +112,11 @@ std::vector<Row> control_rows(const sim::Telemetry& telemetry, const sim::Sample
   return rows;
 }
 
-bool shows_stop_warning(const Timeline& timeline, const sim::Sample& now) {
+bool shows_stop_warning(const Timeline& timeline, const telemetry::Sample& now) {
   return !timeline.telemetry().complete && now.t >= timeline.end_time() - 1e-9;
 }
 
-std::string stop_warning(const sim::Telemetry& telemetry) { return "run stopped early: " + telemetry.stop_reason; }
+std::string stop_warning(const telemetry::Telemetry& telemetry) { return "run stopped early: " + telemetry.stop_reason; }
 
 }  // namespace
 
@@ -133,13 +133,13 @@ struct Hud::Impl {
   ImGuiLayer imgui;
   HudLayerCache fixed_layer;
   std::size_t fixed_layer_draws = 0;
-  const sim::Telemetry* ranges_for = nullptr;
+  const telemetry::Telemetry* ranges_for = nullptr;
   ValueRange depth_range, pitch_range;
 
   explicit Impl(int frame_height)
       : scale(static_cast<float>(frame_height) / 720.0F), imgui(std::round(15.0F * scale)) {}
 
-  void whole_run_ranges(const sim::Telemetry& telemetry) {
+  void whole_run_ranges(const telemetry::Telemetry& telemetry) {
     if (ranges_for == &telemetry) return;
     ranges_for = &telemetry;
     depth_range = {};
@@ -147,8 +147,8 @@ struct Hud::Impl {
     for (const auto& s : telemetry.samples) {
       depth_range.add(s.z);
       depth_range.add(s.depth_ref);
-      pitch_range.add(s.pitch * sim::kDegPerRad);
-      pitch_range.add(s.pitch_cmd * sim::kDegPerRad);
+      pitch_range.add(s.pitch * common::kDegPerRad);
+      pitch_range.add(s.pitch_cmd * common::kDegPerRad);
     }
   }
 
@@ -218,7 +218,7 @@ std::size_t Hud::fixed_layer_draws() const {
   return impl_->fixed_layer_draws;
 }
 
-HudLayout Hud::layout(const Timeline& timeline, const sim::Sample& now, const HudOptions& options, int width,
+HudLayout Hud::layout(const Timeline& timeline, const telemetry::Sample& now, const HudOptions& options, int width,
                       int height) const {
   const Impl& m = *impl_;
   const float s = m.scale;
@@ -251,10 +251,10 @@ HudLayout Hud::layout(const Timeline& timeline, const sim::Sample& now, const Hu
   return layout;
 }
 
-void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vector<ScreenLabel>& labels,
+void Hud::draw(const Timeline& timeline, const telemetry::Sample& now, const std::vector<ScreenLabel>& labels,
                const HudLayout& layout, const HudOptions& options, int width, int height, float dt) {
   Impl& m = *impl_;
-  const sim::Telemetry& telemetry = timeline.telemetry();
+  const telemetry::Telemetry& telemetry = timeline.telemetry();
   m.imgui.begin_frame(width, height, dt);
   // Two layers: what stays the same from frame to frame, kept by HudLayerCache, and what changes, drawn
   // over it. No item of one covers a pixel of an item of the other, so the order between them is free.
@@ -309,13 +309,13 @@ void Hud::draw(const Timeline& timeline, const sim::Sample& now, const std::vect
       depth_ref.x.push_back(x.t);
       depth_ref.y.push_back(x.depth_ref);
       pitch.x.push_back(x.t);
-      pitch.y.push_back(x.pitch * sim::kDegPerRad);
+      pitch.y.push_back(x.pitch * common::kDegPerRad);
       pitch_cmd.x.push_back(x.t);
-      pitch_cmd.y.push_back(x.pitch_cmd * sim::kDegPerRad);
+      pitch_cmd.y.push_back(x.pitch_cmd * common::kDegPerRad);
     }
     for (auto* series : {&depth, &pitch}) series->x.push_back(now.t);
     depth.y.push_back(now.z);
-    pitch.y.push_back(now.pitch * sim::kDegPerRad);
+    pitch.y.push_back(now.pitch * common::kDegPerRad);
 
     auto spec_of = [&](const char* title, const char* y_label, const ValueRange& r, bool inverted,
                        std::vector<ChartSeries> series) {

@@ -44,12 +44,12 @@ class Hud {
   Hud& operator=(const Hud&) = delete;
 
   // The panels for this state (the warning of a run stopped early shows on its last frame only).
-  HudLayout layout(const Timeline& timeline, const sim::Sample& now, const HudOptions& options, int width,
+  HudLayout layout(const Timeline& timeline, const telemetry::Sample& now, const HudOptions& options, int width,
                    int height) const;
   // Draws the panels' contents into the bound framebuffer, over the panels the scene filled; ruler labels
   // that a panel would cover are left out, like the ruler behind it. dt: video seconds per frame (ImGui's
   // clock; nothing depends on it).
-  void draw(const Timeline& timeline, const sim::Sample& now, const std::vector<ScreenLabel>& labels,
+  void draw(const Timeline& timeline, const telemetry::Sample& now, const std::vector<ScreenLabel>& labels,
             const HudLayout& layout, const HudOptions& options, int width, int height, float dt);
   // How many times the fixed layer was rasterised into its cache.
   std::size_t fixed_layer_draws() const;

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "sim/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace divesim::render {
 
@@ -13,9 +13,9 @@ void write_png(const std::filesystem::path& file, int width, int height, const s
     throw std::invalid_argument("write_png: pixel buffer does not match " + std::to_string(width) + "x" +
                                 std::to_string(height));
   }
-  sim::AtomicFile out(file);
+  common::AtomicFile out(file);
   if (stbi_write_png(out.temp_path().c_str(), width, height, 3, rgb.data(), width * 3) == 0) {
-    throw sim::OutputError("cannot write " + file.string());
+    throw common::OutputError("cannot write " + file.string());
   }
   out.commit();
 }

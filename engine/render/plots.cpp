@@ -10,8 +10,8 @@
 #include "render/chart.hpp"
 #include "render/figure_page.hpp"
 #include "render/rule_map.hpp"
-#include "sim/atomic_file.hpp"
-#include "sim/number_format.hpp"
+#include "common/atomic_file.hpp"
+#include "common/number_format.hpp"
 
 namespace divesim::render {
 namespace {
@@ -25,9 +25,9 @@ const ImU32 kPurple = IM_COL32(204, 121, 167, 255);
 const ImU32 kSky = IM_COL32(86, 180, 233, 255);
 const ImU32 kSeries[] = {kBlue, kVermillion, kGreen, kPurple, kOrange, kSky};
 
-using Getter = std::function<double(const sim::Sample&)>;
+using Getter = std::function<double(const telemetry::Sample&)>;
 
-ChartSeries series_of(const sim::Telemetry& t, const Getter& x, const Getter& y, ImU32 colour, bool dashed,
+ChartSeries series_of(const telemetry::Telemetry& t, const Getter& x, const Getter& y, ImU32 colour, bool dashed,
                       std::string label, float thickness) {
   ChartSeries s;
   s.colour = colour;
@@ -59,14 +59,14 @@ std::pair<std::string, std::string> split_unit(const std::string& name) {
 }
 
 // A caption naming the run, so a figure taken out of its folder still says what it shows.
-std::string caption_of(const sim::Telemetry& t) {
+std::string caption_of(const telemetry::Telemetry& t) {
   return t.scenario + "  \xC2\xB7  " + (t.controller.empty() ? "open_loop" : t.controller) +
          (t.complete ? "" : "  \xC2\xB7  stopped early: " + t.stop_reason);
 }
 
 class FigureWriter {
  public:
-  FigureWriter(const sim::Telemetry& telemetry, const std::filesystem::path& dir, const PlotOptions& options)
+  FigureWriter(const telemetry::Telemetry& telemetry, const std::filesystem::path& dir, const PlotOptions& options)
       : telemetry_(telemetry),
         dir_(dir),
         page_(options.width, options.height,
@@ -103,7 +103,7 @@ class FigureWriter {
   std::vector<std::filesystem::path> written() const { return written_; }
 
  private:
-  const sim::Telemetry& telemetry_;
+  const telemetry::Telemetry& telemetry_;
   std::filesystem::path dir_;
   FigurePage page_;
   std::vector<std::filesystem::path> written_;
@@ -126,53 +126,53 @@ ChartSpec time_chart(double t0, double t1, std::string title, std::string y_labe
 
 }  // namespace
 
-std::vector<std::filesystem::path> write_plots(const sim::Telemetry& t, const std::filesystem::path& dir,
+std::vector<std::filesystem::path> write_plots(const telemetry::Telemetry& t, const std::filesystem::path& dir,
                                                const PlotOptions& options) {
-  sim::ensure_writable_directory(dir);
+  common::ensure_writable_directory(dir);
   FigureWriter figures(t, dir, options);
   const float thick = 2.6F * static_cast<float>(options.height) / 900.0F;
   const float thin = 2.2F * static_cast<float>(options.height) / 900.0F;
-  const Getter time = [](const sim::Sample& s) { return s.t; };
+  const Getter time = [](const telemetry::Sample& s) { return s.t; };
   const double t0 = t.samples.empty() ? 0.0 : t.samples.front().t;
   const double t1 = t.samples.empty() ? 1.0 : std::max(t.samples.back().t, t0 + 1e-3);
 
   figures.write("depth.png",
                 {time_chart(t0, t1, "Depth and reference", "depth z [m]", true,
-                            {series_of(t, time, [](const sim::Sample& s) { return s.z; }, kBlue, false, "depth z",
+                            {series_of(t, time, [](const telemetry::Sample& s) { return s.z; }, kBlue, false, "depth z",
                                        thick),
-                             series_of(t, time, [](const sim::Sample& s) { return s.depth_ref; }, kVermillion, true,
+                             series_of(t, time, [](const telemetry::Sample& s) { return s.depth_ref; }, kVermillion, true,
                                        "reference z_d", thin)})});
   figures.write("pitch.png",
                 {time_chart(t0, t1, "Pitch angle and command", "pitch \xCE\xB8 [\xC2\xB0]", false,
-                            {series_of(t, time, [](const sim::Sample& s) { return s.pitch * sim::kDegPerRad; }, kBlue, false,
+                            {series_of(t, time, [](const telemetry::Sample& s) { return s.pitch * common::kDegPerRad; }, kBlue, false,
                                        "pitch \xCE\xB8", thick),
-                             series_of(t, time, [](const sim::Sample& s) { return s.pitch_cmd * sim::kDegPerRad; }, kVermillion,
+                             series_of(t, time, [](const telemetry::Sample& s) { return s.pitch_cmd * common::kDegPerRad; }, kVermillion,
                                        true, "command \xCE\xB8_d", thin)})});
   figures.write("heave_rate.png",
                 {time_chart(t0, t1, "Heave rate along the path", "heave rate w [m/s]", false,
-                            {series_of(t, time, [](const sim::Sample& s) { return s.w; }, kGreen, false, "w", thick)})});
+                            {series_of(t, time, [](const telemetry::Sample& s) { return s.w; }, kGreen, false, "w", thick)})});
   figures.write("stern_plane.png",
                 {time_chart(t0, t1, "Stern plane", "stern plane \xCE\xB4s [\xC2\xB0]", false,
-                            {series_of(t, time, [](const sim::Sample& s) { return s.stern * sim::kDegPerRad; }, kBlue, false,
+                            {series_of(t, time, [](const telemetry::Sample& s) { return s.stern * common::kDegPerRad; }, kBlue, false,
                                        "applied \xCE\xB4s", thick),
-                             series_of(t, time, [](const sim::Sample& s) { return s.stern_cmd * sim::kDegPerRad; }, kVermillion,
+                             series_of(t, time, [](const telemetry::Sample& s) { return s.stern_cmd * common::kDegPerRad; }, kVermillion,
                                        true, "commanded", thin)})});
-  auto rudder = series_of(t, time, [](const sim::Sample& s) { return s.rudder * sim::kDegPerRad; }, kBlue, false,
+  auto rudder = series_of(t, time, [](const telemetry::Sample& s) { return s.rudder * common::kDegPerRad; }, kBlue, false,
                           "applied \xCE\xB4r", thick);
-  auto rudder_cmd = series_of(t, time, [](const sim::Sample& s) { return s.rudder_cmd * sim::kDegPerRad; }, kVermillion, true,
+  auto rudder_cmd = series_of(t, time, [](const telemetry::Sample& s) { return s.rudder_cmd * common::kDegPerRad; }, kVermillion, true,
                               "commanded", thin);
   if (nonzero(rudder) || nonzero(rudder_cmd)) {
     figures.write("rudder.png", {time_chart(t0, t1, "Rudder", "rudder \xCE\xB4r [\xC2\xB0]", false, {rudder, rudder_cmd})});
   }
   figures.write("speed.png",
                 {time_chart(t0, t1, "Surge speed", "surge speed u [m/s]", false,
-                            {series_of(t, time, [](const sim::Sample& s) { return s.u; }, kBlue, false, "u", thick),
-                             series_of(t, time, [](const sim::Sample& s) { return s.speed_ref; }, kVermillion, true,
+                            {series_of(t, time, [](const telemetry::Sample& s) { return s.u; }, kBlue, false, "u", thick),
+                             series_of(t, time, [](const telemetry::Sample& s) { return s.speed_ref; }, kVermillion, true,
                                        "reference", thin)}),
                  time_chart(t0, t1, "Propeller thrust", "thrust [N]", false,
-                            {series_of(t, time, [](const sim::Sample& s) { return s.thrust; }, kGreen, false,
+                            {series_of(t, time, [](const telemetry::Sample& s) { return s.thrust; }, kGreen, false,
                                        "applied", thick),
-                             series_of(t, time, [](const sim::Sample& s) { return s.thrust_cmd; }, kVermillion,
+                             series_of(t, time, [](const telemetry::Sample& s) { return s.thrust_cmd; }, kVermillion,
                                        true, "commanded", thin)})});
 
   // Trajectories (thesis Figs 2.2-2.4): depth against north, and the horizontal path at equal scales.
@@ -182,10 +182,10 @@ std::vector<std::filesystem::path> write_plots(const sim::Telemetry& t, const st
     xz.x.label = "north x [m]";
     xz.y.label = "depth z [m]";
     xz.y.inverted = true;
-    xz.series = {series_of(t, [](const sim::Sample& s) { return s.x; }, [](const sim::Sample& s) { return s.z; },
+    xz.series = {series_of(t, [](const telemetry::Sample& s) { return s.x; }, [](const telemetry::Sample& s) { return s.z; },
                            kBlue, false, "vehicle", thick)};
-    ChartSeries ref = series_of(t, [](const sim::Sample& s) { return s.x; },
-                                [](const sim::Sample& s) { return s.depth_ref; }, kVermillion, true, "reference", thin);
+    ChartSeries ref = series_of(t, [](const telemetry::Sample& s) { return s.x; },
+                                [](const telemetry::Sample& s) { return s.depth_ref; }, kVermillion, true, "reference", thin);
     if (has_data(ref)) xz.series.push_back(ref);
     figures.write("trajectory_xz.png", {xz});
 
@@ -193,7 +193,7 @@ std::vector<std::filesystem::path> write_plots(const sim::Telemetry& t, const st
     xy.title = "Trajectory in the horizontal plane";
     xy.x.label = "north x [m]";
     xy.y.label = "east y [m]";
-    xy.series = {series_of(t, [](const sim::Sample& s) { return s.x; }, [](const sim::Sample& s) { return s.y; },
+    xy.series = {series_of(t, [](const telemetry::Sample& s) { return s.x; }, [](const telemetry::Sample& s) { return s.y; },
                            kBlue, false, "vehicle", thick)};
     // Equal metres per pixel on both axes so a turning circle looks like a circle.
     double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
@@ -233,7 +233,7 @@ std::vector<std::filesystem::path> write_plots(const sim::Telemetry& t, const st
           t0, t1, first == i ? "Controller signals (" + t.controller + ")" : "", name + " " + unit, false,
           {series_of(
               t, time,
-              [k](const sim::Sample& s) { return k < s.signals.size() ? s.signals[k] : std::nan(""); },
+              [k](const telemetry::Sample& s) { return k < s.signals.size() ? s.signals[k] : std::nan(""); },
               kSeries[i % std::size(kSeries)], false, name, thick)});
       spec.y.ticks = 4;
       if (i + 1 < std::min(n, first + per)) spec.x.label.clear();

@@ -5,7 +5,7 @@
 #include <exception>
 
 #include "render/image_file.hpp"
-#include "sim/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace divesim::render {
 
@@ -14,7 +14,7 @@ PngSequence::PngSequence(std::filesystem::path dir, int width, int height)
       width_(width),
       height_(height),
       queue_(3, static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3U) {
-  sim::ensure_writable_directory(dir_);
+  common::ensure_writable_directory(dir_);
   writer_ = std::thread([this] { writer_loop(); });
 }
 
@@ -47,7 +47,7 @@ void PngSequence::writer_loop() {
 }
 
 void PngSequence::write(const std::vector<std::uint8_t>& rgbx) {
-  if (failed_) throw sim::OutputError(failure_);
+  if (failed_) throw common::OutputError(failure_);
   FrameQueue::Frame* frame = queue_.acquire();
   if (rgbx.size() != frame->size() / 3U * 4U) {
     queue_.release(frame);
@@ -66,7 +66,7 @@ void PngSequence::finish() {
   finished_ = true;
   queue_.close();
   if (writer_.joinable()) writer_.join();
-  if (failed_) throw sim::OutputError(failure_);
+  if (failed_) throw common::OutputError(failure_);
 }
 
 }  // namespace divesim::render

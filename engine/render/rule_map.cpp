@@ -64,7 +64,7 @@ const ImU32 kMapGrid = IM_COL32(190, 190, 190, 255);
 
 }  // namespace
 
-std::optional<RuleActivity> rule_activity(const sim::Telemetry& telemetry) {
+std::optional<RuleActivity> rule_activity(const telemetry::Telemetry& telemetry) {
   RuleActivity activity;
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> signal_of;  // (row, column) -> signal index
   for (std::size_t k = 0; k < telemetry.signal_names.size(); ++k) {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "render/figure_page.hpp"
-#include "sim/telemetry.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace divesim::render {
 
@@ -25,7 +25,7 @@ struct RuleActivity {
 // The rule table of the first fire_*_* signals in the telemetry, with each rule's mean firing strength
 // (over the samples where it is finite; the samples are evenly spaced in time). Empty when the run's
 // controller has no such signals.
-std::optional<RuleActivity> rule_activity(const sim::Telemetry& telemetry);
+std::optional<RuleActivity> rule_activity(const telemetry::Telemetry& telemetry);
 
 // Where the table's cells landed in the image (pixels, top-left origin), for tests.
 struct RuleMapFrame {

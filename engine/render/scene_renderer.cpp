@@ -17,7 +17,7 @@
 #include "render/texture.hpp"
 #include "render/transforms.hpp"
 #include "render/uncovered_area.hpp"
-#include "sim/paths.hpp"
+#include "common/paths.hpp"
 
 namespace divesim::render {
 
@@ -61,7 +61,7 @@ constexpr int kWaveGridCells = 96;
 // for 8 x 8 (1.3 m to 9 m on the 40 m sheet): the pixels stay within 2 levels of the per-pixel terms.
 constexpr int kSheetGridCells = 8;
 
-Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const sim::Sample& s, double propeller_angle) {
+Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const telemetry::Sample& s, double propeller_angle) {
   Eigen::Affine3f hinge = Eigen::Affine3f::Identity();
   float angle = 0.0F;
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();
@@ -140,7 +140,7 @@ struct SceneRenderer::Impl {
   ShaderProgram plane{{"water.glsl", "reference_plane.vert"}, {"reference_plane.frag"}};
   ShaderProgram background{{"water.glsl", "background.vert"}, {"water.glsl", "background.frag"}};
   ShaderProgram line{{"line.vert"}, {"water.glsl", "line.frag"}};
-  Texture seabed_texture{sim::data_path("assets/textures/seabed.png")};
+  Texture seabed_texture{common::data_path("assets/textures/seabed.png")};
   std::vector<DrawnVehiclePart> parts;
   LineBatch lines;
   SeabedRings seabed_rings;
@@ -226,7 +226,7 @@ bool SceneRenderer::drew_open_water_band() const {
 
 std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   Impl& m = *impl_;
-  const sim::Sample& s = in.now;
+  const telemetry::Sample& s = in.now;
   const Vector3d p(s.x, s.y, s.z);
   const double aspect = static_cast<double>(in.width) / static_cast<double>(in.height);
   const Eigen::Matrix4f view = look_at(in.camera.eye, in.camera.target, in.camera.up);

@@ -48,7 +48,7 @@ void fill_panels(const std::vector<OpaquePanel>& panels, int frame_height);
 
 struct SceneInput {
   const Timeline* timeline = nullptr;
-  sim::Sample now;              // the interpolated state to draw
+  telemetry::Sample now;              // the interpolated state to draw
   double propeller_angle = 0.0; // [rad]
   CameraPose camera;
   double animation_time_s = 0.0;  // drives caustics and ripples

@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "render/gl.hpp"
-#include "sim/paths.hpp"
+#include "common/paths.hpp"
 
 namespace divesim::render {
 namespace {
 
 std::string read_shader(std::string_view relative) {
-  const auto path = sim::data_path("shaders/" + std::string(relative));
+  const auto path = common::data_path("shaders/" + std::string(relative));
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read shader " + path.string());
   std::ostringstream text;

@@ -26,7 +26,7 @@ double lerp_angle(double a, double b, double s) {
 
 }  // namespace
 
-Timeline::Timeline(const sim::Telemetry& telemetry, double video_speed, double propeller_rev_per_s_at_ref,
+Timeline::Timeline(const telemetry::Telemetry& telemetry, double video_speed, double propeller_rev_per_s_at_ref,
                    double reference_thrust_N)
     : telemetry_(&telemetry) {
   const auto& samples = telemetry.samples;
@@ -64,23 +64,23 @@ double Timeline::end_time() const { return telemetry_->samples.back().t; }
 std::size_t Timeline::index_at(double t) const {
   const auto& samples = telemetry_->samples;
   const auto after = std::upper_bound(samples.begin(), samples.end(), t,
-                                      [](double time, const sim::Sample& s) { return time < s.t; });
+                                      [](double time, const telemetry::Sample& s) { return time < s.t; });
   if (after == samples.begin()) return 0;
   return static_cast<std::size_t>(std::distance(samples.begin(), after) - 1);
 }
 
-sim::Sample Timeline::at(double t) const {
+telemetry::Sample Timeline::at(double t) const {
   const auto& samples = telemetry_->samples;
   const std::size_t i = index_at(t);
   if (t <= samples.front().t || i + 1 >= samples.size()) {
-    sim::Sample s = samples[i];
+    telemetry::Sample s = samples[i];
     s.t = std::clamp(t, start_time(), end_time());
     return s;
   }
-  const sim::Sample& a = samples[i];
-  const sim::Sample& b = samples[i + 1];
+  const telemetry::Sample& a = samples[i];
+  const telemetry::Sample& b = samples[i + 1];
   const double f = (t - a.t) / (b.t - a.t);
-  sim::Sample s;
+  telemetry::Sample s;
   s.t = t;
   s.x = lerp(a.x, b.x, f);
   s.y = lerp(a.y, b.y, f);

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "sim/telemetry.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace divesim::render {
 
@@ -17,15 +17,15 @@ class Timeline {
   // *video* time (spin ~ sqrt(thrust), as for a fixed-pitch propeller); video_speed: sim seconds per video
   // second. Showing spin in video time keeps a 3-bladed propeller below the 30 fps aliasing limit at any speed.
   // Throws std::invalid_argument when the telemetry has no samples or its times do not increase.
-  explicit Timeline(const sim::Telemetry& telemetry, double video_speed = 1.0,
+  explicit Timeline(const telemetry::Telemetry& telemetry, double video_speed = 1.0,
                     double propeller_rev_per_s_at_ref = 1.5, double reference_thrust_N = 10.0);
 
-  const sim::Telemetry& telemetry() const { return *telemetry_; }
+  const telemetry::Telemetry& telemetry() const { return *telemetry_; }
   double start_time() const;
   double end_time() const;
 
   // The state at time t (clamped to the recorded span); angles interpolate the short way round.
-  sim::Sample at(double t) const;
+  telemetry::Sample at(double t) const;
   // Index of the last sample with time <= t (0 when t is before the first one).
   std::size_t index_at(double t) const;
   // Propeller shaft angle [rad] at time t.
@@ -36,7 +36,7 @@ class Timeline {
   double max_depth() const { return max_depth_; }  // deepest of vehicle and reference [m]
 
  private:
-  const sim::Telemetry* telemetry_;
+  const telemetry::Telemetry* telemetry_;
   std::vector<double> propeller_angle_;  // at each sample
   std::vector<double> spin_rate_;        // [rad per sim second] at each sample
   Eigen::Vector3d min_, max_;

@@ -10,7 +10,7 @@
 #include <cstring>
 #include <sstream>
 
-#include "sim/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 extern char** environ;
 
@@ -40,7 +40,7 @@ VideoWriter::VideoWriter(std::filesystem::path target, int width, int height, do
                                 "x" + std::to_string(height));
   }
   if (!(fps > 0.0)) throw std::invalid_argument("video fps must be positive");
-  temp_ = std::make_unique<sim::AtomicFile>(target_);
+  temp_ = std::make_unique<common::AtomicFile>(target_);
 
   const std::vector<std::string> args = {encoding.ffmpeg,
                                          "-hide_banner",
@@ -159,7 +159,7 @@ void VideoWriter::writer_loop() {
 FrameQueue::Frame* VideoWriter::free_frame_for(const std::vector<std::uint8_t>& rgbx) {
   if (finished_) throw std::logic_error("VideoWriter::write after finish");
   if (rgbx.size() != frame_bytes_) throw std::invalid_argument("frame size does not match the video size");
-  if (failed_) throw sim::OutputError("video " + target_.string() + ": " + failure_ + "\n" + encoder_log_);
+  if (failed_) throw common::OutputError("video " + target_.string() + ": " + failure_ + "\n" + encoder_log_);
   return queue_.acquire();
 }
 
@@ -203,7 +203,7 @@ void VideoWriter::finish() {
   if (why.empty() && frames_ == 0) why = "no frames were rendered";
   if (!why.empty()) {
     temp_.reset();  // removes the temporary
-    throw sim::OutputError("video " + target_.string() + " not written: " + why +
+    throw common::OutputError("video " + target_.string() + " not written: " + why +
                            (encoder_log_.empty() ? "" : "\nffmpeg: " + encoder_log_));
   }
   temp_->commit();

@@ -17,7 +17,7 @@
 #include "render/frame_queue.hpp"
 #include "render/frame_sink.hpp"
 
-namespace divesim::sim {
+namespace divesim::common {
 class AtomicFile;
 }
 
@@ -60,7 +60,7 @@ class VideoWriter final : public FrameSink {
   std::string wait_for_encoder();  // empty when ffmpeg exited 0, else why not
 
   std::filesystem::path target_;
-  std::unique_ptr<sim::AtomicFile> temp_;
+  std::unique_ptr<common::AtomicFile> temp_;
   std::size_t frame_bytes_;
   FrameQueue queue_;
   int pid_ = -1;

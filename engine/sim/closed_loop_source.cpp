@@ -32,7 +32,7 @@ control::Measurement measure(const model::RigidState& s, double t) {
   return m;
 }
 
-std::vector<ScheduleEntry> rudder_only(std::vector<ScheduleEntry> schedule) {
+std::vector<scenario::ScheduleEntry> rudder_only(std::vector<scenario::ScheduleEntry> schedule) {
   for (auto& e : schedule) e.stern.reset(), e.thrust.reset();
   return schedule;
 }
@@ -50,7 +50,7 @@ std::map<std::string, double> nominal_model_parameters(const model::VehicleParam
           {"X_uu", h.X_uu}};
 }
 
-std::map<std::string, double> controller_parameters(const ControlConfig& config, const model::VehicleParams& vehicle) {
+std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config, const model::VehicleParams& vehicle) {
   std::map<std::string, double> params = config.params;
   if (!config.model_from_vehicle) return params;
   const auto model = nominal_model_parameters(vehicle);
@@ -63,12 +63,12 @@ std::map<std::string, double> controller_parameters(const ControlConfig& config,
   return params;
 }
 
-ClosedLoopSource::ClosedLoopSource(const Scenario& scenario)
+ClosedLoopSource::ClosedLoopSource(const scenario::Scenario& scenario)
     : role_(role_of(scenario.control.value().controller)),
       reference_(scenario.reference, scenario.initial.state),
       rudder_(rudder_only(scenario.schedule)),
       ticks_per_update_(scenario.control->control_ticks_per_update) {
-  const ControlConfig& c = *scenario.control;
+  const scenario::ControlConfig& c = *scenario.control;
   controller_ = control::create_controller(c.controller, controller_parameters(c, scenario.vehicle.params),
                                            control::ControllerFiles{c.rule_base});
   // The thrust limits are the actuator's unless the scenario narrows them; max first, so that a

@@ -23,13 +23,13 @@ std::map<std::string, double> nominal_model_parameters(const model::VehicleParam
 // The parameters the controller of config is built with: the written ones, plus (with
 // model_from_vehicle) every nominal-model parameter it has that was not written. Cascade children
 // match by the last part of the name ("inner.BG_B").
-std::map<std::string, double> controller_parameters(const ControlConfig& config, const model::VehicleParams& vehicle);
+std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config, const model::VehicleParams& vehicle);
 
 class ClosedLoopSource final : public CommandSource {
  public:
   // Throws std::invalid_argument for a controller or parameter the registry refuses (a loaded
   // scenario has been checked already).
-  explicit ClosedLoopSource(const Scenario& scenario);
+  explicit ClosedLoopSource(const scenario::Scenario& scenario);
 
   std::string name() const override { return std::string(controller_->name()); }
   void reset() override;
@@ -41,7 +41,7 @@ class ClosedLoopSource final : public CommandSource {
   control::Controller& controller() { return *controller_; }
   // The GUI's live reference edits: a profile is a pure function of t, so a config that only adds
   // points at or after the current time leaves everything already run unchanged.
-  void set_reference(const ReferenceConfig& config, const model::RigidState& initial) {
+  void set_reference(const scenario::ReferenceConfig& config, const model::RigidState& initial) {
     reference_ = ReferenceProfile(config, initial);
   }
   control::SpeedHold& speed_hold() { return speed_hold_; }

@@ -1,12 +1,12 @@
 #include "sim/command_source.hpp"
 
 #include "sim/closed_loop_source.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/schedule_source.hpp"
 
 namespace divesim::sim {
 
-std::unique_ptr<CommandSource> make_command_source(const Scenario& scenario) {
+std::unique_ptr<CommandSource> make_command_source(const scenario::Scenario& scenario) {
   if (scenario.control) return std::make_unique<ClosedLoopSource>(scenario);
   return std::make_unique<ScheduleSource>(scenario.schedule);
 }

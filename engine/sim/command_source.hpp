@@ -14,9 +14,11 @@
 #include "control/controller.hpp"
 #include "model/types.hpp"
 
-namespace divesim::sim {
-
+namespace divesim::scenario {
 struct Scenario;
+}
+
+namespace divesim::sim {
 
 // What the source sees at a control tick.
 struct ControlInput {
@@ -56,6 +58,6 @@ class CommandSource {
 
 // The seam between open and closed loop: the command source a scenario asks for. Today every
 // scenario is open loop (its [[schedule]]); a [control] section will select a controller here.
-std::unique_ptr<CommandSource> make_command_source(const Scenario& scenario);
+std::unique_ptr<CommandSource> make_command_source(const scenario::Scenario& scenario);
 
 }  // namespace divesim::sim

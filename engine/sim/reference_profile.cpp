@@ -5,7 +5,7 @@
 
 namespace divesim::sim {
 
-ReferenceProfile::ReferenceProfile(const ReferenceConfig& config, const model::RigidState& initial)
+ReferenceProfile::ReferenceProfile(const scenario::ReferenceConfig& config, const model::RigidState& initial)
     : pitch_(config.pitch),
       initial_depth_(initial.eta[2]),
       initial_pitch_(initial.eta[4]),
@@ -13,7 +13,7 @@ ReferenceProfile::ReferenceProfile(const ReferenceConfig& config, const model::R
   // Each segment starts where the previous one had got to by then (a ramp may be cut short).
   double value = initial_depth_;
   for (std::size_t i = 0; i < config.depth.size(); ++i) {
-    const DepthPoint& p = config.depth[i];
+    const scenario::DepthPoint& p = config.depth[i];
     if (!depth_.empty()) {
       const Segment& prev = depth_.back();
       if (prev.rate > 0.0) {
@@ -49,7 +49,7 @@ control::Reference ReferenceProfile::at(double t) const {
     }
   }
   ref.theta = initial_pitch_;
-  const auto p = std::find_if(pitch_.rbegin(), pitch_.rend(), [t](const PitchPoint& q) { return q.t <= t; });
+  const auto p = std::find_if(pitch_.rbegin(), pitch_.rend(), [t](const scenario::PitchPoint& q) { return q.t <= t; });
   if (p != pitch_.rend()) ref.theta = p->pitch;
   return ref;
 }

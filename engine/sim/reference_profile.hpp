@@ -7,7 +7,7 @@
 
 #include "control/controller.hpp"
 #include "model/types.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace divesim::sim {
 
@@ -15,7 +15,7 @@ class ReferenceProfile {
  public:
   // Before the first depth (pitch) point the reference is the initial depth (pitch); without a
   // speed the initial surge speed is held.
-  ReferenceProfile(const ReferenceConfig& config, const model::RigidState& initial);
+  ReferenceProfile(const scenario::ReferenceConfig& config, const model::RigidState& initial);
 
   control::Reference at(double t) const;
 
@@ -27,7 +27,7 @@ class ReferenceProfile {
     double rate;   // [m/s]; 0 = step
   };
   std::vector<Segment> depth_;
-  std::vector<PitchPoint> pitch_;
+  std::vector<scenario::PitchPoint> pitch_;
   double initial_depth_, initial_pitch_, speed_;
 };
 

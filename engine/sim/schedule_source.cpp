@@ -4,14 +4,14 @@
 
 namespace divesim::sim {
 
-ScheduleSource::ScheduleSource(std::vector<ScheduleEntry> schedule) : schedule_(std::move(schedule)) {
+ScheduleSource::ScheduleSource(std::vector<scenario::ScheduleEntry> schedule) : schedule_(std::move(schedule)) {
   std::stable_sort(schedule_.begin(), schedule_.end(),
-                   [](const ScheduleEntry& a, const ScheduleEntry& b) { return a.control_tick < b.control_tick; });
+                   [](const scenario::ScheduleEntry& a, const scenario::ScheduleEntry& b) { return a.control_tick < b.control_tick; });
 }
 
 Command ScheduleSource::at_tick(std::int64_t tick) const {
   Command c;
-  for (const ScheduleEntry& e : schedule_) {
+  for (const scenario::ScheduleEntry& e : schedule_) {
     if (e.control_tick > tick) break;
     if (e.stern) c.actuators.stern = *e.stern;
     if (e.rudder) c.actuators.rudder = *e.rudder;

@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "sim/command_source.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace divesim::sim {
 
 class ScheduleSource final : public CommandSource {
  public:
-  explicit ScheduleSource(std::vector<ScheduleEntry> schedule);
+  explicit ScheduleSource(std::vector<scenario::ScheduleEntry> schedule);
 
   std::string name() const override { return "open_loop"; }
   void reset() override {}
@@ -22,7 +22,7 @@ class ScheduleSource final : public CommandSource {
   Command at_tick(std::int64_t tick) const;
 
  private:
-  std::vector<ScheduleEntry> schedule_;
+  std::vector<scenario::ScheduleEntry> schedule_;
 };
 
 }  // namespace divesim::sim

@@ -7,12 +7,12 @@
 
 #include "physics/plant_diverged.hpp"
 #include "physics/plant_factory.hpp"
-#include "sim/number_format.hpp"
+#include "common/number_format.hpp"
 
 namespace divesim::sim {
 namespace {
 
-physics::PlantOptions plant_options(const PhysicsConfig& p) {
+physics::PlantOptions plant_options(const scenario::PhysicsConfig& p) {
   physics::PlantOptions o;
   o.seabed = p.seabed;
   o.seabed_depth = p.seabed_depth;
@@ -29,26 +29,26 @@ constexpr const char* kLikelyCause =
     "likely cause: an unstable controller (gains, signs) or a physics step too coarse for the dynamics";
 
 // Why the state cannot go on (empty if it can): divergence, or leaving the water the model holds in.
-std::string out_of_bounds(const model::RigidState& s, const PhysicsConfig& p) {
+std::string out_of_bounds(const model::RigidState& s, const scenario::PhysicsConfig& p) {
   const double speed = s.nu.head<3>().norm(), rate = s.nu.tail<3>().norm();
   if (speed > kMaxSpeed) {
-    return "diverged: speed |(u, v, w)| = " + format_number(speed) + " m/s is beyond " + format_number(kMaxSpeed) +
+    return "diverged: speed |(u, v, w)| = " + common::format_number(speed) + " m/s is beyond " + common::format_number(kMaxSpeed) +
            " m/s; " + kLikelyCause;
   }
   if (rate > kMaxRate) {
-    return "diverged: angular rate |(p, q, r)| = " + format_number(rate) + " rad/s is beyond " +
-           format_number(kMaxRate) + " rad/s; " + kLikelyCause;
+    return "diverged: angular rate |(p, q, r)| = " + common::format_number(rate) + " rad/s is beyond " +
+           common::format_number(kMaxRate) + " rad/s; " + kLikelyCause;
   }
   // The model is a fully submerged hull (no wave-making, no loss of buoyancy): above the surface it
   // would fly on, so the run stops where it surfaced.
   if (s.eta[2] < 0) {
-    return "surfaced: the centre of gravity rose above the water surface (z = " + format_number(s.eta[2]) +
+    return "surfaced: the centre of gravity rose above the water surface (z = " + common::format_number(s.eta[2]) +
            " m); the model holds only for a submerged hull";
   }
   // Only the Bullet plant has seabed contacts; the others would sink through the floor.
   if (p.seabed && p.plant != "bullet" && s.eta[2] >= p.seabed_depth) {
-    return "grounded: reached the seabed at z = " + format_number(s.eta[2]) + " m (physics.seabed_depth_m = " +
-           format_number(p.seabed_depth) + " m); the " + p.plant + " plant has no contact model (plant = \"bullet\" has)";
+    return "grounded: reached the seabed at z = " + common::format_number(s.eta[2]) + " m (physics.seabed_depth_m = " +
+           common::format_number(p.seabed_depth) + " m); the " + p.plant + " plant has no contact model (plant = \"bullet\" has)";
   }
   return {};
 }
@@ -57,7 +57,7 @@ std::string describe(const model::Vec6& v) {
   std::string text = "[";
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (i) text += ", ";
-    text += format_number(v[i]);
+    text += common::format_number(v[i]);
   }
   text += "]";
   return text;
@@ -65,9 +65,9 @@ std::string describe(const model::Vec6& v) {
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& scenario) : Simulation(scenario, make_command_source(scenario)) {}
+Simulation::Simulation(const scenario::Scenario& scenario) : Simulation(scenario, make_command_source(scenario)) {}
 
-Simulation::Simulation(const Scenario& scenario, std::unique_ptr<CommandSource> source)
+Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<CommandSource> source)
     : scenario_(scenario),
       plant_params_(sim::plant_parameters(scenario)),
       plant_(physics::make_plant(scenario.physics.plant, plant_params_, plant_options(scenario.physics))),
@@ -91,7 +91,7 @@ void Simulation::reset() {
   source_->reset();
   surroundings_->reset();
 
-  telemetry_ = Telemetry{};
+  telemetry_ = telemetry::Telemetry{};
   telemetry_.scenario = scenario_.name;
   telemetry_.controller = source_->name();
   telemetry_.gains = source_->gains();
@@ -122,7 +122,7 @@ void Simulation::issue_command() {
 void Simulation::update_sample() {
   const model::Vec6& eta = state_.eta;
   const model::Vec6& nu = state_.nu;
-  Sample& s = current_;
+  telemetry::Sample& s = current_;
   s.t = time();
   s.x = eta[0], s.y = eta[1], s.z = eta[2];
   s.roll = eta[3], s.pitch = eta[4], s.yaw = eta[5];
@@ -160,20 +160,20 @@ bool Simulation::step_physics() {
   try {
     plant_->step(applied, flow, dt);
   } catch (const physics::PlantDiverged& e) {
-    fail("non-finite state at t = " + format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
+    fail("non-finite state at t = " + common::format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
          "): " + e.what() + "; last finite eta = " + describe(state_.eta) + ", nu = " + describe(state_.nu) + "; " +
          kLikelyCause);
     return false;
   }
   const model::RigidState next = plant_->state();
   if (!finite(next)) {
-    fail("non-finite state at t = " + format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
+    fail("non-finite state at t = " + common::format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
          "): eta = " + describe(next.eta) + ", nu = " + describe(next.nu) + "; last finite eta = " + describe(state_.eta) +
          ", nu = " + describe(state_.nu) + "; " + kLikelyCause);
     return false;
   }
   if (const std::string why = out_of_bounds(next, scenario_.physics); !why.empty()) {
-    fail(why + " at t = " + format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
+    fail(why + " at t = " + common::format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
          "): eta = " + describe(next.eta) + ", nu = " + describe(next.nu));
     return false;
   }

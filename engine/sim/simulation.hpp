@@ -18,9 +18,9 @@
 #include "model/types.hpp"
 #include "physics/plant.hpp"
 #include "sim/command_source.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/surroundings.hpp"
-#include "sim/telemetry.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace divesim::sim {
 
@@ -41,9 +41,9 @@ using FlowSource = std::function<model::Flow(double t, const model::RigidState& 
 class Simulation {
  public:
   // The command source the scenario asks for (sim::make_command_source).
-  explicit Simulation(const Scenario& scenario);
+  explicit Simulation(const scenario::Scenario& scenario);
   // A given command source (tests, the GUI's live controller).
-  Simulation(const Scenario& scenario, std::unique_ptr<CommandSource> source);
+  Simulation(const scenario::Scenario& scenario, std::unique_ptr<CommandSource> source);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -58,14 +58,14 @@ class Simulation {
 
   RunStatus status() const { return status_; }
   // The state now, with the command in force from now on and the actuators' applied positions.
-  const Sample& current() const { return current_; }
+  const telemetry::Sample& current() const { return current_; }
   double time() const;
   std::int64_t control_tick() const { return control_tick_; }
   std::int64_t control_ticks() const { return scenario_.control_ticks; }
-  const Telemetry& telemetry() const { return telemetry_; }
-  Telemetry take_telemetry() { return std::move(telemetry_); }
+  const telemetry::Telemetry& telemetry() const { return telemetry_; }
+  telemetry::Telemetry take_telemetry() { return std::move(telemetry_); }
 
-  const Scenario& scenario() const { return scenario_; }
+  const scenario::Scenario& scenario() const { return scenario_; }
   const model::RigidState& state() const { return state_; }
   const control::ActuatorSet& actuators() const { return actuators_; }
   CommandSource& command_source() { return *source_; }
@@ -84,7 +84,7 @@ class Simulation {
   bool step_physics();   // one physics tick; false (and status_ = Failed) on a non-finite state
   void fail(const std::string& why);
 
-  Scenario scenario_;
+  scenario::Scenario scenario_;
   model::VehicleParams plant_params_;
   std::unique_ptr<physics::Plant> plant_;
   control::ActuatorSet actuators_;
@@ -96,8 +96,8 @@ class Simulation {
   std::int64_t control_tick_ = 0;
   model::RigidState state_;
   Command command_;
-  Sample current_;
-  Telemetry telemetry_;
+  telemetry::Sample current_;
+  telemetry::Telemetry telemetry_;
   RunStatus status_ = RunStatus::Running;
 };
 

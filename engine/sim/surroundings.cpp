@@ -7,28 +7,28 @@
 namespace divesim::sim {
 
 RunStreams::RunStreams(std::uint64_t seed) {
-  env::Rng root(seed);
-  uncertainty = env::derive_stream(root);
-  environment = env::derive_stream(root);
-  sensors = env::derive_stream(root);
+  world::Rng root(seed);
+  uncertainty = world::derive_stream(root);
+  environment = world::derive_stream(root);
+  sensors = world::derive_stream(root);
 }
 
-model::VehicleParams plant_parameters(const Scenario& s, std::vector<env::AppliedPerturbation>* applied) {
+model::VehicleParams plant_parameters(const scenario::Scenario& s, std::vector<world::AppliedPerturbation>* applied) {
   if (applied) applied->clear();
   if (!s.uncertainty.present) return s.vehicle.params;
   RunStreams streams(s.seed);
-  return env::perturb(s.uncertainty.plant_nominal, s.uncertainty.spec, streams.uncertainty, applied);
+  return world::perturb(s.uncertainty.plant_nominal, s.uncertainty.spec, streams.uncertainty, applied);
 }
 
-Surroundings::Surroundings(const Scenario& s, const model::VehicleParams& plant)
+Surroundings::Surroundings(const scenario::Scenario& s, const model::VehicleParams& plant)
     : steps_per_wave_update_(s.environment.physics_steps_per_wave_update), step_(s.physics.step) {
   if (steps_per_wave_update_ < 1) throw std::invalid_argument("Surroundings: physics_steps_per_wave_update must be >= 1");
   RunStreams streams(s.seed);
   if (!s.environment.still_water())
-    environment_ = std::make_unique<env::Environment>(s.environment.params, plant, streams.environment);
+    environment_ = std::make_unique<world::Environment>(s.environment.params, plant, streams.environment);
   if (s.sensors.sensors) {
-    sensors_ = std::make_unique<env::SensorSuite>(*s.sensors.sensors, streams.sensors);
-    estimator_ = std::make_unique<env::StateEstimator>(s.sensors.estimator);
+    sensors_ = std::make_unique<world::SensorSuite>(*s.sensors.sensors, streams.sensors);
+    estimator_ = std::make_unique<world::StateEstimator>(s.sensors.estimator);
     for (const char* name : {"measured.z[m]", "measured.z_dot[m/s]", "measured.theta[rad]", "measured.q[rad/s]",
                              "measured.u[m/s]"})
       signal_names_.emplace_back(name);
@@ -50,7 +50,7 @@ void Surroundings::reset() {
   if (environment_) environment_->reset();
   if (sensors_) sensors_->reset();
   if (estimator_) estimator_->reset();
-  waves_start_ = waves_end_ = waves_now_ = env::WaveLoads{};
+  waves_start_ = waves_end_ = waves_now_ = world::WaveLoads{};
   measured_ = control::Measurement{};
   cg_ = model::Vec3::Zero();
   flow_t_ = 0.0;
@@ -79,7 +79,7 @@ model::Flow Surroundings::flow(std::int64_t physics_tick, double t, const model:
       waves_now_.velocity_ned = waves_start_.velocity_ned + a * (waves_end_.velocity_ned - waves_start_.velocity_ned);
       waves_now_.rotation_body = waves_start_.rotation_body + a * (waves_end_.rotation_body - waves_start_.rotation_body);
     }
-    f = env::Environment::with_waves(f, waves_now_);
+    f = world::Environment::with_waves(f, waves_now_);
   }
   // The current of the next step: the Gauss-Markov processes move on by one physics step.
   environment_->advance(step_);
@@ -97,7 +97,7 @@ const control::Measurement* Surroundings::measure(double t, const model::RigidSt
                                                          environment_->current_flow(eta).current_ned)
                                            : model::Vec3::Zero();
   if (sensors_) {
-    const env::SensorReadings readings = sensors_->read(env::TrueMotion{t, state, nu_dot, current_body});
+    const world::SensorReadings readings = sensors_->read(world::TrueMotion{t, state, nu_dot, current_body});
     measured_ = estimator_->update(readings, dt);
     return &measured_;
   }

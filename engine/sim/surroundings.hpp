@@ -25,28 +25,28 @@
 #include "control/controller.hpp"
 #include "model/types.hpp"
 #include "model/vehicle_params.hpp"
-#include "sim/env/environment.hpp"
-#include "sim/env/sensors.hpp"
-#include "sim/env/state_estimator.hpp"
-#include "sim/env/uncertainty.hpp"
-#include "sim/scenario.hpp"
+#include "world/environment.hpp"
+#include "world/sensors.hpp"
+#include "world/state_estimator.hpp"
+#include "world/uncertainty.hpp"
+#include "scenario/scenario.hpp"
 
 namespace divesim::sim {
 
 struct RunStreams {
-  env::Rng uncertainty, environment, sensors;
+  world::Rng uncertainty, environment, sensors;
   explicit RunStreams(std::uint64_t seed);
 };
 
 // The plant of this run (see above); `applied`, when given, receives what was drawn.
-model::VehicleParams plant_parameters(const Scenario& scenario,
-                                      std::vector<env::AppliedPerturbation>* applied = nullptr);
+model::VehicleParams plant_parameters(const scenario::Scenario& scenario,
+                                      std::vector<world::AppliedPerturbation>* applied = nullptr);
 
 class Surroundings {
  public:
   // plant: the run's plant parameters (plant_parameters(scenario)); the wave strip model takes the
   // hull's volume and added mass from them.
-  Surroundings(const Scenario& scenario, const model::VehicleParams& plant);
+  Surroundings(const scenario::Scenario& scenario, const model::VehicleParams& plant);
   ~Surroundings();
   Surroundings(const Surroundings&) = delete;
   Surroundings& operator=(const Surroundings&) = delete;
@@ -64,7 +64,7 @@ class Surroundings {
   // command source then uses the true state). The pointer stays valid until the next call.
   const control::Measurement* measure(double t, const model::RigidState& state, const model::Vec6& nu_dot, double dt);
 
-  const env::Environment* environment() const { return environment_.get(); }  // nullptr in still water
+  const world::Environment* environment() const { return environment_.get(); }  // nullptr in still water
   bool has_sensors() const { return sensors_ != nullptr; }
 
   // Telemetry columns (names with units), fixed for the lifetime: what the controller was told (with
@@ -76,12 +76,12 @@ class Surroundings {
  private:
   std::int64_t steps_per_wave_update_;
   double step_;
-  std::unique_ptr<env::Environment> environment_;
-  std::unique_ptr<env::SensorSuite> sensors_;
-  std::unique_ptr<env::StateEstimator> estimator_;
+  std::unique_ptr<world::Environment> environment_;
+  std::unique_ptr<world::SensorSuite> sensors_;
+  std::unique_ptr<world::StateEstimator> estimator_;
 
   // The wave loads at the start and the end of the current update interval, and what was applied last.
-  env::WaveLoads waves_start_, waves_end_, waves_now_;
+  world::WaveLoads waves_start_, waves_end_, waves_now_;
   control::Measurement measured_;
   model::Vec3 cg_ = model::Vec3::Zero();  // where the last flow() was evaluated (NED)
   double flow_t_ = 0.0;

@@ -8,11 +8,11 @@ function(divesim_benchmark name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/tests)
 endfunction()
 
-divesim_benchmark(bench_physics SOURCES bench_physics.cpp LIBS divesim_physics divesim_sim_data PkgConfig::BULLET)
+divesim_benchmark(bench_physics SOURCES bench_physics.cpp LIBS divesim_physics divesim_scenario PkgConfig::BULLET)
 if(DIVESIM_RENDER)
   divesim_benchmark(bench_render SOURCES bench_render.cpp ${PROJECT_SOURCE_DIR}/tests/unit/render/synthetic_telemetry.cpp
                     LIBS divesim_render)
 endif()
 divesim_benchmark(bench_sim SOURCES bench_sim.cpp LIBS divesim_sim)
-divesim_benchmark(bench_env SOURCES bench_env.cpp LIBS divesim_env divesim_sim_data)
+divesim_benchmark(bench_env SOURCES bench_env.cpp LIBS divesim_world divesim_scenario)
 divesim_benchmark(bench_control SOURCES bench_control.cpp LIBS divesim_sim divesim_control)

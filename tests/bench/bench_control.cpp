@@ -11,8 +11,8 @@
 #include "control/data_files.hpp"
 #include "control/fuzzy_depth.hpp"
 #include "control/registry.hpp"
-#include "sim/paths.hpp"
-#include "sim/scenario_file.hpp"
+#include "common/paths.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 
 namespace {
@@ -63,7 +63,7 @@ BENCHMARK_CAPTURE(BM_FuzzyInference, fast, false);
 BENCHMARK_CAPTURE(BM_FuzzyInference, fuzzylite, true);
 
 void BM_ClosedLoop600s(benchmark::State& state, const char* controller) {
-  sim::Scenario s = sim::load_scenario(sim::data_path("assets/scenarios/fuzzy_mrac_10m.toml"));
+  scenario::Scenario s = scenario::load_scenario(common::data_path("assets/scenarios/fuzzy_mrac_10m.toml"));
   s.duration = 600.0;
   s.control_ticks = static_cast<std::int64_t>(s.duration * s.physics.control_rate + 0.5);
   if (s.control->controller != controller) {

@@ -4,17 +4,17 @@
 #include <benchmark/benchmark.h>
 
 #include "model/kinematics.hpp"
-#include "sim/env/environment.hpp"
+#include "world/environment.hpp"
 #include "support/infante.hpp"
 
 namespace {
 
 using namespace divesim;
 
-env::EnvironmentParams sea(int components) {
-  env::EnvironmentParams p;
-  env::IrregularSeaParams s;
-  s.spectrum.kind = env::SpectrumKind::Jonswap;
+world::EnvironmentParams sea(int components) {
+  world::EnvironmentParams p;
+  world::IrregularSeaParams s;
+  s.spectrum.kind = world::SpectrumKind::Jonswap;
   s.spectrum.significant_height = 1.25;
   s.spectrum.peak_period = 7.5;
   s.components = components;
@@ -30,13 +30,13 @@ model::Vec6 pose(double t) {
 }
 
 void BM_CurrentFlow(benchmark::State& state) {
-  env::EnvironmentParams p;
-  env::CurrentParams c;
+  world::EnvironmentParams p;
+  world::CurrentParams c;
   c.speed.mean = 0.3;
   c.speed.sigma = 0.05;
   p.current = c;
-  env::Rng rng(1);
-  env::Environment water(p, testing::infante(), rng);
+  world::Rng rng(1);
+  world::Environment water(p, testing::infante(), rng);
   double t = 0.0;
   for (auto _ : state) {
     water.advance(0.02);
@@ -47,8 +47,8 @@ void BM_CurrentFlow(benchmark::State& state) {
 BENCHMARK(BM_CurrentFlow);
 
 void BM_WaveLoads(benchmark::State& state) {
-  env::Rng rng(1);
-  env::Environment water(sea(static_cast<int>(state.range(0))), testing::infante(), rng);
+  world::Rng rng(1);
+  world::Environment water(sea(static_cast<int>(state.range(0))), testing::infante(), rng);
   double t = 0.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(water.wave_loads(pose(t), t));
@@ -60,9 +60,9 @@ BENCHMARK(BM_WaveLoads)->Arg(100)->Arg(30);
 // The same 10 stations evaluated point by point (one sin/cos pair and one exp per component and
 // station): what the strip model cost before it evaluated the field along the hull in one pass.
 void BM_WavePointByPoint(benchmark::State& state) {
-  env::Rng rng(1);
-  env::Environment water(sea(static_cast<int>(state.range(0))), testing::infante(), rng);
-  const env::HullStations& hull = water.hull();
+  world::Rng rng(1);
+  world::Environment water(sea(static_cast<int>(state.range(0))), testing::infante(), rng);
+  const world::HullStations& hull = water.hull();
   double t = 0.0;
   for (auto _ : state) {
     const model::Vec6 eta = pose(t);

@@ -10,7 +10,7 @@
 #include "physics/bullet_plant.hpp"
 #include "physics/hull_world.hpp"
 #include "physics/rk4_plant.hpp"
-#include "sim/telemetry.hpp"
+#include "telemetry/telemetry.hpp"
 #include "support/infante.hpp"
 
 namespace {
@@ -76,8 +76,8 @@ void BM_Rk4Step(benchmark::State& state) {
 }
 BENCHMARK(BM_Rk4Step);
 
-sim::Sample record(double t, const model::RigidState& s, const model::ActuatorState& a) {
-  sim::Sample out;
+telemetry::Sample record(double t, const model::RigidState& s, const model::ActuatorState& a) {
+  telemetry::Sample out;
   out.t = t;
   out.x = s.eta(0);
   out.y = s.eta(1);
@@ -101,7 +101,7 @@ sim::Sample record(double t, const model::RigidState& s, const model::ActuatorSt
 // simulation loop does.
 template <class PlantT>
 void run_600s(benchmark::State& state, PlantT& plant, bool with_telemetry) {
-  std::vector<sim::Sample> samples;
+  std::vector<telemetry::Sample> samples;
   for (auto _ : state) {
     plant.reset(cruise());
     samples.clear();

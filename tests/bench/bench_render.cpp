@@ -31,8 +31,8 @@ void ensure_gl() {
   render::load_gl(*context);
 }
 
-const sim::Telemetry& dive() {
-  static const sim::Telemetry telemetry = render::testing::synthetic_dive(60.0, 10.0);
+const telemetry::Telemetry& dive() {
+  static const telemetry::Telemetry telemetry = render::testing::synthetic_dive(60.0, 10.0);
   return telemetry;
 }
 
@@ -52,15 +52,15 @@ std::filesystem::path scratch(const std::string& name) {
 
 // A dive long enough for the HUD's strip charts to scroll: past their 120 s window, every frame's time
 // axis differs from the last one's.
-const sim::Telemetry& long_dive() {
-  static const sim::Telemetry telemetry = render::testing::synthetic_dive(300.0, 10.0);
+const telemetry::Telemetry& long_dive() {
+  static const telemetry::Telemetry telemetry = render::testing::synthetic_dive(300.0, 10.0);
   return telemetry;
 }
 
 // Renders and reads back one frame per iteration, stepping through 60 s of the dive from t0; reports
 // the process's CPU per frame besides the wall time.
 void render_frames(benchmark::State& state, const render::FrameSettings& settings,
-                   const sim::Telemetry& telemetry = dive(), double t0 = 0.0) {
+                   const telemetry::Telemetry& telemetry = dive(), double t0 = 0.0) {
   ensure_gl();
   render::FrameRenderer renderer(settings);
   const render::Timeline timeline(telemetry);

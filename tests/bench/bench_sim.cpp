@@ -3,16 +3,16 @@
 //   ./build/<dir>/tests/bench/bench_sim
 #include <benchmark/benchmark.h>
 
-#include "sim/paths.hpp"
-#include "sim/scenario_file.hpp"
+#include "common/paths.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 
 namespace {
 
-using divesim::sim::Scenario;
+using divesim::scenario::Scenario;
 
 Scenario scenario_with_plant(const char* plant) {
-  Scenario s = divesim::sim::load_scenario(divesim::sim::data_path("assets/scenarios/stern_plus40.toml"));
+  Scenario s = divesim::scenario::load_scenario(divesim::common::data_path("assets/scenarios/stern_plus40.toml"));
   s.physics.plant = plant;
   return s;
 }

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "model/hydrodynamics.hpp"
-#include "sim/input_error.hpp"
-#include "sim/telemetry_csv.hpp"
-#include "sim/vehicle_file.hpp"
+#include "common/input_error.hpp"
+#include "telemetry/telemetry_csv.hpp"
+#include "scenario/vehicle_file.hpp"
 
 namespace divesim::fuzz {
 namespace {
@@ -34,8 +34,8 @@ void check_vehicle(std::string_view text) {
   }
   model::VehicleParams p;
   try {
-    p = sim::load_vehicle(vehicle_scratch());
-  } catch (const sim::InputError&) {
+    p = scenario::load_vehicle(vehicle_scratch());
+  } catch (const common::InputError&) {
     return;
   }
   // load_vehicle promises a vehicle the model can integrate: finite, positive-definite mass matrix.
@@ -47,24 +47,24 @@ void check_vehicle(std::string_view text) {
 }
 
 void check_telemetry(std::string_view text) {
-  sim::Telemetry telemetry;
+  telemetry::Telemetry telemetry;
   try {
-    telemetry = sim::parse_telemetry_csv(text, "fuzz.csv");
-  } catch (const sim::InputError&) {
+    telemetry = telemetry::parse_telemetry_csv(text, "fuzz.csv");
+  } catch (const common::InputError&) {
     return;
   }
   // What was read can be written (the reader accepts nothing the writer cannot express) and reads
   // back to the same canonical text.
   std::ostringstream first;
   try {
-    sim::write_telemetry_csv(telemetry, first);
+    telemetry::write_telemetry_csv(telemetry, first);
   } catch (const std::invalid_argument&) {
     throw Finding{"accepted telemetry cannot be written back"};
   }
   std::ostringstream second;
   try {
-    sim::write_telemetry_csv(sim::parse_telemetry_csv(first.str(), "rewritten.csv"), second);
-  } catch (const sim::InputError&) {
+    telemetry::write_telemetry_csv(telemetry::parse_telemetry_csv(first.str(), "rewritten.csv"), second);
+  } catch (const common::InputError&) {
     throw Finding{"rewritten telemetry is refused"};
   }
   if (first.str() != second.str()) throw Finding{"telemetry changes in a write-read round trip"};

@@ -5,7 +5,7 @@
 #include "gui/gui_script.hpp"
 #include "gui/parameter_panel.hpp"
 #include "gui/run_pace.hpp"
-#include "sim/input_error.hpp"
+#include "common/input_error.hpp"
 
 namespace divesim::gui {
 namespace {
@@ -42,7 +42,7 @@ TEST(GuiScript, RefusesBadLinesNamingEachOne) {
         "at 4 set inner.gamma fast\n",
         "bad.script", ".");
     FAIL() << "expected InputError";
-  } catch (const sim::InputError& e) {
+  } catch (const common::InputError& e) {
     const auto& m = e.messages();
     ASSERT_EQ(m.size(), 6U);
     EXPECT_NE(m[0].find("bad.script:1:"), std::string::npos) << m[0];

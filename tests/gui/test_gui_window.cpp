@@ -16,7 +16,7 @@
 
 #include "ffprobe.hpp"
 #include "image_analysis.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::gui {
 namespace {
@@ -57,7 +57,7 @@ std::size_t count(const Image& img, Region r, Pred pred) {
   return n;
 }
 
-const sim::Sample& at(const sim::Telemetry& t, double time) {
+const telemetry::Sample& at(const telemetry::Telemetry& t, double time) {
   for (const auto& s : t.samples)
     if (std::abs(s.t - time) < 1e-9) return s;
   throw std::out_of_range("no sample at " + std::to_string(time));
@@ -93,7 +93,7 @@ TEST_F(GuiWindow, ScriptedTuningChangesTheRunAndTheSavedFileReplaysIt) {
                 "at 40 quit\n"),
             0)
       << read_text(dir_ / "stderr.txt");
-  const sim::Telemetry session = sim::read_telemetry_csv(dir_ / "session.csv");
+  const telemetry::Telemetry session = telemetry::read_telemetry_csv(dir_ / "session.csv");
   ASSERT_GE(session.samples.size(), 401U);
   EXPECT_NEAR(session.samples.back().t, 40.0, 1e-9);
   EXPECT_EQ(session.gains.at("inner.gamma"), 1.5);
@@ -110,7 +110,7 @@ TEST_F(GuiWindow, ScriptedTuningChangesTheRunAndTheSavedFileReplaysIt) {
   ASSERT_EQ(run(std::string(DIVESIM_EXE) + " run " + (dir_ / "tuned40.toml").string() + " -o " +
                 (dir_ / "replay").string() + " --quiet > /dev/null 2>&1"),
             0);
-  const sim::Telemetry replay = sim::read_telemetry_csv(dir_ / "replay" / "telemetry.csv");
+  const telemetry::Telemetry replay = telemetry::read_telemetry_csv(dir_ / "replay" / "telemetry.csv");
   ASSERT_EQ(replay.samples.size(), session.samples.size());
   for (std::size_t i = 0; i < replay.samples.size(); ++i) {
     ASSERT_EQ(replay.samples[i].z, session.samples[i].z) << "t = " << replay.samples[i].t;
@@ -147,7 +147,7 @@ TEST_F(GuiWindow, InjectedClickOnPauseStopsTheRun) {
                 "at 20 quit\n"),
             0)
       << read_text(dir_ / "stderr.txt");
-  const sim::Telemetry session = sim::read_telemetry_csv(dir_ / "session.csv");
+  const telemetry::Telemetry session = telemetry::read_telemetry_csv(dir_ / "session.csv");
   EXPECT_NEAR(session.samples.back().t, 3.0, 0.051) << "paused at the click";
 }
 

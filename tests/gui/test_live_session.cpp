@@ -8,23 +8,23 @@
 
 #include "gui/live_session.hpp"
 #include "gui/session_scene.hpp"
-#include "sim/input_error.hpp"
-#include "sim/paths.hpp"
-#include "sim/scenario_file.hpp"
+#include "common/input_error.hpp"
+#include "common/paths.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 
 namespace divesim::gui {
 namespace {
 
-sim::Scenario shipped(const char* name) {
-  return sim::load_scenario(sim::data_path(std::string("assets/scenarios/") + name + ".toml"));
+scenario::Scenario shipped(const char* name) {
+  return scenario::load_scenario(common::data_path(std::string("assets/scenarios/") + name + ".toml"));
 }
 
 void run_until(LiveSession& s, double t) {
   while (s.time() < t - 1e-9 && s.running()) s.step();
 }
 
-const sim::Sample& sample_at(const sim::Telemetry& telemetry, double t) {
+const telemetry::Sample& sample_at(const telemetry::Telemetry& telemetry, double t) {
   for (const auto& s : telemetry.samples)
     if (std::abs(s.t - t) < 1e-9) return s;
   throw std::out_of_range("no sample at t = " + std::to_string(t));
@@ -103,7 +103,7 @@ TEST(LiveSession, SavedScenarioReplaysTheSessionExactly) {
   ASSERT_FALSE(s.tuned_live_at().has_value());
   const auto file = std::filesystem::temp_directory_path() / "divesim_gui_saved_replay.toml";
   s.save_scenario(file);
-  sim::Simulation replay(sim::load_scenario(file));
+  sim::Simulation replay(scenario::load_scenario(file));
   std::filesystem::remove(file);
   while (replay.control_tick() < s.simulation().control_tick()) replay.advance();
   const auto& a = s.simulation().telemetry();

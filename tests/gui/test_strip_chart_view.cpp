@@ -22,15 +22,15 @@ std::vector<std::uint8_t> pixels(const StripChartView& view) {
   return rgb;
 }
 
-sim::Telemetry first_samples(const sim::Telemetry& full, std::size_t n) {
-  sim::Telemetry t = full;
+telemetry::Telemetry first_samples(const telemetry::Telemetry& full, std::size_t n) {
+  telemetry::Telemetry t = full;
   t.samples.resize(n);
   return t;
 }
 
 TEST_F(ChartPicture, RedrawsOnlyWhenWhatItShowsChanges) {
-  const sim::Telemetry dive = render::testing::synthetic_dive(60.0, 10.0);
-  sim::Telemetry live = first_samples(dive, 300);
+  const telemetry::Telemetry dive = render::testing::synthetic_dive(60.0, 10.0);
+  telemetry::Telemetry live = first_samples(dive, 300);
   StripChartOptions options;
   options.signals = {0};
   StripChartView view;
@@ -49,7 +49,7 @@ TEST_F(ChartPicture, RedrawsOnlyWhenWhatItShowsChanges) {
 
 TEST_F(ChartPicture, NewSamplesAloneRedrawAtMostFifteenTimesAWallSecond) {
   // Faster than real time every frame brings samples: they wait for 1/15 s after the last redraw.
-  const sim::Telemetry dive = render::testing::synthetic_dive(60.0, 10.0);
+  const telemetry::Telemetry dive = render::testing::synthetic_dive(60.0, 10.0);
   const StripChartOptions options;
   StripChartView view;
   EXPECT_TRUE(view.update(first_samples(dive, 100), 1, options, kChartsWidth, kChartsHeight, 10.0));
@@ -61,7 +61,7 @@ TEST_F(ChartPicture, NewSamplesAloneRedrawAtMostFifteenTimesAWallSecond) {
 }
 
 TEST_F(ChartPicture, TheReusedPictureIsTheCurrentOne) {
-  const sim::Telemetry dive = render::testing::synthetic_dive(60.0, 10.0);
+  const telemetry::Telemetry dive = render::testing::synthetic_dive(60.0, 10.0);
   StripChartOptions options;
   options.signals = {0, 1};
   StripChartView live, fresh;

@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim {
@@ -102,7 +102,7 @@ void expect_interrupted_cleanly(int sig, const std::string& name) {
   const std::string err = testing::read_file(dir / "stderr");
   EXPECT_NE(err.find("interrupted by " + name + " at t = "), std::string::npos) << err;
   // Complete files under their final names, the telemetry readable and marked as cut short.
-  const sim::Telemetry t = sim::read_telemetry_csv(out / "telemetry.csv");
+  const telemetry::Telemetry t = telemetry::read_telemetry_csv(out / "telemetry.csv");
   EXPECT_FALSE(t.complete);
   EXPECT_EQ(t.stop_reason.rfind("interrupted by " + name + " at t = ", 0), 0u) << t.stop_reason;
   EXPECT_GE(t.samples.size(), 1u);

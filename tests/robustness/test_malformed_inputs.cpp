@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/input_error.hpp"
-#include "sim/scenario_file.hpp"
-#include "sim/telemetry_csv.hpp"
-#include "sim/vehicle_file.hpp"
+#include "common/input_error.hpp"
+#include "scenario/scenario_file.hpp"
+#include "telemetry/telemetry_csv.hpp"
+#include "scenario/vehicle_file.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim {
@@ -38,7 +38,7 @@ void expect_refused(const std::string& file, const Edit& e, Load load) {
   try {
     load();
     ADD_FAILURE() << "accepted";
-  } catch (const sim::InputError& error) {
+  } catch (const common::InputError& error) {
     ASSERT_FALSE(error.messages().empty());
     const std::regex located("^" + std::regex_replace(file, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
                              R"(:[0-9]+(:[0-9]+)?: )");
@@ -132,7 +132,7 @@ TEST(MalformedInputs, EveryScenarioEditIsRefusedWithItsLocationAndReason) {
   const auto dir = testing::assets_dir() / "scenarios";
   for (const Edit& e : kScenarioEdits) {
     const std::string text = apply(base, e);
-    expect_refused("bad.toml", e, [&] { sim::parse_scenario(text, "bad.toml", dir); });
+    expect_refused("bad.toml", e, [&] { scenario::parse_scenario(text, "bad.toml", dir); });
   }
   std::cout << "[ robustness ] " << kScenarioEdits.size() << " malformed scenarios refused\n";
 }
@@ -143,7 +143,7 @@ TEST(MalformedInputs, EveryVehicleEditIsRefusedWithItsLocationAndReason) {
   const auto path = tmp / "vehicle.toml";
   for (const Edit& e : kVehicleEdits) {
     testing::write_file(path, apply(base, e));
-    expect_refused(path.string(), e, [&] { sim::load_vehicle(path); });
+    expect_refused(path.string(), e, [&] { scenario::load_vehicle(path); });
   }
   std::cout << "[ robustness ] " << kVehicleEdits.size() << " malformed vehicles refused\n";
 }
@@ -151,18 +151,18 @@ TEST(MalformedInputs, EveryVehicleEditIsRefusedWithItsLocationAndReason) {
 TEST(MalformedInputs, EveryTelemetryEditIsRefusedWithItsLocationAndReason) {
   const std::string base =
       testing::read_file(std::filesystem::path(DIVESIM_SOURCE_DIR) / "tests/fuzz/corpus/telemetry/open_loop.csv");
-  ASSERT_NO_THROW(sim::parse_telemetry_csv(base, "base.csv"));  // the edits, not the base, are wrong
+  ASSERT_NO_THROW(telemetry::parse_telemetry_csv(base, "base.csv"));  // the edits, not the base, are wrong
   for (const Edit& e : kTelemetryEdits) {
     const std::string text = apply(base, e);
-    expect_refused("bad.csv", e, [&] { sim::parse_telemetry_csv(text, "bad.csv"); });
+    expect_refused("bad.csv", e, [&] { telemetry::parse_telemetry_csv(text, "bad.csv"); });
   }
   std::cout << "[ robustness ] " << kTelemetryEdits.size() << " malformed telemetry files refused\n";
 }
 
 // The unedited files load: the refusals above come from the edits.
 TEST(MalformedInputs, TheBaseFilesLoad) {
-  EXPECT_NO_THROW(sim::parse_scenario(testing::read_file(kBaseScenario), "ok.toml", testing::assets_dir() / "scenarios"));
-  EXPECT_NO_THROW(sim::load_vehicle(testing::assets_dir() / "vehicles" / "infante.toml"));
+  EXPECT_NO_THROW(scenario::parse_scenario(testing::read_file(kBaseScenario), "ok.toml", testing::assets_dir() / "scenarios"));
+  EXPECT_NO_THROW(scenario::load_vehicle(testing::assets_dir() / "vehicles" / "infante.toml"));
 }
 
 }  // namespace

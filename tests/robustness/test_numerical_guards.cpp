@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "sim/number_format.hpp"
-#include "sim/scenario_file.hpp"
+#include "common/number_format.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
@@ -18,20 +18,20 @@ namespace {
 using sim::RunStatus;
 
 // INFANTE at 0.5 m/s and start depth z0, W - B = delta_weight_N (negative: light), open loop.
-sim::Scenario scenario(double z0, double delta_weight, const std::string& plant, const std::string& physics_extra = "",
+scenario::Scenario scenario(double z0, double delta_weight, const std::string& plant, const std::string& physics_extra = "",
                        double duration_s = 60.0) {
-  const std::string text = "name = \"guard\"\nduration_s = " + sim::format_number(duration_s) +
-                           "\n[vehicle]\ngravity_m_s2 = 9.80\ndelta_weight_N = " + sim::format_number(delta_weight) +
+  const std::string text = "name = \"guard\"\nduration_s = " + common::format_number(duration_s) +
+                           "\n[vehicle]\ngravity_m_s2 = 9.80\ndelta_weight_N = " + common::format_number(delta_weight) +
                            "\n[physics]\nplant = \"" + plant +
                            "\"\nstep_s = 0.005\ncontrol_rate_hz = 50\noutput_rate_hz = 10\n" + physics_extra +
-                           "[initial]\nposition_m = [0, 0, " + sim::format_number(z0) +
+                           "[initial]\nposition_m = [0, 0, " + common::format_number(z0) +
                            "]\nvelocity_m_s = [0.5, 0, 0]\n[[schedule]]\nt_s = 0\nthrust_N = 8.85\n";
-  return sim::parse_scenario(text, "guard.toml", testing::assets_dir());
+  return scenario::parse_scenario(text, "guard.toml", testing::assets_dir());
 }
 
 void expect_stopped(sim::Simulation& sim, const std::string& reason_start) {
   EXPECT_EQ(sim.run(), RunStatus::Failed);
-  const sim::Telemetry& t = sim.telemetry();
+  const telemetry::Telemetry& t = sim.telemetry();
   EXPECT_FALSE(t.complete);
   EXPECT_EQ(t.stop_reason.rfind(reason_start, 0), 0u) << t.stop_reason;
   EXPECT_NE(t.stop_reason.find(" at t = "), std::string::npos) << t.stop_reason;

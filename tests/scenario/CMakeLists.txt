@@ -20,7 +20,7 @@ divesim_gtest(test_closed_loop
 
 divesim_gtest(test_closed_loop_cli
   SOURCES test_closed_loop_cli.cpp
-  LIBS divesim_sim_data
+  LIBS divesim_scenario divesim_telemetry
   LABELS scenario cli control)
 target_compile_definitions(test_closed_loop_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
 add_dependencies(test_closed_loop_cli divesim)

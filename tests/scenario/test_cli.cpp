@@ -4,8 +4,8 @@
 
 #include <cstdlib>
 
-#include "sim/scenario_file.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "scenario/scenario_file.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "support/cli_run.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
@@ -66,10 +66,10 @@ TEST(Cli, ShippedScenarioRunsAndSummarises) {
   EXPECT_NE(r.out.find("simulated  600 s of 600 s: 30000 control ticks, 120000 physics steps"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("depth      20.000 -> 20.000 m"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("speed      final u 0.500 m/s"), std::string::npos) << r.out;
-  const sim::Telemetry t = sim::read_telemetry_csv(dir / "out" / "telemetry.csv");
+  const telemetry::Telemetry t = telemetry::read_telemetry_csv(dir / "out" / "telemetry.csv");
   EXPECT_EQ(t.samples.size(), 6001u);
   EXPECT_TRUE(t.complete);
-  EXPECT_EQ(sim::load_scenario(dir / "out" / "scenario.toml").name, "neutral_hold");
+  EXPECT_EQ(scenario::load_scenario(dir / "out" / "scenario.toml").name, "neutral_hold");
   // Only the three outputs (telemetry.csv, scenario.toml, metrics.json): no temporaries, no probe files.
   std::size_t n = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir / "out")) ++n;
@@ -94,7 +94,7 @@ TEST(Cli, ScenariosListsEveryShippedFile) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (const auto& e : std::filesystem::directory_iterator(testing::assets_dir() / "scenarios")) {
     if (e.path().extension() != ".toml") continue;
-    const sim::Scenario s = sim::load_scenario(e.path());
+    const scenario::Scenario s = scenario::load_scenario(e.path());
     EXPECT_NE(r.out.find(s.name + "  "), std::string::npos) << s.name;
     EXPECT_NE(r.out.find(s.description + "\n"), std::string::npos) << s.description;
   }

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "support/cli_run.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
@@ -29,7 +29,7 @@ TEST(ClosedLoopCli, RunWritesMetricsJson) {
   EXPECT_NE(json.find("\"controller\": \"backstepping\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"rise_time_t90_s\": 7"), std::string::npos) << json;  // 70-80 s
   // The controller's signals and gains read back from telemetry.csv.
-  const sim::Telemetry t = sim::read_telemetry_csv(dir / "out" / "telemetry.csv");
+  const telemetry::Telemetry t = telemetry::read_telemetry_csv(dir / "out" / "telemetry.csv");
   EXPECT_EQ(t.controller, "backstepping");
   EXPECT_NE(std::find(t.signal_names.begin(), t.signal_names.end(), "V[-]"), t.signal_names.end());
   EXPECT_NE(std::find(t.signal_names.begin(), t.signal_names.end(), "speed_hold.thrust_cmd[N]"), t.signal_names.end());

@@ -2,8 +2,8 @@
 // was expected, and nothing is run.
 #include <gtest/gtest.h>
 
-#include "sim/input_error.hpp"
-#include "sim/scenario_file.hpp"
+#include "common/input_error.hpp"
+#include "scenario/scenario_file.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim::sim {
@@ -34,8 +34,8 @@ std::string with(const std::string& from, const std::string& to) {
 
 std::vector<std::string> errors(const std::string& text) {
   try {
-    parse_scenario(text, "x.toml", testing::assets_dir());
-  } catch (const InputError& e) {
+    scenario::parse_scenario(text, "x.toml", testing::assets_dir());
+  } catch (const common::InputError& e) {
     return e.messages();
   }
   return {};
@@ -48,7 +48,7 @@ std::string only_error(const std::string& text) {
 }
 
 TEST(ScenarioErrors, TheBaseScenarioIsValid) {
-  const Scenario s = parse_scenario(kValid, "x.toml", testing::assets_dir());
+  const scenario::Scenario s = scenario::parse_scenario(kValid, "x.toml", testing::assets_dir());
   EXPECT_EQ(s.name, "x");
   EXPECT_EQ(s.control_ticks, 3000);
   EXPECT_EQ(s.physics.physics_steps_per_control, 4);
@@ -177,9 +177,9 @@ TEST(ScenarioErrors, ErrorsInTheVehicleFileNameTheVehicleFile) {
   testing::write_file(dir / "heavy.toml", vehicle);
   testing::write_file(dir / "s.toml", with("vehicles/infante.toml", "heavy.toml"));  // beside the scenario
   try {
-    load_scenario(dir / "s.toml");
+    scenario::load_scenario(dir / "s.toml");
     FAIL() << "no error";
-  } catch (const InputError& e) {
+  } catch (const common::InputError& e) {
     ASSERT_EQ(e.messages().size(), 1u) << e.what();
     EXPECT_NE(e.messages()[0].find((dir / "heavy.toml").string() + ":"), std::string::npos) << e.messages()[0];
     EXPECT_NE(e.messages()[0].find("key 'mass.mass_kg': expected a number > 0 kg, got -1"), std::string::npos)

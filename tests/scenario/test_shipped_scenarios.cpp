@@ -5,11 +5,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/number_format.hpp"
-#include "sim/run_summary.hpp"
-#include "sim/scenario_file.hpp"
+#include "common/number_format.hpp"
+#include "telemetry/run_summary.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim::sim {
@@ -24,19 +24,19 @@ std::vector<std::filesystem::path> shipped() {
   return files;
 }
 
-std::string csv(const Telemetry& t) {
+std::string csv(const telemetry::Telemetry& t) {
   std::ostringstream out;
-  write_telemetry_csv(t, out);
+  telemetry::write_telemetry_csv(t, out);
   return out.str();
 }
 
-Telemetry run(const Scenario& s) {
+telemetry::Telemetry run(const scenario::Scenario& s) {
   Simulation sim(s);
   EXPECT_EQ(sim.run(), RunStatus::Finished) << s.name << ": " << sim.telemetry().stop_reason;
   return sim.take_telemetry();
 }
 
-Telemetry run(const std::string& name) { return run(load_scenario(testing::shipped_scenario(name))); }
+telemetry::Telemetry run(const std::string& name) { return run(scenario::load_scenario(testing::shipped_scenario(name))); }
 
 std::string without_comments(const std::string& toml) {
   std::istringstream in(toml);
@@ -61,7 +61,7 @@ TEST(ShippedScenarios, EveryOneLoadsAndDescribesItself) {
   ASSERT_FALSE(files.empty());
   for (const auto& f : files) {
     SCOPED_TRACE(f.string());
-    const Scenario s = load_scenario(f);
+    const scenario::Scenario s = scenario::load_scenario(f);
     EXPECT_EQ(s.name, f.stem().string());
     EXPECT_FALSE(s.description.empty());
     EXPECT_LT(s.description.size(), 120u);  // one line in `divesim scenarios`
@@ -72,10 +72,10 @@ TEST(ShippedScenarios, EveryOneLoadsAndDescribesItself) {
 TEST(ShippedScenarios, ResolvedCopyReloadsToTheSameScenario) {
   for (const auto& f : shipped()) {
     SCOPED_TRACE(f.string());
-    const Scenario s = load_scenario(f);
-    const std::string copy = scenario_to_toml(s);
-    const Scenario again = parse_scenario(copy, "copy.toml", "/nonexistent");  // the vehicle path is absolute
-    EXPECT_EQ(without_comments(scenario_to_toml(again)), without_comments(copy));
+    const scenario::Scenario s = scenario::load_scenario(f);
+    const std::string copy = scenario::scenario_to_toml(s);
+    const scenario::Scenario again = scenario::parse_scenario(copy, "copy.toml", "/nonexistent");  // the vehicle path is absolute
+    EXPECT_EQ(without_comments(scenario::scenario_to_toml(again)), without_comments(copy));
     EXPECT_EQ(again.initial.state.eta, s.initial.state.eta);
     EXPECT_EQ(again.initial.state.nu, s.initial.state.nu);
     EXPECT_EQ(again.actuators.limits.stern.angle_limit, s.actuators.limits.stern.angle_limit);
@@ -90,13 +90,13 @@ TEST(ShippedScenarios, ResolvedCopyReloadsToTheSameScenario) {
     EXPECT_EQ(again.vehicle.params.hydro.Z_uw, s.vehicle.params.hydro.Z_uw);
   }
   // And it reruns to the same bytes.
-  const Scenario s = load_scenario(testing::shipped_scenario("rudder_turn"));
-  EXPECT_EQ(csv(run(parse_scenario(scenario_to_toml(s), "rudder_turn.toml", "/nonexistent"))), csv(run(s)));
+  const scenario::Scenario s = scenario::load_scenario(testing::shipped_scenario("rudder_turn"));
+  EXPECT_EQ(csv(run(scenario::parse_scenario(scenario::scenario_to_toml(s), "rudder_turn.toml", "/nonexistent"))), csv(run(s)));
 }
 
 TEST(ShippedScenarios, NeutralHoldHoldsDepthPitchAndSpeed) {
-  const Telemetry t = run("neutral_hold");
-  for (const Sample& s : t.samples) {
+  const telemetry::Telemetry t = run("neutral_hold");
+  for (const telemetry::Sample& s : t.samples) {
     ASSERT_NEAR(s.z, 20.0, 1e-9) << s.t;
     ASSERT_NEAR(s.pitch, 0.0, 1e-9) << s.t;
     ASSERT_NEAR(s.u, 0.5, 1e-9) << s.t;
@@ -104,22 +104,22 @@ TEST(ShippedScenarios, NeutralHoldHoldsDepthPitchAndSpeed) {
 }
 
 TEST(ShippedScenarios, PositiveSternPlaneDivesNegativeClimbsAndPastTheStopNothingChanges) {
-  const Telemetry p40 = run("stern_plus40"), p86 = run("stern_plus86");
-  const Telemetry m28 = run("stern_minus28_6"), m86 = run("stern_minus86");
-  const RunSummary sp = summarize(p40), sm = summarize(m28);
+  const telemetry::Telemetry p40 = run("stern_plus40"), p86 = run("stern_plus86");
+  const telemetry::Telemetry m28 = run("stern_minus28_6"), m86 = run("stern_minus86");
+  const telemetry::RunSummary sp = telemetry::summarize(p40), sm = telemetry::summarize(m28);
   EXPECT_GT(sp.depth_change, 0.2);
-  EXPECT_LT(sp.min_pitch, deg_to_rad(-3.0));  // nose down
+  EXPECT_LT(sp.min_pitch, common::deg_to_rad(-3.0));  // nose down
   EXPECT_LT(sm.depth_change, -0.2);
-  EXPECT_GT(sm.max_pitch, deg_to_rad(3.0));  // nose up
+  EXPECT_GT(sm.max_pitch, common::deg_to_rad(3.0));  // nose up
   // The actuator never goes past its 25-degree stop, so +40/+86 and -28.6/-86 fly identically.
   ASSERT_EQ(p40.samples.size(), p86.samples.size());
   for (std::size_t i = 0; i < p40.samples.size(); ++i) {
     ASSERT_EQ(p40.samples[i].z, p86.samples[i].z);
     ASSERT_EQ(m28.samples[i].z, m86.samples[i].z);
-    ASSERT_LE(std::abs(p86.samples[i].stern), deg_to_rad(25.0) + 1e-15);
+    ASSERT_LE(std::abs(p86.samples[i].stern), common::deg_to_rad(25.0) + 1e-15);
   }
   // The plane's drag slows the vehicle: thrust = (|X_uu| + |X_dsds| delta^2) u^2 gives 0.269 m/s at 25 degrees.
-  const double delta = deg_to_rad(25.0);
+  const double delta = common::deg_to_rad(25.0);
   const double u_eq = std::sqrt(8.85 / (35.4 + 455.0 * delta * delta));
   EXPECT_NEAR(sp.final_speed, u_eq, 0.1 * u_eq);
   EXPECT_NEAR(sm.final_speed, u_eq, 0.1 * u_eq);
@@ -128,19 +128,19 @@ TEST(ShippedScenarios, PositiveSternPlaneDivesNegativeClimbsAndPastTheStopNothin
 TEST(ShippedScenarios, SternPlaneAtItsStopWithSpeedHeldGivesTheLinearSteadyState) {
   // docs/model.md §2.5: at 0.5 m/s and 25 degrees, theta_ss about 8.6 degrees (Set B) and
   // |z_dot| about 0.05 m/s. 30.5 N holds the speed against the plane's drag.
-  Scenario s = load_scenario(testing::shipped_scenario("stern_plus40"));
+  scenario::Scenario s = scenario::load_scenario(testing::shipped_scenario("stern_plus40"));
   s.schedule.front().thrust = 30.5;
-  const RunSummary r = summarize(run(s));
+  const telemetry::RunSummary r = telemetry::summarize(run(s));
   EXPECT_NEAR(r.final_speed, 0.5, 0.05);
-  EXPECT_NEAR(rad_to_deg(r.final_pitch), -8.6, 1.2);
+  EXPECT_NEAR(common::rad_to_deg(r.final_pitch), -8.6, 1.2);
   EXPECT_NEAR(r.late_depth_rate, 0.05, 0.012);
 }
 
 TEST(ShippedScenarios, RudderTurnCirclesToPortAtAboutNineteenMetres) {
-  const Telemetry t = run("rudder_turn");
+  const telemetry::Telemetry t = run("rudder_turn");
   // Steady turn over the second half: radius = speed over yaw rate.
   double radius = 0, n = 0;
-  for (const Sample& s : t.samples) {
+  for (const telemetry::Sample& s : t.samples) {
     if (s.t < 150) continue;
     ASSERT_LT(s.r, 0.0) << "positive rudder turns to port (N < 0)";
     radius += std::hypot(s.u, s.v) / std::abs(s.r);
@@ -148,7 +148,7 @@ TEST(ShippedScenarios, RudderTurnCirclesToPortAtAboutNineteenMetres) {
   }
   radius /= n;
   EXPECT_NEAR(radius, 19.0, 2.5);  // model.md §4
-  const RunSummary r = summarize(t);
+  const telemetry::RunSummary r = telemetry::summarize(t);
   EXPECT_GT(r.final_speed, 1.0);   // 100 N drives it far past 0.5 m/s ...
   EXPECT_LT(r.final_speed, 1.68);  // ... toward sqrt(100/35.4), less the turn's drag
   EXPECT_LT(std::abs(r.late_depth_rate), 0.05);  // the buoyancy drift is mm/s to cm/s
@@ -156,10 +156,10 @@ TEST(ShippedScenarios, RudderTurnCirclesToPortAtAboutNineteenMetres) {
 }
 
 TEST(ShippedScenarios, DefaultDivesAndLevelsOff) {
-  const RunSummary r = summarize(run("default"));
+  const telemetry::RunSummary r = telemetry::summarize(run("default"));
   EXPECT_GT(r.depth_change, 1.0);
-  EXPECT_LT(r.min_pitch, deg_to_rad(-2.0));
-  EXPECT_NEAR(r.final_pitch, 0.0, deg_to_rad(0.5));
+  EXPECT_LT(r.min_pitch, common::deg_to_rad(-2.0));
+  EXPECT_NEAR(r.final_pitch, 0.0, common::deg_to_rad(0.5));
   EXPECT_NEAR(r.late_depth_rate, 0.0, 0.002);
 }
 

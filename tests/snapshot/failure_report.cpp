@@ -1,6 +1,6 @@
 #include "failure_report.hpp"
 
-#include "sim/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "snapshot_paths.hpp"
 
 namespace divesim::snapshot {
@@ -12,8 +12,8 @@ std::string keep_text_artifacts(const std::string& scenario, const std::string& 
   const auto actual_file = dir / (stem + ".actual" + ext);
   const auto expected_file = dir / (stem + ".expected" + ext);
   const auto diff_file = dir / (stem + ".diff" + ext);
-  sim::write_atomically(actual_file, actual);
-  sim::write_atomically(diff_file, diff);
+  common::write_atomically(actual_file, actual);
+  common::write_atomically(diff_file, diff);
   std::filesystem::copy_file(golden, expected_file, std::filesystem::copy_options::overwrite_existing);
   return "  actual   " + actual_file.string() + "\n  expected " + expected_file.string() + "\n  diff     " +
          diff_file.string() + "\n";

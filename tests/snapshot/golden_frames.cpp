@@ -8,13 +8,13 @@
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/timeline.hpp"
-#include "sim/number_format.hpp"
+#include "common/number_format.hpp"
 
 namespace divesim::snapshot {
 
 std::vector<FramePlan> frame_plan(double duration) {
   const auto plan = [](render::CameraMode camera, double t) {
-    return FramePlan{render::to_string(camera) + "_t" + sim::format_number(t), camera, t};
+    return FramePlan{render::to_string(camera) + "_t" + common::format_number(t), camera, t};
   };
   return {plan(render::CameraMode::chase, duration / 2.0), plan(render::CameraMode::side, duration),
           plan(render::CameraMode::fixed, std::min(15.0, duration))};
@@ -31,7 +31,7 @@ std::string ensure_offscreen_gl() {
   return renderer;
 }
 
-RgbImage render_golden_frame(const sim::Scenario& scenario, const sim::Telemetry& telemetry,
+RgbImage render_golden_frame(const scenario::Scenario& scenario, const telemetry::Telemetry& telemetry,
                              const FramePlan& plan) {
   ensure_offscreen_gl();
   render::FrameSettings settings;

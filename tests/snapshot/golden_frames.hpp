@@ -8,8 +8,8 @@
 
 #include "image_diff.hpp"
 #include "render/camera.hpp"
-#include "sim/scenario.hpp"
-#include "sim/telemetry.hpp"
+#include "scenario/scenario.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace divesim::snapshot {
 
@@ -30,7 +30,7 @@ std::vector<FramePlan> frame_plan(double duration);
 std::string ensure_offscreen_gl();
 
 // Renders one planned frame of a run (a fresh FrameRenderer each call, so no frame depends on another).
-RgbImage render_golden_frame(const sim::Scenario& scenario, const sim::Telemetry& telemetry,
+RgbImage render_golden_frame(const scenario::Scenario& scenario, const telemetry::Telemetry& telemetry,
                              const FramePlan& plan);
 
 }  // namespace divesim::snapshot

@@ -7,13 +7,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/number_format.hpp"
+#include "common/number_format.hpp"
 #include "tolerance.hpp"
 
 namespace divesim::snapshot {
 namespace {
 
-void add_step(MetricsTable& t, const std::string& prefix, const sim::StepResponse& s,
+void add_step(MetricsTable& t, const std::string& prefix, const telemetry::StepResponse& s,
               const std::string& unit) {
   t.emplace_back(prefix + "_step_time_s", s.step_time);
   t.emplace_back(prefix + "_initial_" + unit, s.initial);
@@ -30,7 +30,7 @@ void add_step(MetricsTable& t, const std::string& prefix, const sim::StepRespons
 
 }  // namespace
 
-MetricsTable metrics_table(const sim::RunMetrics& m) {
+MetricsTable metrics_table(const telemetry::RunMetrics& m) {
   // Built from a list, not emplaced into an empty vector: GCC 12 warns falsely (-Wnull-dereference) about
   // the first reallocation once this file is compiled together with others (unity build).
   MetricsTable t{{"complete", m.complete ? 1.0 : 0.0}, {"duration_s", m.duration}};
@@ -50,7 +50,7 @@ MetricsTable metrics_table(const sim::RunMetrics& m) {
 
 std::string metrics_csv(const MetricsTable& table) {
   std::string text = "metric,value\n";
-  for (const auto& [name, value] : table) text += name + "," + sim::format_number(value) + "\n";
+  for (const auto& [name, value] : table) text += name + "," + common::format_number(value) + "\n";
   return text;
 }
 
@@ -68,7 +68,7 @@ MetricsTable read_metrics_csv(const std::filesystem::path& file) {
       continue;
     }
     const auto comma = line.find(',');
-    const auto value = comma == std::string::npos ? std::nullopt : sim::parse_number(line.substr(comma + 1));
+    const auto value = comma == std::string::npos ? std::nullopt : common::parse_number(line.substr(comma + 1));
     if (!value || comma == 0) throw std::runtime_error(where + "expected 'name,number', got '" + line + "'");
     table.emplace_back(line.substr(0, comma), *value);
   }
@@ -81,21 +81,21 @@ MetricsDiff compare_metrics(const MetricsTable& expected, const MetricsTable& ac
   for (const auto& [name, e] : expected) {
     const auto it = got.find(name);
     if (it == got.end()) {
-      diff.problems.push_back(name + ": expected " + sim::format_number(e) + ", not computed");
+      diff.problems.push_back(name + ": expected " + common::format_number(e) + ", not computed");
       continue;
     }
     const Tolerance tol = metric_tolerance(name);
     if (!tol.accepts(e, it->second)) {
-      diff.problems.push_back(name + ": expected " + sim::format_number(e) + ", got " +
-                              sim::format_number(it->second) + " (|diff| " +
-                              sim::format_number(std::fabs(it->second - e)) + ", bound " +
-                              sim::format_number(tol.bound(e)) + ")");
+      diff.problems.push_back(name + ": expected " + common::format_number(e) + ", got " +
+                              common::format_number(it->second) + " (|diff| " +
+                              common::format_number(std::fabs(it->second - e)) + ", bound " +
+                              common::format_number(tol.bound(e)) + ")");
     }
   }
   const std::map<std::string, double> want(expected.begin(), expected.end());
   for (const auto& [name, a] : actual) {
     if (!want.count(name))
-      diff.problems.push_back(name + ": not in the golden, got " + sim::format_number(a));
+      diff.problems.push_back(name + ": not in the golden, got " + common::format_number(a));
   }
   return diff;
 }

@@ -8,14 +8,14 @@
 #include <utility>
 #include <vector>
 
-#include "sim/metrics.hpp"
+#include "telemetry/metrics.hpp"
 
 namespace divesim::snapshot {
 
 using MetricsTable = std::vector<std::pair<std::string, double>>;  // in a fixed order
 
 // Step-response figures appear as depth_* (or pitch_*) only when the run tracked that reference.
-MetricsTable metrics_table(const sim::RunMetrics& metrics);
+MetricsTable metrics_table(const telemetry::RunMetrics& metrics);
 
 std::string metrics_csv(const MetricsTable& table);
 // Throws std::runtime_error naming file and line for anything metrics_csv would not have written.

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 
-#include "sim/paths.hpp"
+#include "common/paths.hpp"
 
 namespace divesim::snapshot {
 
 std::vector<std::filesystem::path> shipped_scenarios() {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(sim::data_path("assets/scenarios"))) {
+  for (const auto& entry : std::filesystem::directory_iterator(common::data_path("assets/scenarios"))) {
     if (entry.is_regular_file() && entry.path().extension() == ".toml") files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());

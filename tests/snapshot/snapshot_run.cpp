@@ -6,13 +6,13 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "sim/scenario_file.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 
 namespace divesim::snapshot {
 
-sim::Scenario load_snapshot_scenario(const std::filesystem::path& file) {
-  sim::Scenario scenario = sim::load_scenario(file);
+scenario::Scenario load_snapshot_scenario(const std::filesystem::path& file) {
+  scenario::Scenario scenario = scenario::load_scenario(file);
   if (scenario.duration > kMaxSnapshotDuration) {
     const auto& p = scenario.physics;
     const double outputs = std::floor(kMaxSnapshotDuration * p.output_rate);
@@ -22,12 +22,12 @@ sim::Scenario load_snapshot_scenario(const std::filesystem::path& file) {
   return scenario;
 }
 
-SnapshotRun run_snapshot(const sim::Scenario& scenario) {
+SnapshotRun run_snapshot(const scenario::Scenario& scenario) {
   sim::Simulation simulation(scenario);
   simulation.run();
   SnapshotRun run;
   run.telemetry = simulation.take_telemetry();
-  run.metrics = sim::compute_metrics(run.telemetry, scenario.actuators.limits.stern.angle_limit);
+  run.metrics = telemetry::compute_metrics(run.telemetry, scenario.actuators.limits.stern.angle_limit);
   return run;
 }
 
@@ -43,8 +43,8 @@ double round_for_golden(double v) {
 
 namespace {
 
-sim::Sample rounded(const sim::Sample& s) {
-  sim::Sample r = s;
+telemetry::Sample rounded(const telemetry::Sample& s) {
+  telemetry::Sample r = s;
   for (double* field : {&r.t,      &r.x,         &r.y,         &r.z,          &r.roll,   &r.pitch,
                         &r.yaw,    &r.u,         &r.v,         &r.w,          &r.p,      &r.q,
                         &r.r,      &r.stern_cmd, &r.stern,     &r.rudder_cmd, &r.rudder, &r.thrust_cmd,
@@ -57,9 +57,9 @@ sim::Sample rounded(const sim::Sample& s) {
 
 }  // namespace
 
-sim::Telemetry golden_telemetry(const sim::Telemetry& full, double output_rate_hz) {
+telemetry::Telemetry golden_telemetry(const telemetry::Telemetry& full, double output_rate_hz) {
   if (!(output_rate_hz > 0.0)) throw std::invalid_argument("golden_telemetry: output rate must be positive");
-  sim::Telemetry thin = full;
+  telemetry::Telemetry thin = full;
   thin.samples.clear();
   // Samples are recorded at exact multiples of the output period, so a stride in samples is a stride in time.
   const auto stride =

@@ -5,9 +5,9 @@
 
 #include <filesystem>
 
-#include "sim/metrics.hpp"
-#include "sim/scenario.hpp"
-#include "sim/telemetry.hpp"
+#include "telemetry/metrics.hpp"
+#include "scenario/scenario.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace divesim::snapshot {
 
@@ -20,18 +20,18 @@ inline constexpr double kGoldenSamplePeriod = 5.0;
 inline constexpr int kGoldenDigits = 9;
 
 // load_scenario, then the duration cap (a whole number of output periods, as the loader demands).
-sim::Scenario load_snapshot_scenario(const std::filesystem::path& file);
+scenario::Scenario load_snapshot_scenario(const std::filesystem::path& file);
 
 struct SnapshotRun {
-  sim::Telemetry telemetry;  // every recorded sample
-  sim::RunMetrics metrics;   // from the full telemetry, as `divesim run` computes them
+  telemetry::Telemetry telemetry;  // every recorded sample
+  telemetry::RunMetrics metrics;   // from the full telemetry, as `divesim run` computes them
 };
 
 // Simulates to the end; a run that stops early is returned as it is (its telemetry says complete: false).
-SnapshotRun run_snapshot(const sim::Scenario& scenario);
+SnapshotRun run_snapshot(const scenario::Scenario& scenario);
 
 // The samples a golden keeps (every kGoldenSamplePeriod and the last), each value rounded to kGoldenDigits.
-sim::Telemetry golden_telemetry(const sim::Telemetry& full, double output_rate_hz);
+telemetry::Telemetry golden_telemetry(const telemetry::Telemetry& full, double output_rate_hz);
 
 // v rounded to kGoldenDigits significant digits (NaN and infinities unchanged).
 double round_for_golden(double v);

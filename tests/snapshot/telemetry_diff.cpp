@@ -4,19 +4,19 @@
 #include <limits>
 #include <sstream>
 
-#include "sim/number_format.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "common/number_format.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "tolerance.hpp"
 
 namespace divesim::snapshot {
 
-std::vector<std::string> telemetry_columns(const sim::Telemetry& telemetry) {
-  std::vector<std::string> columns = sim::telemetry_fixed_columns();
+std::vector<std::string> telemetry_columns(const telemetry::Telemetry& telemetry) {
+  std::vector<std::string> columns = telemetry::telemetry_fixed_columns();
   columns.insert(columns.end(), telemetry.signal_names.begin(), telemetry.signal_names.end());
   return columns;
 }
 
-std::vector<double> sample_values(const sim::Sample& s) {
+std::vector<double> sample_values(const telemetry::Sample& s) {
   // The order of sim::telemetry_fixed_columns().
   std::vector<double> values{s.t,      s.x,         s.y,         s.z,          s.roll,   s.pitch,
                              s.yaw,    s.u,         s.v,         s.w,          s.p,      s.q,
@@ -28,7 +28,7 @@ std::vector<double> sample_values(const sim::Sample& s) {
 
 namespace {
 
-void compare_identity(const sim::Telemetry& e, const sim::Telemetry& a, std::vector<std::string>& out) {
+void compare_identity(const telemetry::Telemetry& e, const telemetry::Telemetry& a, std::vector<std::string>& out) {
   if (e.scenario != a.scenario)
     out.push_back("scenario: expected '" + e.scenario + "', got '" + a.scenario + "'");
   if (e.controller != a.controller) {
@@ -38,15 +38,15 @@ void compare_identity(const sim::Telemetry& e, const sim::Telemetry& a, std::vec
     for (const auto& [name, value] : e.gains) {
       const auto it = a.gains.find(name);
       if (it == a.gains.end()) {
-        out.push_back("gain " + name + ": expected " + sim::format_number(value) + ", missing");
+        out.push_back("gain " + name + ": expected " + common::format_number(value) + ", missing");
       } else if (!(it->second == value)) {
-        out.push_back("gain " + name + ": expected " + sim::format_number(value) + ", got " +
-                      sim::format_number(it->second));
+        out.push_back("gain " + name + ": expected " + common::format_number(value) + ", got " +
+                      common::format_number(it->second));
       }
     }
     for (const auto& [name, value] : a.gains) {
       if (!e.gains.count(name))
-        out.push_back("gain " + name + ": not in the golden, got " + sim::format_number(value));
+        out.push_back("gain " + name + ": not in the golden, got " + common::format_number(value));
     }
   }
   if (e.complete != a.complete) {
@@ -67,7 +67,7 @@ void compare_identity(const sim::Telemetry& e, const sim::Telemetry& a, std::vec
 
 }  // namespace
 
-TelemetryDiff compare_telemetry(const sim::Telemetry& expected, const sim::Telemetry& actual) {
+TelemetryDiff compare_telemetry(const telemetry::Telemetry& expected, const telemetry::Telemetry& actual) {
   TelemetryDiff diff;
   compare_identity(expected, actual, diff.structural);
   // A changed gain or an early stop still gets its values compared (that shows what the change did);
@@ -85,7 +85,7 @@ TelemetryDiff compare_telemetry(const sim::Telemetry& expected, const sim::Telem
     const auto e = sample_values(expected.samples[i]);
     const auto a = sample_values(actual.samples[i]);
     if (e.size() != a.size()) {
-      diff.structural.push_back("sample at t = " + sim::format_number(expected.samples[i].t) + " has " +
+      diff.structural.push_back("sample at t = " + common::format_number(expected.samples[i].t) + " has " +
                                 std::to_string(a.size()) + " values, expected " + std::to_string(e.size()));
       return diff;
     }
@@ -117,10 +117,10 @@ std::string TelemetryDiff::summary() const {
   constexpr std::size_t kColumnsShown = 12;
   for (std::size_t i = 0; i < columns.size() && i < kColumnsShown; ++i) {
     const ColumnWorst& w = columns[i];
-    o << "    " << w.column << ": " << w.violations << " samples; worst at t = " << sim::format_number(w.t)
-      << " s: expected " << sim::format_number(w.expected) << ", got " << sim::format_number(w.actual)
-      << " (|diff| " << sim::format_number(std::fabs(w.actual - w.expected)) << " > bound "
-      << sim::format_number(w.bound) << ")\n";
+    o << "    " << w.column << ": " << w.violations << " samples; worst at t = " << common::format_number(w.t)
+      << " s: expected " << common::format_number(w.expected) << ", got " << common::format_number(w.actual)
+      << " (|diff| " << common::format_number(std::fabs(w.actual - w.expected)) << " > bound "
+      << common::format_number(w.bound) << ")\n";
   }
   if (columns.size() > kColumnsShown) {
     o << "    ... and " << columns.size() - kColumnsShown << " more columns (all in the diff file)\n";
@@ -132,9 +132,9 @@ std::string TelemetryDiff::csv() const {
   std::ostringstream o;
   o << "t_s,column,expected,actual,abs_diff,bound\n";
   for (const auto& m : mismatches) {
-    o << sim::format_number(m.t) << "," << m.column << "," << sim::format_number(m.expected) << ","
-      << sim::format_number(m.actual) << "," << sim::format_number(std::fabs(m.actual - m.expected)) << ","
-      << sim::format_number(m.bound) << "\n";
+    o << common::format_number(m.t) << "," << m.column << "," << common::format_number(m.expected) << ","
+      << common::format_number(m.actual) << "," << common::format_number(std::fabs(m.actual - m.expected)) << ","
+      << common::format_number(m.bound) << "\n";
   }
   return o.str();
 }

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/telemetry.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace divesim::snapshot {
 
@@ -37,10 +37,10 @@ struct TelemetryDiff {
 };
 
 // Column names of a telemetry in file order (fixed columns, then signals).
-std::vector<std::string> telemetry_columns(const sim::Telemetry& telemetry);
+std::vector<std::string> telemetry_columns(const telemetry::Telemetry& telemetry);
 // The values of one sample in that order.
-std::vector<double> sample_values(const sim::Sample& sample);
+std::vector<double> sample_values(const telemetry::Sample& sample);
 
-TelemetryDiff compare_telemetry(const sim::Telemetry& expected, const sim::Telemetry& actual);
+TelemetryDiff compare_telemetry(const telemetry::Telemetry& expected, const telemetry::Telemetry& actual);
 
 }  // namespace divesim::snapshot

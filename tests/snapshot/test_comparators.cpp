@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "metrics_table.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "snapshot_run.hpp"
 #include "telemetry_diff.hpp"
 #include "tolerance.hpp"
@@ -21,14 +21,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-sim::Telemetry synthetic(std::size_t samples, double output_rate) {
-  sim::Telemetry t;
+telemetry::Telemetry synthetic(std::size_t samples, double output_rate) {
+  telemetry::Telemetry t;
   t.scenario = "synthetic";
   t.controller = "pid";
   t.gains = {{"kp", 0.5}, {"ki", 0.01}};
   t.signal_names = {"integral[m_s]"};
   for (std::size_t i = 0; i < samples; ++i) {
-    sim::Sample s;
+    telemetry::Sample s;
     s.t = static_cast<double>(i) / output_rate;
     s.x = 0.5 * s.t;
     s.z = 20.0 + 0.01 * s.t;
@@ -77,8 +77,8 @@ TEST(Tolerance, ColumnsAreBoundByTheirUnits) {
 
 TEST(GoldenThinning, KeepsOneSampleEveryPeriodAndTheLast) {
   const double rate = 10.0;
-  const sim::Telemetry full = synthetic(123, rate);  // t = 0 ... 12.2 s
-  const sim::Telemetry thin = golden_telemetry(full, rate);
+  const telemetry::Telemetry full = synthetic(123, rate);  // t = 0 ... 12.2 s
+  const telemetry::Telemetry thin = golden_telemetry(full, rate);
   ASSERT_EQ(thin.samples.size(), 4U);
   EXPECT_EQ(thin.samples[0].t, 0.0);
   EXPECT_EQ(thin.samples[1].t, 5.0);
@@ -99,10 +99,10 @@ TEST(GoldenThinning, RoundsToNineSignificantDigitsAndKeepsNaN) {
 }
 
 TEST(GoldenThinning, SurvivesTheCsvRoundTripExactly) {
-  const sim::Telemetry thin = golden_telemetry(synthetic(60, 10.0), 10.0);
+  const telemetry::Telemetry thin = golden_telemetry(synthetic(60, 10.0), 10.0);
   std::ostringstream out;
-  sim::write_telemetry_csv(thin, out);
-  const TelemetryDiff diff = compare_telemetry(thin, sim::parse_telemetry_csv(out.str(), "thin"));
+  telemetry::write_telemetry_csv(thin, out);
+  const TelemetryDiff diff = compare_telemetry(thin, telemetry::parse_telemetry_csv(out.str(), "thin"));
   EXPECT_TRUE(diff.ok()) << diff.summary();
 }
 
@@ -173,10 +173,10 @@ TEST(TelemetryDiff, IdentityAndShapeMustMatchExactly) {
 }
 
 MetricsTable sample_metrics() {
-  sim::RunMetrics m;
+  telemetry::RunMetrics m;
   m.scenario = "synthetic";
   m.duration = 600.0;
-  sim::StepResponse step;
+  telemetry::StepResponse step;
   step.step_time = 10.0;
   step.initial = 5.0;
   step.target = 10.0;

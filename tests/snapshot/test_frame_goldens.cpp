@@ -9,7 +9,7 @@
 #include "frame_artifacts.hpp"
 #include "golden_frames.hpp"
 #include "scenario_params.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "snapshot_paths.hpp"
 #include "snapshot_run.hpp"
 
@@ -19,7 +19,7 @@ namespace {
 class FrameSnapshot : public ::testing::TestWithParam<std::filesystem::path> {};
 
 TEST_P(FrameSnapshot, FramesMatchGolden) {
-  const sim::Scenario scenario = load_snapshot_scenario(GetParam());
+  const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
   const auto plans = frame_plan(scenario.duration);
   for (const auto& plan : plans) {
     const auto golden = golden_dir(scenario.name) / (plan.name + ".png");
@@ -41,12 +41,12 @@ TEST_P(FrameSnapshot, FramesMatchGolden) {
 }
 
 TEST_P(FrameSnapshot, SameSampleGivesByteIdenticalFrame) {
-  const sim::Scenario scenario = load_snapshot_scenario(GetParam());
+  const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
   const SnapshotRun run = run_snapshot(scenario);
   // What a replay sees: the telemetry written to CSV and read back (numbers round-trip exactly).
   std::ostringstream csv;
-  sim::write_telemetry_csv(run.telemetry, csv);
-  const sim::Telemetry replayed = sim::parse_telemetry_csv(csv.str(), scenario.name);
+  telemetry::write_telemetry_csv(run.telemetry, csv);
+  const telemetry::Telemetry replayed = telemetry::parse_telemetry_csv(csv.str(), scenario.name);
   for (const auto& plan : frame_plan(scenario.duration)) {
     const RgbImage first = render_golden_frame(scenario, run.telemetry, plan);
     const RgbImage again = render_golden_frame(scenario, run.telemetry, plan);

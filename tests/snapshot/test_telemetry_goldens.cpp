@@ -7,7 +7,7 @@
 #include "failure_report.hpp"
 #include "metrics_table.hpp"
 #include "scenario_params.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "snapshot_paths.hpp"
 #include "snapshot_run.hpp"
 #include "telemetry_diff.hpp"
@@ -15,22 +15,22 @@
 namespace divesim::snapshot {
 namespace {
 
-std::string csv_text(const sim::Telemetry& telemetry) {
+std::string csv_text(const telemetry::Telemetry& telemetry) {
   std::ostringstream out;
-  sim::write_telemetry_csv(telemetry, out);
+  telemetry::write_telemetry_csv(telemetry, out);
   return out.str();
 }
 
 class ScenarioSnapshot : public ::testing::TestWithParam<std::filesystem::path> {};
 
 TEST_P(ScenarioSnapshot, TelemetryMatchesGolden) {
-  const sim::Scenario scenario = load_snapshot_scenario(GetParam());
+  const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
   const auto golden = golden_dir(scenario.name) / "telemetry.csv";
   ASSERT_TRUE(std::filesystem::exists(golden)) << missing_golden(scenario.name, golden);
 
   const SnapshotRun run = run_snapshot(scenario);
-  const sim::Telemetry actual = golden_telemetry(run.telemetry, scenario.physics.output_rate);
-  const TelemetryDiff diff = compare_telemetry(sim::read_telemetry_csv(golden), actual);
+  const telemetry::Telemetry actual = golden_telemetry(run.telemetry, scenario.physics.output_rate);
+  const TelemetryDiff diff = compare_telemetry(telemetry::read_telemetry_csv(golden), actual);
   if (!diff.ok()) {
     ADD_FAILURE() << scenario.name << ": telemetry differs from its golden\n"
                   << diff.summary()
@@ -41,7 +41,7 @@ TEST_P(ScenarioSnapshot, TelemetryMatchesGolden) {
 }
 
 TEST_P(ScenarioSnapshot, MetricsMatchGolden) {
-  const sim::Scenario scenario = load_snapshot_scenario(GetParam());
+  const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
   const auto golden = golden_dir(scenario.name) / "metrics.csv";
   ASSERT_TRUE(std::filesystem::exists(golden)) << missing_golden(scenario.name, golden);
 
@@ -59,12 +59,12 @@ TEST_P(ScenarioSnapshot, MetricsMatchGolden) {
 TEST_P(ScenarioSnapshot, SameScenarioAndSeedGiveByteIdenticalTelemetry) {
   // Two independent simulations in one process: any hidden state (a shared generator, a static cache, the
   // clock) would make the second run differ from the first.
-  const sim::Scenario scenario = load_snapshot_scenario(GetParam());
+  const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
   const SnapshotRun first = run_snapshot(scenario);
   const SnapshotRun second = run_snapshot(scenario);
   ASSERT_GT(first.telemetry.samples.size(), 1U);
   EXPECT_EQ(csv_text(first.telemetry), csv_text(second.telemetry)) << scenario.name;
-  EXPECT_EQ(sim::metrics_json(first.metrics), sim::metrics_json(second.metrics)) << scenario.name;
+  EXPECT_EQ(telemetry::metrics_json(first.metrics), telemetry::metrics_json(second.metrics)) << scenario.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ScenarioSnapshot, ::testing::ValuesIn(scenario_params()),

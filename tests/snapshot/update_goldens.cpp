@@ -13,8 +13,8 @@
 #include "golden_frames.hpp"
 #include "metrics_table.hpp"
 #include "render/image_file.hpp"
-#include "sim/atomic_file.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "common/atomic_file.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "snapshot_paths.hpp"
 #include "snapshot_run.hpp"
 
@@ -33,14 +33,14 @@ std::string command_output(const std::string& command) {
 }
 
 void write_golden(const std::filesystem::path& file) {
-  const sim::Scenario scenario = load_snapshot_scenario(file);
+  const scenario::Scenario scenario = load_snapshot_scenario(file);
   const SnapshotRun run = run_snapshot(scenario);
   const auto dir = golden_dir(scenario.name);
   std::filesystem::remove_all(dir);  // no stale frame survives a change of the plan
   std::filesystem::create_directories(dir);
-  sim::write_telemetry_csv(golden_telemetry(run.telemetry, scenario.physics.output_rate),
+  telemetry::write_telemetry_csv(golden_telemetry(run.telemetry, scenario.physics.output_rate),
                            dir / "telemetry.csv");
-  sim::write_atomically(dir / "metrics.csv", metrics_csv(metrics_table(run.metrics)));
+  common::write_atomically(dir / "metrics.csv", metrics_csv(metrics_table(run.metrics)));
   std::string frames;
   for (const auto& plan : frame_plan(scenario.duration)) {
     const RgbImage image = render_golden_frame(scenario, run.telemetry, plan);
@@ -86,7 +86,7 @@ int update(int argc, char** argv) {
              << "gl renderer: " << ensure_offscreen_gl() << "\n"
              << "platform: " << command_output(". /etc/os-release && echo \"$PRETTY_NAME\"") << ", "
              << command_output("uname -m") << "\n";
-  sim::write_atomically(golden_root() / "PROVENANCE.txt", provenance.str());
+  common::write_atomically(golden_root() / "PROVENANCE.txt", provenance.str());
   std::cout << "goldens in " << golden_root().string() << "\n" << provenance.str();
   return 0;
 }

@@ -3,13 +3,13 @@
 #pragma once
 
 #include "model/vehicle_params.hpp"
-#include "sim/paths.hpp"
-#include "sim/vehicle_file.hpp"
+#include "common/paths.hpp"
+#include "scenario/vehicle_file.hpp"
 
 namespace divesim::testing {
 
 inline model::VehicleParams infante() {
-  return sim::load_vehicle(sim::data_path("assets/vehicles/infante.toml"));
+  return scenario::load_vehicle(common::data_path("assets/vehicles/infante.toml"));
 }
 
 // The table's buoyancy B = 21898 N, neutral: g = 9.80 makes W = m g = B (model.md §1.3), which is the

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/sweep_definition.hpp"
-#include "sim/sweep_run.hpp"
+#include "sweep/definition.hpp"
+#include "sweep/run.hpp"
 
 namespace divesim::testing {
 
@@ -15,20 +15,20 @@ inline std::filesystem::path sweep_data(const std::string& name) {
   return std::filesystem::path(DIVESIM_SOURCE_DIR) / "tests" / "sweep" / "data" / name;
 }
 
-inline const sim::SweepDefinition& small_sweep() {
-  static const sim::SweepDefinition def = sim::load_sweep(sweep_data("small_sweep.toml"));
+inline const sweep::SweepDefinition& small_sweep() {
+  static const sweep::SweepDefinition def = sweep::load_sweep(sweep_data("small_sweep.toml"));
   return def;
 }
 
-inline std::vector<std::int64_t> all_runs(const sim::SweepDefinition& def) {
+inline std::vector<std::int64_t> all_runs(const sweep::SweepDefinition& def) {
   std::vector<std::int64_t> indices;
   for (std::int64_t i = 0; i < def.run_count(); ++i) indices.push_back(i);
   return indices;
 }
 
 // Every run of the small sweep, on two threads.
-inline const std::vector<sim::RunRecord>& small_sweep_records() {
-  static const std::vector<sim::RunRecord> records = sim::run_sweep(small_sweep(), all_runs(small_sweep()), 2);
+inline const std::vector<sweep::RunRecord>& small_sweep_records() {
+  static const std::vector<sweep::RunRecord> records = sweep::run_sweep(small_sweep(), all_runs(small_sweep()), 2);
   return records;
 }
 

@@ -21,10 +21,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/paths.hpp"
-#include "sim/sweep_definition.hpp"
-#include "sim/sweep_run.hpp"
-#include "sim/sweep_summary.hpp"
+#include "common/paths.hpp"
+#include "sweep/definition.hpp"
+#include "sweep/run.hpp"
+#include "sweep/summary.hpp"
 
 namespace divesim::sim {
 namespace {
@@ -41,14 +41,14 @@ struct Paired {
 class ShippedSweep : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    def_ = new SweepDefinition(load_sweep(data_path("assets/sweeps/uncertainty.toml")));
+    def_ = new sweep::SweepDefinition(sweep::load_sweep(common::data_path("assets/sweeps/uncertainty.toml")));
     std::vector<std::int64_t> indices;
     for (const char* c : {"backstepping_adaptive", "backstepping", "fuzzy_mrac", "fuzzy_pid"})
       for (const auto& m : {"dive10m_0p5", "dive10m_1p5"})
         for (std::int64_t s = 0; s < def_->samples; ++s) indices.push_back(run_index(c, m, "calm", s));
     std::sort(indices.begin(), indices.end());
-    const auto records = run_sweep(*def_, indices, 2);
-    records_ = new std::map<std::int64_t, RunRecord>;
+    const auto records = sweep::run_sweep(*def_, indices, 2);
+    records_ = new std::map<std::int64_t, sweep::RunRecord>;
     for (const auto& r : records) (*records_)[r.index] = r;
   }
   static void TearDownTestSuite() {
@@ -67,7 +67,7 @@ class ShippedSweep : public ::testing::Test {
   }
 
   static Paired compare(const std::string& better, const std::string& baseline, const std::string& manoeuvre) {
-    const auto& names = run_metric_names();
+    const auto& names = sweep::run_metric_names();
     const auto k = static_cast<std::size_t>(std::find(names.begin(), names.end(), "abs_steady_error_m") - names.begin());
     Paired p;
     std::vector<double> a, b;
@@ -79,17 +79,17 @@ class ShippedSweep : public ::testing::Test {
       a.push_back(x);
       b.push_back(y);
     }
-    p.better_median = metric_stats(a).p50;
-    p.baseline_median = metric_stats(b).p50;
+    p.better_median = sweep::metric_stats(a).p50;
+    p.baseline_median = sweep::metric_stats(b).p50;
     return p;
   }
 
-  static SweepDefinition* def_;
-  static std::map<std::int64_t, RunRecord>* records_;
+  static sweep::SweepDefinition* def_;
+  static std::map<std::int64_t, sweep::RunRecord>* records_;
 };
 
-SweepDefinition* ShippedSweep::def_ = nullptr;
-std::map<std::int64_t, RunRecord>* ShippedSweep::records_ = nullptr;
+sweep::SweepDefinition* ShippedSweep::def_ = nullptr;
+std::map<std::int64_t, sweep::RunRecord>* ShippedSweep::records_ = nullptr;
 
 TEST_F(ShippedSweep, IsTheThousandRunSweepOfTheReadme) {
   EXPECT_EQ(def_->run_count(), 1000);

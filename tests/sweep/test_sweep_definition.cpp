@@ -5,9 +5,9 @@
 #include <set>
 #include <string>
 
-#include "sim/input_error.hpp"
-#include "sim/scenario_file.hpp"
-#include "sim/sweep_plan.hpp"
+#include "common/input_error.hpp"
+#include "scenario/scenario_file.hpp"
+#include "sweep/plan.hpp"
 #include "sweep/sweep_test_support.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
@@ -17,7 +17,7 @@ namespace {
 using testing::small_sweep;
 using testing::sweep_data;
 
-std::string all_messages(const InputError& e) {
+std::string all_messages(const common::InputError& e) {
   std::string text;
   for (const auto& m : e.messages()) text += m + "\n";
   return text;
@@ -31,15 +31,15 @@ std::string error_of(const std::string& from, const std::string& to, const std::
   body.replace(at, from.size(), to);
   body += extra;
   try {
-    parse_sweep(body, "bad_sweep.toml", sweep_data(""));
-  } catch (const InputError& e) {
+    sweep::parse_sweep(body, "bad_sweep.toml", sweep_data(""));
+  } catch (const common::InputError& e) {
     return all_messages(e);
   }
   return "no error";
 }
 
 TEST(SweepDefinition, ExpandsTheAxesIntoCasesInControllerMajorOrder) {
-  const SweepDefinition& def = small_sweep();
+  const sweep::SweepDefinition& def = small_sweep();
   ASSERT_EQ(def.cases.size(), 4u);
   EXPECT_EQ(def.run_count(), 12);
   EXPECT_EQ(def.cases[0].id, "pid__dive3m__calm");
@@ -54,41 +54,41 @@ TEST(SweepDefinition, ExpandsTheAxesIntoCasesInControllerMajorOrder) {
   EXPECT_FALSE(def.cases[1].scenario.environment.still_water());
   EXPECT_EQ(def.cases[1].scenario.environment.physics_steps_per_wave_update, 10);  // 50 Hz / 5 Hz
   ASSERT_TRUE(def.cases[1].scenario.sensors.sensors.has_value());
-  EXPECT_EQ(def.cases[1].scenario.sensors.estimator.kind, env::EstimatorKind::Complementary);
+  EXPECT_EQ(def.cases[1].scenario.sensors.estimator.kind, world::EstimatorKind::Complementary);
   // The sweep's [uncertainty] reaches every case.
-  for (const SweepCase& c : def.cases) EXPECT_EQ(c.scenario.uncertainty.spec.perturbations.size(), 2u);
+  for (const sweep::SweepCase& c : def.cases) EXPECT_EQ(c.scenario.uncertainty.spec.perturbations.size(), 2u);
   EXPECT_EQ(def.perturbed, (std::vector<std::string>{"hydro.M_uq", "delta_weight"}));
 }
 
 TEST(SweepDefinition, EveryCaseIsAScenarioThatLoadsBackToItself) {
-  for (const SweepCase& c : small_sweep().cases) {
-    Scenario again = parse_scenario(c.scenario_toml, c.id, sweep_data(""));
+  for (const sweep::SweepCase& c : small_sweep().cases) {
+    scenario::Scenario again = scenario::parse_scenario(c.scenario_toml, c.id, sweep_data(""));
     again.source = c.scenario.source;  // the provenance line names what was loaded
-    EXPECT_EQ(scenario_to_toml(again), c.scenario_toml) << c.id;
+    EXPECT_EQ(scenario::scenario_to_toml(again), c.scenario_toml) << c.id;
   }
 }
 
 TEST(SweepDefinition, RunSeedsDependOnTheSweepSeedAndTheSampleOnly) {
-  const SweepDefinition& def = small_sweep();
+  const sweep::SweepDefinition& def = small_sweep();
   std::set<std::uint64_t> seeds;
   for (std::int64_t s = 0; s < def.samples; ++s) {
-    const std::uint64_t seed = sample_seed(def.seed, s);
+    const std::uint64_t seed = sweep::sample_seed(def.seed, s);
     EXPECT_LT(seed, std::uint64_t{1} << 63) << "a scenario file's seed is a signed 64-bit integer";
     seeds.insert(seed);
-    EXPECT_NE(seed, sample_seed(def.seed + 1, s));
+    EXPECT_NE(seed, sweep::sample_seed(def.seed + 1, s));
   }
   EXPECT_EQ(seeds.size(), 3u);
   // Same sample, any case: the same seed (the controllers meet the same plants and seas).
   for (std::int64_t i = 0; i < def.run_count(); ++i)
-    EXPECT_EQ(run_scenario(def, i).seed, sample_seed(def.seed, i % def.samples)) << "run " << i;
-  EXPECT_THROW(run_scenario(def, def.run_count()), std::out_of_range);
+    EXPECT_EQ(sweep::run_scenario(def, i).seed, sweep::sample_seed(def.seed, i % def.samples)) << "run " << i;
+  EXPECT_THROW(sweep::run_scenario(def, def.run_count()), std::out_of_range);
 }
 
 TEST(SweepDefinition, ThePlanReadsBackToTheSameText) {
-  const SweepPlan plan = plan_of(small_sweep());
-  const std::string text = plan_toml(plan);
-  const SweepPlan again = parse_plan(text, "plan.toml");
-  EXPECT_EQ(plan_toml(again), text);
+  const sweep::SweepPlan plan = sweep::plan_of(small_sweep());
+  const std::string text = sweep::plan_toml(plan);
+  const sweep::SweepPlan again = sweep::parse_plan(text, "plan.toml");
+  EXPECT_EQ(sweep::plan_toml(again), text);
   EXPECT_EQ(again.case_id(3), "bs__dive3m__all");
   EXPECT_EQ(again.envelope_times(0).size(), 121u);  // 0..120 s at 1 Hz
   ASSERT_EQ(again.depth_points.size(), 1u);

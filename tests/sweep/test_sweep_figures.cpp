@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "render/envelope_figures.hpp"
-#include "sim/sweep_plan.hpp"
+#include "sweep/plan.hpp"
 #include "sweep/sweep_test_support.hpp"
 #include "unit/render/gl_test_context.hpp"
 #include "unit/sim/sim_test_support.hpp"
@@ -54,17 +54,17 @@ bool near(const std::array<int, 3>& a, const std::array<int, 3>& b) {
   return true;
 }
 
-sim::SweepPlan small_plan() { return sim::plan_of(testing::small_sweep()); }
+sweep::SweepPlan small_plan() { return sweep::plan_of(testing::small_sweep()); }
 
 TEST(SweepFigures, AControllersEnvelopePoolsItsRunsOfEveryDisturbance) {
-  const sim::SweepPlan plan = small_plan();
+  const sweep::SweepPlan plan = small_plan();
   const auto& records = testing::small_sweep_records();
   for (std::size_t c = 0; c < plan.controllers.size(); ++c) {
-    const sim::Envelope pooled = render::controller_envelope(plan, records, c, 0);
+    const sweep::Envelope pooled = render::controller_envelope(plan, records, c, 0);
     EXPECT_EQ(pooled.runs, plan.disturbances.size() * static_cast<std::size_t>(plan.samples));
-    std::vector<sim::Envelope> cases;
+    std::vector<sweep::Envelope> cases;
     for (std::size_t d = 0; d < plan.disturbances.size(); ++d) {
-      cases.push_back(sim::case_envelope(plan, records, (c * plan.manoeuvres.size()) * plan.disturbances.size() + d));
+      cases.push_back(sweep::case_envelope(plan, records, (c * plan.manoeuvres.size()) * plan.disturbances.size() + d));
     }
     for (std::size_t k = 0; k < pooled.t.size(); ++k) {
       double lo = 1e300, hi = -1e300;
@@ -81,7 +81,7 @@ TEST(SweepFigures, AControllersEnvelopePoolsItsRunsOfEveryDisturbance) {
 
 TEST(SweepFigures, TheBandsArePaintedWhereTheEnvelopeSays) {
   render::testing::ensure_gl();
-  const sim::SweepPlan plan = small_plan();
+  const sweep::SweepPlan plan = small_plan();
   const auto& records = testing::small_sweep_records();
   testing::TempDir dir;
   const auto figures = render::write_envelope_figures(plan, records, dir.path());
@@ -100,7 +100,7 @@ TEST(SweepFigures, TheBandsArePaintedWhereTheEnvelopeSays) {
   // The first controller's depth panel, at the time where its min-max band is widest.
   const Image image = load(figures[0].file);
   const render::ChartFrame& frame = figures[0].panels[0];
-  const sim::Envelope e = render::controller_envelope(plan, records, 0, 0);
+  const sweep::Envelope e = render::controller_envelope(plan, records, 0, 0);
   std::size_t k = 1;
   for (std::size_t i = 1; i + 1 < e.t.size(); ++i) {
     if (e.depth.max[i] - e.depth.min[i] > e.depth.max[k] - e.depth.min[k]) k = i;

@@ -13,16 +13,16 @@
 #include "model/hydrodynamics.hpp"
 #include "model/linearization.hpp"
 #include "model/vehicle_params.hpp"
-#include "sim/paths.hpp"
-#include "sim/vehicle_file.hpp"
+#include "common/paths.hpp"
+#include "scenario/vehicle_file.hpp"
 
 namespace divesim::testing {
 
 inline model::VehicleParams infante(const std::string& linear_set = "B", double delta_weight = 0.0) {
-  sim::VehicleOverrides overrides;
+  scenario::VehicleOverrides overrides;
   overrides.linear_set = linear_set;
   overrides.delta_weight = delta_weight;
-  return sim::load_vehicle(sim::data_path("assets/vehicles/infante.toml"), overrides);
+  return scenario::load_vehicle(common::data_path("assets/vehicles/infante.toml"), overrides);
 }
 
 class DivePlaneRig {

@@ -1,5 +1,5 @@
 # Physics: Bullet configuration, force module vs RK4, contacts, open-loop directions. The vehicle is
-# the shipped assets/vehicles/infante.toml (tests/support/infante.hpp, through divesim_sim_data).
+# the shipped assets/vehicles/infante.toml (tests/support/infante.hpp, through divesim_scenario).
 divesim_gtest(test_physics
   SOURCES
     test_bullet_world.cpp
@@ -10,6 +10,6 @@ divesim_gtest(test_physics
     test_seabed.cpp
     test_plant_factory.cpp
     test_thesis_tf_plant.cpp
-  LIBS divesim_physics divesim_sim_data PkgConfig::BULLET
+  LIBS divesim_physics divesim_scenario PkgConfig::BULLET
   LABELS unit)
 target_include_directories(test_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

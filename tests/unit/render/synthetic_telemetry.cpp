@@ -4,8 +4,8 @@
 
 namespace divesim::render::testing {
 
-sim::Telemetry synthetic_dive(double duration_s, double rate_hz) {
-  sim::Telemetry t;
+telemetry::Telemetry synthetic_dive(double duration_s, double rate_hz) {
+  telemetry::Telemetry t;
   t.scenario = "synthetic_dive";
   t.controller = "fuzzy_mrac";
   t.gains = {{"gamma", 0.5}, {"omega_m_rad_s", 0.2}, {"E_m", 3.0}};
@@ -13,7 +13,7 @@ sim::Telemetry synthetic_dive(double duration_s, double rate_hz) {
   const auto n = static_cast<int>(std::lround(duration_s * rate_hz));
   constexpr double tau = 30.0, z0 = 2.0, z_ref = 10.0, u = 1.0;
   for (int k = 0; k <= n; ++k) {
-    sim::Sample s;
+    telemetry::Sample s;
     s.t = k / rate_hz;
     const double decay = std::exp(-s.t / tau);
     s.z = z_ref + (z0 - z_ref) * decay;
@@ -37,12 +37,12 @@ sim::Telemetry synthetic_dive(double duration_s, double rate_hz) {
   return t;
 }
 
-sim::Telemetry still_vehicle(double depth_m, double pitch_rad, double stern_rad, double yaw_rad) {
-  sim::Telemetry t;
+telemetry::Telemetry still_vehicle(double depth_m, double pitch_rad, double stern_rad, double yaw_rad) {
+  telemetry::Telemetry t;
   t.scenario = "still";
   t.controller = "open_loop";
   for (double time : {0.0, 1.0}) {
-    sim::Sample s;
+    telemetry::Sample s;
     s.t = time;
     s.z = depth_m;
     s.pitch = pitch_rad;

@@ -36,7 +36,7 @@ FrameSettings settings(int width, int height, bool hud) {
   return s;
 }
 
-Image render(FrameRenderer& renderer, const sim::Telemetry& telemetry, double t, CameraMode mode,
+Image render(FrameRenderer& renderer, const telemetry::Telemetry& telemetry, double t, CameraMode mode,
              const char* artifact = nullptr) {
   const Timeline timeline(telemetry);
   CameraSettings camera;
@@ -170,7 +170,7 @@ TEST_F(FrameContent, HudPanelsAreOpaque) {
 
 // Frames at `times` with the HUD's fixed layer cached are the same bytes as frames with every item drawn
 // into them, and the cache rasterised the layer once.
-void expect_fixed_layer_drawn_once(const sim::Telemetry& telemetry, std::initializer_list<double> times) {
+void expect_fixed_layer_drawn_once(const telemetry::Telemetry& telemetry, std::initializer_list<double> times) {
   FrameRenderer cached(settings(1280, 720, true));
   FrameSettings every_frame = settings(1280, 720, true);
   every_frame.hud.cache_fixed_layer = false;

@@ -72,7 +72,7 @@ TEST(Plots, RudderFigureAppearsWhenTheRudderIsUsed) {
 // A fuzzy loop's telemetry: a depth error signal, the firings of a 3 x 3 rule table (Z, Z always fully; N,
 // P at one half every other sample; the rest never) and a rule outside the two-input table.
 const std::vector<std::string> kTerms = {"N", "Z", "P"};
-sim::Telemetry fuzzy_loop_run(std::size_t& halves) {
+telemetry::Telemetry fuzzy_loop_run(std::size_t& halves) {
   auto telemetry = testing::synthetic_dive(100.0, 10.0);
   telemetry.signal_names = {"outer.e_n[-]"};
   for (const auto& e : kTerms) {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "ffprobe.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim {
@@ -105,7 +105,7 @@ void expect_clean_stop(int sig, const std::string& name) {
   EXPECT_GT(video.frames, 1);
   EXPECT_LT(video.frames, kPlannedFrames);
 
-  const sim::Telemetry t = sim::read_telemetry_csv(out / "telemetry.csv");
+  const telemetry::Telemetry t = telemetry::read_telemetry_csv(out / "telemetry.csv");
   EXPECT_FALSE(t.complete);
   EXPECT_EQ(t.stop_reason.rfind("interrupted by " + name + " at t = ", 0), 0U) << t.stop_reason;
   ASSERT_FALSE(t.samples.empty());
@@ -136,7 +136,7 @@ TEST(RenderInterrupt, ASecondSignalEndsAtOnceLeavingOnlyCompleteFiles) {
     EXPECT_GT(render::testing::probe(out / "dive.mp4").frames, 0);
   }
   // The telemetry of the simulation was complete before rendering began; a cut one replaces it whole.
-  EXPECT_NO_THROW(sim::read_telemetry_csv(out / "telemetry.csv"));
+  EXPECT_NO_THROW(telemetry::read_telemetry_csv(out / "telemetry.csv"));
 }
 
 }  // namespace

@@ -235,7 +235,7 @@ TEST(Timeline, PropellerSpinsWithThrustInVideoTime) {
 }
 
 TEST(Timeline, RejectsEmptyOrNonIncreasingTelemetry) {
-  sim::Telemetry empty;
+  telemetry::Telemetry empty;
   EXPECT_THROW(Timeline{empty}, std::invalid_argument);
   auto telemetry = testing::still_vehicle(5.0, 0.0);
   telemetry.samples[1].t = 0.0;
@@ -250,7 +250,7 @@ TEST(Camera, ParsesEveryModeName) {
 }
 
 TEST(Camera, SideViewLooksAlongMinusYWithDepthDownAndNorthToTheRight) {
-  sim::Sample s;
+  telemetry::Sample s;
   s.x = 10;
   s.z = 7;
   CameraSettings settings;
@@ -266,7 +266,7 @@ TEST(Camera, SideViewLooksAlongMinusYWithDepthDownAndNorthToTheRight) {
 }
 
 TEST(Camera, ChaseCameraIsBehindAndAboveTheVehicle) {
-  sim::Sample s;
+  telemetry::Sample s;
   s.z = 20;
   s.yaw = std::numbers::pi / 2;  // heading east
   CameraSettings settings;

@@ -15,7 +15,7 @@
 #include "render/dive_video.hpp"
 #include "render/png_sequence.hpp"
 #include "render/video_writer.hpp"
-#include "sim/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::render {
@@ -149,7 +149,7 @@ TEST(VideoWriter, KilledEncoderLeavesNoPartialFile) {
     ASSERT_EQ(kill(video.encoder_pid(), SIGKILL), 0);
     for (int k = 10; k < 200; ++k) video.write(pattern(320, 240, k));  // throws once the pipe is broken
     video.finish();
-  } catch (const sim::OutputError& e) {
+  } catch (const common::OutputError& e) {
     threw = true;
     EXPECT_NE(std::string(e.what()).find("clip.mp4"), std::string::npos) << e.what();
   }

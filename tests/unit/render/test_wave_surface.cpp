@@ -12,8 +12,8 @@
 #include "render/image_file.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/wave_surface.hpp"
-#include "sim/env/random.hpp"
-#include "sim/env/wave_field.hpp"
+#include "world/random.hpp"
+#include "world/wave_field.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::render {
@@ -21,7 +21,7 @@ namespace {
 
 using testing::Image;
 
-std::vector<SurfaceWave> as_surface(const env::WaveField& field) {
+std::vector<SurfaceWave> as_surface(const world::WaveField& field) {
   std::vector<SurfaceWave> waves;
   for (const auto& c : field.components()) waves.push_back({c.amplitude, c.omega, c.wavenumber, c.direction, c.phase});
   return waves;
@@ -29,16 +29,16 @@ std::vector<SurfaceWave> as_surface(const env::WaveField& field) {
 
 TEST(WaveSurface, HeightsAndSlopesAreThePhysicsWaveField) {
   // A JONSWAP-like irregular sea from the physics' own sampler plus a crossing regular wave.
-  env::Rng rng(7);
-  env::IrregularSeaParams sea;
+  world::Rng rng(7);
+  world::IrregularSeaParams sea;
   sea.spectrum.significant_height = 1.5;
   sea.spectrum.peak_period = 7.0;
   sea.direction = 0.4;
   sea.components = 40;
-  std::vector<env::WaveComponent> components =
-      env::sample_components(env::WaveSpectrum(sea.spectrum), sea, rng);
-  components.push_back(env::regular_wave(0.4, 5.0, -1.1, 0.3));
-  const env::WaveField field(components);
+  std::vector<world::WaveComponent> components =
+      world::sample_components(world::WaveSpectrum(sea.spectrum), sea, rng);
+  components.push_back(world::regular_wave(0.4, 5.0, -1.1, 0.3));
+  const world::WaveField field(components);
   const auto xs = wave_grid_axis(130.0, 80.0, 16), ys = wave_grid_axis(-20.0, 80.0, 16);
   for (double t : {0.0, 12.5, 301.0}) {
     const WaveSample s = sample_waves(as_surface(field), xs, ys, t);
@@ -79,7 +79,7 @@ class WaveSurfacePixels : public ::testing::Test {
     options.vehicle = options.trail = options.reference = options.ruler = false;
     SceneRenderer scene(options);
     Framebuffer framebuffer(kWidth, kHeight, 0);
-    const sim::Telemetry telemetry = testing::still_vehicle(8.0, 0.0);
+    const telemetry::Telemetry telemetry = testing::still_vehicle(8.0, 0.0);
     const Timeline timeline(telemetry);
     SceneInput input;
     input.timeline = &timeline;
@@ -101,7 +101,7 @@ class WaveSurfacePixels : public ::testing::Test {
 
 TEST_F(WaveSurfacePixels, TheSurfaceMovesWithTheWavesAndRepeatsEachPeriod) {
   // A 0.6 m regular wave travelling north, toward the camera's view direction.
-  const std::vector<SurfaceWave> waves = as_surface(env::WaveField({env::regular_wave(0.6, kPeriod, 0.0, 0.0)}));
+  const std::vector<SurfaceWave> waves = as_surface(world::WaveField({world::regular_wave(0.6, kPeriod, 0.0, 0.0)}));
   const Image calm = look_up({}, 10.0, "surface_calm.png");
   const Image wavy = look_up(waves, 10.0, "surface_waves_t10.png");
   const Image half = look_up(waves, 10.0 + 0.5 * kPeriod, "surface_waves_half_period.png");

@@ -17,7 +17,7 @@
 namespace divesim::render {
 namespace {
 
-testing::Image draw(const sim::Telemetry& telemetry, int width, int height) {
+testing::Image draw(const telemetry::Telemetry& telemetry, int width, int height) {
   FrameSettings settings;
   settings.width = width;
   settings.height = height;

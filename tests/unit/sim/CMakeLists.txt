@@ -5,4 +5,4 @@ divesim_gtest(test_sim
   LIBS divesim_sim
   LABELS unit)
 # Closed-loop metrics and metrics.json on synthetic signals.
-divesim_gtest(test_metrics SOURCES test_metrics.cpp LIBS divesim_sim_data LABELS unit)
+divesim_gtest(test_metrics SOURCES test_metrics.cpp LIBS divesim_telemetry LABELS unit)

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/paths.hpp"
+#include "common/paths.hpp"
 
 namespace divesim::testing {
 
@@ -56,9 +56,9 @@ inline std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
-inline std::filesystem::path assets_dir() { return sim::data_path("assets"); }
+inline std::filesystem::path assets_dir() { return common::data_path("assets"); }
 inline std::filesystem::path shipped_scenario(const std::string& name) {
-  return sim::data_path("assets/scenarios/" + name + ".toml");
+  return common::data_path("assets/scenarios/" + name + ".toml");
 }
 
 }  // namespace divesim::testing

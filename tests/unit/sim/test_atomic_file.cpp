@@ -1,7 +1,7 @@
 // Outputs appear complete or not at all.
 #include <gtest/gtest.h>
 
-#include "sim/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim::sim {
@@ -18,7 +18,7 @@ TEST(AtomicFile, TargetAppearsOnlyOnCommitAndTheTemporaryGoes) {
   const auto target = dir / "telemetry.csv";
   testing::write_file(target, "old");
   {
-    AtomicFile file(target);
+    common::AtomicFile file(target);
     file.stream() << "new contents";
     EXPECT_EQ(testing::read_file(target), "old");  // readers see the old file until the rename
     EXPECT_TRUE(std::filesystem::exists(file.temp_path()));
@@ -31,7 +31,7 @@ TEST(AtomicFile, TargetAppearsOnlyOnCommitAndTheTemporaryGoes) {
 TEST(AtomicFile, AbandonedWriteLeavesNothing) {
   testing::TempDir dir;
   {
-    AtomicFile file(dir / "dive.mp4");
+    common::AtomicFile file(dir / "dive.mp4");
     file.stream() << "half a video";
   }
   EXPECT_EQ(entries(dir.path()), 0u);
@@ -39,7 +39,7 @@ TEST(AtomicFile, AbandonedWriteLeavesNothing) {
 
 TEST(AtomicFile, TemporaryKeepsTheExtensionForToolsThatGoByIt) {
   testing::TempDir dir;
-  AtomicFile file(dir / "dive.mp4");
+  common::AtomicFile file(dir / "dive.mp4");
   EXPECT_EQ(file.temp_path().extension(), ".mp4");
   EXPECT_EQ(file.temp_path().parent_path(), dir.path());
   EXPECT_NE(file.temp_path().filename(), "dive.mp4");
@@ -51,25 +51,25 @@ TEST(AtomicFile, TemporaryKeepsTheExtensionForToolsThatGoByIt) {
 
 TEST(AtomicFile, WriteAtomicallyAndFailuresNameThePath) {
   testing::TempDir dir;
-  write_atomically(dir / "a.txt", "abc");
+  common::write_atomically(dir / "a.txt", "abc");
   EXPECT_EQ(testing::read_file(dir / "a.txt"), "abc");
   try {
-    write_atomically(dir / "no" / "such" / "dir.txt", "x");
+    common::write_atomically(dir / "no" / "such" / "dir.txt", "x");
     FAIL() << "no error";
-  } catch (const OutputError& e) {
+  } catch (const common::OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("no/such"), std::string::npos) << e.what();
   }
 }
 
 TEST(EnsureWritableDirectory, CreatesMissingDirectoriesAndRefusesImpossibleOnes) {
   testing::TempDir dir;
-  ensure_writable_directory(dir / "a" / "b");
+  common::ensure_writable_directory(dir / "a" / "b");
   EXPECT_TRUE(std::filesystem::is_directory(dir / "a" / "b"));
   EXPECT_EQ(entries(dir / "a" / "b"), 0u);  // the probe is gone
   testing::write_file(dir / "file", "x");
   // Under a regular file: impossible even for root, which ignores permission bits.
-  EXPECT_THROW(ensure_writable_directory(dir / "file" / "out"), OutputError);
-  EXPECT_THROW(ensure_writable_directory(dir / "file"), OutputError);
+  EXPECT_THROW(common::ensure_writable_directory(dir / "file" / "out"), common::OutputError);
+  EXPECT_THROW(common::ensure_writable_directory(dir / "file"), common::OutputError);
 }
 
 }  // namespace

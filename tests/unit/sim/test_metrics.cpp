@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/metrics.hpp"
+#include "telemetry/metrics.hpp"
 
 namespace divesim::sim {
 namespace {
@@ -27,7 +27,7 @@ Series first_order(double h, double tau, double t0, double duration, double dt) 
 TEST(Metrics, FirstOrderStepHasTheTextbookFigures) {
   const double tau = 10.0, dt = 0.001;
   const auto s = first_order(3.0, tau, 5.0, 200.0, dt);
-  const StepResponse m = step_response(s.t, s.y, s.r);
+  const telemetry::StepResponse m = telemetry::step_response(s.t, s.y, s.r);
   EXPECT_NEAR(m.step_time, 5.0, 1e-9);
   EXPECT_NEAR(m.initial, 0.0, 1e-12);
   EXPECT_NEAR(m.target, 3.0, 1e-12);
@@ -60,7 +60,7 @@ TEST(Metrics, RampIsMeasuredFromWhereItBegan) {
     s.r.push_back(r);
     s.y.push_back(y);
   }
-  const StepResponse m = step_response(s.t, s.y, s.r);
+  const telemetry::StepResponse m = telemetry::step_response(s.t, s.y, s.r);
   EXPECT_NEAR(m.step_time, 100.0, 1.5 * dt);
   EXPECT_NEAR(m.initial, 5.0, 1e-6);
   EXPECT_DOUBLE_EQ(m.target, 15.0);
@@ -83,7 +83,7 @@ TEST(Metrics, UnderdampedOvershootMatchesTheDampingRatio) {
   }
   s.y[0] = 0.0;
   s.r[0] = 0.0;  // the reference steps at t = dt
-  const StepResponse m = step_response(s.t, s.y, s.r);
+  const telemetry::StepResponse m = telemetry::step_response(s.t, s.y, s.r);
   EXPECT_NEAR(m.overshoot, 100.0 * std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta)), 0.01);
   EXPECT_GT(m.settling_time_2, m.settling_time_5);
 }
@@ -91,30 +91,30 @@ TEST(Metrics, UnderdampedOvershootMatchesTheDampingRatio) {
 TEST(Metrics, SteadyOffsetAndNeverSettling) {
   auto s = first_order(10.0, 5.0, 0.0, 300.0, 0.01);
   for (auto& y : s.y) y *= 0.97;  // settles 0.3 m short: inside 5 %, outside 2 %
-  const StepResponse m = step_response(s.t, s.y, s.r, 30.0);
+  const telemetry::StepResponse m = telemetry::step_response(s.t, s.y, s.r, 30.0);
   EXPECT_NEAR(m.steady_state_error, 0.3, 1e-6);
   EXPECT_TRUE(std::isfinite(m.settling_time_5));
   EXPECT_TRUE(std::isnan(m.settling_time_2));
   for (auto& y : s.y) y *= 0.5;  // never reaches 90 %
-  EXPECT_TRUE(std::isnan(step_response(s.t, s.y, s.r).rise_time));
+  EXPECT_TRUE(std::isnan(telemetry::step_response(s.t, s.y, s.r).rise_time));
 }
 
 TEST(Metrics, TravelAndTimeAtTheLimit) {
   const std::vector<double> t{0, 1, 2, 3, 4, 5};
   const std::vector<double> stern{0.0, 0.2, 0.436332, 0.436332, -0.1, 0.0};
-  EXPECT_NEAR(actuator_travel(stern), 0.436332 + 0.536332 + 0.1, 1e-12);
-  EXPECT_NEAR(time_at_limit(t, stern, 0.436332), 2.0, 1e-12);  // samples 2 and 3, one second each
-  EXPECT_THROW(step_response(std::vector<double>{0, 0}, std::vector<double>{0, 1}, std::vector<double>{1, 1}),
+  EXPECT_NEAR(telemetry::actuator_travel(stern), 0.436332 + 0.536332 + 0.1, 1e-12);
+  EXPECT_NEAR(telemetry::time_at_limit(t, stern, 0.436332), 2.0, 1e-12);  // samples 2 and 3, one second each
+  EXPECT_THROW(telemetry::step_response(std::vector<double>{0, 0}, std::vector<double>{0, 1}, std::vector<double>{1, 1}),
                std::invalid_argument);
 }
 
-Telemetry synthetic_dive(bool complete) {
-  Telemetry tel;
+telemetry::Telemetry synthetic_dive(bool complete) {
+  telemetry::Telemetry tel;
   tel.scenario = "quote\"d";
   tel.controller = "fuzzy_mrac";
   tel.complete = complete;
   for (int k = 0; k <= 1000; ++k) {
-    Sample s;
+    telemetry::Sample s;
     s.t = k * 0.5;
     s.depth_ref = 10.0;
     s.z = 10.0 * (1.0 - std::exp(-s.t / 50.0));
@@ -128,7 +128,7 @@ Telemetry synthetic_dive(bool complete) {
 }
 
 TEST(Metrics, FromTelemetryPicksTheDepthStepAndWritesStableJson) {
-  const RunMetrics m = compute_metrics(synthetic_dive(true), 0.436332);
+  const telemetry::RunMetrics m = telemetry::compute_metrics(synthetic_dive(true), 0.436332);
   ASSERT_TRUE(m.depth.has_value());
   EXPECT_FALSE(m.pitch.has_value());
   EXPECT_NEAR(m.depth->rise_time, 50.0 * std::log(10.0), 0.5);
@@ -137,8 +137,8 @@ TEST(Metrics, FromTelemetryPicksTheDepthStepAndWritesStableJson) {
   EXPECT_NEAR(m.stern_saturated_fraction, 0.1, 1e-9);
   EXPECT_NEAR(m.stern_travel, 0.436332, 1e-12);
 
-  const std::string json = metrics_json(m);
-  EXPECT_EQ(json, metrics_json(compute_metrics(synthetic_dive(true), 0.436332)));  // same bytes
+  const std::string json = telemetry::metrics_json(m);
+  EXPECT_EQ(json, telemetry::metrics_json(telemetry::compute_metrics(synthetic_dive(true), 0.436332)));  // same bytes
   EXPECT_NE(json.find("\"scenario\": \"quote\\\"d\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"rise_time_t90_s\": 115."), std::string::npos) << json;
   EXPECT_NE(json.find("\"complete\": true"), std::string::npos);
@@ -147,16 +147,16 @@ TEST(Metrics, FromTelemetryPicksTheDepthStepAndWritesStableJson) {
   EXPECT_EQ(json.substr(json.size() - 2), "}\n");
 
   // Open-loop pitch tracking (no depth reference): pitch figures instead; NaN becomes null.
-  Telemetry pitch_only = synthetic_dive(false);
+  telemetry::Telemetry pitch_only = synthetic_dive(false);
   for (auto& s : pitch_only.samples) {
     s.depth_ref = std::nan("");
     s.pitch_cmd = 0.1;
     s.pitch = 0.01;  // never gets there
   }
-  const RunMetrics p = compute_metrics(pitch_only, 0.436332);
+  const telemetry::RunMetrics p = telemetry::compute_metrics(pitch_only, 0.436332);
   EXPECT_FALSE(p.depth.has_value());
   ASSERT_TRUE(p.pitch.has_value());
-  const std::string pj = metrics_json(p);
+  const std::string pj = telemetry::metrics_json(p);
   EXPECT_NE(pj.find("\"rise_time_t90_s\": null"), std::string::npos) << pj;
   EXPECT_NE(pj.find("\"complete\": false"), std::string::npos);
 }

@@ -5,29 +5,29 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/number_format.hpp"
-#include "sim/scenario_file.hpp"
+#include "common/number_format.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim::sim {
 namespace {
 
 // A short scenario around INFANTE at trim (W = B, 8.85 N holds 0.5 m/s), with extra text appended.
-Scenario trim_scenario(const std::string& extra = "", double duration_s = 10.0, const std::string& plant = "bullet") {
-  const std::string text = "name = \"trim\"\nduration_s = " + format_number(duration_s) +
+scenario::Scenario trim_scenario(const std::string& extra = "", double duration_s = 10.0, const std::string& plant = "bullet") {
+  const std::string text = "name = \"trim\"\nduration_s = " + common::format_number(duration_s) +
                            "\n[vehicle]\ngravity_m_s2 = 9.80\n"
                            "[physics]\nplant = \"" + plant + "\"\nstep_s = 0.005\ncontrol_rate_hz = 50\noutput_rate_hz = 10\n"
                            "[initial]\nposition_m = [0, 0, 20]\nvelocity_m_s = [0.5, 0, 0]\n"
                            "[[schedule]]\nt_s = 0\nthrust_N = 8.85\n" +
                            extra;
-  return parse_scenario(text, "trim.toml", testing::assets_dir());
+  return scenario::parse_scenario(text, "trim.toml", testing::assets_dir());
 }
 
-std::string csv(const Telemetry& t) {
+std::string csv(const telemetry::Telemetry& t) {
   std::ostringstream out;
-  write_telemetry_csv(t, out);
+  telemetry::write_telemetry_csv(t, out);
   return out.str();
 }
 
@@ -52,7 +52,7 @@ TEST(Simulation, TelemetryNamesTheRunAndStartsWithTheThrustInForce) {
   Simulation sim(trim_scenario());
   EXPECT_EQ(sim.telemetry().scenario, "trim");
   EXPECT_EQ(sim.telemetry().controller, "open_loop");
-  const Sample& s0 = sim.current();
+  const telemetry::Sample& s0 = sim.current();
   EXPECT_EQ(s0.t, 0.0);
   EXPECT_EQ(s0.z, 20.0);
   EXPECT_EQ(s0.u, 0.5);
@@ -67,15 +67,15 @@ TEST(Simulation, ScheduleEntriesActAtTheirControlTickAndCarryOver) {
   while (sim.time() < 0.979) sim.advance();  // t = 0.98
   EXPECT_EQ(sim.current().stern_cmd, 0.0);
   sim.advance();  // t = 1.0
-  EXPECT_EQ(sim.current().stern_cmd, deg_to_rad(20.0));
+  EXPECT_EQ(sim.current().stern_cmd, common::deg_to_rad(20.0));
   EXPECT_EQ(sim.current().rudder_cmd, 0.0);
   EXPECT_EQ(sim.current().thrust_cmd, 8.85);  // carried over from t = 0
   sim.advance();  // t = 1.02
-  EXPECT_EQ(sim.current().rudder_cmd, deg_to_rad(-5.0));
-  EXPECT_EQ(sim.current().stern_cmd, deg_to_rad(20.0));
+  EXPECT_EQ(sim.current().rudder_cmd, common::deg_to_rad(-5.0));
+  EXPECT_EQ(sim.current().stern_cmd, common::deg_to_rad(20.0));
   // One second after the command the plane has slewed 10 degrees at the 10 deg/s rate limit.
   while (sim.time() < 1.999) sim.advance();
-  EXPECT_NEAR(sim.current().stern, deg_to_rad(10.0), 1e-12);
+  EXPECT_NEAR(sim.current().stern, common::deg_to_rad(10.0), 1e-12);
   EXPECT_TRUE(sim.actuators().stern().rate_limited());
 }
 
@@ -110,7 +110,7 @@ TEST(Simulation, NonFiniteStateStopsTheRunAndKeepsTheTelemetrySoFar) {
   for (const std::string plant : {"bullet", "rk4"}) {
     Simulation sim(trim_scenario("", 10.0, plant), std::make_unique<NanSource>());
     EXPECT_EQ(sim.run(), RunStatus::Failed) << plant;
-    const Telemetry& t = sim.telemetry();
+    const telemetry::Telemetry& t = sim.telemetry();
     EXPECT_FALSE(t.complete);
     EXPECT_EQ(t.stop_reason.rfind("non-finite state at t = 5.005 s (physics tick 1001): ", 0), 0u) << t.stop_reason;
     EXPECT_NE(t.stop_reason.find("; last finite eta = ["), std::string::npos) << t.stop_reason;
@@ -120,13 +120,13 @@ TEST(Simulation, NonFiniteStateStopsTheRunAndKeepsTheTelemetrySoFar) {
     EXPECT_TRUE(std::isfinite(t.samples.back().z));
     EXPECT_EQ(sim.advance(), RunStatus::Failed);  // stays stopped
     // The partial telemetry is still a valid file.
-    EXPECT_NO_THROW(parse_telemetry_csv(csv(t), "t.csv"));
+    EXPECT_NO_THROW(telemetry::parse_telemetry_csv(csv(t), "t.csv"));
   }
 }
 
 TEST(Simulation, FlowSourceDrivesTheHullThroughTheWater) {
   // No thrust, at rest, in a 0.3 m/s current flowing east: the hull is carried east.
-  Scenario s = trim_scenario("", 60.0);
+  scenario::Scenario s = trim_scenario("", 60.0);
   s.schedule.clear();
   s.initial.state.nu.setZero();
   Simulation sim(s);

@@ -5,21 +5,21 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/input_error.hpp"
-#include "sim/telemetry_csv.hpp"
+#include "common/input_error.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim::sim {
 namespace {
 
-Telemetry example() {
-  Telemetry t;
+telemetry::Telemetry example() {
+  telemetry::Telemetry t;
   t.scenario = "round_trip";
   t.controller = "mrac_mit";
   t.gains = {{"gamma", 0.5}, {"omega_m", 0.2}};
   t.signal_names = {"theta_m[rad]", "vartheta1[-]"};
   for (int k = 0; k < 5; ++k) {
-    Sample s;
+    telemetry::Sample s;
     s.t = 0.1 * k;
     s.x = 0.5 * s.t;
     s.z = 20.0 + 1e-17 * k;  // below a %.15g print: only exact formatting keeps it
@@ -39,9 +39,9 @@ Telemetry example() {
   return t;
 }
 
-std::string to_text(const Telemetry& t) {
+std::string to_text(const telemetry::Telemetry& t) {
   std::ostringstream out;
-  write_telemetry_csv(t, out);
+  telemetry::write_telemetry_csv(t, out);
   return out.str();
 }
 
@@ -59,9 +59,9 @@ TEST(TelemetryCsv, HeaderNamesEveryColumnWithItsUnit) {
 }
 
 TEST(TelemetryCsv, RoundTripIsExact) {
-  const Telemetry in = example();
+  const telemetry::Telemetry in = example();
   const std::string text = to_text(in);
-  const Telemetry out = parse_telemetry_csv(text, "t.csv");
+  const telemetry::Telemetry out = telemetry::parse_telemetry_csv(text, "t.csv");
   EXPECT_EQ(out.scenario, in.scenario);
   EXPECT_EQ(out.controller, in.controller);
   EXPECT_EQ(out.gains, in.gains);
@@ -70,11 +70,11 @@ TEST(TelemetryCsv, RoundTripIsExact) {
   EXPECT_EQ(out.stop_reason, in.stop_reason);
   ASSERT_EQ(out.samples.size(), in.samples.size());
   for (std::size_t i = 0; i < in.samples.size(); ++i) {
-    const Sample &a = in.samples[i], &b = out.samples[i];
-    for (double Sample::*m : {&Sample::t, &Sample::x, &Sample::y, &Sample::z, &Sample::roll, &Sample::pitch, &Sample::yaw,
-                              &Sample::u, &Sample::v, &Sample::w, &Sample::p, &Sample::q, &Sample::r, &Sample::stern_cmd,
-                              &Sample::stern, &Sample::rudder_cmd, &Sample::rudder, &Sample::thrust_cmd, &Sample::thrust,
-                              &Sample::depth_ref, &Sample::pitch_cmd, &Sample::speed_ref}) {
+    const telemetry::Sample &a = in.samples[i], &b = out.samples[i];
+    for (double telemetry::Sample::*m : {&telemetry::Sample::t, &telemetry::Sample::x, &telemetry::Sample::y, &telemetry::Sample::z, &telemetry::Sample::roll, &telemetry::Sample::pitch, &telemetry::Sample::yaw,
+                              &telemetry::Sample::u, &telemetry::Sample::v, &telemetry::Sample::w, &telemetry::Sample::p, &telemetry::Sample::q, &telemetry::Sample::r, &telemetry::Sample::stern_cmd,
+                              &telemetry::Sample::stern, &telemetry::Sample::rudder_cmd, &telemetry::Sample::rudder, &telemetry::Sample::thrust_cmd, &telemetry::Sample::thrust,
+                              &telemetry::Sample::depth_ref, &telemetry::Sample::pitch_cmd, &telemetry::Sample::speed_ref}) {
       EXPECT_TRUE(same(a.*m, b.*m)) << "row " << i;
     }
     ASSERT_EQ(b.signals.size(), a.signals.size());
@@ -85,7 +85,7 @@ TEST(TelemetryCsv, RoundTripIsExact) {
 }
 
 TEST(TelemetryCsv, WriterRefusesAmbiguousNames) {
-  Telemetry t = example();
+  telemetry::Telemetry t = example();
   t.signal_names[0] = "a,b";
   EXPECT_THROW(to_text(t), std::invalid_argument);
   t = example();
@@ -106,8 +106,8 @@ std::string error_for(const std::string& from, const std::string& to) {
   EXPECT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
   try {
-    parse_telemetry_csv(text, "t.csv");
-  } catch (const InputError& e) {
+    telemetry::parse_telemetry_csv(text, "t.csv");
+  } catch (const common::InputError& e) {
     return e.messages().front();
   }
   ADD_FAILURE() << "no error after replacing " << from;
@@ -142,11 +142,11 @@ TEST(TelemetryCsv, ReaderChecksHeaderAndMetadata) {
 
 TEST(TelemetryCsv, FileRoundTripThroughAnAtomicWrite) {
   testing::TempDir dir;
-  const Telemetry in = example();
-  write_telemetry_csv(in, dir / "telemetry.csv");
+  const telemetry::Telemetry in = example();
+  telemetry::write_telemetry_csv(in, dir / "telemetry.csv");
   EXPECT_EQ(testing::read_file(dir / "telemetry.csv"), to_text(in));
-  EXPECT_EQ(read_telemetry_csv(dir / "telemetry.csv").samples.size(), in.samples.size());
-  EXPECT_THROW(read_telemetry_csv(dir / "missing.csv"), InputError);
+  EXPECT_EQ(telemetry::read_telemetry_csv(dir / "telemetry.csv").samples.size(), in.samples.size());
+  EXPECT_THROW(telemetry::read_telemetry_csv(dir / "missing.csv"), common::InputError);
 }
 
 }  // namespace

@@ -7,75 +7,75 @@
 #include <limits>
 #include <random>
 
-#include "sim/number_format.hpp"
-#include "sim/suggest.hpp"
-#include "sim/toml_writer.hpp"
+#include "common/number_format.hpp"
+#include "common/suggest.hpp"
+#include "scenario/toml_writer.hpp"
 
 namespace divesim::sim {
 namespace {
 
 TEST(NumberFormat, ShortestTextReadsBackToTheSameDouble) {
-  EXPECT_EQ(format_number(0.1), "0.1");
-  EXPECT_EQ(format_number(-0.01), "-0.01");
-  EXPECT_EQ(format_number(600.0), "600");
-  EXPECT_EQ(format_number(std::nan("")), "nan");
-  EXPECT_EQ(format_number(-std::numeric_limits<double>::infinity()), "-inf");
+  EXPECT_EQ(common::format_number(0.1), "0.1");
+  EXPECT_EQ(common::format_number(-0.01), "-0.01");
+  EXPECT_EQ(common::format_number(600.0), "600");
+  EXPECT_EQ(common::format_number(std::nan("")), "nan");
+  EXPECT_EQ(common::format_number(-std::numeric_limits<double>::infinity()), "-inf");
   // Arbitrary bit patterns, from a seeded generator: every finite double survives the trip.
   std::mt19937_64 rng(20140601);
   for (int i = 0; i < 20000; ++i) {
     const double v = std::bit_cast<double>(rng());
     if (!std::isfinite(v)) continue;
-    const auto back = parse_number(format_number(v));
-    ASSERT_TRUE(back.has_value()) << format_number(v);
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(*back), std::bit_cast<std::uint64_t>(v)) << format_number(v);
+    const auto back = common::parse_number(common::format_number(v));
+    ASSERT_TRUE(back.has_value()) << common::format_number(v);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(*back), std::bit_cast<std::uint64_t>(v)) << common::format_number(v);
   }
 }
 
 TEST(NumberFormat, ParseNumberTakesWholeTextOnly) {
-  EXPECT_EQ(parse_number("1e-3"), 1e-3);
-  EXPECT_EQ(parse_number("+2.5"), 2.5);
-  EXPECT_TRUE(std::isnan(*parse_number("nan")));
-  EXPECT_FALSE(parse_number("").has_value());
-  EXPECT_FALSE(parse_number("1.5x").has_value());
-  EXPECT_FALSE(parse_number(" 1").has_value());
-  EXPECT_FALSE(parse_number("+").has_value());
+  EXPECT_EQ(common::parse_number("1e-3"), 1e-3);
+  EXPECT_EQ(common::parse_number("+2.5"), 2.5);
+  EXPECT_TRUE(std::isnan(*common::parse_number("nan")));
+  EXPECT_FALSE(common::parse_number("").has_value());
+  EXPECT_FALSE(common::parse_number("1.5x").has_value());
+  EXPECT_FALSE(common::parse_number(" 1").has_value());
+  EXPECT_FALSE(common::parse_number("+").has_value());
 }
 
 TEST(NumberFormat, DegreesWrittenBackReloadToTheSameRadians) {
   for (const double deg : {22.9, -28.6, 86.0, 25.0, 10.0, 0.1, -0.3, 1e-7, 179.99}) {
-    const double rad = deg_to_rad(deg);
-    const std::string text = format_degrees_exact(rad);
-    EXPECT_EQ(deg_to_rad(*parse_number(text)), rad) << deg << " -> " << text;
+    const double rad = common::deg_to_rad(deg);
+    const std::string text = common::format_degrees_exact(rad);
+    EXPECT_EQ(common::deg_to_rad(*common::parse_number(text)), rad) << deg << " -> " << text;
   }
   // The typical case gives back the value as written.
-  EXPECT_EQ(format_degrees_exact(deg_to_rad(22.9)), "22.9");
+  EXPECT_EQ(common::format_degrees_exact(common::deg_to_rad(22.9)), "22.9");
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> tenths(-1800, 1800);  // integer distribution: exact on every platform
   for (int i = 0; i < 5000; ++i) {
-    const double rad = deg_to_rad(tenths(rng) / 10.0);
-    ASSERT_EQ(deg_to_rad(*parse_number(format_degrees_exact(rad))), rad);
+    const double rad = common::deg_to_rad(tenths(rng) / 10.0);
+    ASSERT_EQ(common::deg_to_rad(*common::parse_number(common::format_degrees_exact(rad))), rad);
   }
 }
 
 TEST(Suggest, EditDistanceCountsEditsAndTranspositionsIgnoringCase) {
-  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
-  EXPECT_EQ(edit_distance("duraton_s", "duration_s"), 1u);
-  EXPECT_EQ(edit_distance("phyiscs", "physics"), 1u);
-  EXPECT_EQ(edit_distance("STEP_S", "step_s"), 0u);
-  EXPECT_EQ(edit_distance("", "abc"), 3u);
+  EXPECT_EQ(common::edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(common::edit_distance("duraton_s", "duration_s"), 1u);
+  EXPECT_EQ(common::edit_distance("phyiscs", "physics"), 1u);
+  EXPECT_EQ(common::edit_distance("STEP_S", "step_s"), 0u);
+  EXPECT_EQ(common::edit_distance("", "abc"), 3u);
 }
 
 TEST(Suggest, ClosestMatchOnlyForPlausibleTypos) {
   const std::vector<std::string> keys = {"duration_s", "seed", "name", "description"};
-  EXPECT_EQ(closest_match("duraton_s", keys), "duration_s");
-  EXPECT_EQ(closest_match("sed", keys), "seed");
-  EXPECT_EQ(closest_match("descripton", keys), "description");
-  EXPECT_FALSE(closest_match("velocity", keys).has_value());
+  EXPECT_EQ(common::closest_match("duraton_s", keys), "duration_s");
+  EXPECT_EQ(common::closest_match("sed", keys), "seed");
+  EXPECT_EQ(common::closest_match("descripton", keys), "description");
+  EXPECT_FALSE(common::closest_match("velocity", keys).has_value());
 }
 
 TEST(TomlWriter, QuotesAndEscapesStrings) {
-  EXPECT_EQ(toml_quote("a \"b\" \\ c\n"), "\"a \\\"b\\\" \\\\ c\\n\"");
-  TomlWriter w;
+  EXPECT_EQ(scenario::toml_quote("a \"b\" \\ c\n"), "\"a \\\"b\\\" \\\\ c\\n\"");
+  scenario::TomlWriter w;
   w.comment("two\nlines");
   w.table("t");
   w.number("x", 0.1);

@@ -4,15 +4,15 @@
 
 #include <regex>
 
-#include "sim/input_error.hpp"
-#include "sim/number_format.hpp"
-#include "sim/vehicle_file.hpp"
+#include "common/input_error.hpp"
+#include "common/number_format.hpp"
+#include "scenario/vehicle_file.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim::sim {
 namespace {
 
-std::filesystem::path infante_path() { return data_path("assets/vehicles/infante.toml"); }
+std::filesystem::path infante_path() { return common::data_path("assets/vehicles/infante.toml"); }
 
 // The shipped file with the value of one key (the first line "key = ...") replaced.
 std::string infante_with(const std::string& key, const std::string& value) {
@@ -27,8 +27,8 @@ std::vector<std::string> errors_of(const std::string& text) {
   testing::TempDir dir;
   testing::write_file(dir / "v.toml", text);
   try {
-    load_vehicle(dir / "v.toml");
-  } catch (const InputError& e) {
+    scenario::load_vehicle(dir / "v.toml");
+  } catch (const common::InputError& e) {
     return e.messages();
   }
   return {};
@@ -42,7 +42,7 @@ bool any_contains(const std::vector<std::string>& messages, const std::string& p
 }
 
 TEST(VehicleFile, ShippedInfanteMapsOntoVehicleParams) {
-  const model::VehicleParams p = load_vehicle(infante_path());
+  const model::VehicleParams p = scenario::load_vehicle(infante_path());
   EXPECT_EQ(p.name, "INFANTE");
   EXPECT_EQ(p.mass, 2234.5);
   EXPECT_EQ(p.inertia, model::Vec3(700, 1700, 2000));
@@ -56,16 +56,16 @@ TEST(VehicleFile, ShippedInfanteMapsOntoVehicleParams) {
   EXPECT_EQ(p.hydro.M_uq, -12607.0);
   EXPECT_EQ(p.hydro.M_ds, -791.3);
   EXPECT_EQ(p.hydro.X_qq, 0.0);
-  EXPECT_EQ(p.fins.stall_angle, deg_to_rad(25.0));
+  EXPECT_EQ(p.fins.stall_angle, common::deg_to_rad(25.0));
   EXPECT_EQ(p.source, infante_path().string());
 }
 
 TEST(VehicleFile, OverridesSelectSetAAndChangeTheHydrostatics) {
-  VehicleOverrides o;
+  scenario::VehicleOverrides o;
   o.linear_set = "A";
   o.delta_weight = 22.4;
   o.gravity = 9.80;
-  const model::VehicleParams p = load_vehicle(infante_path(), o);
+  const model::VehicleParams p = scenario::load_vehicle(infante_path(), o);
   EXPECT_EQ(p.linear_set, "A");
   EXPECT_EQ(p.hydro.Z_uw, -2745.0);
   EXPECT_EQ(p.hydro.Z_uq, -5399.0);
@@ -111,12 +111,12 @@ TEST(VehicleFile, RefusesAMassMatrixThatIsNotPositiveDefinite) {
 }
 
 TEST(VehicleFile, RefusesWeightImbalanceLargerThanTheWeight) {
-  VehicleOverrides o;
+  scenario::VehicleOverrides o;
   o.delta_weight = 30000.0;
   try {
-    load_vehicle(infante_path(), o);
+    scenario::load_vehicle(infante_path(), o);
     FAIL() << "no error";
-  } catch (const InputError& e) {
+  } catch (const common::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("key 'hydrostatics.delta_weight_N': W - B must be smaller in magnitude than the weight"),
               std::string::npos)
         << e.what();

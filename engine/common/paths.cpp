@@ -1,0 +1,34 @@
+#include "common/paths.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace divesim::common {
+namespace {
+
+std::filesystem::path executable_dir() {
+  std::error_code ec;
+  auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path{} : exe.parent_path();
+}
+
+}  // namespace
+
+std::filesystem::path data_path(std::string_view relative) {
+  std::vector<std::filesystem::path> roots;
+  if (const char* env = std::getenv("DIVESIM_DATA_DIR"); env && *env) roots.emplace_back(env);
+  if (auto dir = executable_dir(); !dir.empty()) roots.push_back(dir.parent_path() / "share" / "divesim");
+  roots.emplace_back(DIVESIM_SOURCE_DIR);
+  std::string tried;
+  for (const auto& root : roots) {
+    auto candidate = root / relative;
+    if (std::filesystem::exists(candidate)) return candidate;
+    tried += "\n  " + candidate.string();
+  }
+  throw std::runtime_error("data file '" + std::string(relative) + "' not found; looked in:" + tried);
+}
+
+}  // namespace divesim::common

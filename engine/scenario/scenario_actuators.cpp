@@ -1,0 +1,52 @@
+// [actuators] section of a scenario: stern plane and rudder (limit, rate, lag) and thrust limits.
+#include "common/number_format.hpp"
+#include "scenario/scenario_sections.hpp"
+
+namespace divesim::scenario::sections {
+namespace {
+
+// The defaults are docs/model.md §3's common actuator: 25 deg, 10 deg/s, 0.1 s.
+constexpr double kDefaultLimitDeg = 25.0;
+constexpr double kDefaultRateDegS = 10.0;
+constexpr double kDefaultLagS = 0.1;
+
+control::FinLimits parse_fin(TableReader s) {
+  control::FinLimits f;
+  f.angle_limit = common::deg_to_rad(s.number_or("limit_deg", kDefaultLimitDeg, Range::open_closed(0, 90), "deg"));
+  f.rate_limit = common::deg_to_rad(s.number_or("rate_deg_s", kDefaultRateDegS, Range::open_closed(0, 1000), "deg/s"));
+  f.lag = s.number_or("lag_s", kDefaultLagS, Range::closed(0, 10), "s");
+  return f;
+}
+
+void write_fin(std::string_view name, const control::FinLimits& f, TomlWriter& out) {
+  out.table(name);
+  out.raw("limit_deg", common::format_degrees_exact(f.angle_limit));
+  out.raw("rate_deg_s", common::format_degrees_exact(f.rate_limit));
+  out.number("lag_s", f.lag);
+}
+
+}  // namespace
+
+ActuatorsConfig parse_actuators(TableReader s) {
+  ActuatorsConfig a;
+  a.limits.stern = parse_fin(s.section("stern"));
+  a.limits.rudder = parse_fin(s.section("rudder"));
+  TableReader thrust = s.section("thrust");
+  a.limits.thrust.min = thrust.number_or("min_N", 0.0, Range::closed(-10000, 10000), "N");
+  a.limits.thrust.max = thrust.number_or("max_N", 200.0, Range::closed(-10000, 10000), "N");
+  if (a.limits.thrust.min > a.limits.thrust.max) {
+    thrust.error("max_N", "expected max_N >= min_N = " + common::format_number(a.limits.thrust.min) + " N, got " +
+                              common::format_number(a.limits.thrust.max));
+  }
+  return a;
+}
+
+void write_actuators(const ActuatorsConfig& a, TomlWriter& out) {
+  write_fin("actuators.stern", a.limits.stern, out);
+  write_fin("actuators.rudder", a.limits.rudder, out);
+  out.table("actuators.thrust");
+  out.number("min_N", a.limits.thrust.min);
+  out.number("max_N", a.limits.thrust.max);
+}
+
+}  // namespace divesim::scenario::sections

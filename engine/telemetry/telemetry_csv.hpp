@@ -1,0 +1,40 @@
+// telemetry.csv: one row per Sample, self-describing columns with units, every number in shortest
+// round-trip form (a rerun compares byte for byte; reading gives back the same doubles). Leading
+// "# key: value" lines carry the run's metadata; tools that know CSV can skip them
+// (pandas: read_csv(path, comment='#')).
+//
+//   # divesim telemetry 1
+//   # scenario: stern_plus40
+//   # controller: open_loop
+//   # gain <name>: <value>        (one line per controller parameter)
+//   # complete: true
+//   # stop_reason: <text>          (only when complete is false)
+//   t_s,x_m,y_m,z_m,roll_rad,...,speed_ref_m_s,<signal names>
+//   0,0,0,20,0,...
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "telemetry/telemetry.hpp"
+
+namespace divesim::telemetry {
+
+// The fixed columns, in file order (the controller's signals follow them).
+const std::vector<std::string>& telemetry_fixed_columns();
+
+// Throws std::invalid_argument when a signal name or a metadata value cannot be written unambiguously
+// (empty, a comma, a quote or a line break; a signal named like a fixed column).
+void write_telemetry_csv(const Telemetry& telemetry, std::ostream& out);
+// Atomically (sim::AtomicFile). Throws OutputError on I/O failure.
+void write_telemetry_csv(const Telemetry& telemetry, const std::filesystem::path& path);
+
+// Throws InputError with file:line:column for anything that is not a telemetry file this version
+// wrote: unknown header or metadata, wrong field counts, non-numbers, time not increasing.
+Telemetry read_telemetry_csv(const std::filesystem::path& path);
+Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_name);
+
+}  // namespace divesim::telemetry

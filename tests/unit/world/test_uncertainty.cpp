@@ -1,0 +1,156 @@
+// Model-uncertainty perturbations: reproducible for a seed, inside their bounds, with the configured
+// spread, naming every parameter of VehicleParams, and refusing specs that cannot mean anything.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "support/infante.hpp"
+#include "world/uncertainty.hpp"
+#include "stats.hpp"
+
+namespace divesim::world {
+namespace {
+
+using divesim::testing::infante;
+
+// Every number in VehicleParams, listed by hand (independently of uncertainty.cpp's table).
+std::vector<double> flatten(const model::VehicleParams& v) {
+  const auto& h = v.hydro;
+  return {v.mass, v.inertia.x(), v.inertia.y(), v.inertia.z(), v.r_G.x(), v.r_G.y(), v.r_G.z(), v.r_B.x(),
+          v.r_B.y(), v.r_B.z(), v.gravity, v.delta_weight, v.length, v.water_density, v.fins.stall_angle,
+          h.X_udot, h.Y_vdot, h.Y_rdot, h.Z_wdot, h.Z_qdot, h.K_pdot, h.M_wdot, h.M_qdot, h.N_vdot, h.N_rdot,
+          h.X_uu, h.X_ww, h.X_vv, h.X_qq, h.X_rr, h.X_wq, h.Y_uv, h.Y_ur, h.Y_vv, h.Y_rr, h.N_uv, h.N_ur,
+          h.N_vv, h.N_rr, h.Z_uw, h.Z_uq, h.Z_ww, h.M_uw, h.M_uq, h.M_qq, h.K_p, h.K_pp, h.Z_ds, h.M_ds,
+          h.Y_dr, h.N_dr, h.X_dsds, h.X_drdr, h.X_wds, h.X_qds};
+}
+
+UncertaintySpec monte_carlo_spec() {
+  UncertaintySpec s;
+  s.perturbations = {
+      {"hydro.M_uw", PerturbationMode::Relative, PerturbationDistribution::Uniform, 50.0, 3.0},
+      {"hydro.Z_uw", PerturbationMode::Relative, PerturbationDistribution::Normal, 20.0, 2.0},
+      {"mass", PerturbationMode::Absolute, PerturbationDistribution::Normal, 10.0, 3.0},
+      {"delta_weight", PerturbationMode::Absolute, PerturbationDistribution::Uniform, 30.0, 3.0},
+      {"r_B.z", PerturbationMode::Absolute, PerturbationDistribution::Uniform, 0.005, 3.0},
+  };
+  return s;
+}
+
+TEST(Uncertainty, ReproducibleForASeedAndNominalUntouched) {
+  const model::VehicleParams nominal = infante();
+  Rng a(31), b(31), c(32);
+  const model::VehicleParams pa = perturb(nominal, monte_carlo_spec(), a);
+  const model::VehicleParams pb = perturb(nominal, monte_carlo_spec(), b);
+  const model::VehicleParams pc = perturb(nominal, monte_carlo_spec(), c);
+  EXPECT_EQ(flatten(pa), flatten(pb));
+  EXPECT_NE(flatten(pa), flatten(pc));
+  EXPECT_EQ(flatten(nominal), flatten(infante()));
+  EXPECT_NE(pa.hydro.M_uw, nominal.hydro.M_uw);
+  EXPECT_EQ(pa.hydro.M_uq, nominal.hydro.M_uq);  // not in the spec
+}
+
+TEST(Uncertainty, DrawsRespectTheirBoundsAndSpread) {
+  const model::VehicleParams nominal = infante();
+  Rng rng(5);
+  std::vector<double> m_uw, z_uw, mass, dw, zb;
+  for (int i = 0; i < 20000; ++i) {
+    std::vector<AppliedPerturbation> applied;
+    const model::VehicleParams p = perturb(nominal, monte_carlo_spec(), rng, &applied);
+    ASSERT_EQ(applied.size(), 5U);
+    EXPECT_EQ(applied[0].perturbed, p.hydro.M_uw);
+    m_uw.push_back(p.hydro.M_uw / nominal.hydro.M_uw - 1.0);
+    z_uw.push_back(p.hydro.Z_uw / nominal.hydro.Z_uw - 1.0);
+    mass.push_back(p.mass - nominal.mass);
+    dw.push_back(p.delta_weight);
+    zb.push_back(p.r_B.z() - nominal.r_B.z());
+  }
+  auto within = [](const std::vector<double>& x, double bound) {
+    return std::all_of(x.begin(), x.end(), [&](double v) { return std::abs(v) <= bound; });
+  };
+  EXPECT_TRUE(within(m_uw, 0.5));
+  EXPECT_TRUE(within(z_uw, 2.0 * 0.2));  // normal, clipped at 2 sigma
+  EXPECT_TRUE(within(mass, 3.0 * 10.0));
+  EXPECT_TRUE(within(dw, 30.0));
+  EXPECT_TRUE(within(zb, 0.005));
+  // The uniform draws fill their interval: min and max within 1 % of its ends.
+  EXPECT_GT(*std::max_element(m_uw.begin(), m_uw.end()), 0.495);
+  EXPECT_LT(*std::min_element(m_uw.begin(), m_uw.end()), -0.495);
+  const double n = 20000.0;
+  // Uniform on (-w, w): sd w / sqrt(3). Normal clipped at c sigma: sd sigma sqrt(1 - 2 c phi(c) / (2 Phi(c) - 1)).
+  EXPECT_NEAR(std::sqrt(testing::variance_of(m_uw)), 0.5 / std::sqrt(3.0), 5.0 * 0.5 / std::sqrt(3.0) * std::sqrt(0.8 / (2.0 * n)));
+  const auto clipped_sd = [](double c) {
+    const double phi = std::exp(-0.5 * c * c) / std::sqrt(2.0 * 3.141592653589793);
+    return std::sqrt(1.0 - 2.0 * c * phi / std::erf(c / std::sqrt(2.0)));
+  };
+  EXPECT_NEAR(std::sqrt(testing::variance_of(z_uw)), 0.2 * clipped_sd(2.0), 5.0 * 0.2 / std::sqrt(2.0 * n));
+  EXPECT_NEAR(std::sqrt(testing::variance_of(mass)), 10.0 * clipped_sd(3.0), 5.0 * 10.0 / std::sqrt(2.0 * n));
+  EXPECT_NEAR(testing::mean_of(mass), 0.0, 5.0 * 10.0 / std::sqrt(n));
+  EXPECT_NEAR(testing::mean_of(dw), 0.0, 5.0 * 30.0 / std::sqrt(3.0 * n));
+}
+
+TEST(Uncertainty, EveryNamedParameterChangesExactlyItsField) {
+  const model::VehicleParams nominal = infante();
+  const std::vector<double> base = flatten(nominal);
+  const std::vector<std::string> names = parameter_names();
+  EXPECT_EQ(names.size(), base.size() - 1);  // every number but gravity, which is not uncertain
+  for (const std::string& name : names) {
+    UncertaintySpec s;
+    s.perturbations = {{name, PerturbationMode::Absolute, PerturbationDistribution::Uniform, 1e-3, 3.0}};
+    Rng rng(1);
+    const std::vector<double> p = flatten(perturb(nominal, s, rng));
+    int changed = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) changed += p[i] != base[i];
+    const bool linked = name == "hydro.Z_qdot" || name == "hydro.M_wdot";
+    EXPECT_EQ(changed, linked ? 2 : 1) << name;
+  }
+}
+
+TEST(Uncertainty, ZqdotAndMwdotStayEqual) {
+  UncertaintySpec s;
+  s.perturbations = {{"hydro.M_wdot", PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0}};
+  Rng rng(2);
+  const model::VehicleParams p = perturb(infante(), s, rng);
+  EXPECT_EQ(p.hydro.Z_qdot, p.hydro.M_wdot);
+  EXPECT_NE(p.hydro.Z_qdot, infante().hydro.Z_qdot);
+  s.perturbations.push_back({"hydro.Z_qdot", PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0});
+  EXPECT_THROW(perturb(infante(), s, rng), std::invalid_argument);
+}
+
+TEST(Uncertainty, RejectsSpecsThatCannotMeanAnything) {
+  const model::VehicleParams nominal = infante();
+  Rng rng(3);
+  auto one = [](std::string name, PerturbationMode mode, double amount) {
+    UncertaintySpec s;
+    s.perturbations = {{std::move(name), mode, PerturbationDistribution::Uniform, amount, 3.0}};
+    return s;
+  };
+  try {
+    perturb(nominal, one("hydro.M_uww", PerturbationMode::Relative, 10.0), rng);
+    FAIL() << "unknown name accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean \"hydro.M_uw\""), std::string::npos) << e.what();
+  }
+  // X_qq is 0 (model.md §1.3): a relative perturbation would silently do nothing.
+  EXPECT_THROW(perturb(nominal, one("hydro.X_qq", PerturbationMode::Relative, 10.0), rng), std::invalid_argument);
+  EXPECT_NO_THROW(perturb(nominal, one("hydro.X_qq", PerturbationMode::Absolute, 500.0), rng));
+  EXPECT_THROW(perturb(nominal, one("mass", PerturbationMode::Relative, -5.0), rng), std::invalid_argument);
+  UncertaintySpec twice = one("mass", PerturbationMode::Relative, 5.0);
+  twice.perturbations.push_back(twice.perturbations.front());
+  EXPECT_THROW(perturb(nominal, twice, rng), std::invalid_argument);
+  // +-150 % of the mass draws a non-positive mass one time in six: refused, not returned.
+  int refused = 0;
+  for (int i = 0; i < 30; ++i) {
+    try {
+      perturb(nominal, one("mass", PerturbationMode::Relative, 150.0), rng);
+    } catch (const std::invalid_argument&) {
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 0);
+  EXPECT_LT(refused, 30);
+}
+
+}  // namespace
+}  // namespace divesim::world
