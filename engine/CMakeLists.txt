@@ -1,5 +1,6 @@
-# Dependency rule (design.md §3): model and control use only Eigen and the standard library;
-# physics adds Bullet; sim adds toml++; render uses sim's data types and GL, never Bullet.
+# Dependency rule (docs/design.md §3): common <- model <- {physics, control, world} <- scenario <- sim
+# <- sweep; telemetry on common; render on telemetry and common and GL only, never Bullet; gui on render
+# and sim. model and control use only Eigen and the standard library; physics adds Bullet.
 foreach(module model physics control sim render gui)
   if(module STREQUAL "render" AND NOT DIVESIM_RENDER)
     continue()

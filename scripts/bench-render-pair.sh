@@ -2,7 +2,7 @@
 # Compares the renderer's CPU per frame of two builds (or two data directories) on this noisy 2-core VM:
 # both bench_render runs go at the same time, one llvmpipe thread each, pinned to one CPU each and
 # swapped every run, so that a slow phase of the VM or a slower vCPU weighs on both alike. Back to back,
-# the same binary gives 20 and 28 ms a frame minutes apart; paired like this, within ~3 %.
+# the same binary's timings swing by tens of percent minutes apart; paired, they agree far better.
 #
 #   scripts/bench-render-pair.sh RUNS BENCH_A DATA_A BENCH_B DATA_B [FILTER_A [FILTER_B]]
 #

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bounded libFuzzer runs (issue 8) of the scenario, vehicle and telemetry readers: builds the
+# Bounded libFuzzer runs (docs/reliability.md "Fuzzing") of the scenario, vehicle and telemetry readers: builds the
 # `fuzz` preset (clang-14, ASan + UBSan) and runs each target for SECONDS (default 60), seeded from
 # assets/ and tests/fuzz/corpus/<target>/ plus every saved crash. New corpus entries stay under
 # build/fuzz/corpus/ between runs. A crash fails the script; copy the reported crash-* file into

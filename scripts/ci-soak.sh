@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Soak (issue 8): one simulated day of closed-loop depth keeping, no rendering, then the figures:
+# Soak (docs/reliability.md "Soak"): one simulated day of closed-loop depth keeping, no rendering, then the figures:
 # wall time, peak memory, telemetry size and samples, and a scan of every value for NaN/Inf.
 # A 1-hour run of the same scenario is measured too, so "bounded memory" is a comparison, not a
 # single number: memory grows only by the decimated telemetry it keeps (duration * output rate).

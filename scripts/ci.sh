@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Full CI (issue 8; `.ci/run`): the README's test command (set-up, release build, the whole suite), the
+# Full CI (`.ci/run`; docs/reliability.md): the README's test command (set-up, release build, the whole suite), the
 # whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang), and bounded fuzz runs.
 # Each stage prints its wall time; docs/reliability.md ("Sanitizers and CI") has the measured budget.
 # Usage: scripts/ci.sh [FUZZ_SECONDS per target, default 60]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The issue's speed target on this noisy 2-core VM: `divesim render` (render + encode) against ffmpeg alone
+# The renderer's speed target (engine/render/README.md "Speed") on a noisy 2-core VM: `divesim render` (render + encode) against ffmpeg alone
 # encoding the same frames, alternated so that both see the same phases of the VM. The frames are recorded
 # once from the pipe itself (an `ffmpeg` first in PATH that tees them to a file), so ffmpeg alone encodes
 # exactly what the pipeline encoded (the two MP4s are compared byte for byte). Each pipeline run is set

@@ -6,7 +6,7 @@
 //   inputs   e = clip((z_d - z)/E, -1, 1),  edot = clip((dz_d/dt - dz/dt)/Edot, -1, 1)
 //   output   theta_d = -Theta * y,  y = centroid of the max-aggregated, min-implied rule outputs
 //
-// Evaluation: through FuzzyFastInference (bit for bit fuzzylite's result, ~20x faster) when the rule
+// Evaluation: through FuzzyFastInference (bit for bit fuzzylite's result, much faster) when the rule
 // base has the usual min/max/centroid form, otherwise through fuzzylite's Engine::process().
 //
 // Centroid resolution: fuzzylite's Centroid(N) integrates with the midpoint rule on N samples of the

@@ -2,9 +2,9 @@
 // giving bit for bit what fuzzylite's Engine::process() gives (tests/unit/control/test_fuzzy_depth.cpp
 // checks it on a dense grid).
 //
-// Why: fuzzylite evaluates the 49-rule depth table in about 13 µs, because every centroid sample
-// walks the aggregated term list through virtual calls and every rule re-evaluates its antecedent
-// tree; at 50 Hz that was 60 % of a closed-loop run and broke the 0.2 s target for a 600 s dive.
+// Why: fuzzylite is slow on the 49-rule depth table, because every centroid sample walks the
+// aggregated term list through virtual calls and every rule re-evaluates its antecedent tree; at 50 Hz
+// it would dominate a closed-loop run (bench_control FuzzyInference; README "Figures").
 // This evaluator keeps fuzzylite as the parser, the validator and the meaning of every operator, and
 // only reorganises the arithmetic: input memberships once per term, per-term aggregation before the
 // centroid (min(T, max(d1, d2)) == max(min(T, d1), min(T, d2)) exactly in floating point), and output

@@ -16,7 +16,7 @@ namespace divesim::physics {
 // The seabed: Bullet's half-space plane (contacts are exact at any penetration), but with the
 // bounding box of the rock below it instead of the whole space. Bullet's static plane reports an
 // infinite box, so the broadphase pairs it with the hull every tick and runs the box-plane
-// narrowphase even 150 m above the bottom (a fifth of a bare tick); with this box the pair exists
+// narrowphase even 150 m above the bottom (a sizeable part of a bare tick); with this box the pair exists
 // only when the hull comes within pair_margin of the bottom.
 class SeabedShape final : public btStaticPlaneShape {
  public:

@@ -1,6 +1,6 @@
 // A plant advances the vehicle by one fixed physics tick. Implementations: the Bullet hull driven by
 // the force module (the production path), the RK4 reference of the same equations, and the thesis'
-// printed transfer function (issue 3). The simulation loop only sees this interface.
+// printed transfer function (docs/thesis-deviations.md). The simulation loop only sees this interface.
 #pragma once
 
 #include <string_view>

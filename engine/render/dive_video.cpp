@@ -60,7 +60,7 @@ DiveVideoResult render_dive_video(const sim::Telemetry& telemetry, const DiveVid
   if (sinks.empty()) throw std::invalid_argument("nothing to write: neither a video nor a frames directory");
 
   // One frame at a time: llvmpipe's readback waits for everything queued, so drawing the next frame
-  // before reading this one back gains nothing (engine/render/README.md, "Speed", sixth session).
+  // before reading this one back gains nothing (engine/render/README.md, "Choices").
   FrameRenderer renderer(job.frame);
   std::vector<std::uint8_t> rgbx;
   Progress progress("rendering", result.frames);

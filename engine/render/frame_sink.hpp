@@ -19,7 +19,7 @@ class FrameSink {
   // output has already failed.
   virtual void write(const std::vector<std::uint8_t>& rgbx) = 0;
   // The same, but the sink may take the frame's buffer instead of copying it: `rgbx` then holds one of
-  // the sink's free buffers, of the same size and with any content (a 720p frame's copy is ~0.3 ms).
+  // the sink's free buffers, of the same size and with any content (no copy of the frame).
   virtual void take(std::vector<std::uint8_t>& rgbx) { write(rgbx); }
   // Flushes everything and publishes the output under its final name. Throws on any failure, leaving no
   // partial output under the final name.

@@ -1,6 +1,6 @@
 // The offscreen target every frame is drawn into: an RGBA8 + depth framebuffer object, optionally
-// multisampled (then resolved into a single-sample one). MSAA costs 2.5-3x on llvmpipe (platform.md §4),
-// so it is off by default and an option for stills and short videos.
+// multisampled (then resolved into a single-sample one). MSAA is expensive on llvmpipe (its resolve blit;
+// platform.md §4), so it is off by default and an option for stills and short videos.
 #pragma once
 
 #include <cstdint>
@@ -24,7 +24,7 @@ class Framebuffer {
   void read_rgb(std::vector<std::uint8_t>& rgb) const;
   // The same as 4 bytes a pixel, RGB and a byte to ignore (whatever alpha the frame holds): what the
   // framebuffer stores, so llvmpipe copies rows instead of repacking every pixel (bench_render
-  // Read720p/1 against /0: 0.09 against 0.74 ms at 720p). Videos are piped like this.
+  // Read720p/1 against /0; engine/render/README.md "Speed"). Videos are piped like this.
   void read_rgbx(std::vector<std::uint8_t>& rgbx) const;
   // Copies the resolved frame to another framebuffer (0: a window's back buffer).
   void blit_to(unsigned target, int target_width, int target_height) const;

@@ -1,8 +1,8 @@
 // The HUD's fixed layer (panel outlines, titles, labels, the gains, the charts' titles, grids, ticks and
 // numbers), kept in a framebuffer of its own and copied into each frame's panels; it is rasterised again
 // only when its draw list changes (a scrolling chart axis, another run). llvmpipe sets up each glyph's two
-// triangles for ~1 us, so drawing this layer into every frame cost ~0.9 ms of a 720p frame (bench_render
-// FrameWithout720p/7 against /0, paired); the copy is a row-by-row memcpy. The frame's pixels are the
+// triangles on the CPU, so drawing this layer into every frame costs far more than copying it, a
+// row-by-row memcpy (bench_render FrameWithout720p/7 draws it every frame; engine/render/README.md "Speed"). The frame's pixels are the
 // same bytes as with every item drawn in one pass: no item of this layer covers a pixel that an item of
 // the changing layer, drawn after it, covers too.
 #pragma once

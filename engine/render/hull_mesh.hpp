@@ -1,7 +1,7 @@
 // The project's own INFANTE-like vehicle, generated in code (no mesh file to keep in sync): a box-like
 // twin hull about 4.5 x 1.1 x 0.6 m joined by a deck, two stern planes and two rudders on hinges, and two
 // three-bladed propellers. Parts are separate meshes so the renderer can turn each about its own hinge.
-// The whole model stays under 5k triangles because llvmpipe pays about 1 us per triangle (platform.md §4).
+// The whole model stays under 5k triangles because llvmpipe sets up every triangle on the CPU (platform.md §4).
 // Every part is made of closed surfaces whose triangles turn counter-clockwise seen from outside
 // ((b - a) x (c - a) points out, body axes being right-handed), so the renderer culls back faces.
 #pragma once

@@ -3,8 +3,8 @@
 // above it every direction steeper than the surface's reach meets the surface. Between the two lies a
 // band around the horizon, and the open water (background.frag) is drawn on a cylinder spanning just
 // that band instead of a triangle over the whole screen: llvmpipe pays for every block a triangle covers
-// (rasterising, interpolating, testing depth) even where the depth test then rejects every pixel. Paired
-// bench_render runs: 0.3-0.5 ms of a 720p frame less (engine/render/README.md "Speed").
+// (rasterising, interpolating, testing depth) even where the depth test then rejects every pixel
+// (engine/render/README.md "Choices"; how to measure it: "Speed").
 #pragma once
 
 #include <Eigen/Core>

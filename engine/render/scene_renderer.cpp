@@ -56,9 +56,9 @@ constexpr int kOpenWaterSegments = 64;
 // The wave grid: as far as the flat surface reaches, 96 x 96 cells spaced ~0.1 m at the vehicle,
 // ~7 m at 30 m and ~12 m at 100 m (the fog's visibility is ~60 m).
 constexpr int kWaveGridCells = 96;
-// The level grid carrying the sheet's fade per vertex: each triangle costs llvmpipe ~1 us to set up (48 x
-// 48 cells on the seabed cost more than the per-pixel fog they saved), and the fade changes slowly enough
-// for 8 x 8 (1.3 m to 9 m on the 40 m sheet): the pixels stay within 2 levels of the per-pixel terms.
+// The level grid carrying the sheet's fade per vertex: llvmpipe sets up each triangle on the CPU (a dense
+// grid costs more than the per-pixel work it saves), and the fade changes slowly enough for 8 x 8 (1.3 m
+// to 9 m on the 40 m sheet): the pixels stay within 2 levels of the per-pixel terms.
 constexpr int kSheetGridCells = 8;
 
 Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const sim::Sample& s, double propeller_angle) {
@@ -255,7 +255,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
     Impl::common_uniforms(m.lit, vp, eye, time);
     // Every part is a closed surface wound counter-clockwise seen from outside (hull_mesh.hpp): the faces
     // turned away are hidden anyway, and culling them spares llvmpipe setting up and rasterising half the
-    // vehicle's triangles (~1.4 ms of a 720p frame).
+    // vehicle's triangles.
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     for (const auto& part : m.parts) {

@@ -2,8 +2,8 @@
 // the sand's texture (SeabedDetail), drawn with the texture and the caustics; beyond it, flat-shaded with
 // their means. On a CPU rasterizer a pixel costs its shader: the textured shader is the frame's most
 // expensive, and past 140 m the water hides 89 % of what it would show (water.glsl's fog), so the far
-// part, about half of the seabed's pixels in the chase view, is drawn without it (-1.4 ms of a 720p frame,
-// engine/render/README.md "Speed"). The two parts share the ring at the split radius, and the textured
+// part, about half of the seabed's pixels in the chase view, is drawn without it (engine/render/README.md
+// "Choices" and "Speed"). The two parts share the ring at the split radius, and the textured
 // shader fades to the same means before it, so no seam shows.
 //
 // Rings, not a square grid: the fog and the texture's level of detail depend on the distance from the

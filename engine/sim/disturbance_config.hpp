@@ -22,9 +22,9 @@ struct EnvironmentConfig {
   env::EnvironmentParams params;  // no current and no wave components = still water
   // How often the wave loads are evaluated [Hz] (the current is evaluated every physics step).
   // 0 = every physics step. Between updates the loads are interpolated linearly from evaluations at
-  // both ends of the interval (sim/surroundings.hpp). A 100-component sea costs about 10 us per
-  // evaluation, so a Monte Carlo sweep evaluates it at a few Hz: the waves that reach a hull at depth
-  // have periods of several seconds. A divisor of the physics rate.
+  // both ends of the interval (sim/surroundings.hpp). A many-component sea is costly to evaluate
+  // (bench_env WaveLoads), so a Monte Carlo sweep evaluates it at a few Hz: the waves that reach a hull
+  // at depth have periods of several seconds. A divisor of the physics rate.
   double wave_update_rate = 0.0;
   // Derived on load: physics steps per wave evaluation (1 when wave_update_rate is 0).
   std::int64_t physics_steps_per_wave_update = 1;

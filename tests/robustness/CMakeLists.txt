@@ -1,4 +1,4 @@
-# Hardening (issue 8): malformed and physically meaningless inputs, numerical guards, the CLI under
+# Hardening (docs/reliability.md): malformed and physically meaningless inputs, numerical guards, the CLI under
 # signals and a failing file system, and the replay of every fuzz seed and saved fuzz crash.
 divesim_gtest(test_robustness
   SOURCES test_malformed_inputs.cpp test_numerical_guards.cpp test_fuzz_replay.cpp ../fuzz/fuzz_checks_data.cpp ../fuzz/fuzz_checks_scenario.cpp

@@ -44,7 +44,7 @@ std::size_t signal(const Telemetry& t, const std::string& name) {
 }
 
 TEST(ClosedLoopScenarios, FuzzyMracTenMetresAtHalfAMetrePerSecond) {
-  // Issue 3 band: t90 in [250, 400] s ([D-sim] 323 s); no overshoot, no steady error with W = B.
+  // Band: t90 in [250, 400] s (docs/model.md §3b: 323 s); no overshoot, no steady error with W = B.
   const Scenario s = shipped("fuzzy_mrac_10m");
   const Telemetry t = run(s);
   const RunMetrics m = metrics_of(s, t);
@@ -70,7 +70,7 @@ TEST(ClosedLoopScenarios, FuzzyMracWithTheThesisBuoyancyKeepsItsOffset) {
 }
 
 TEST(ClosedLoopScenarios, BacksteppingThreeMetresTakesWhatThePhysicsAllows) {
-  // Issue 3 band: t90 in [55, 100] s (3 m at <= 0.05 m/s cannot take less than 60 s; the thesis'
+  // Band: t90 in [55, 100] s (3 m at <= 0.05 m/s cannot take less than 60 s; the thesis'
   // "about 10 s" is impossible), and no limit cycle with the corrected gains.
   const Scenario s = shipped("backstepping_3m");
   const Telemetry t = run(s);

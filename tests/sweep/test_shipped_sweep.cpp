@@ -1,4 +1,4 @@
-// Issue 7's claim on the shipped sweep (assets/sweeps/uncertainty.toml): under model mismatch (the
+// The claim on the shipped sweep (docs/sweeps.md §6) (assets/sweeps/uncertainty.toml): under model mismatch (the
 // plant has Set A's linear terms while the controllers keep Set B, the estimated terms +-50 %, the
 // fin +-20 %, BG +-25 %, W - B up to +-22.4 N) the adaptive controllers hold depth better than their
 // fixed-gain counterparts.
