@@ -3,34 +3,27 @@
 // with nu_r = nu - nu_c. Every term is exposed on its own so tests can check the invariants.
 #pragma once
 
+#include <string_view>
+
 #include "model/types.hpp"
+#include "model/vehicle_model.hpp"
 #include "model/vehicle_params.hpp"
 
 namespace divesim::model {
 
-// The right-hand side split into its physical parts, all body-frame wrenches [N, N m] on the
-// right-hand side (sum = generalised force that M must accelerate).
-struct WrenchBreakdown {
-  Vec6 rigid_coriolis = Vec6::Zero();  // -C_RB(nu) nu
-  Vec6 added_coriolis = Vec6::Zero();  // -C_A(nu_r) nu_r (minus its u-linear part in Totals form)
-  Vec6 damping = Vec6::Zero();         // lift and drag of the hull: -D(nu_r) nu_r
-  Vec6 restoring = Vec6::Zero();       // -g(eta)
-  Vec6 control = Vec6::Zero();         // stern plane, rudder, thrust
-  Vec6 current_inertia = Vec6::Zero(); // M_A nu_c_dot (added-mass force of an accelerating current)
-  Vec6 external = Vec6::Zero();        // Flow::external_wrench
-  Vec6 total() const {
-    return rigid_coriolis + added_coriolis + damping + restoring + control + current_inertia + external;
-  }
-};
-
-class Hydrodynamics {
+// The coefficient-table model (INFANTE): one VehicleModel.
+class Hydrodynamics final : public VehicleModel {
  public:
   explicit Hydrodynamics(const VehicleParams& params);
 
+  std::string_view name() const override { return params_.name; }
   const VehicleParams& params() const { return params_; }
   const Mat6& rigid_body_mass() const { return m_rb_; }  // M_RB
   const Mat6& added_mass() const { return m_a_; }        // M_A (symmetric, positive semi-definite)
-  const Mat6& mass_matrix() const { return m_; }         // M_RB + M_A
+  const Mat6& mass_matrix() const override { return m_; }  // M_RB + M_A
+  // The Bullet carrier gets the table's mass and principal moments about the CG.
+  double body_mass() const override { return params_.mass; }
+  Vec3 body_inertia() const override { return params_.inertia; }
 
   Mat6 rigid_coriolis_matrix(const Vec6& nu) const;     // C_RB(nu), skew-symmetric
   Mat6 added_coriolis_matrix(const Vec6& nu_r) const;   // full C_A(nu_r), skew-symmetric
@@ -39,12 +32,13 @@ class Hydrodynamics {
   Vec6 control(const Vec6& nu_r, const ActuatorState& act) const;  // tau (right-hand side)
 
   // Body-frame current velocity nu_c (linear part; angular part zero) for this attitude.
-  Vec6 current_body(const Vec6& eta, const Flow& flow) const;
+  Vec6 current_body(const Vec6& eta, const Flow& flow) const override;
 
   WrenchBreakdown wrenches(const Vec6& eta, const Vec6& nu, const ActuatorState& act,
-                           const Flow& flow) const;
+                           const Flow& flow) const override;
   // nu_dot = M^-1 * wrenches(...).total(): what the force module and the RK4 reference both use.
-  Vec6 acceleration(const Vec6& eta, const Vec6& nu, const ActuatorState& act, const Flow& flow) const;
+  Vec6 acceleration(const Vec6& eta, const Vec6& nu, const ActuatorState& act,
+                    const Flow& flow) const override;
 
  private:
   VehicleParams params_;

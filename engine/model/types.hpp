@@ -23,7 +23,10 @@ struct RigidState {
 struct ActuatorState {
   double stern = 0.0;   // stern-plane angle delta_s [rad]; positive trailing edge down -> dive
   double rudder = 0.0;  // rudder angle delta_r [rad]; positive -> Y > 0, N < 0 (turn to port)
-  double thrust = 0.0;  // total propeller thrust along body x [N]
+  double thrust = 0.0;  // total propeller thrust along body x [N] (thrust-driven models: INFANTE)
+  // Propeller shaft speed [rpm] for models that compute thrust and torque from a propeller curve
+  // (ComponentBuildup: REMUS 100); the thrust-driven models ignore it, as those ignore thrust.
+  double propeller_rpm = 0.0;
 };
 
 // The water the hull moves through at this instant. All hydrodynamic and fin terms use the velocity

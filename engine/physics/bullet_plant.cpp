@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "physics/bullet_convert.hpp"
 #include "physics/compensated_wrench.hpp"
@@ -12,10 +13,15 @@
 namespace divesim::physics {
 
 struct BulletPlant::Impl {
-  Impl(const model::VehicleParams& params, const PlantOptions& options)
-      : hydro(params), world(params.mass, params.inertia, options) {}
+  Impl(std::shared_ptr<const model::VehicleModel> model, const PlantOptions& options)
+      : vehicle(checked(std::move(model))), world(vehicle->body_mass(), vehicle->body_inertia(), options) {}
 
-  model::Hydrodynamics hydro;
+  static std::shared_ptr<const model::VehicleModel> checked(std::shared_ptr<const model::VehicleModel> model) {
+    if (!model) throw std::invalid_argument("BulletPlant: no vehicle model");
+    return model;
+  }
+
+  std::shared_ptr<const model::VehicleModel> vehicle;
   HullWorld world;
   // Inputs held over the tick, read by the callback.
   model::ActuatorState act;
@@ -34,7 +40,7 @@ struct BulletPlant::Impl {
     // stepSimulation clears forces only after all its substeps; start every tick from zero.
     hull.clearForces();
     const model::RigidState& s = self->current;  // nothing moves the hull between ticks
-    const model::Vec6 nu_dot = self->hydro.acceleration(s.eta, s.nu, self->act, self->flow);
+    const model::Vec6 nu_dot = self->vehicle->acceleration(s.eta, s.nu, self->act, self->flow);
     const WorldWrench wrench =
         compensated_wrench(self->world.body_to_world(), s.nu, nu_dot, self->world.mass(), self->world.inertia());
     ++self->ticks;
@@ -50,7 +56,10 @@ struct BulletPlant::Impl {
 };
 
 BulletPlant::BulletPlant(const model::VehicleParams& params, const PlantOptions& options)
-    : impl_(std::make_unique<Impl>(params, options)) {
+    : BulletPlant(std::make_shared<const model::Hydrodynamics>(params), options) {}
+
+BulletPlant::BulletPlant(std::shared_ptr<const model::VehicleModel> vehicle, const PlantOptions& options)
+    : impl_(std::make_unique<Impl>(std::move(vehicle), options)) {
   impl_->world.world().setInternalTickCallback(&Impl::pre_tick, impl_.get(), /*isPreTick=*/true);
   reset(model::RigidState{});
 }

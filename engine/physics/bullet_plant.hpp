@@ -1,6 +1,6 @@
 // The production plant: Bullet integrates the hull (pose, velocities, seabed contact) and the force
 // module, run on Bullet's pre-tick callback, applies the compensated wrench that makes the rigid
-// body follow the full Fossen model with added mass (design.md §4, derivation in
+// body follow the vehicle model's acceleration (full Fossen model with added mass) (design.md §4, derivation in
 // compensated_wrench.cpp). Bullet types stay out of this header.
 #pragma once
 
@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "model/hydrodynamics.hpp"
+#include "model/vehicle_model.hpp"
 #include "model/vehicle_params.hpp"
 #include "physics/plant.hpp"
 #include "physics/plant_options.hpp"
@@ -29,7 +30,11 @@ struct BulletDiagnostics {
 
 class BulletPlant final : public Plant {
  public:
+  // The coefficient-table model (model::Hydrodynamics) of these parameters.
   BulletPlant(const model::VehicleParams& params, const PlantOptions& options);
+  // Any vehicle model; the carrier body takes its body_mass() and body_inertia(). Throws
+  // std::invalid_argument when it is null.
+  BulletPlant(std::shared_ptr<const model::VehicleModel> vehicle, const PlantOptions& options);
   ~BulletPlant() override;
   BulletPlant(const BulletPlant&) = delete;
   BulletPlant& operator=(const BulletPlant&) = delete;

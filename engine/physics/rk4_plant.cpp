@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "model/kinematics.hpp"
 #include "physics/plant_diverged.hpp"
@@ -16,7 +17,12 @@ Eigen::Quaterniond unit_quaternion(const Eigen::Vector4d& q) {
 
 }  // namespace
 
-Rk4Plant::Rk4Plant(const model::VehicleParams& params) : hydro_(params) {}
+Rk4Plant::Rk4Plant(const model::VehicleParams& params)
+    : Rk4Plant(std::make_shared<const model::Hydrodynamics>(params)) {}
+
+Rk4Plant::Rk4Plant(std::shared_ptr<const model::VehicleModel> vehicle) : vehicle_(std::move(vehicle)) {
+  if (!vehicle_) throw std::invalid_argument("Rk4Plant: no vehicle model");
+}
 
 void Rk4Plant::reset(const model::RigidState& initial) {
   if (!initial.eta.allFinite() || !initial.nu.allFinite()) {
@@ -43,7 +49,7 @@ Rk4Plant::Point Rk4Plant::derivative(const Point& x, const model::ActuatorState&
   // q_dot = 1/2 q (x) [0, omega_body]
   d.attitude = 0.5 * Eigen::Vector4d(-qx * p - qy * q - qz * rr, w * p + qy * rr - qz * q, w * q + qz * p - qx * rr,
                                      w * rr + qx * q - qy * p);
-  d.nu = hydro_.acceleration(eta, x.nu, act, flow);
+  d.nu = vehicle_->acceleration(eta, x.nu, act, flow);
   return d;
 }
 
