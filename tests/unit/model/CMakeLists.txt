@@ -1,4 +1,4 @@
 divesim_gtest(test_model
-  SOURCES test_hydrodynamics.cpp test_linearization.cpp test_kinematics.cpp
+  SOURCES test_hydrodynamics.cpp test_linearization.cpp test_kinematics.cpp test_component_buildup.cpp
   LIBS divesim_model divesim_sim_data
   LABELS unit)
