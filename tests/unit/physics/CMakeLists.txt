@@ -13,3 +13,9 @@ divesim_gtest(test_physics
   LIBS divesim_physics divesim_sim_data PkgConfig::BULLET
   LABELS unit)
 target_include_directories(test_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# REMUS 100 (component build-up model) against Fossen's MSS trajectories in tests/data/remus100.
+divesim_gtest(test_remus_validation
+  SOURCES test_remus_validation.cpp
+  LIBS divesim_physics PkgConfig::BULLET
+  LABELS unit)
+target_include_directories(test_remus_validation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
