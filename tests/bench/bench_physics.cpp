@@ -6,7 +6,9 @@
 #include <numbers>
 #include <vector>
 
+#include "model/component_buildup.hpp"
 #include "model/hydrodynamics.hpp"
+#include "model/remus100.hpp"
 #include "physics/bullet_plant.hpp"
 #include "physics/hull_world.hpp"
 #include "physics/rk4_plant.hpp"
@@ -42,6 +44,21 @@ void BM_ForceModule(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ForceModule);
+
+// The component build-up model (REMUS 100) on the same state, still water, as BM_ForceModule.
+void BM_ForceModuleRemus(benchmark::State& state) {
+  const model::ComponentBuildup remus(model::remus100_params());
+  const model::RigidState s = cruise();
+  model::ActuatorState act;
+  act.stern = 0.1;
+  act.rudder = 0.05;
+  act.propeller_rpm = 1300.0;
+  const model::Flow flow;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(remus.acceleration(s.eta, s.nu, act, flow));
+  }
+}
+BENCHMARK(BM_ForceModuleRemus);
 
 // The floor: the same Bullet world (hull + seabed) stepped with no force callback.
 void BM_BareBulletStep(benchmark::State& state) {
