@@ -179,6 +179,27 @@ TEST(ComponentBuildup, CurrentActsThroughTheRelativeVelocity) {
   EXPECT_EQ(m.current_body(pitched, flow), nu_c);
 }
 
+TEST(ComponentBuildup, AccelerationSolvesTheWrenchesWithTheMassMatrix) {
+  const ComponentBuildup m(remus100_params());
+  std::mt19937_64 rng(3);
+  Flow flow;
+  flow.current_ned = Vec3(0.2, -0.1, 0.02);
+  ActuatorState act;
+  act.stern = 5.0 * kDeg;
+  act.rudder = -3.0 * kDeg;
+  act.propeller_rpm = 1200.0;
+  for (int i = 0; i < 50; ++i) {
+    Vec6 eta = Vec6::Zero();
+    eta.tail<3>() = 0.4 * random_nu(rng).tail<3>();
+    const Vec6 nu = random_nu(rng);
+    const WrenchBreakdown w = m.wrenches(eta, nu, act, flow);
+    const Vec6 nu_dot = m.acceleration(eta, nu, act, flow);
+    EXPECT_LT((m.mass_matrix() * nu_dot - w.total()).norm(), 1e-9);
+    // The water's inertia is the whole mass times nu_c_dot: nu_dot = nu_c_dot + nu_r_dot.
+    EXPECT_LT((w.current_inertia - m.mass_matrix() * m.current_rate(eta, nu, flow)).norm(), 1e-12);
+  }
+}
+
 TEST(ComponentBuildup, CrossFlowStationsAreFixedAndSymmetric) {
   const CrossFlowDrag cf(1.6, 0.19, 1025.0, 1e-6, 20);
   ASSERT_EQ(cf.stations().size(), 21u);

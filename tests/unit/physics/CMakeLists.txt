@@ -10,6 +10,7 @@ divesim_gtest(test_physics
     test_seabed.cpp
     test_plant_factory.cpp
     test_thesis_tf_plant.cpp
+    test_vehicle_model_plants.cpp
   LIBS divesim_physics divesim_sim_data PkgConfig::BULLET
   LABELS unit)
 target_include_directories(test_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
