@@ -90,8 +90,8 @@ Vec6 ComponentBuildup::restoring(const Vec6& eta) const {
   const Vec3 d = w * params_.r_G - b * params_.r_B;  // (x_G W - x_B B, y_G W - y_B B, z_G W - z_B B)
   Vec6 g;
   g << -(w - b) * r31, -(w - b) * r32, -(w - b) * r33,  //
-      -d.y() * r33 + d.z() * r32,                        //
-      -d.z() * r31 + d.x() * r33,                        //
+      -d.y() * r33 + d.z() * r32,                       //
+      -d.z() * r31 + d.x() * r33,                       //
       -d.x() * r32 + d.y() * r31;
   return g;
 }
@@ -100,7 +100,8 @@ Vec6 ComponentBuildup::linear_damping(const Vec6& nu) const {
   const double u = nu(0), v = nu(1);
   // remus100.m fades D_11 with U_g = sqrt(u^1 + v^2); the flag reproduces it (clamped at zero, where
   // it would be imaginary), otherwise the speed over ground sqrt(u^2 + v^2).
-  const double u_g = params_.surge_fade_speed_as_mss ? std::sqrt(std::max(0.0, u + v * v)) : std::sqrt(u * u + v * v);
+  const double u_g =
+      params_.surge_fade_speed_as_mss ? std::sqrt(std::max(0.0, u + v * v)) : std::sqrt(u * u + v * v);
   Vec6 d = damping_diagonal_;
   d(0) *= std::exp(-params_.surge_fade_rate * u_g);
   return d;

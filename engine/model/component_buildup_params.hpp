@@ -16,11 +16,11 @@ struct PropellerParams {
   double thrust_deduction = 0;     // t: the hull feels (1 - t) of the thrust [-]
   double advance_speed_ratio = 1;  // V_a / U = 1 - w (wake fraction w) [-]
   // Open-water curve, linear between J = 0 and J = j_max (forward thrust only; reverse uses kt0/kq0).
-  double kt0 = 0, kq0 = 0;         // K_T, K_Q at J = 0 [-]
-  double kt_max = 0, kq_max = 0;   // K_T, K_Q at J = j_max [-]
-  double j_max = 1;                // advance ratio of the second point [-]
-  double roll_torque_factor = 1;   // fraction of the shaft torque felt in roll (calibration) [-]
-  double max_rpm = 0;              // |n| saturation [rpm]
+  double kt0 = 0, kq0 = 0;        // K_T, K_Q at J = 0 [-]
+  double kt_max = 0, kq_max = 0;  // K_T, K_Q at J = j_max [-]
+  double j_max = 1;               // advance ratio of the second point [-]
+  double roll_torque_factor = 1;  // fraction of the shaft torque felt in roll (calibration) [-]
+  double max_rpm = 0;             // |n| saturation [rpm]
 };
 
 // A pair of control surfaces acting together (rudder: sway and yaw; stern planes: heave and pitch).
@@ -35,23 +35,23 @@ struct ComponentBuildupParams {
 
   // Hull: a cylinder-like body of this length and diameter, whose mass and added mass are those of
   // the prolate spheroid with semi-axes a = spheroid_scale L/2, b = spheroid_scale D/2.
-  double length = 0;           // L [m]
-  double diameter = 0;         // D [m]
-  double spheroid_scale = 1;   // [-]
+  double length = 0;             // L [m]
+  double diameter = 0;           // D [m]
+  double spheroid_scale = 1;     // [-]
   double planform_fraction = 1;  // planform area S = planform_fraction L D [-]
-  Vec3 r_G = Vec3::Zero();     // centre of gravity w.r.t. the body origin (centre of the hull) [m]
-  Vec3 r_B = Vec3::Zero();     // centre of buoyancy w.r.t. the body origin [m]
+  Vec3 r_G = Vec3::Zero();       // centre of gravity w.r.t. the body origin (centre of the hull) [m]
+  Vec3 r_B = Vec3::Zero();       // centre of buoyancy w.r.t. the body origin [m]
 
   // Water density per component [kg/m^3]. One value is physical; separate ones let a model follow a
   // source whose routines each carry their own constant.
-  double rho = 1026;             // hull lift and drag, propeller, fins
-  double rho_rigid_body = 1026;  // spheroid mass (the vehicle's mass is that of the displaced water)
-  double rho_added_mass = 1026;  // Imlay's added mass
-  double rho_cross_flow = 1026;  // cross-flow drag strips
+  double rho = 1026;                  // hull lift and drag, propeller, fins
+  double rho_rigid_body = 1026;       // spheroid mass (the vehicle's mass is that of the displaced water)
+  double rho_added_mass = 1026;       // Imlay's added mass
+  double rho_cross_flow = 1026;       // cross-flow drag strips
   double kinematic_viscosity = 1e-6;  // [m^2/s], for the cross-flow Reynolds number
 
-  double gravity = 9.81;      // g [m/s^2]; W = m g
-  double delta_weight = 0;    // W - B [N]
+  double gravity = 9.81;    // g [m/s^2]; W = m g
+  double delta_weight = 0;  // W - B [N]
 
   // Added inertia in roll as a fraction of the spheroid's I_x (Imlay gives none for a body of
   // revolution) [-].

@@ -47,7 +47,8 @@ double interpolate(const std::array<Point, N>& table, double x) {
 
 }  // namespace
 
-CrossFlowDrag::CrossFlowDrag(double length, double diameter, double rho, double kinematic_viscosity, int strips)
+CrossFlowDrag::CrossFlowDrag(double length, double diameter, double rho, double kinematic_viscosity,
+                             int strips)
     : length_(length),
       diameter_(diameter),
       rho_(rho),
@@ -56,7 +57,8 @@ CrossFlowDrag::CrossFlowDrag(double length, double diameter, double rho, double 
       kappa_subcritical_(interpolate(kKappaSubcritical, length / diameter)),
       kappa_supercritical_(interpolate(kKappaSupercritical, length / diameter)) {
   if (!(length > 0.0) || !(diameter > 0.0) || !(kinematic_viscosity > 0.0) || strips < 1) {
-    throw std::invalid_argument("CrossFlowDrag: length, diameter and viscosity must be positive, strips >= 1");
+    throw std::invalid_argument(
+        "CrossFlowDrag: length, diameter and viscosity must be positive, strips >= 1");
   }
   stations_.reserve(static_cast<std::size_t>(strips) + 1);
   for (int i = 0; i <= strips; ++i) stations_.push_back(-0.5 * length + i * dx_);

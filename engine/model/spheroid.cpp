@@ -57,7 +57,8 @@ Mat6 imlay_added_mass(double a, double b, double rho, double roll_ratio) {
   const double beta0 = 1.0 / e2 - (1.0 - e2) / (2.0 * e3) * log_term;
   const double k1 = alpha0 / (2.0 - alpha0);
   const double k2 = beta0 / (2.0 - beta0);
-  const double k_prime = e2 * e2 * (beta0 - alpha0) / ((2.0 - e2) * (2.0 * e2 - (2.0 - e2) * (beta0 - alpha0)));
+  const double k_prime =
+      e2 * e2 * (beta0 - alpha0) / ((2.0 - e2) * (2.0 * e2 - (2.0 - e2) * (beta0 - alpha0)));
   Mat6 m = Mat6::Zero();
   m(0, 0) = s.mass * k1;
   m(1, 1) = s.mass * k2;

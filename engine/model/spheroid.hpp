@@ -8,8 +8,8 @@
 namespace divesim::model {
 
 struct SpheroidBody {
-  double mass = 0;                  // m = 4/3 pi rho a b^2 [kg]
-  Vec3 inertia_cg = Vec3::Zero();   // I_x = 2/5 m b^2, I_y = I_z = 1/5 m (a^2 + b^2) [kg m^2]
+  double mass = 0;                 // m = 4/3 pi rho a b^2 [kg]
+  Vec3 inertia_cg = Vec3::Zero();  // I_x = 2/5 m b^2, I_y = I_z = 1/5 m (a^2 + b^2) [kg m^2]
 };
 SpheroidBody spheroid_body(double a, double b, double rho);
 

@@ -14,13 +14,13 @@ namespace divesim::model {
 // The right-hand side split into its physical parts, all body-frame wrenches [N, N m] on the
 // right-hand side (sum = generalised force that M must accelerate).
 struct WrenchBreakdown {
-  Vec6 rigid_coriolis = Vec6::Zero();  // -C_RB nu (or -C_RB nu_r, as the model defines it)
-  Vec6 added_coriolis = Vec6::Zero();  // -C_A(nu_r) nu_r (minus its u-linear part in Totals form)
-  Vec6 damping = Vec6::Zero();         // lift and drag of the hull: -D(nu_r) nu_r
-  Vec6 restoring = Vec6::Zero();       // -g(eta)
-  Vec6 control = Vec6::Zero();         // stern plane, rudder, propeller
-  Vec6 current_inertia = Vec6::Zero(); // inertia of the moving water (mass times nu_c_dot)
-  Vec6 external = Vec6::Zero();        // Flow::external_wrench
+  Vec6 rigid_coriolis = Vec6::Zero();   // -C_RB nu (or -C_RB nu_r, as the model defines it)
+  Vec6 added_coriolis = Vec6::Zero();   // -C_A(nu_r) nu_r (minus its u-linear part in Totals form)
+  Vec6 damping = Vec6::Zero();          // lift and drag of the hull: -D(nu_r) nu_r
+  Vec6 restoring = Vec6::Zero();        // -g(eta)
+  Vec6 control = Vec6::Zero();          // stern plane, rudder, propeller
+  Vec6 current_inertia = Vec6::Zero();  // inertia of the moving water (mass times nu_c_dot)
+  Vec6 external = Vec6::Zero();         // Flow::external_wrench
   Vec6 total() const {
     return rigid_coriolis + added_coriolis + damping + restoring + control + current_inertia + external;
   }

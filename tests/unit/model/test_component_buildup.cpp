@@ -90,8 +90,8 @@ TEST(ComponentBuildup, RestoringIsZeroAtLevelTrimAndRights) {
   eta(3) = 10.0 * kDeg;
   eta(4) = 10.0 * kDeg;
   const Vec6 g = -m.restoring(eta);  // right-hand side
-  EXPECT_LT(g(3), 0.0);  // rolled to starboard: rights to port
-  EXPECT_LT(g(4), 0.0);  // nose up: pitches the nose down
+  EXPECT_LT(g(3), 0.0);              // rolled to starboard: rights to port
+  EXPECT_LT(g(4), 0.0);              // nose up: pitches the nose down
   EXPECT_NEAR(g(4), -m.weight() * 0.02 * std::sin(10.0 * kDeg), 1e-9);
 }
 
@@ -111,8 +111,8 @@ TEST(ComponentBuildup, PositiveRudderTurnsToPort) {
   act.propeller_rpm = 1300.0;
   const Vec6 nu = cruise();
   const Vec6 tau = m.control(nu, nu, act);
-  EXPECT_GT(tau(1), 0.0);  // tail pushed to starboard
-  EXPECT_LT(tau(5), 0.0);  // nose to port
+  EXPECT_GT(tau(1), 0.0);                                            // tail pushed to starboard
+  EXPECT_LT(tau(5), 0.0);                                            // nose to port
   EXPECT_LT(m.acceleration(Vec6::Zero(), nu, act, Flow{})(5), 0.0);  // r_dot < 0: r goes negative
 }
 

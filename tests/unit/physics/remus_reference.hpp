@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -70,9 +69,9 @@ inline double lag_step(double x, double c, double tau, double dt, bool euler) {
 }
 
 struct ReplayError {
-  double position = 0;  // max |p - p_ref| [m]
-  double attitude = 0;  // max rotation angle between the two attitudes [rad]
-  double speed = 0;     // max |u - u_ref|, |v - v_ref|, |w - w_ref| [m/s]
+  double position = 0;                                 // max |p - p_ref| [m]
+  double attitude = 0;                                 // max rotation angle between the two attitudes [rad]
+  double speed = 0;                                    // max |u - u_ref|, |v - v_ref|, |w - w_ref| [m/s]
   double t_position = 0, t_attitude = 0, t_speed = 0;  // when each maximum happened [s]
 };
 
@@ -116,7 +115,8 @@ inline ReplayError replay(Plant& plant, const Manoeuvre& m, const std::vector<Re
     if (m.fin_lag > 0.0) {
       applied.stern = lag_step(applied.stern, c.stern, m.fin_lag, dt, m.euler_lags);
       applied.rudder = lag_step(applied.rudder, c.rudder, m.fin_lag, dt, m.euler_lags);
-      applied.propeller_rpm = lag_step(applied.propeller_rpm, c.propeller_rpm, m.propeller_lag, dt, m.euler_lags);
+      applied.propeller_rpm =
+          lag_step(applied.propeller_rpm, c.propeller_rpm, m.propeller_lag, dt, m.euler_lags);
     }
     if ((k + 1) % every == 0) compare(plant.state(), ref[static_cast<std::size_t>((k + 1) / every)]);
   }

@@ -20,7 +20,9 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kDt = 0.01;
 
-std::string data_file(const char* name) { return std::string(DIVESIM_SOURCE_DIR) + "/tests/data/remus100/" + name; }
+std::string data_file(const char* name) {
+  return std::string(DIVESIM_SOURCE_DIR) + "/tests/data/remus100/" + name;
+}
 
 // DiveSim's rudder is MSS's delta_r with the opposite sign; the stern plane has the same sign.
 model::ActuatorState mss_command(double delta_r_mss, double delta_s, double rpm) {
@@ -60,7 +62,8 @@ Manoeuvre ref2() {
   return m;
 }
 
-std::shared_ptr<const model::VehicleModel> remus(const model::ComponentBuildupParams& p = model::remus100_params()) {
+std::shared_ptr<const model::VehicleModel> remus(
+    const model::ComponentBuildupParams& p = model::remus100_params()) {
   return std::make_shared<const model::ComponentBuildup>(p);
 }
 
@@ -72,8 +75,8 @@ PlantOptions remus_world() {
 }
 
 void report(const char* ref, const char* plant, const ReplayError& e) {
-  std::printf("| %s | %s | %.2e m (t = %.1f s) | %.2e deg (t = %.1f s) | %.2e m/s (t = %.1f s) |\n", ref, plant,
-              e.position, e.t_position, e.attitude / kDeg, e.t_attitude, e.speed, e.t_speed);
+  std::printf("| %s | %s | %.2e m (t = %.1f s) | %.2e deg (t = %.1f s) | %.2e m/s (t = %.1f s) |\n", ref,
+              plant, e.position, e.t_position, e.attitude / kDeg, e.t_attitude, e.speed, e.t_speed);
   const std::string key = std::string(ref) + "_" + plant;
   ::testing::Test::RecordProperty(key + "_position_m", std::to_string(e.position));
   ::testing::Test::RecordProperty(key + "_attitude_deg", std::to_string(e.attitude / kDeg));

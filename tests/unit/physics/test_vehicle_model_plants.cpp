@@ -18,7 +18,9 @@
 namespace divesim::physics::testing::vehicle_model_plants {
 namespace {
 
-model::ActuatorState infante_manoeuvre(double t) { return {t < 10.0 - 1e-9 ? 10.0 * kDeg : -10.0 * kDeg, 10.0 * kDeg, 100.0}; }
+model::ActuatorState infante_manoeuvre(double t) {
+  return {t < 10.0 - 1e-9 ? 10.0 * kDeg : -10.0 * kDeg, 10.0 * kDeg, 100.0};
+}
 
 model::RigidState infante_start() {
   model::RigidState s;
@@ -52,7 +54,8 @@ TEST(VehicleModelPlants, FactoryBuildsEitherPlantFromAModel) {
   EXPECT_EQ(make_plant("bullet", remus)->name(), "bullet");
   EXPECT_THROW(make_plant("euler", remus), std::invalid_argument);
   EXPECT_THROW(Rk4Plant(std::shared_ptr<const model::VehicleModel>{}), std::invalid_argument);
-  EXPECT_THROW(BulletPlant(std::shared_ptr<const model::VehicleModel>{}, PlantOptions{}), std::invalid_argument);
+  EXPECT_THROW(BulletPlant(std::shared_ptr<const model::VehicleModel>{}, PlantOptions{}),
+               std::invalid_argument);
 }
 
 model::ActuatorState remus_manoeuvre(double t) {
