@@ -10,6 +10,13 @@ divesim_gtest(test_physics
     test_seabed.cpp
     test_plant_factory.cpp
     test_thesis_tf_plant.cpp
+    test_vehicle_model_plants.cpp
   LIBS divesim_physics divesim_scenario PkgConfig::BULLET
   LABELS unit)
 target_include_directories(test_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# REMUS 100 (component build-up model) against Fossen's MSS trajectories in tests/data/remus100.
+divesim_gtest(test_remus_validation
+  SOURCES test_remus_validation.cpp
+  LIBS divesim_physics PkgConfig::BULLET
+  LABELS unit)
+target_include_directories(test_remus_validation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
