@@ -4,22 +4,22 @@
 // controller (a "gamma" of one MRAC is not another's); the others run with their defaults. Its
 // nominal-model parameters (M_uw, BG_B, ...) describe what the controllers are told about the
 // vehicle, so they carry over to every controller that has them.
-#include <chrono>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "app/metrics_report.hpp"
+#include "app/simulate.hpp"
 #include "control/registry.hpp"
 #include "common/atomic_file.hpp"
-#include "telemetry/metrics.hpp"
 #include "sim/closed_loop_source.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 #include "common/suggest.hpp"
-#include "telemetry/telemetry_csv.hpp"
+#include "sim/run_output.hpp"
 
 namespace divesim::app {
 namespace {
@@ -77,6 +77,7 @@ scenario::Scenario scenario_for(const scenario::Scenario& base, const std::strin
 }
 
 void compare(const CompareOptions& opt) {
+  install_interrupt_handlers();
   const scenario::Scenario base = scenario::load_scenario(resolve_scenario(opt.scenario));
   if (!base.control) bad_input("compare", base.source.string() + " is open loop: compare needs a [control] and a [reference] section");
   if (opt.controllers.empty()) bad_input("compare", "--controllers needs at least one name");
@@ -99,20 +100,19 @@ void compare(const CompareOptions& opt) {
   for (const auto& s : runs) {
     const std::string& name = s.control->controller;
     std::cerr << "running " << name << " ...\n";
-    const auto start = std::chrono::steady_clock::now();
     sim::Simulation simulation(s);
-    const sim::RunStatus status = simulation.run();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const telemetry::Telemetry& telemetry = simulation.telemetry();
-    const telemetry::RunMetrics metrics = telemetry::compute_metrics(telemetry, s.actuators.limits.stern.angle_limit);
-    telemetry::write_telemetry_csv(telemetry, dir / name / "telemetry.csv");
-    common::write_atomically(dir / name / "metrics.json", telemetry::metrics_json(metrics));
-    common::write_atomically(dir / name / "scenario.toml", scenario::scenario_to_toml(s));
-    if (status == sim::RunStatus::Failed) {
-      std::cerr << "divesim compare: " << name << " stopped early: " << telemetry.stop_reason << "\n";
+    const SimulatedRun result = simulate(simulation, name, false);
+    const telemetry::RunMetrics metrics = sim::write_run_output(dir / name, s, result.telemetry);
+    if (result.stop_signal != 0) {
+      std::cerr << "divesim compare: " << name << " " << result.telemetry.stop_reason
+                << "\n(its telemetry.csv holds the samples up to then and is marked complete: false)\n";
+      throw Exit(kExitInterrupted);
+    }
+    if (result.status == sim::RunStatus::Failed) {
+      std::cerr << "divesim compare: " << name << " stopped early: " << result.telemetry.stop_reason << "\n";
       all_complete = false;
     }
-    rows.push_back({metrics, wall});
+    rows.push_back({metrics, result.wall_s});
   }
   std::cout << comparison_table(rows);
   std::cout << "outputs in " << dir.string() << "/<controller>/{telemetry.csv,metrics.json,scenario.toml}\n";

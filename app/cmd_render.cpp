@@ -1,6 +1,7 @@
 // divesim render SCENARIO -o DIR: simulate (or replay DIR's or another telemetry.csv with --from), then
-// write telemetry.csv, the figure set (PNG) and dive.mp4 rendered offscreen with OSMesa. Wiring only: the
-// work is in engine/render (render_dive_video, write_plots) and engine/sim (Simulation, telemetry CSV).
+// write the run's files (telemetry.csv, scenario.toml, metrics.json: sim/run_output.hpp), the figure set
+// (PNG) and dive.mp4 rendered offscreen with OSMesa. Wiring only: the work is in engine/render
+// (render_dive_video, write_plots) and engine/sim (Simulation, run output).
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "app/simulate.hpp"
 #include "render/dive_video.hpp"
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
@@ -22,6 +24,7 @@
 #include "common/input_error.hpp"
 #include "common/number_format.hpp"
 #include "scenario/scenario_file.hpp"
+#include "sim/run_output.hpp"
 #include "sim/simulation.hpp"
 #include "sim/surroundings.hpp"
 #include "telemetry/telemetry_csv.hpp"
@@ -151,30 +154,13 @@ void render(const RenderOptions& opt) {
     sim::Simulation simulation(*scenario);
     waves = surface_waves(simulation.surroundings().environment());
     const bool tty = !opt.quiet && ::isatty(STDERR_FILENO);
-    int last_percent = -1;
-    // Tick by tick rather than Simulation::run, so a signal stops the run between two control ticks.
-    sim::RunStatus status = simulation.status();
-    int stop_signal = 0;
-    while (status == sim::RunStatus::Running && (stop_signal = interrupt_signal()) == 0) {
-      status = simulation.advance();
-      const int percent = static_cast<int>(100 * simulation.control_tick() /
-                                           std::max<std::int64_t>(1, simulation.control_ticks()));
-      if (!tty || percent == last_percent) continue;
-      last_percent = percent;
-      std::fprintf(stderr, "\rsimulating %s: %3d %%", scenario->name.c_str(), percent);
-      if (percent == 100) std::fputc('\n', stderr);
-    }
-    stopped_early = status == sim::RunStatus::Failed;
-    telemetry = simulation.take_telemetry();
-    if (stop_signal != 0) {
-      // Interrupted before any frame: keep what was simulated, as `divesim run` does, and render nothing.
-      if (tty) std::fputc('\n', stderr);
-      telemetry.complete = false;
-      telemetry.stop_reason = "interrupted by " + interrupt_name(stop_signal) + " at t = " +
-                              common::format_number(simulation.time()) + " s (while simulating; no video)";
-    }
-    telemetry::write_telemetry_csv(telemetry, dir / "telemetry.csv");
-    common::write_atomically(dir / "scenario.toml", scenario::scenario_to_toml(*scenario));
+    SimulatedRun result = simulate(simulation, "simulating " + scenario->name, tty);
+    stopped_early = result.status == sim::RunStatus::Failed;
+    const int stop_signal = result.stop_signal;
+    telemetry = std::move(result.telemetry);
+    // Interrupted before any frame: keep what was simulated, as `divesim run` does, and render nothing.
+    if (stop_signal != 0) telemetry.stop_reason += " (while simulating; no video)";
+    sim::write_run_output(dir, *scenario, telemetry);
     print_line(opt.quiet, "simulated  " + scenario->name + ": " + std::to_string(telemetry.samples.size()) +
                               " samples -> " + (dir / "telemetry.csv").string());
     if (stop_signal != 0) {
@@ -244,8 +230,8 @@ void render(const RenderOptions& opt) {
       // file is input and is left alone.
       cut_at(telemetry, result.last_frame_t, "interrupted by " + interrupt_name(sig) + " at t = " +
                                                  common::format_number(result.last_frame_t) + " s (while rendering)");
-      telemetry::write_telemetry_csv(telemetry, dir / "telemetry.csv");
-      std::cerr << "(telemetry.csv ends there too and is marked complete: false)\n";
+      sim::write_run_output(dir, *scenario, telemetry);
+      std::cerr << "(telemetry.csv and metrics.json end there too; the telemetry is marked complete: false)\n";
     }
     throw Exit(kExitInterrupted);
   }
@@ -260,7 +246,7 @@ void render(const RenderOptions& opt) {
 void register_render(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "render", "Simulate a scenario (or replay a telemetry.csv) and write telemetry.csv, figures and dive.mp4");
+      "render", "Simulate a scenario (or replay a telemetry.csv) and write telemetry.csv, metrics.json, figures and dive.mp4");
   cmd->add_option("scenario", opt->scenario,
                   "scenario file, or the name of a shipped one; optional with --from (then its seabed and waves are drawn; "
                   "default: the scenario.toml beside the telemetry)");

@@ -1,9 +1,8 @@
-// divesim run SCENARIO -o DIR: simulate, write DIR/telemetry.csv and DIR/scenario.toml (the
-// resolved input, for provenance), print a summary. Bad input fails before anything is written.
+// divesim run SCENARIO -o DIR: simulate, write DIR/telemetry.csv, DIR/scenario.toml (the resolved
+// input, for provenance) and DIR/metrics.json (sim/run_output.hpp), print a summary.
+// Bad input fails before anything is written.
 #include <unistd.h>
 
-#include <chrono>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -11,13 +10,13 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "app/metrics_report.hpp"
+#include "app/simulate.hpp"
 #include "common/atomic_file.hpp"
-#include "telemetry/metrics.hpp"
 #include "common/number_format.hpp"
 #include "telemetry/run_summary.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
-#include "telemetry/telemetry_csv.hpp"
+#include "sim/run_output.hpp"
 
 namespace divesim::app {
 namespace {
@@ -46,8 +45,9 @@ void print_summary(const scenario::Scenario& sc, const sim::Simulation& sim, con
   std::cout << "pitch      final " << fixed(common::rad_to_deg(r.final_pitch), 2) << " deg, min "
             << fixed(common::rad_to_deg(r.min_pitch), 2) << " deg, max " << fixed(common::rad_to_deg(r.max_pitch), 2) << " deg\n";
   std::cout << "speed      final u " << fixed(r.final_speed, 3) << " m/s\n";
-  std::cout << "outputs    " << (dir / "telemetry.csv").string() << " (" << r.samples << " samples), "
-            << (dir / "scenario.toml").string() << ", " << (dir / "metrics.json").string() << "\n";
+  const sim::RunOutputPaths paths = sim::run_output_paths(dir);
+  std::cout << "outputs    " << paths.telemetry.string() << " (" << r.samples << " samples), "
+            << paths.scenario.string() << ", " << paths.metrics.string() << "\n";
 }
 
 void run(const RunOptions& opt) {
@@ -64,41 +64,12 @@ void run(const RunOptions& opt) {
 
   sim::Simulation simulation(scenario);
   const bool show_progress = !opt.quiet && ::isatty(STDERR_FILENO);
-  int last_percent = -1;
-  const auto start = std::chrono::steady_clock::now();
-  auto show = [&](const sim::Progress& p) {
-    if (!show_progress) return;
-    const int percent = static_cast<int>(100 * p.control_tick / std::max<std::int64_t>(1, p.control_ticks));
-    if (percent == last_percent) return;
-    last_percent = percent;
-    std::fprintf(stderr, "\r%s: %3d %%  t = %s / %s s", scenario.name.c_str(), percent, fixed(p.t, 1).c_str(),
-                 common::format_number(p.duration).c_str());
-    if (percent == 100) std::fputc('\n', stderr);
-  };
-  // Tick by tick rather than Simulation::run, so a signal stops the run between two control ticks.
-  const std::int64_t every = std::max<std::int64_t>(1, simulation.control_ticks() / 100);
-  sim::RunStatus status = simulation.status();
-  int stop_signal = 0;
-  while (status == sim::RunStatus::Running && (stop_signal = interrupt_signal()) == 0) {
-    status = simulation.advance();
-    if (simulation.control_tick() % every == 0 || status != sim::RunStatus::Running) {
-      show({simulation.control_tick(), simulation.control_ticks(), simulation.time(), scenario.duration});
-    }
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (show_progress && status != sim::RunStatus::Finished) std::fputc('\n', stderr);
-
-  telemetry::Telemetry telemetry = simulation.take_telemetry();
-  if (stop_signal != 0) {
-    telemetry.complete = false;
-    telemetry.stop_reason = "interrupted by " + interrupt_name(stop_signal) + " at t = " +
-                            common::format_number(simulation.time()) + " s";
-  }
-  telemetry::write_telemetry_csv(telemetry, dir / "telemetry.csv");
-  common::write_atomically(dir / "scenario.toml", scenario::scenario_to_toml(scenario));
-  const telemetry::RunMetrics metrics = telemetry::compute_metrics(telemetry, scenario.actuators.limits.stern.angle_limit);
-  common::write_atomically(dir / "metrics.json", telemetry::metrics_json(metrics));
-  print_summary(scenario, simulation, telemetry::summarize(telemetry), wall, dir);
+  const SimulatedRun result = simulate(simulation, scenario.name, show_progress);
+  const telemetry::Telemetry& telemetry = result.telemetry;
+  const sim::RunStatus status = result.status;
+  const int stop_signal = result.stop_signal;
+  const telemetry::RunMetrics metrics = sim::write_run_output(dir, scenario, telemetry);
+  print_summary(scenario, simulation, telemetry::summarize(telemetry), result.wall_s, dir);
   std::cout << metrics_line(metrics);
 
   if (status == sim::RunStatus::Failed) {

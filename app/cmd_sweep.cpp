@@ -25,7 +25,7 @@
 #include "sweep/output.hpp"
 #include "sweep/run.hpp"
 #include "sweep/summary.hpp"
-#include "telemetry/telemetry_csv.hpp"
+#include "sim/run_output.hpp"
 #ifdef DIVESIM_HAVE_RENDER
 #include "render/envelope_figures.hpp"
 #include "render/gl_loader.hpp"
@@ -113,16 +113,13 @@ void write_single_run(const sweep::SweepDefinition& def, std::int64_t index, con
   const scenario::Scenario scenario = sweep::run_scenario(def, index);
   telemetry::Telemetry telemetry;
   const sweep::RunRecord r = sweep::run_one(def, index, &telemetry);
-  telemetry::write_telemetry_csv(telemetry, dir / "telemetry.csv");
-  common::write_atomically(dir / "scenario.toml", scenario::scenario_to_toml(scenario));
-  common::write_atomically(dir / "metrics.json",
-                        telemetry::metrics_json(telemetry::compute_metrics(telemetry, scenario.actuators.limits.stern.angle_limit,
-                                                               def.final_window)));
+  sim::write_run_output(dir, scenario, telemetry, def.final_window);
   std::cout << "run " << index << ": case " << def.cases[r.case_index].id << ", sample " << r.sample << ", seed "
             << r.seed << (r.failures.empty() ? "" : ", failed:");
   for (const auto& f : r.failures) std::cout << " " << f;
-  std::cout << "\noutputs " << (dir / "telemetry.csv").string() << ", " << (dir / "scenario.toml").string() << ", "
-            << (dir / "metrics.json").string() << "\n";
+  const sim::RunOutputPaths paths = sim::run_output_paths(dir);
+  std::cout << "\noutputs " << paths.telemetry.string() << ", " << paths.scenario.string() << ", " << paths.metrics.string()
+            << "\n";
   if (!telemetry.complete) throw Exit(kExitIncomplete);
 }
 

@@ -4,6 +4,7 @@ add_executable(divesim
   main.cpp
   cli_support.cpp
   interrupt.cpp
+  simulate.cpp
   cmd_run.cpp
   cmd_scenarios.cpp
   cmd_compare.cpp

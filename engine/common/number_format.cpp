@@ -6,12 +6,20 @@
 
 namespace divesim::common {
 
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
+void append_number(std::string& out, double v) {
+  if (std::isnan(v)) {
+    out += "nan";  // to_chars would write "-nan" for a negative NaN
+    return;
+  }
+  char buf[64];  // shortest round-trip form; "inf" and "-inf" for the infinities
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
+  out.append(buf, res.ptr);
+}
+
+std::string format_number(double v) {
+  std::string out;
+  append_number(out, v);
+  return out;
 }
 
 std::optional<double> parse_number(std::string_view text) {

@@ -11,6 +11,8 @@ namespace divesim::common {
 
 // Shortest text that parses back to exactly v (std::to_chars); "nan", "inf", "-inf" for non-finite.
 std::string format_number(double v);
+// Appends format_number(v) to out without a temporary string (the telemetry writer's inner loop).
+void append_number(std::string& out, double v);
 
 // Degrees for an angle held in radians, chosen so that parse(text) * pi / 180 == rad exactly: a
 // scenario written back to TOML in degrees reloads to the same radians and reruns byte-identically.

@@ -6,7 +6,8 @@ add_library(divesim_sim STATIC
   command_source.cpp
   schedule_source.cpp
   surroundings.cpp
-  simulation.cpp)
+  simulation.cpp
+  run_output.cpp)
 target_include_directories(divesim_sim PUBLIC ${PROJECT_SOURCE_DIR}/engine)
 target_link_libraries(divesim_sim PUBLIC divesim_scenario divesim_telemetry divesim_physics divesim_control divesim_world
                                   PRIVATE divesim_warnings)

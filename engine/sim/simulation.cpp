@@ -195,15 +195,15 @@ RunStatus Simulation::advance() {
   return status_;
 }
 
-RunStatus Simulation::run(const std::function<void(const Progress&)>& progress) {
+RunStatus Simulation::run(const RunCallbacks& callbacks) {
   const std::int64_t total = scenario_.control_ticks;
   const std::int64_t every = std::max<std::int64_t>(1, total / 100);
-  auto report = [&] {
-    if (progress) progress({control_tick_, total, time(), scenario_.duration});
-  };
   while (status_ == RunStatus::Running) {
     advance();
-    if (control_tick_ % every == 0 || status_ != RunStatus::Running) report();
+    if (callbacks.progress && (control_tick_ % every == 0 || status_ != RunStatus::Running)) {
+      callbacks.progress({control_tick_, total, time(), scenario_.duration});
+    }
+    if (status_ == RunStatus::Running && callbacks.stop && callbacks.stop()) break;
   }
   return status_;
 }

@@ -35,6 +35,12 @@ struct Progress {
   double t = 0, duration = 0;  // [s]
 };
 
+// What run() reports to and asks of its caller.
+struct RunCallbacks {
+  std::function<void(const Progress&)> progress;  // about every 1 % of the run and at its end
+  std::function<bool()> stop;                     // asked after every control tick: true stops the run there
+};
+
 // The water around the hull at time t (currents, waves); still water when none is set.
 using FlowSource = std::function<model::Flow(double t, const model::RigidState& state)>;
 
@@ -53,8 +59,9 @@ class Simulation {
   void reset();
   // One control tick: the physics steps under the current command, then the next command.
   RunStatus advance();
-  // Advance to the end (or the first failure); progress is called about every 1 % and at the end.
-  RunStatus run(const std::function<void(const Progress&)>& progress = {});
+  // Advances to the end, the first failure, or until callbacks.stop() says so; returns the status
+  // then (Running when stopped: more control ticks to go).
+  RunStatus run(const RunCallbacks& callbacks = {});
 
   RunStatus status() const { return status_; }
   // The state now, with the command in force from now on and the actuators' applied positions.

@@ -117,25 +117,31 @@ void write_telemetry_csv(const Telemetry& t, std::ostream& out) {
   text += "\n";
   out << text;
 
-  std::string row;
+  // Rows are appended to one buffer and written in blocks: no string per value, no stream call per row.
+  constexpr std::size_t kBlock = 1 << 16;
+  std::string block;
+  block.reserve(kBlock + 4096);
   for (const Sample& s : t.samples) {
     if (s.signals.size() != t.signal_names.size()) {
       throw std::invalid_argument("telemetry: a sample at t = " + common::format_number(s.t) + " has " +
                                   std::to_string(s.signals.size()) + " signal values for " +
                                   std::to_string(t.signal_names.size()) + " signal names");
     }
-    row.clear();
     for (std::size_t i = 0; i < kFixed; ++i) {
-      if (i) row += ',';
-      row += common::format_number(s.*(kColumns[i].member));
+      if (i) block += ',';
+      common::append_number(block, s.*(kColumns[i].member));
     }
     for (const double v : s.signals) {
-      row += ',';
-      row += common::format_number(v);
+      block += ',';
+      common::append_number(block, v);
     }
-    row += '\n';
-    out << row;
+    block += '\n';
+    if (block.size() >= kBlock) {
+      out.write(block.data(), static_cast<std::streamsize>(block.size()));
+      block.clear();
+    }
   }
+  out.write(block.data(), static_cast<std::streamsize>(block.size()));
 }
 
 void write_telemetry_csv(const Telemetry& telemetry, const std::filesystem::path& path) {

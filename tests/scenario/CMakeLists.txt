@@ -9,6 +9,9 @@ divesim_gtest(test_cli
   LIBS divesim_sim
   LABELS scenario cli)
 target_compile_definitions(test_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
+if(DIVESIM_RENDER)  # divesim render is part of this build: check its run files too
+  target_compile_definitions(test_cli PRIVATE DIVESIM_TEST_RENDER=1)
+endif()
 add_dependencies(test_cli divesim)
 
 # Closed loop: the issue-3 scenarios against the bands of docs/model.md, [control]/[reference] errors.

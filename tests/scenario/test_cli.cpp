@@ -88,6 +88,28 @@ TEST(Cli, RerunsAreByteIdenticalAndTheResolvedCopyReproducesTheRun) {
   EXPECT_EQ(testing::read_file(dir / "c" / "telemetry.csv"), a);
 }
 
+// run, compare and render write a run's files through one writer (sim/run_output.hpp): the same
+// scenario gives the same telemetry.csv, scenario.toml and metrics.json from each of them.
+TEST(Cli, EveryCommandThatSimulatesWritesTheSameRunFiles) {
+  testing::TempDir dir;
+  ASSERT_EQ(divesim(dir, {"run", "backstepping_3m", "-o", (dir / "run").string(), "-q"}).status, 0);
+  const Result compared = divesim(dir, {"compare", "backstepping_3m", "--controllers", "backstepping", "-o",
+                                        (dir / "compare").string()});
+  ASSERT_EQ(compared.status, 0) << compared.err;
+  std::vector<std::filesystem::path> dirs = {dir / "compare" / "backstepping"};
+#ifdef DIVESIM_TEST_RENDER
+  const Result rendered = divesim(dir, {"render", "backstepping_3m", "-o", (dir / "render").string(), "--t1", "0.5",
+                                        "--size", "128x72", "--no-plots", "-q"});
+  ASSERT_EQ(rendered.status, 0) << rendered.err;
+  dirs.push_back(dir / "render");
+#endif
+  for (const char* file : {"telemetry.csv", "scenario.toml", "metrics.json"}) {
+    const std::string expected = testing::read_file(dir / "run" / file);
+    ASSERT_FALSE(expected.empty()) << file;
+    for (const auto& d : dirs) EXPECT_EQ(testing::read_file(d / file), expected) << (d / file).string();
+  }
+}
+
 TEST(Cli, ScenariosListsEveryShippedFile) {
   testing::TempDir dir;
   const Result r = divesim(dir, {"scenarios"});

@@ -151,14 +151,35 @@ TEST(Simulation, FlowSourceDrivesTheHullThroughTheWater) {
 TEST(Simulation, ProgressIsReportedInOrderUpToTheEnd) {
   Simulation sim(trim_scenario());
   std::vector<std::int64_t> ticks;
-  sim.run([&](const Progress& p) {
+  RunCallbacks callbacks;
+  callbacks.progress = [&](const Progress& p) {
     EXPECT_EQ(p.control_ticks, 500);
     EXPECT_EQ(p.duration, 10.0);
     ticks.push_back(p.control_tick);
-  });
+  };
+  sim.run(callbacks);
   ASSERT_GE(ticks.size(), 50u);
   EXPECT_TRUE(std::is_sorted(ticks.begin(), ticks.end()));
   EXPECT_EQ(ticks.back(), 500);
+}
+
+TEST(Simulation, StopEndsTheRunBetweenControlTicksAndKeepsItsTelemetry) {
+  Simulation sim(trim_scenario());
+  int asked = 0;
+  RunCallbacks callbacks;
+  callbacks.stop = [&] { return ++asked == 120; };
+  const RunStatus status = sim.run(callbacks);
+  EXPECT_EQ(status, RunStatus::Running);
+  EXPECT_EQ(sim.control_tick(), 120);
+  EXPECT_EQ(asked, 120);
+  ASSERT_FALSE(sim.telemetry().samples.empty());
+  EXPECT_LE(sim.telemetry().samples.back().t, sim.time());
+  // The stopped run goes on where it stopped, to the same end as one run in one go.
+  EXPECT_EQ(sim.run(), RunStatus::Finished);
+  Simulation whole(trim_scenario());
+  whole.run();
+  ASSERT_EQ(sim.telemetry().samples.size(), whole.telemetry().samples.size());
+  EXPECT_EQ(sim.state().eta, whole.state().eta);
 }
 
 TEST(Simulation, BothPlantsHoldTrim) {
