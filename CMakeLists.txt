@@ -43,4 +43,4 @@ if(DIVESIM_TESTS)
   add_subdirectory(tests)
 endif()
 
-install(DIRECTORY assets shaders DESTINATION share/divesim)
+include(DivesimInstall)

@@ -88,7 +88,7 @@ void run(const RunOptions& opt) {
 
 void register_run(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();
-  CLI::App* cmd = app.add_subcommand("run", "Simulate a scenario; write DIR/telemetry.csv and DIR/scenario.toml");
+  CLI::App* cmd = app.add_subcommand("run", "Simulate a scenario; write DIR/telemetry.csv, DIR/scenario.toml and DIR/metrics.json");
   cmd->add_option("scenario", opt->scenario, "scenario file, or the name of a shipped one (see `divesim scenarios`)")
       ->required();
   cmd->add_option("-o,--output", opt->output, "output directory (created if missing)")->required();

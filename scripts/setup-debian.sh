@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   slurm-wlm munge
+  help2man dpkg-dev strace
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

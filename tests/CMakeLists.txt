@@ -42,3 +42,8 @@ endif()
 if(DIVESIM_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# The installed program (scripts/test-install.sh): cmake --install into a temporary prefix, a copy
+# of the prefix alone used from another folder, and the .deb built by CPack and inspected.
+add_test(NAME install_and_package COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(install_and_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "install;slurm")

@@ -7,6 +7,9 @@
 #
 #   scripts/slurm/test-local.sh [DIVESIM] [SWEEP.toml] [SHARDS]
 #
+# DIVESIM_SLURM_DIR names the folder of submit.sh and the .sbatch files (default: this one; an
+# installed DiveSim has them in share/divesim/slurm).
+#
 # Exit status 0: passed; 1: failed; 77: cannot run here (no slurm-wlm/munge, not root) - ctest
 # reports that as skipped.
 set -euo pipefail
@@ -98,7 +101,7 @@ if ! wait_for 60 bash -c "sinfo -h -N -o %t | grep -qx idle"; then
 fi
 
 cd "$tmp/work"
-DIVESIM=$divesim "$here/submit.sh" "$sweep" "$tmp/work/out" "$shards" --cpus-per-task=1 --time=10
+DIVESIM=$divesim "${DIVESIM_SLURM_DIR:-$here}/submit.sh" "$sweep" "$tmp/work/out" "$shards" --cpus-per-task=1 --time=10
 if ! wait_for 600 bash -c '[ -z "$(squeue -h -o %i)" ]'; then
   echo "test-local.sh: the jobs did not finish" >&2
   squeue >&2 || true
