@@ -1,5 +1,6 @@
 #include "app/cli_support.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -33,6 +34,15 @@ int run_cli(CLI::App& app, int argc, char** argv) {
     std::cerr << "divesim: internal error: " << e.what() << "\n";
     return kExitFailure;
   }
+}
+
+std::filesystem::path output_dir(const std::string& option, const std::string& name) {
+  if (!option.empty()) return option;
+  // One folder under out/ whatever the name holds: only letters, digits, '.', '-' and '_' are kept.
+  std::string folder;
+  for (const char c : name) folder += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '_';
+  if (folder.empty() || folder == "." || folder == "..") folder = "run";
+  return std::filesystem::path("out") / folder;
 }
 
 std::filesystem::path resolve_scenario(const std::string& argument) {

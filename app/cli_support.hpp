@@ -40,6 +40,11 @@ int run_cli(CLI::App& app, int argc, char** argv);
 // assets/scenarios/default.toml) when no such file exists and it contains no '/'.
 std::filesystem::path resolve_scenario(const std::string& argument);
 
+// The output directory a command writes to: the -o argument, or out/<name> (name: the scenario's,
+// or for a replay the recorded telemetry's) when -o was not given.
+std::filesystem::path output_dir(const std::string& option, const std::string& name);
+inline constexpr const char* kOutputHelp = "output directory (created if missing; default: out/<scenario name>)";
+
 // Prints "divesim COMMAND: message" on stderr and ends the command with kExitBadInput.
 [[noreturn]] void bad_input(std::string_view command, const std::string& message);
 

@@ -83,7 +83,7 @@ void compare(const CompareOptions& opt) {
   if (opt.controllers.empty()) bad_input("compare", "--controllers needs at least one name");
   std::vector<scenario::Scenario> runs;
   for (const auto& name : opt.controllers) runs.push_back(scenario_for(base, name));
-  const std::filesystem::path dir(opt.output);
+  const std::filesystem::path dir = output_dir(opt.output, base.name);
   try {
     common::ensure_writable_directory(dir);
     for (const auto& name : opt.controllers) common::ensure_writable_directory(dir / name);
@@ -129,7 +129,8 @@ void register_compare(CLI::App& app) {
   cmd->add_option("-c,--controllers", opt->controllers, "comma-separated controller names (see `divesim controllers`)")
       ->required()
       ->delimiter(',');
-  cmd->add_option("-o,--output", opt->output, "output directory (one sub-directory per controller)")->required();
+  cmd->add_option("-o,--output", opt->output,
+                  "output directory, one sub-directory per controller (default: out/<scenario name>)");
   cmd->callback([opt] { compare(*opt); });
 }
 

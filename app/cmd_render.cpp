@@ -130,7 +130,7 @@ void render(const RenderOptions& opt) {
     scenario = replay_scenario(opt, std::move(scenario));
   }
 
-  const std::filesystem::path dir(opt.output);
+  const std::filesystem::path dir = output_dir(opt.output, scenario ? scenario->name : replay->scenario);
   try {
     common::ensure_writable_directory(dir);
   } catch (const common::OutputError& e) {
@@ -250,7 +250,7 @@ void register_render(CLI::App& app) {
   cmd->add_option("scenario", opt->scenario,
                   "scenario file, or the name of a shipped one; optional with --from (then its seabed and waves are drawn; "
                   "default: the scenario.toml beside the telemetry)");
-  cmd->add_option("-o,--output", opt->output, "output directory (created if missing)")->required();
+  cmd->add_option("-o,--output", opt->output, kOutputHelp);
   cmd->add_option("--from", opt->from, "render this telemetry.csv instead of simulating");
   cmd->add_option("--size", opt->size, "video size WIDTHxHEIGHT (even numbers)")->capture_default_str();
   cmd->add_option("--fps", opt->fps, "video frames per second")->capture_default_str();

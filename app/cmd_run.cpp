@@ -54,7 +54,7 @@ void run(const RunOptions& opt) {
   install_interrupt_handlers();
   // Everything that can be wrong with the input is found before anything is created.
   const scenario::Scenario scenario = scenario::load_scenario(resolve_scenario(opt.scenario));
-  const std::filesystem::path dir(opt.output);
+  const std::filesystem::path dir = output_dir(opt.output, scenario.name);
   try {
     common::ensure_writable_directory(dir);
   } catch (const common::OutputError& e) {
@@ -91,7 +91,7 @@ void register_run(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "Simulate a scenario; write DIR/telemetry.csv, DIR/scenario.toml and DIR/metrics.json");
   cmd->add_option("scenario", opt->scenario, "scenario file, or the name of a shipped one (see `divesim scenarios`)")
       ->required();
-  cmd->add_option("-o,--output", opt->output, "output directory (created if missing)")->required();
+  cmd->add_option("-o,--output", opt->output, kOutputHelp);
   cmd->add_flag("-q,--quiet", opt->quiet, "no progress display on stderr");
   cmd->callback([opt] { run(*opt); });
 }

@@ -37,8 +37,11 @@ Child start(const testing::TempDir& dir, const std::vector<std::string>& args, r
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
   const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
+  const std::string cwd = dir.path().string();
   const pid_t pid = ::fork();
   if (pid == 0) {
+    // In the test's folder, so an output written by default (out/<name>) lands where it is checked.
+    if (::chdir(cwd.c_str()) != 0) ::_exit(126);
     const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(o, STDOUT_FILENO);
@@ -129,10 +132,20 @@ TEST(CliOutputs, AFullDiskIsAnErrorAndLeavesNoPartialFile) {
   EXPECT_TRUE(leftovers(out).empty()) << leftovers(out).front();
 }
 
+TEST(CliOutputs, WithoutAnOutputDirectoryARunGoesToOutSlashTheScenarioName) {
+  testing::TempDir dir;
+  testing::write_file(dir / "my run.toml", "name = \"a/b..c\"\nduration_s = 1\n[initial]\nposition_m = [0, 0, 20]\n"
+                                           "velocity_m_s = [0.5, 0, 0]\n[[schedule]]\nt_s = 0\nthrust_N = 8.85\n");
+  EXPECT_EQ(wait_status(start(dir, {"run", "neutral_hold", "-q"})), 0) << testing::read_file(dir / "stderr");
+  EXPECT_TRUE(fs::exists(dir / "out" / "neutral_hold" / "metrics.json"));
+  // A name that is not a plain file name still gives one folder under out/.
+  EXPECT_EQ(wait_status(start(dir, {"run", (dir / "my run.toml").string(), "-q"})), 0) << testing::read_file(dir / "stderr");
+  EXPECT_TRUE(fs::exists(dir / "out" / "a_b..c" / "telemetry.csv"));
+}
+
 TEST(CliOutputs, BadCommandLinesExitTwoAndWriteNothing) {
   const std::vector<std::vector<std::string>> lines = {
       {"run"},                                         // no scenario
-      {"run", "neutral_hold"},                         // no output directory
       {"run", "neutral_hold", "-o"},                   // option without its value
       {"run", "neutral_hold", "-o", "OUT", "--bogus"}, // unknown option
       {"runn", "neutral_hold", "-o", "OUT"},           // unknown command
