@@ -60,6 +60,7 @@ struct ScheduleEntry {
   std::optional<double> stern;    // stern-plane command [rad]
   std::optional<double> rudder;   // rudder command [rad]
   std::optional<double> thrust;   // thrust command [N]
+  std::optional<double> speed;    // surge speed [m/s] the speed hold keeps from here on (instead of a thrust)
 };
 
 // [control]: closed loop, a registered controller (control/registry.hpp) with the speed hold.

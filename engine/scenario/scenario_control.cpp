@@ -150,6 +150,8 @@ void check_closed_loop(Scenario& s, TableReader root, const std::vector<TableRea
     if (s.schedule[i].thrust)
       e.error("thrust_N", "the speed hold commands the thrust in a closed-loop scenario; set reference.speed_m_s "
                           "instead");
+    if (s.schedule[i].speed)
+      e.error("speed_m_s", "a closed-loop scenario holds reference.speed_m_s; only rudder_deg may be scheduled");
   }
   for (const auto& d : control::registered_controllers()) {
     if (d.name != c.controller) continue;

@@ -17,9 +17,14 @@ std::vector<ScheduleEntry> parse_schedule(const std::vector<TableReader>& entrie
     if (const auto d = e.optional_number("stern_deg", Range::closed(-90, 90), "deg")) entry.stern = common::deg_to_rad(*d);
     if (const auto d = e.optional_number("rudder_deg", Range::closed(-90, 90), "deg")) entry.rudder = common::deg_to_rad(*d);
     entry.thrust = e.optional_number("thrust_N", Range::closed(-10000, 10000), "N");
+    entry.speed = e.optional_number("speed_m_s", Range::open_closed(0, 10), "m/s");
+    if (entry.thrust && entry.speed) {
+      e.error("speed_m_s", "expected either thrust_N or speed_m_s in one entry: the speed hold sets the thrust");
+    }
     // An entry with other keys has misspelt them: the unknown-key message says so.
-    if (!entry.stern && !entry.rudder && !entry.thrust && e.present() && e.size() == (e.has("t_s") ? 1u : 0u)) {
-      e.table_error("table '" + e.path() + "': expected at least one of stern_deg, rudder_deg, thrust_N");
+    if (!entry.stern && !entry.rudder && !entry.thrust && !entry.speed && e.present() &&
+        e.size() == (e.has("t_s") ? 1u : 0u)) {
+      e.table_error("table '" + e.path() + "': expected at least one of stern_deg, rudder_deg, thrust_N, speed_m_s");
     }
     if (entry.t <= previous) {
       e.error("t_s", "expected a time after the previous entry's " + common::format_number(previous) + " s, got " +
@@ -38,6 +43,7 @@ void write_schedule(const std::vector<ScheduleEntry>& schedule, TomlWriter& out)
     if (e.stern) out.raw("stern_deg", common::format_degrees_exact(*e.stern));
     if (e.rudder) out.raw("rudder_deg", common::format_degrees_exact(*e.rudder));
     if (e.thrust) out.number("thrust_N", *e.thrust);
+    if (e.speed) out.number("speed_m_s", *e.speed);
   }
 }
 

@@ -8,7 +8,7 @@ namespace divesim::sim {
 
 std::unique_ptr<CommandSource> make_command_source(const scenario::Scenario& scenario) {
   if (scenario.control) return std::make_unique<ClosedLoopSource>(scenario);
-  return std::make_unique<ScheduleSource>(scenario.schedule);
+  return std::make_unique<ScheduleSource>(scenario);
 }
 
 }  // namespace divesim::sim

@@ -51,7 +51,7 @@ TEST(ShippedScenarios, TheChapterTwoSetIsThere) {
   std::vector<std::string> names;
   for (const auto& f : shipped()) names.push_back(f.stem().string());
   for (const char* expected : {"default", "neutral_hold", "rudder_turn", "stern_minus28_6", "stern_minus86", "stern_plus40",
-                               "stern_plus86"}) {
+                               "stern_plus86", "stern_plus40_fixed_thrust", "stern_minus28_6_fixed_thrust"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   }
 }
@@ -103,14 +103,21 @@ TEST(ShippedScenarios, NeutralHoldHoldsDepthPitchAndSpeed) {
   }
 }
 
-TEST(ShippedScenarios, PositiveSternPlaneDivesNegativeClimbsAndPastTheStopNothingChanges) {
+TEST(ShippedScenarios, TheThesisSternPlaneStudiesAtHeldSpeedGiveTheLinearSteadyState) {
+  // docs/model.md §2.5: at 0.5 m/s with the plane at its 25-degree stop, theta_ss about 8.6 degrees
+  // (Set B) and |z_dot| about 0.050 m/s. The four studies hold 0.5 m/s with the speed hold; each
+  // must settle within 10 % of both figures, diving for a positive plane and climbing for a negative one.
   const telemetry::Telemetry p40 = run("stern_plus40"), p86 = run("stern_plus86");
   const telemetry::Telemetry m28 = run("stern_minus28_6"), m86 = run("stern_minus86");
-  const telemetry::RunSummary sp = telemetry::summarize(p40), sm = telemetry::summarize(m28);
-  EXPECT_GT(sp.depth_change, 0.2);
-  EXPECT_LT(sp.min_pitch, common::deg_to_rad(-3.0));  // nose down
-  EXPECT_LT(sm.depth_change, -0.2);
-  EXPECT_GT(sm.max_pitch, common::deg_to_rad(3.0));  // nose up
+  for (const auto* t : {&p40, &p86, &m28, &m86}) {
+    const telemetry::RunSummary r = telemetry::summarize(*t);
+    const double sign = t == &p40 || t == &p86 ? 1.0 : -1.0;  // + dives (nose down), - climbs
+    SCOPED_TRACE(t->scenario);
+    EXPECT_NEAR(r.final_speed, 0.5, 0.005);
+    EXPECT_NEAR(-sign * common::rad_to_deg(r.final_pitch), 8.6, 0.86);
+    EXPECT_NEAR(sign * r.late_depth_rate, 0.050, 0.005);
+    EXPECT_EQ(t->samples.back().speed_ref, 0.5);
+  }
   // The actuator never goes past its 25-degree stop, so +40/+86 and -28.6/-86 fly identically.
   ASSERT_EQ(p40.samples.size(), p86.samples.size());
   for (std::size_t i = 0; i < p40.samples.size(); ++i) {
@@ -118,22 +125,44 @@ TEST(ShippedScenarios, PositiveSternPlaneDivesNegativeClimbsAndPastTheStopNothin
     ASSERT_EQ(m28.samples[i].z, m86.samples[i].z);
     ASSERT_LE(std::abs(p86.samples[i].stern), common::deg_to_rad(25.0) + 1e-15);
   }
+}
+
+TEST(ShippedScenarios, AtTheTrimThrustThePlanesDragSlowsTheVehicleAndTheDiveStops) {
+  const telemetry::Telemetry p = run("stern_plus40_fixed_thrust"), m = run("stern_minus28_6_fixed_thrust");
+  const telemetry::RunSummary sp = telemetry::summarize(p), sm = telemetry::summarize(m);
+  EXPECT_GT(sp.depth_change, 0.2);
+  EXPECT_LT(sp.depth_change, 1.0);
+  EXPECT_LT(sp.min_pitch, common::deg_to_rad(-3.0));  // nose down
+  EXPECT_LT(sm.depth_change, -0.2);
+  EXPECT_GT(sm.depth_change, -1.0);
+  EXPECT_GT(sm.max_pitch, common::deg_to_rad(3.0));  // nose up
   // The plane's drag slows the vehicle: thrust = (|X_uu| + |X_dsds| delta^2) u^2 gives 0.269 m/s at 25 degrees.
   const double delta = common::deg_to_rad(25.0);
   const double u_eq = std::sqrt(8.85 / (35.4 + 455.0 * delta * delta));
   EXPECT_NEAR(sp.final_speed, u_eq, 0.1 * u_eq);
   EXPECT_NEAR(sm.final_speed, u_eq, 0.1 * u_eq);
+  EXPECT_TRUE(std::isnan(p.samples.back().speed_ref));
 }
 
-TEST(ShippedScenarios, SternPlaneAtItsStopWithSpeedHeldGivesTheLinearSteadyState) {
-  // docs/model.md §2.5: at 0.5 m/s and 25 degrees, theta_ss about 8.6 degrees (Set B) and
-  // |z_dot| about 0.05 m/s. 30.5 N holds the speed against the plane's drag.
-  scenario::Scenario s = scenario::load_scenario(testing::shipped_scenario("stern_plus40"));
-  s.schedule.front().thrust = 30.5;
-  const telemetry::RunSummary r = telemetry::summarize(run(s));
-  EXPECT_NEAR(r.final_speed, 0.5, 0.05);
-  EXPECT_NEAR(common::rad_to_deg(r.final_pitch), -8.6, 1.2);
-  EXPECT_NEAR(r.late_depth_rate, 0.05, 0.012);
+TEST(ShippedScenarios, ASpeedEntryHandsTheThrustToTheSpeedHoldAndAThrustEntryTakesItBack) {
+  scenario::Scenario s = scenario::load_scenario(testing::shipped_scenario("neutral_hold"));
+  s.schedule.front().thrust.reset();
+  s.schedule.front().speed = 1.0;
+  scenario::ScheduleEntry back;
+  back.t = 200.0;
+  back.control_tick = static_cast<std::int64_t>(std::llround(back.t / s.control_period()));
+  back.thrust = 8.85;
+  s.schedule.push_back(back);
+  const telemetry::Telemetry t = run(s);
+  const telemetry::Sample* at_199 = nullptr;
+  for (const auto& sample : t.samples)
+    if (sample.t <= 199.0) at_199 = &sample;
+  ASSERT_NE(at_199, nullptr);
+  EXPECT_NEAR(at_199->u, 1.0, 0.01);          // held: 0.5 -> 1 m/s
+  EXPECT_EQ(at_199->speed_ref, 1.0);
+  EXPECT_NEAR(at_199->thrust_cmd, 35.4, 1.0);  // -X_uu u^2 at 1 m/s
+  EXPECT_EQ(t.samples.back().thrust_cmd, 8.85);
+  EXPECT_TRUE(std::isnan(t.samples.back().speed_ref));
 }
 
 TEST(ShippedScenarios, RudderTurnCirclesToPortAtAboutNineteenMetres) {
