@@ -8,6 +8,7 @@
 
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
+#include "app/graphics_module.hpp"
 #include "gui/gui_app.hpp"
 #include "scenario/scenario_file.hpp"
 
@@ -63,8 +64,7 @@ void run_gui_command(const GuiCommandOptions& opt) {
 
 void register_gui(CLI::App& app) {
   auto opt = std::make_shared<GuiCommandOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "gui", "Open a window with a live dive: 3D view, strip charts, controller tuning, saving (needs a display)");
+  CLI::App* cmd = app.add_subcommand("gui", kGuiDescription);
   cmd->add_option("scenario", opt->scenario, "scenario file, or the name of a shipped one")->capture_default_str();
   cmd->add_option("--script", opt->script, "run the UI actions of this file (see docs/gui.md), e.g. for tests");
   cmd->add_option("--size", opt->size, "window size WIDTHxHEIGHT")->capture_default_str();

@@ -13,6 +13,7 @@
 
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
+#include "app/graphics_module.hpp"
 #include "app/interrupt.hpp"
 #include "render/dive_video.hpp"
 #include "render/gl_loader.hpp"
@@ -259,8 +260,7 @@ void render(const RenderOptions& opt) {
 
 void register_render(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "render", "Simulate a scenario (or replay a telemetry.csv) and write telemetry.csv, figures and dive.mp4");
+  CLI::App* cmd = app.add_subcommand("render", kRenderDescription);
   cmd->add_option("scenario", opt->scenario,
                   "scenario file, or the name of a shipped one; optional with --from (then its seabed and waves are drawn; "
                   "default: the scenario.toml beside the telemetry)");

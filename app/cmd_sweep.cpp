@@ -27,9 +27,7 @@
 #include "sweep/summary.hpp"
 #include "telemetry/telemetry_csv.hpp"
 #ifdef DIVESIM_HAVE_RENDER
-#include "render/envelope_figures.hpp"
-#include "render/gl_loader.hpp"
-#include "render/osmesa_context.hpp"
+#include "app/graphics_module.hpp"
 #endif
 
 namespace divesim::app {
@@ -86,19 +84,26 @@ void print_summary(const sweep::SweepPlan& plan, const sweep::SweepSummary& s) {
   (void)plan;
 }
 
-// envelope_depth.png and envelope_pitch.png beside envelopes.csv, when this build can draw them.
-void write_envelope_figures(const std::filesystem::path& dir, const sweep::SweepPlan& plan,
+// envelope_depth.png and envelope_pitch.png beside envelopes.csv, when this build can draw them. The
+// drawing needs GL, so it is done by the graphics module, loaded here and only here: a shard (which
+// writes no envelopes) or a sweep in a build without rendering loads no GL library. False when the
+// module cannot be loaded (its message printed): the tables are written, the figures are not.
+bool write_envelope_figures(const std::filesystem::path& dir, const sweep::SweepPlan& plan,
                             std::span<const sweep::RunRecord> records) {
 #ifdef DIVESIM_HAVE_RENDER
-  render::OsmesaContext context(16, 16);
-  render::load_gl(context);
+  const GraphicsModule* module = load_graphics_module("sweep");
+  if (module == nullptr) {
+    std::cerr << "divesim sweep: no envelope figures; the tables are written (envelopes.csv holds the bands)\n";
+    return false;
+  }
   std::cout << "figures";
-  for (const auto& figure : render::write_envelope_figures(plan, records, dir)) std::cout << " " << figure.file.filename().string();
+  for (const auto& file : module->write_envelope_figures(dir, plan, records)) std::cout << " " << file.filename().string();
   std::cout << "\n";
 #else
   (void)dir, (void)plan, (void)records;
   std::cout << "no envelope figures: this build has no rendering (DIVESIM_RENDER=OFF); envelopes.csv holds the bands\n";
 #endif
+  return true;
 }
 
 unsigned thread_count(unsigned requested) {
@@ -170,17 +175,19 @@ void run(const SweepOptions& opt) {
   if (show_progress) std::fputc('\n', stderr);
 
   const sweep::SweepFiles files = sweep::sweep_files(def);
+  bool figures_written = true;
   if (shard) {
     sweep::write_sweep_shard(dir, files, *shard, records);
   } else {
     sweep::write_sweep_result(dir, files, records);
-    write_envelope_figures(dir, files.plan, records);
+    figures_written = write_envelope_figures(dir, files.plan, records);
     print_summary(files.plan, sweep::summarize_sweep(files.plan, records));
   }
   std::size_t failed = 0;
   for (const auto& r : records) failed += r.failures.empty() ? 0u : 1u;
   std::cout << "simulated " << records.size() << " runs in " << fixed(wall, 1) << " s wall (" << failed
             << " with failures); outputs in " << dir.string() << "\n";
+  if (!figures_written) throw Exit(kExitFailure);
 }
 
 void merge(const MergeOptions& opt) {
@@ -189,9 +196,10 @@ void merge(const MergeOptions& opt) {
   const std::filesystem::path dir(opt.output);
   prepare_output(dir);
   sweep::write_sweep_result(dir, merged.files, merged.records);
-  write_envelope_figures(dir, merged.files.plan, merged.records);
+  const bool figures_written = write_envelope_figures(dir, merged.files.plan, merged.records);
   print_summary(merged.files.plan, sweep::summarize_sweep(merged.files.plan, merged.records));
   std::cout << "merged " << dirs.size() << " shards, " << merged.records.size() << " runs, into " << dir.string() << "\n";
+  if (!figures_written) throw Exit(kExitFailure);
 }
 
 }  // namespace

@@ -15,3 +15,4 @@ add_library(divesim_gui STATIC
   gui_app.cpp)
 target_include_directories(divesim_gui PUBLIC ${PROJECT_SOURCE_DIR}/engine)
 target_link_libraries(divesim_gui PUBLIC divesim_render divesim_sim glfw PRIVATE divesim_warnings)
+set_target_properties(divesim_gui PROPERTIES POSITION_INDEPENDENT_CODE ON)  # in the divesim-graphics module too

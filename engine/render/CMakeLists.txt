@@ -31,6 +31,7 @@ add_library(divesim_imgui_gl3 STATIC imgui_backend_glad.cpp)
 target_include_directories(divesim_imgui_gl3 PRIVATE ${_imgui_gen})
 target_include_directories(divesim_imgui_gl3 SYSTEM PUBLIC /usr/include/imgui/backends)
 target_link_libraries(divesim_imgui_gl3 PUBLIC PkgConfig::IMGUI divesim_glad)
+set_target_properties(divesim_imgui_gl3 PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- The renderer ---------------------------------------------------------------------------------------
 add_library(divesim_render STATIC
@@ -69,6 +70,8 @@ add_library(divesim_render STATIC
   png_sequence.cpp
   dive_video.cpp
   progress.cpp)
+# Position-independent: its objects also go into the divesim-graphics module (app/sources.cmake).
+set_target_properties(divesim_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # OSMesa's header includes GL/gl.h, which must never meet glad's loader in one translation unit.
 set_source_files_properties(osmesa_context.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 if(DIVESIM_GUI)
@@ -86,6 +89,7 @@ target_link_libraries(divesim_render
 # renderer itself stays free of the sweep (and its simulation).
 add_library(divesim_sweep_figures STATIC envelope_figures.cpp)
 target_link_libraries(divesim_sweep_figures PUBLIC divesim_render divesim_sweep PRIVATE divesim_warnings)
+set_target_properties(divesim_sweep_figures PROPERTIES POSITION_INDEPENDENT_CODE ON)  # in the module too
 
 # The generator of assets/textures/seabed.png (see assets/textures/README.md). Not run by the build: the
 # texture is committed so a build needs no generation step, and rerunning it reproduces the same bytes.
