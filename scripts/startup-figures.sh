@@ -6,7 +6,8 @@
 #     wall time and peak RSS (target: <= 0.2 s wall, telemetry CSV included);
 #   - bench_sim's 600 s Bullet run inside one process (tests/bench/bench_sim.cpp), when it is built.
 # Each figure is the median of RUNS runs (default 15, at least 10), the two commands alternated so
-# that a change in the machine's load shows in both.
+# that a change in the machine's load shows in both. Wall and CPU time are both printed: on a shared,
+# loaded machine the wall time includes waiting for a core.
 #   scripts/startup-figures.sh [BUILD_DIR] [RUNS]     (default build/release, 15)
 set -euo pipefail
 
@@ -25,12 +26,25 @@ export DIVESIM_DATA_DIR=${DIVESIM_DATA_DIR:-$root}
 sed -E 's/^duration_s *= *[0-9.]+/duration_s = 600/' "$root/assets/scenarios/fuzzy_mrac_10m.toml" >"$work/fuzzy_mrac_600s.toml"
 grep -q '^duration_s = 600$' "$work/fuzzy_mrac_600s.toml" || { echo "could not set duration_s in the copy" >&2; exit 1; }
 
-# Wall milliseconds of one run of the command (bash's clock around fork + exec + exit).
-wall_ms() {
-  local start=$EPOCHREALTIME
+# Children's CPU time (user + system) in ms from the output of bash's `times` in file $1 (ms
+# resolution). `times` itself must run in this shell, not in a $(...) subshell, which has no children.
+children_cpu_ms() {
+  tail -n 1 "$1" | awk '{ split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%.3f\n", (u[1] * 60 + u[2] + s[1] * 60 + s[2]) * 1000 }'
+}
+
+# One run of the command: appends its wall ms (bash's clock around fork + exec + exit) to $1 and
+# its CPU ms to $2. On a loaded machine wall time includes waiting for a core; CPU time does not.
+measure() {
+  local wall_file=$1 cpu_file=$2
+  shift 2
+  local start end
+  times >"$work/times0"
+  start=$EPOCHREALTIME
   "$@" >/dev/null 2>&1
-  local end=$EPOCHREALTIME
-  echo "(${end/./} - ${start/./}) / 1000" | bc -l
+  end=$EPOCHREALTIME
+  times >"$work/times1"
+  echo "(${end/./} - ${start/./}) / 1000" | bc -l >>"$wall_file"
+  echo "$(children_cpu_ms "$work/times1") - $(children_cpu_ms "$work/times0")" | bc -l >>"$cpu_file"
 }
 
 # Peak resident set of one run of the command, in MB (GNU time's %M, in kB).
@@ -45,27 +59,31 @@ median() {
 
 run_cmd=("$exe" run "$work/fuzzy_mrac_600s.toml" -o "$work/run" -q)
 "${run_cmd[@]}" >/dev/null || { echo "divesim run failed:" >&2; "${run_cmd[@]}" >&2; exit 1; }  # also warms the page cache
-: >"$work/version_ms" >"$work/version_mb" >"$work/run_ms" >"$work/run_mb"
+: >"$work/version_ms" >"$work/version_cpu" >"$work/version_mb" >"$work/run_ms" >"$work/run_cpu" >"$work/run_mb"
 for ((i = 0; i < runs; i++)); do
-  wall_ms "$exe" --version >>"$work/version_ms"
-  wall_ms "${run_cmd[@]}" >>"$work/run_ms"
+  measure "$work/version_ms" "$work/version_cpu" "$exe" --version
+  measure "$work/run_ms" "$work/run_cpu" "${run_cmd[@]}"
   peak_mb "$exe" --version >>"$work/version_mb"
   peak_mb "${run_cmd[@]}" >>"$work/run_mb"
 done
 
 samples=$(wc -l <"$work/run/telemetry.csv")
-printf 'divesim %s, %s, medians of %d alternated runs\n' "$("$exe" --version | cut -d' ' -f2)" "$exe" "$runs"
-printf '  %-44s %8.1f ms wall  %6.1f MB peak RSS   (targets: <= 10 ms, <= 15 MB)\n' "divesim --version" \
-  "$(median <"$work/version_ms")" "$(median <"$work/version_mb")"
-printf '  %-44s %8.1f ms wall  %6.1f MB peak RSS   (target: <= 200 ms wall)\n' \
-  "divesim run fuzzy_mrac_10m, 600 s ($((samples - 1)) rows)" "$(median <"$work/run_ms")" "$(median <"$work/run_mb")"
+printf 'divesim %s, %s, medians of %d alternated runs; load average %s\n' "$("$exe" --version | cut -d' ' -f2)" \
+  "$exe" "$runs" "$(cut -d' ' -f1-3 /proc/loadavg)"
+printf '  %-42s %8s %8s %8s\n' "" "wall ms" "CPU ms" "peak MB"
+printf '  %-42s %8.1f %8.1f %8.1f   targets: <= 10 ms wall, <= 15 MB\n' "divesim --version" \
+  "$(median <"$work/version_ms")" "$(median <"$work/version_cpu")" "$(median <"$work/version_mb")"
+printf '  %-42s %8.1f %8.1f %8.1f   target: <= 200 ms wall\n' \
+  "divesim run fuzzy_mrac_10m, 600 s, $((samples - 1)) rows" "$(median <"$work/run_ms")" \
+  "$(median <"$work/run_cpu")" "$(median <"$work/run_mb")"
 
 bench=$build/tests/bench/bench_sim
 if [ -x "$bench" ]; then
   # The simulation alone, no process start, no scenario parsing, no CSV (stern_plus40, 600 s).
   line=$("$bench" --benchmark_filter='BM_Simulation600sBullet$' --benchmark_min_time=1 2>/dev/null |
          grep -E '^BM_Simulation600sBullet ')
-  printf '  %-44s %8.1f ms wall  (bench_sim, in process)\n' "Simulation::run, 600 s, Bullet" "$(awk '{ print $2 }' <<<"$line")"
+  printf '  %-42s %8.1f %8.1f %8s   (bench_sim, in process: no start, no parsing, no CSV)\n' \
+    "Simulation::run, stern_plus40, 600 s, Bullet" "$(awk '{ print $2 }' <<<"$line")" "$(awk '{ print $4 }' <<<"$line")" "-"
 else
   echo "  in-process figure: build tests/bench/bench_sim (DIVESIM_BENCH=ON) and run"
   echo "    $build/tests/bench/bench_sim --benchmark_filter=BM_Simulation600sBullet"
