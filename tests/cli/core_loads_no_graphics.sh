@@ -74,7 +74,7 @@ if [ "$with_render" = 1 ]; then
     *) fail "divesim render --help did not load libOSMesa (loaded: ${loaded:-nothing}): the trace check is blind" ;;
   esac
 
-  DIVESIM_MODULE_DIR="$work/no-such-dir" "$exe" render default -o "$work/render" >"$work/stdout" 2>"$work/stderr"
+  DIVESIM_MODULE_DIR="$work/no-such-dir" "$exe" render --help >"$work/stdout" 2>"$work/stderr"
   status=$?
   if [ "$status" -ne 1 ] || ! grep -q "$work/no-such-dir/divesim-graphics.so" "$work/stderr"; then
     fail "missing module: status $status (expected 1), stderr: $(cat "$work/stderr")"
