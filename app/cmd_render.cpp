@@ -14,6 +14,7 @@
 
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
+#include "app/graphics_module.hpp"
 #include "app/interrupt.hpp"
 #include "app/simulate.hpp"
 #include "render/dive_video.hpp"
@@ -245,8 +246,7 @@ void render(const RenderOptions& opt) {
 
 void register_render(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "render", "Simulate a scenario (or replay a telemetry.csv) and write telemetry.csv, metrics.json, figures and dive.mp4");
+  CLI::App* cmd = app.add_subcommand("render", kRenderDescription);
   cmd->add_option("scenario", opt->scenario,
                   "scenario file, or the name of a shipped one; optional with --from (then its seabed and waves are drawn; "
                   "default: the scenario.toml beside the telemetry)");

@@ -19,7 +19,7 @@ cmake --install "$build" --prefix "$tmp/stage" > "$tmp/install.log"
 cp -a "$tmp/stage" "$tmp/prefix"
 rm -rf "$tmp/stage"
 prefix=$tmp/prefix
-for f in bin/divesim share/divesim/assets/scenarios/default.toml share/divesim/assets/vehicles/infante.toml \
+for f in bin/divesim lib/divesim/divesim-graphics.so share/divesim/assets/scenarios/default.toml share/divesim/assets/vehicles/infante.toml \
          share/divesim/shaders share/man/man1/divesim.1 share/doc/divesim/README.md share/divesim/slurm/submit.sh; do
   [ -e "$prefix/$f" ] || fail "the install has no $f"
 done
@@ -92,7 +92,7 @@ depends=$(sed -n 's/^ Depends: //p' "$tmp/info.txt")
 for dep in libbullet fuzzylite libc6 libstdc++6 fonts-dejavu-core ffmpeg; do
   grep -q "$dep" <<< "$depends" || fail "Depends lacks $dep: $depends"
 done
-for f in ./usr/bin/divesim ./usr/share/divesim/assets/scenarios/default.toml ./usr/share/man/man1/divesim.1 \
+for f in ./usr/bin/divesim ./usr/lib/divesim/divesim-graphics.so ./usr/share/divesim/assets/scenarios/default.toml ./usr/share/man/man1/divesim.1 \
          ./usr/share/divesim/slurm/submit.sh; do
   grep -q " $f" "$tmp/contents.txt" || fail "the package lacks $f"
 done
