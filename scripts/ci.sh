@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Full CI (`.ci/run`; docs/reliability.md): the README's test command (set-up, release build, the whole suite), the
-# whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang), and bounded fuzz runs.
+# Full CI (`.ci/run`; docs/reliability.md): set-up, the format check (scripts/format.sh --check), the README's
+# test command (set-up, release build, the whole suite), the whole suite again under AddressSanitizer +
+# UndefinedBehaviorSanitizer (clang), and bounded fuzz runs.
 # Each stage prints its wall time; docs/reliability.md ("Sanitizers and CI") has the measured budget.
 # Usage: scripts/ci.sh [FUZZ_SECONDS per target, default 60]
 set -euo pipefail
@@ -8,7 +9,9 @@ cd "$(dirname "$0")/.."
 fuzz_seconds="${1:-60}"
 stage() { local name="$1"; shift; local t0=$SECONDS; "$@"; echo "ci: $name took $((SECONDS - t0)) s"; }
 
-stage "set-up, release build and tests (scripts/test.sh)" bash scripts/test.sh
+stage "set-up" bash scripts/setup-debian.sh
+stage "format check" bash scripts/format.sh --check
+stage "release build and tests (scripts/test.sh)" bash scripts/test.sh
 # Leaks are reported too (the asan test preset suppresses only leaks inside Mesa, LLVM and X: tests/sanitizers/lsan.supp);
 # a UB report or an ASan error fails the test that hit it.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"

@@ -8,7 +8,7 @@ PACKAGES=(
   libosmesa6-dev libimgui-dev libstb-dev libglfw3-dev python3-glad
   ffmpeg xvfb xauth x11-apps imagemagick fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   slurm-wlm munge
 )
 missing=()
