@@ -13,7 +13,7 @@ FrameRenderer::FrameRenderer(const FrameSettings& settings)
 FrameRenderer::~FrameRenderer() = default;
 
 void FrameRenderer::render(const Timeline& timeline, double t, const CameraSettings& camera,
-                           double animation_time_s, float dt, const HudOptions* hud_override) {
+                           double animation_time_s, float dt) {
   target_.bind_for_drawing();
   SceneInput input;
   input.timeline = &timeline;
@@ -23,15 +23,13 @@ void FrameRenderer::render(const Timeline& timeline, double t, const CameraSetti
   input.animation_time_s = animation_time_s;
   input.width = settings_.width;
   input.height = settings_.height;
-  HudOptions hud = hud_override != nullptr ? *hud_override : settings_.hud;
-  if (!settings_.draw_hud) hud.panels = hud.charts = false;
-  const HudLayout layout = hud_.layout(timeline, input.now, hud, settings_.width, settings_.height);
+  const HudLayout layout = hud_.layout(timeline, input.now, settings_.width, settings_.height);
   input.panels = layout.opaque_panels();
   std::vector<PixelRect> covered;
   for (const auto& panel : input.panels) covered.push_back(panel.rect);
   input.open_areas = uncovered_area(settings_.width, settings_.height, covered);
   const auto labels = scene_.draw(input);
-  hud_.draw(timeline, input.now, labels, layout, hud, settings_.width, settings_.height, dt);
+  hud_.draw(timeline, input.now, labels, layout, settings_.hud, settings_.width, settings_.height, dt);
   target_.resolve();
 }
 

@@ -18,7 +18,6 @@ struct FrameSettings {
   int msaa = 0;  // samples; 0 or 1: none
   SceneOptions scene;
   HudOptions hud;
-  bool draw_hud = true;  // false: the scene and its ruler labels only
 };
 
 class FrameRenderer {
@@ -33,16 +32,16 @@ class FrameRenderer {
   // ImGui clock). animation_time_s drives the caustics and ripples (video time, so they look the same at
   // any playback speed).
   void render(const Timeline& timeline, double t, const CameraSettings& camera, double animation_time_s,
-              float dt, const HudOptions* hud_override = nullptr);
+              float dt);
   // The frame rendered last, as RGB or as RGBX (Framebuffer::read_rgbx).
   void read_rgb(std::vector<std::uint8_t>& rgb) const;
   void read_rgbx(std::vector<std::uint8_t>& rgbx) const;
   const Framebuffer& framebuffer() const { return target_; }
   const FrameSettings& settings() const { return settings_; }
-  std::size_t vehicle_triangles() const { return scene_.vehicle_triangles(); }
-  const Hud& hud() const { return hud_; }
 
  private:
+  friend struct testing::RenderHooks;  // reaches the scene's and the HUD's variants
+
   FrameSettings settings_;
   Framebuffer target_;
   SceneRenderer scene_;

@@ -132,7 +132,6 @@ struct Hud::Impl {
   float scale;
   ImGuiLayer imgui;
   HudLayerCache fixed_layer;
-  std::size_t fixed_layer_draws = 0;
   const telemetry::Telemetry* ranges_for = nullptr;
   ValueRange depth_range, pitch_range;
 
@@ -214,19 +213,14 @@ struct Hud::Impl {
 Hud::Hud(int frame_height) : impl_(std::make_unique<Impl>(frame_height)) {}
 Hud::~Hud() = default;
 
-std::size_t Hud::fixed_layer_draws() const {
-  return impl_->fixed_layer_draws;
-}
-
-HudLayout Hud::layout(const Timeline& timeline, const telemetry::Sample& now, const HudOptions& options, int width,
-                      int height) const {
+HudLayout Hud::layout(const Timeline& timeline, const telemetry::Sample& now, int width, int height) const {
   const Impl& m = *impl_;
   const float s = m.scale;
   const float margin = 14.0F * s;
   const auto w = static_cast<float>(width);
   const auto h = static_cast<float>(height);
   HudLayout layout;
-  if (options.panels) {
+  if (variant_.panels) {
     layout.state = whole_pixels(margin, margin, 360.0F * s, m.panel_height(false, state_rows(now).size()));
     const float control_width = 320.0F * s;
     layout.control = whole_pixels(w - margin - control_width, margin, control_width,
@@ -239,7 +233,7 @@ HudLayout Hud::layout(const Timeline& timeline, const telemetry::Sample& now, co
                                     size.y + 8.0F * s);
     }
   }
-  if (options.charts) {
+  if (variant_.charts) {
     const float chart_h = 0.25F * h;
     const float chart_w = 0.5F * (w - 3.0F * margin);
     const float y0 = h - margin - chart_h;
@@ -350,8 +344,8 @@ void Hud::draw(const Timeline& timeline, const telemetry::Sample& now, const std
     }
   }
   const ImDrawData& frame = m.imgui.end_frame();
-  if (options.cache_fixed_layer) {
-    m.fixed_layer_draws += m.fixed_layer.compose(frame, fixed, panels) ? 1U : 0U;
+  if (variant_.cache_fixed_layer) {
+    fixed_layer_draws_ += m.fixed_layer.compose(frame, fixed, panels) ? 1U : 0U;
     m.imgui.draw({list});
   } else {
     m.imgui.draw({fixed, list});

@@ -17,13 +17,12 @@
 
 namespace divesim::render {
 
+namespace testing {
+struct RenderHooks;  // tests/unit/render/render_hooks.hpp
+}
+
 struct HudOptions {
-  bool panels = true;           // the text panels
-  bool charts = true;           // the strip charts
   double chart_window_s = 120;  // sim seconds shown by the strip charts
-  // The fixed layer kept from frame to frame (HudLayerCache); false: drawn into every frame, the same
-  // pixels at more cost (what the cache saves, and the reference it is tested against).
-  bool cache_fixed_layer = true;
 };
 
 // Where the HUD's panels are in one frame. They are opaque: FrameRenderer has the scene fill them first,
@@ -44,19 +43,27 @@ class Hud {
   Hud& operator=(const Hud&) = delete;
 
   // The panels for this state (the warning of a run stopped early shows on its last frame only).
-  HudLayout layout(const Timeline& timeline, const telemetry::Sample& now, const HudOptions& options, int width,
-                   int height) const;
+  HudLayout layout(const Timeline& timeline, const telemetry::Sample& now, int width, int height) const;
   // Draws the panels' contents into the bound framebuffer, over the panels the scene filled; ruler labels
   // that a panel would cover are left out, like the ruler behind it. dt: video seconds per frame (ImGui's
   // clock; nothing depends on it).
   void draw(const Timeline& timeline, const telemetry::Sample& now, const std::vector<ScreenLabel>& labels,
             const HudLayout& layout, const HudOptions& options, int width, int height, float dt);
-  // How many times the fixed layer was rasterised into its cache.
-  std::size_t fixed_layer_draws() const;
 
  private:
+  // What only tests and benchmarks change, through testing::RenderHooks: parts of the HUD left out, and
+  // the reference way of drawing that the cache is compared with.
+  struct Variant {
+    bool panels = true;             // the text panels
+    bool charts = true;             // the strip charts
+    bool cache_fixed_layer = true;  // false: the fixed layer drawn into every frame, the same pixels at more cost
+  };
+  friend struct testing::RenderHooks;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  Variant variant_;
+  std::size_t fixed_layer_draws_ = 0;  // how many times the fixed layer was rasterised into its cache
 };
 
 }  // namespace divesim::render

@@ -136,7 +136,6 @@ struct SceneRenderer::Impl {
   std::unique_ptr<ShaderProgram> wave_shader;  // only with waves
   std::unique_ptr<WaveSurface> waves;
   double wave_lift = 0.0;  // [m]: the highest the waves' crests can rise above z = 0 (sum of amplitudes)
-  bool drew_open_water_band = false;
   ShaderProgram plane{{"water.glsl", "reference_plane.vert"}, {"reference_plane.frag"}};
   ShaderProgram background{{"water.glsl", "background.vert"}, {"water.glsl", "background.frag"}};
   ShaderProgram line{{"line.vert"}, {"water.glsl", "line.frag"}};
@@ -214,16 +213,6 @@ struct SceneRenderer::Impl {
 SceneRenderer::SceneRenderer(const SceneOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 SceneRenderer::~SceneRenderer() = default;
 
-std::size_t SceneRenderer::vehicle_triangles() const {
-  std::size_t n = 0;
-  for (const auto& part : impl_->parts) n += part.buffer.triangle_count();
-  return n;
-}
-
-bool SceneRenderer::drew_open_water_band() const {
-  return impl_->drew_open_water_band;
-}
-
 std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   Impl& m = *impl_;
   const telemetry::Sample& s = in.now;
@@ -251,7 +240,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   Eigen::Matrix4f body = Eigen::Matrix4f::Identity();
   body.block<3, 3>(0, 0) = body_to_ned(s.roll, s.pitch, s.yaw).cast<float>();
   body.block<3, 1>(0, 3) = p.cast<float>();
-  if (m.options.vehicle) {
+  if (variant_.vehicle) {
     Impl::common_uniforms(m.lit, vp, eye, time);
     // Every part is a closed surface wound counter-clockwise seen from outside (hull_mesh.hpp): the faces
     // turned away are hidden anyway, and culling them spares llvmpipe setting up and rasterising half the
@@ -285,7 +274,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   m.seabed.set("u_texture", 0);
   m.seabed_texture.bind(0);
   m.seabed_rings.draw_near();
-  if (detail.flat_far_part) seabed_uniforms(m.seabed_far);
+  if (variant_.flat_far_part) seabed_uniforms(m.seabed_far);
   m.seabed_rings.draw_far();
 
   if (m.waves) {
@@ -306,8 +295,8 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   bounds.surface_lift = m.wave_lift;
   bounds.band_radius = kOpenWaterRadius;
   const std::optional<OpenWaterBand> band =
-      m.options.open_water_band ? open_water_band(in.camera.eye, bounds) : std::nullopt;
-  m.drew_open_water_band = band.has_value();
+      variant_.open_water_band ? open_water_band(in.camera.eye, bounds) : std::nullopt;
+  drew_open_water_band_ = band.has_value();
   m.background.set("u_band_segments", band ? kOpenWaterSegments : 0);
   if (band) {
     m.background.set("u_band",
@@ -329,7 +318,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   std::vector<ScreenLabel> labels;
   m.lines.clear();
   const auto& samples = in.timeline->telemetry().samples;
-  if (m.options.trail) {
+  if (variant_.trail) {
     const std::size_t stride = std::max<std::size_t>(1, samples.size() / kMaxTrailPoints);
     const std::size_t last = in.timeline->index_at(s.t);
     std::vector<Vector3d> trail;
@@ -340,7 +329,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   const Vector3d forward = (in.camera.target - in.camera.eye).normalized();
   const Vector3d right = forward.cross(in.camera.up).normalized();
   const double distance = (in.camera.target - in.camera.eye).norm();
-  const bool has_reference = m.options.reference && std::isfinite(s.depth_ref);
+  const bool has_reference = variant_.reference && std::isfinite(s.depth_ref);
   if (has_reference) {
     // Across the view at the reference depth through the vehicle's position: in the side view it is the
     // reference line of the thesis' plots; from other cameras a level mark below (or above) the vehicle.
@@ -352,7 +341,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
       m.lines.add_segment(on_ref - 60.0 * across, on_ref + 60.0 * across, kReferenceColour, 3.0F);
     }
   }
-  if (m.options.ruler) {
+  if (variant_.ruler) {
     // A vertical ruler at the vehicle's distance, toward the left of the view, with 1 m and 5 m ticks.
     const double half_width = distance * std::tan(0.5 * in.camera.fov_y) * aspect;
     Vector3d base = in.camera.target - 0.72 * half_width * right;

@@ -17,20 +17,17 @@
 
 namespace divesim::render {
 
+namespace testing {
+struct RenderHooks;  // tests/unit/render/render_hooks.hpp
+}
+
 struct SceneOptions {
   // The scenario's seabed [m]. Drawn there when within 40 m of the run's deepest point; otherwise (or when
   // <= 0) a visual floor 12 m below the deepest point (at least 25 m) keeps the underwater look.
   double seabed_depth_m = 0.0;
-  bool trail = true;
-  bool reference = true;
-  bool ruler = true;
-  bool vehicle = true;  // off only to check what the scene looks like without it (tests)
   // The scenario's wave components (the physics' field); empty: a calm, level surface.
   std::vector<SurfaceWave> waves;
   SeabedDetail seabed_detail;  // where the seabed's texture gives way to its mean colour
-  // Open water only on the band where it can show (open_water_band.hpp); false: over the whole screen, as
-  // when the camera is not between surface and seabed (tests compare the two).
-  bool open_water_band = true;
 };
 
 // A rectangle of the frame in whole pixels, top-left origin (ImGui's).
@@ -77,13 +74,24 @@ class SceneRenderer {
 
   // Draws into the bound framebuffer (its viewport already set) and returns the ruler's labels.
   std::vector<ScreenLabel> draw(const SceneInput& input);
-  // Whether the last frame drew open water on the band only (SceneOptions::open_water_band; tests).
-  bool drew_open_water_band() const;
-  std::size_t vehicle_triangles() const;
 
  private:
+  // What only tests and benchmarks change, through testing::RenderHooks: parts of the scene left out, and
+  // the reference ways of drawing that the shipped ones are compared with.
+  struct Variant {
+    bool vehicle = true;
+    bool trail = true;
+    bool reference = true;
+    bool ruler = true;
+    bool open_water_band = true;  // false: open water over the whole screen, as off the band's conditions
+    bool flat_far_part = true;    // false: the far seabed with the textured shader too (SeabedDetail)
+  };
+  friend struct testing::RenderHooks;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  Variant variant_;
+  bool drew_open_water_band_ = false;  // the last frame drew open water on the band only
 };
 
 }  // namespace divesim::render

@@ -25,9 +25,6 @@ namespace divesim::render {
 struct SeabedDetail {
   double fade_start_m = 100.0;
   double fade_end_m = 140.0;
-  // false: the far part with the textured shader too, which has faded to the same means there (tests
-  // compare the two).
-  bool flat_far_part = true;
 };
 
 // The rings' layout (no GL): ring 0 is the centre, ring k has `sectors` vertices at radius radii[k - 1];

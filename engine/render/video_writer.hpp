@@ -39,6 +39,10 @@ struct VideoEncoding {
   int threads = 1;
 };
 
+namespace testing {
+struct RenderHooks;  // tests/unit/render/render_hooks.hpp
+}
+
 class VideoWriter final : public FrameSink {
  public:
   // Starts ffmpeg. Throws EncoderUnavailable when it cannot be started, std::invalid_argument for odd sizes
@@ -50,10 +54,11 @@ class VideoWriter final : public FrameSink {
   void take(std::vector<std::uint8_t>& rgbx) override;
   void finish() override;
 
-  int encoder_pid() const { return pid_; }  // for tests that kill the encoder
   std::size_t frames_written() const { return frames_; }
 
  private:
+  friend struct testing::RenderHooks;  // the encoder's pid, for tests that kill it
+
   FrameQueue::Frame* free_frame_for(const std::vector<std::uint8_t>& rgbx);  // checks, then waits for one
   void writer_loop();
   void abort_encoder();

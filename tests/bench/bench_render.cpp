@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/video_writer.hpp"
+#include "unit/render/render_hooks.hpp"
 #include "unit/render/synthetic_telemetry.hpp"
 
 namespace {
@@ -58,11 +60,13 @@ const telemetry::Telemetry& long_dive() {
 }
 
 // Renders and reads back one frame per iteration, stepping through 60 s of the dive from t0; reports
-// the process's CPU per frame besides the wall time.
+// the process's CPU per frame besides the wall time. `adjust` changes the renderer before the first frame.
 void render_frames(benchmark::State& state, const render::FrameSettings& settings,
-                   const telemetry::Telemetry& telemetry = dive(), double t0 = 0.0) {
+                   const telemetry::Telemetry& telemetry = dive(), double t0 = 0.0,
+                   const std::function<void(render::FrameRenderer&)>& adjust = {}) {
   ensure_gl();
   render::FrameRenderer renderer(settings);
+  if (adjust) adjust(renderer);
   const render::Timeline timeline(telemetry);
   render::CameraSettings camera;
   std::vector<std::uint8_t> rgbx;  // as a video reads its frames
@@ -109,19 +113,22 @@ void BM_FrameWithout720p(benchmark::State& state) {
   render::FrameSettings settings;
   settings.width = kWidth;
   settings.height = kHeight;
-  switch (state.range(0)) {
-    case 1: settings.hud.panels = false; break;
-    case 2: settings.hud.charts = false; break;
-    case 3: settings.scene.reference = false; break;
-    case 4: settings.scene.trail = false; break;
-    case 5: settings.scene.ruler = false; break;
-    case 6: settings.scene.vehicle = false; break;
-    case 7:
-      settings.hud.cache_fixed_layer = false;
-      break;
-    default: break;
-  }
-  render_frames(state, settings);
+  const auto leave_out = [part = state.range(0)](render::FrameRenderer& renderer) {
+    using render::testing::RenderHooks;
+    auto& scene = RenderHooks::scene_variant(renderer);
+    auto& hud = RenderHooks::hud_variant(renderer);
+    switch (part) {
+      case 1: hud.panels = false; break;
+      case 2: hud.charts = false; break;
+      case 3: scene.reference = false; break;
+      case 4: scene.trail = false; break;
+      case 5: scene.ruler = false; break;
+      case 6: scene.vehicle = false; break;
+      case 7: hud.cache_fixed_layer = false; break;
+      default: break;
+    }
+  };
+  render_frames(state, settings, dive(), 0.0, leave_out);
   state.SetLabel(std::string("without ") + kLeftOut[state.range(0)]);
 }
 BENCHMARK(BM_FrameWithout720p)

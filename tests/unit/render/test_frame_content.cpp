@@ -12,6 +12,7 @@
 
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
+#include "render_hooks.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/framebuffer.hpp"
 #include "render/gl.hpp"
@@ -25,14 +26,14 @@ namespace divesim::render {
 namespace {
 
 using testing::Image;
+using testing::RenderHooks;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-FrameSettings settings(int width, int height, bool hud) {
+FrameSettings settings(int width, int height) {
   FrameSettings s;
   s.width = width;
   s.height = height;
-  s.draw_hud = hud;
   return s;
 }
 
@@ -56,18 +57,19 @@ class FrameContent : public ::testing::Test {
 
 TEST_F(FrameContent, SameStateRendersIdenticalPixelsTwiceAndInAFreshRenderer) {
   const auto telemetry = testing::synthetic_dive();
-  FrameRenderer renderer(settings(480, 270, true));
+  FrameRenderer renderer(settings(480, 270));
   const Image first = render(renderer, telemetry, 42.0, CameraMode::chase);
   const Image second = render(renderer, telemetry, 42.0, CameraMode::chase);
   EXPECT_EQ(first.rgb, second.rgb);
-  FrameRenderer fresh(settings(480, 270, true));
+  FrameRenderer fresh(settings(480, 270));
   const Image third = render(fresh, telemetry, 42.0, CameraMode::chase);
   EXPECT_EQ(first.rgb, third.rgb);
 }
 
 TEST_F(FrameContent, HullIsVisibleFromEveryCamera) {
   const auto telemetry = testing::synthetic_dive();
-  FrameRenderer renderer(settings(640, 360, false));
+  FrameRenderer renderer(settings(640, 360));
+  testing::leave_out_hud(renderer);
   for (auto mode : {CameraMode::chase, CameraMode::side, CameraMode::orbit, CameraMode::fixed}) {
     const std::string name = "camera_" + to_string(mode) + ".png";
     // The tripod stays at the start, so it sees the vehicle early, before the fog swallows it.
@@ -84,9 +86,9 @@ TEST_F(FrameContent, NothingButTheHullHasTheHullColour) {
   // The same views with the vehicle left out: water, seabed, surface, reference plane and trail must not
   // pass for hull, or the hull counts above would prove nothing.
   const auto telemetry = testing::synthetic_dive();
-  FrameSettings hidden = settings(640, 360, false);
-  hidden.scene.vehicle = false;
-  FrameRenderer renderer(hidden);
+  FrameRenderer renderer(settings(640, 360));
+  testing::leave_out_hud(renderer);
+  RenderHooks::scene_variant(renderer).vehicle = false;
   for (auto mode : {CameraMode::chase, CameraMode::side, CameraMode::orbit, CameraMode::fixed}) {
     const std::string name = "no_vehicle_" + to_string(mode) + ".png";
     const Image image = render(renderer, telemetry, 60.0, mode, name.c_str());
@@ -95,7 +97,8 @@ TEST_F(FrameContent, NothingButTheHullHasTheHullColour) {
 }
 
 TEST_F(FrameContent, SideViewSilhouetteTiltsWithPitch) {
-  FrameRenderer renderer(settings(640, 360, false));
+  FrameRenderer renderer(settings(640, 360));
+  testing::leave_out_hud(renderer);
   double previous_angle = -90.0;
   for (double pitch_deg : {-20.0, -8.0, 0.0, 8.0, 20.0}) {
     const auto telemetry = testing::still_vehicle(15.0, pitch_deg * kDeg);
@@ -114,7 +117,8 @@ TEST_F(FrameContent, SideViewSilhouetteTiltsWithPitch) {
 }
 
 TEST_F(FrameContent, SternPlanesMoveWithTheAppliedAngle) {
-  FrameRenderer renderer(settings(640, 360, false));
+  FrameRenderer renderer(settings(640, 360));
+  testing::leave_out_hud(renderer);
   const Image neutral = render(renderer, testing::still_vehicle(15.0, 0.0, 0.0), 0.5, CameraMode::side);
   const Image deflected = render(renderer, testing::still_vehicle(15.0, 0.0, 25.0 * kDeg), 0.5, CameraMode::side,
                                  "side_stern_25.png");
@@ -129,8 +133,9 @@ TEST_F(FrameContent, SternPlanesMoveWithTheAppliedAngle) {
 
 TEST_F(FrameContent, HudDrawsItsPanelsAndCharts) {
   const auto telemetry = testing::synthetic_dive();
-  FrameRenderer with_hud(settings(1280, 720, true));
-  FrameRenderer without(settings(1280, 720, false));
+  FrameRenderer with_hud(settings(1280, 720));
+  FrameRenderer without(settings(1280, 720));
+  testing::leave_out_hud(without);
   const Image a = render(with_hud, telemetry, 80.0, CameraMode::chase, "hud_chase.png");
   const Image b = render(without, telemetry, 80.0, CameraMode::chase, "no_hud_chase.png");
   // Top-left text panel, top-right controller panel and the strip charts at the bottom all change pixels.
@@ -149,10 +154,11 @@ TEST_F(FrameContent, HudDrawsItsPanelsAndCharts) {
 // the values of its last two rows, heave and thrust), in two frames whose scenes differ there.
 TEST_F(FrameContent, HudPanelsAreOpaque) {
   const auto telemetry = testing::synthetic_dive();
-  FrameRenderer renderer(settings(1280, 720, true));
+  FrameRenderer renderer(settings(1280, 720));
   const Image early = render(renderer, telemetry, 5.0, CameraMode::chase, "hud_opaque_chase_t5.png");
   const Image late = render(renderer, telemetry, 110.0, CameraMode::side, "hud_opaque_side_t110.png");
-  FrameRenderer scene_only(settings(1280, 720, false));
+  FrameRenderer scene_only(settings(1280, 720));
+  testing::leave_out_hud(scene_only);
   const Image early_scene = render(scene_only, telemetry, 5.0, CameraMode::chase);
   const Image late_scene = render(scene_only, telemetry, 110.0, CameraMode::side);
   EXPECT_GT(testing::differing_pixels(early_scene, late_scene, 280, 172, 362, 206), 82U * 34U / 2U);
@@ -171,17 +177,16 @@ TEST_F(FrameContent, HudPanelsAreOpaque) {
 // Frames at `times` with the HUD's fixed layer cached are the same bytes as frames with every item drawn
 // into them, and the cache rasterised the layer once.
 void expect_fixed_layer_drawn_once(const telemetry::Telemetry& telemetry, std::initializer_list<double> times) {
-  FrameRenderer cached(settings(1280, 720, true));
-  FrameSettings every_frame = settings(1280, 720, true);
-  every_frame.hud.cache_fixed_layer = false;
-  FrameRenderer direct(every_frame);
+  FrameRenderer cached(settings(1280, 720));
+  FrameRenderer direct(settings(1280, 720));
+  RenderHooks::hud_variant(direct).cache_fixed_layer = false;
   for (const double t : times) {
     const Image copied = render(cached, telemetry, t, CameraMode::chase);
     const Image drawn = render(direct, telemetry, t, CameraMode::chase);
     EXPECT_EQ(testing::differing_pixels(copied, drawn, 0, 0, 1280, 720), 0U) << "t = " << t << " s";
   }
-  EXPECT_EQ(cached.hud().fixed_layer_draws(), 1U);
-  EXPECT_EQ(direct.hud().fixed_layer_draws(), 0U);
+  EXPECT_EQ(RenderHooks::fixed_layer_draws(cached), 1U);
+  EXPECT_EQ(RenderHooks::fixed_layer_draws(direct), 0U);
 }
 
 // The HUD's fixed layer (outlines, titles, labels, gains, the charts' axes) is rasterised once and copied
@@ -244,11 +249,12 @@ TEST_F(FrameContent, FarSeabedContinuesTheTexturedOneWithoutASeam) {
     in.camera = camera_pose(camera, in.now);
     in.width = w;
     in.height = h;
-    const auto draw = [&](const SeabedDetail& detail) {
+    const auto draw = [&](const SeabedDetail& detail, bool flat_far_part = true) {
       SceneOptions options;
-      options.vehicle = options.trail = options.reference = options.ruler = false;  // the floor alone
       options.seabed_detail = detail;
       SceneRenderer scene(options);
+      testing::leave_out_marks_and_vehicle(scene);  // the floor alone
+      RenderHooks::variant(scene).flat_far_part = flat_far_part;
       Framebuffer target(w, h, 0);
       target.bind_for_drawing();
       scene.draw(in);
@@ -257,14 +263,12 @@ TEST_F(FrameContent, FarSeabedContinuesTheTexturedOneWithoutASeam) {
       return image;
     };
     const Image split = draw(SeabedDetail{});
-    SeabedDetail textured_far;
-    textured_far.flat_far_part = false;
     SeabedDetail no_fade;
     no_fade.fade_start_m = 1.0e4;
     no_fade.fade_end_m = 2.0e4;
     write_png(testing::artifact_dir() / (mode == CameraMode::chase ? "seabed_chase.png" : "seabed_side.png"),
               w, h, split.rgb);
-    EXPECT_EQ(testing::differing_pixels(split, draw(textured_far), 0, 0, w, h, 1), 0U);
+    EXPECT_EQ(testing::differing_pixels(split, draw(SeabedDetail{}, false), 0, 0, w, h, 1), 0U);
     const Image full = draw(no_fade);
     EXPECT_GT(testing::differing_pixels(split, full, 0, 0, w, h, 0), static_cast<std::size_t>(w * h / 50));
     EXPECT_LT(testing::differing_pixels(split, full, 0, 0, w, h, 12), static_cast<std::size_t>(w * h / 1000));
@@ -305,14 +309,14 @@ TEST_F(FrameContent, OpenWaterBandDrawsTheSamePixelsAsTheWholeScreen) {
       SceneOptions options;
       options.seabed_depth_m = c.seabed_depth_m;
       if (c.waves) options.waves = {{0.6, 0.9, 0.083, 0.4, 0.0}, {0.3, 1.4, 0.2, -1.0, 1.0}};
-      options.open_water_band = k == 0;
       SceneRenderer scene(options);
+      RenderHooks::variant(scene).open_water_band = k == 0;  // else the whole screen, the reference
       Framebuffer target(w, h, 0);
       target.bind_for_drawing();
       glClearColor(1.0F, 0.0F, 1.0F, 1.0F);  // what a pixel left out would show
       glClear(GL_COLOR_BUFFER_BIT);
       scene.draw(in);
-      EXPECT_EQ(scene.drew_open_water_band(), k == 0 && c.band) << to_string(c.mode) << " at t = " << c.t;
+      EXPECT_EQ(RenderHooks::drew_open_water_band(scene), k == 0 && c.band) << to_string(c.mode) << " at t = " << c.t;
       images[k] = Image{w, h, {}};
       target.read_rgb(images[k].rgb);
     }
@@ -323,7 +327,8 @@ TEST_F(FrameContent, OpenWaterBandDrawsTheSamePixelsAsTheWholeScreen) {
 
 TEST_F(FrameContent, SceneFollowsTheState) {
   const auto telemetry = testing::synthetic_dive();
-  FrameRenderer renderer(settings(640, 360, false));
+  FrameRenderer renderer(settings(640, 360));
+  testing::leave_out_hud(renderer);
   const Image early = render(renderer, telemetry, 5.0, CameraMode::side, "side_t5.png");
   const Image late = render(renderer, telemetry, 110.0, CameraMode::side, "side_t110.png");
   EXPECT_GT(testing::differing_pixels(early, late, 0, 0, 640, 360), 640U * 360U / 20U);

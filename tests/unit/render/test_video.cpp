@@ -11,6 +11,7 @@
 #include "ffprobe.hpp"
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
+#include "render_hooks.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/dive_video.hpp"
 #include "render/png_sequence.hpp"
@@ -146,7 +147,7 @@ TEST(VideoWriter, KilledEncoderLeavesNoPartialFile) {
   try {
     VideoWriter video(target, 320, 240, 30.0);
     for (int k = 0; k < 10; ++k) video.write(pattern(320, 240, k));
-    ASSERT_EQ(kill(video.encoder_pid(), SIGKILL), 0);
+    ASSERT_EQ(kill(testing::RenderHooks::encoder_pid(video), SIGKILL), 0);
     for (int k = 10; k < 200; ++k) video.write(pattern(320, 240, k));  // throws once the pipe is broken
     video.finish();
   } catch (const common::OutputError& e) {

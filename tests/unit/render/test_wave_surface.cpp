@@ -8,6 +8,7 @@
 
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
+#include "render_hooks.hpp"
 #include "render/framebuffer.hpp"
 #include "render/image_file.hpp"
 #include "render/scene_renderer.hpp"
@@ -76,8 +77,8 @@ class WaveSurfacePixels : public ::testing::Test {
   Image look_up(const std::vector<SurfaceWave>& waves, double t, const char* artifact) {
     SceneOptions options;
     options.waves = waves;
-    options.vehicle = options.trail = options.reference = options.ruler = false;
     SceneRenderer scene(options);
+    testing::leave_out_marks_and_vehicle(scene);
     Framebuffer framebuffer(kWidth, kHeight, 0);
     const telemetry::Telemetry telemetry = testing::still_vehicle(8.0, 0.0);
     const Timeline timeline(telemetry);

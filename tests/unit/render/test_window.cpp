@@ -7,6 +7,7 @@
 
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
+#include "render_hooks.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/gl.hpp"
 #include "render/gl_loader.hpp"
@@ -21,8 +22,8 @@ testing::Image draw(const telemetry::Telemetry& telemetry, int width, int height
   FrameSettings settings;
   settings.width = width;
   settings.height = height;
-  settings.draw_hud = false;
   FrameRenderer renderer(settings);
+  testing::leave_out_hud(renderer);
   const Timeline timeline(telemetry);
   CameraSettings camera;
   camera.mode = CameraMode::side;
