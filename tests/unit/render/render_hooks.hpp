@@ -25,7 +25,9 @@ struct RenderHooks {
   // Whether the scene's last frame drew open water on the band only (open_water_band.hpp).
   static bool drew_open_water_band(const SceneRenderer& scene) { return scene.drew_open_water_band_; }
   // How many times the HUD's fixed layer was rasterised into its cache (HudLayerCache).
-  static std::size_t fixed_layer_draws(const FrameRenderer& renderer) { return renderer.hud_.fixed_layer_draws_; }
+  static std::size_t fixed_layer_draws(const FrameRenderer& renderer) {
+    return renderer.hud_.fixed_layer_draws_;
+  }
 
   static int encoder_pid(const VideoWriter& video) { return video.pid_; }
 };
