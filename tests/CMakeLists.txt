@@ -31,15 +31,13 @@ foreach(dir unit/model unit/physics unit/control unit/sim unit/world unit/render
   if(dir STREQUAL "gui" AND NOT DIVESIM_GUI)
     continue()
   endif()
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
 # libFuzzer programs (clang only; the `fuzz` preset), not tests: scripts/ci-fuzz.sh runs them.
 if(DIVESIM_FUZZ)
   add_subdirectory(fuzz)
 endif()
-if(DIVESIM_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(DIVESIM_BENCH)
   add_subdirectory(bench)
 endif()
 
