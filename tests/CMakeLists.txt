@@ -23,6 +23,17 @@ function(divesim_gtest name)
   endif()
 endfunction()
 
+# The window tests run under a virtual X server (xvfb-run) and are registered only when it is found.
+# On CI (environment CI=true) its absence is a configure error, since the suite would silently be
+# smaller; elsewhere a warning (scripts/ci-test-census.sh then reports the unregistered tests).
+function(divesim_xvfb_missing what)
+  if("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "xvfb-run not found on CI (CI=true): ${what} would not be registered "
+                        "(apt-get install xvfb xauth)")
+  endif()
+  message(WARNING "xvfb-run not found: ${what} is built but not run (apt-get install xvfb xauth)")
+endfunction()
+
 foreach(dir unit/model unit/physics unit/control unit/sim unit/world unit/render scenario snapshot gui robustness sweep)
   # Tests of pictures need the renderer; the window tests need GLFW too.
   if(dir STREQUAL "unit/render" AND NOT DIVESIM_RENDER)

@@ -26,5 +26,5 @@ if(XVFB_RUN)
   set_tests_properties(gui_window_under_xvfb PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}"
                        LABELS "gui" TIMEOUT 600)
 else()
-  message(WARNING "xvfb-run not found: the GUI window test is built but not run (apt-get install xvfb xauth)")
+  divesim_xvfb_missing("the GUI window test (gui_window_under_xvfb)")
 endif()

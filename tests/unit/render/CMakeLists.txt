@@ -24,7 +24,7 @@ if(DIVESIM_GUI)
     set_tests_properties(render_window_under_xvfb PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}"
                          LABELS "render;gui" TIMEOUT 300)
   else()
-    message(WARNING "xvfb-run not found: the GLFW window test is built but not run (apt-get install xvfb xauth)")
+    divesim_xvfb_missing("the GLFW window test (render_window_under_xvfb)")
   endif()
 endif()
 
