@@ -7,7 +7,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
 #include <string_view>
+
+#include "model/vehicle_params.hpp"
 
 namespace divesim::fuzz {
 
@@ -20,6 +25,19 @@ void check_vehicle(std::string_view text);
 // Telemetry CSV text parsed with parse_telemetry_csv; an accepted file must be written back
 // byte for byte as the canonical form of what was read, and reread to the same text.
 void check_telemetry(std::string_view text);
+
+// The same checks on a reader passed in (each throws common::InputError for what it refuses), so
+// tests/robustness can show that every check fails for a reader that misbehaves; the checks above
+// pass the real readers below.
+using ResolveScenario = std::function<std::string(std::string_view text)>;  // parse, write resolved TOML
+using LoadVehicle = std::function<model::VehicleParams(const std::filesystem::path&)>;
+// Parse, then write back as CSV; std::invalid_argument when what was read cannot be written.
+using RewriteTelemetry = std::function<std::string(std::string_view text)>;
+void check_scenario_with(std::string_view text, const ResolveScenario& resolve);
+void check_vehicle_with(std::string_view text, const LoadVehicle& load);
+void check_telemetry_with(std::string_view text, const RewriteTelemetry& rewrite);
+std::string resolve_scenario(std::string_view text);
+std::string rewrite_telemetry(std::string_view text);
 
 // Thrown when a check finds an input that was accepted but misbehaves.
 struct Finding {

@@ -27,6 +27,10 @@ const std::filesystem::path& vehicle_scratch() {
 }  // namespace
 
 void check_vehicle(std::string_view text) {
+  check_vehicle_with(text, [](const std::filesystem::path& path) { return scenario::load_vehicle(path); });
+}
+
+void check_vehicle_with(std::string_view text, const LoadVehicle& load) {
   {
     std::ofstream out(vehicle_scratch(), std::ios::binary | std::ios::trunc);
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
@@ -34,7 +38,7 @@ void check_vehicle(std::string_view text) {
   }
   model::VehicleParams p;
   try {
-    p = scenario::load_vehicle(vehicle_scratch());
+    p = load(vehicle_scratch());
   } catch (const common::InputError&) {
     return;
   }
@@ -46,28 +50,34 @@ void check_vehicle(std::string_view text) {
   if (!(eig.eigenvalues().minCoeff() > 0)) throw Finding{"an accepted vehicle's mass matrix is not positive definite"};
 }
 
-void check_telemetry(std::string_view text) {
-  telemetry::Telemetry telemetry;
-  try {
-    telemetry = telemetry::parse_telemetry_csv(text, "fuzz.csv");
-  } catch (const common::InputError&) {
-    return;
-  }
+std::string rewrite_telemetry(std::string_view text) {
+  std::ostringstream out;
+  telemetry::write_telemetry_csv(telemetry::parse_telemetry_csv(text, "fuzz.csv"), out);
+  return out.str();
+}
+
+void check_telemetry(std::string_view text) { check_telemetry_with(text, rewrite_telemetry); }
+
+void check_telemetry_with(std::string_view text, const RewriteTelemetry& rewrite) {
   // What was read can be written (the reader accepts nothing the writer cannot express) and reads
   // back to the same canonical text.
-  std::ostringstream first;
+  std::string first;
   try {
-    telemetry::write_telemetry_csv(telemetry, first);
+    first = rewrite(text);
+  } catch (const common::InputError&) {
+    return;
   } catch (const std::invalid_argument&) {
     throw Finding{"accepted telemetry cannot be written back"};
   }
-  std::ostringstream second;
+  std::string second;
   try {
-    telemetry::write_telemetry_csv(telemetry::parse_telemetry_csv(first.str(), "rewritten.csv"), second);
+    second = rewrite(first);
   } catch (const common::InputError&) {
     throw Finding{"rewritten telemetry is refused"};
+  } catch (const std::invalid_argument&) {
+    throw Finding{"rewritten telemetry cannot be written back"};
   }
-  if (first.str() != second.str()) throw Finding{"telemetry changes in a write-read round trip"};
+  if (first != second) throw Finding{"telemetry changes in a write-read round trip"};
 }
 
 }  // namespace divesim::fuzz

@@ -18,17 +18,23 @@ const std::filesystem::path& scenario_dir() {
 
 }  // namespace
 
-void check_scenario(std::string_view text) {
+std::string resolve_scenario(std::string_view text) {
+  return scenario::scenario_to_toml(scenario::parse_scenario(text, "fuzz.toml", scenario_dir()));
+}
+
+void check_scenario(std::string_view text) { check_scenario_with(text, resolve_scenario); }
+
+void check_scenario_with(std::string_view text, const ResolveScenario& resolve) {
   std::string resolved;
   try {
-    resolved = scenario::scenario_to_toml(scenario::parse_scenario(text, "fuzz.toml", scenario_dir()));
+    resolved = resolve(text);
   } catch (const common::InputError&) {
     return;  // refused with a located message: the wanted outcome for bad input
   }
   // The resolved copy is what `divesim run` writes for provenance: it must load, to the same text.
   std::string again;
   try {
-    again = scenario::scenario_to_toml(scenario::parse_scenario(resolved, "fuzz.toml", scenario_dir()));
+    again = resolve(resolved);
   } catch (const common::InputError&) {
     throw Finding{"an accepted scenario's resolved copy is refused"};
   }

@@ -35,6 +35,8 @@ std::string apply(std::string text, const Edit& e) {
 template <typename Load>
 void expect_refused(const std::string& file, const Edit& e, Load load) {
   SCOPED_TRACE(e.what);
+  // Every message contains the empty string: an empty fragment would accept any reason.
+  ASSERT_STRNE(e.expected, "") << "no expected reason given";
   try {
     load();
     ADD_FAILURE() << "accepted";
@@ -74,8 +76,8 @@ const std::vector<Edit> kScenarioEdits = {
     {"control rate not a divisor", "control_rate_hz = 50", "control_rate_hz = 30", "expected an integer divisor"},
     {"output rate not a divisor", "output_rate_hz = 10", "output_rate_hz = 7", "expected an integer divisor"},
     {"negative seed", "seed = 1", "seed = -1", "key 'seed'"},
-    {"duplicate key", "seed = 1", "seed = 1\nseed = 2", "seed"},
-    {"syntax error", "seed = 1", "seed = = 1", ""},
+    {"duplicate key", "seed = 1", "seed = 1\nseed = 2", "cannot redefine existing integer 'seed'"},
+    {"syntax error", "seed = 1", "seed = = 1", "syntax error: Error while parsing value"},
     {"missing vehicle file", "file = \"vehicles/infante.toml\"", "file = \"vehicles/nope.toml\"", "not found; looked in"},
     {"negative gravity", "gravity_m_s2 = 9.80", "gravity_m_s2 = -9.80", "key 'vehicle.gravity_m_s2': expected"},
     {"W - B beyond the weight", "delta_weight_N = 0.0", "delta_weight_N = 1e9", "key 'vehicle.delta_weight_N': expected"},

@@ -15,6 +15,25 @@ namespace {
 
 using Result = testing::CliResult;
 
+// The number after "key": in metrics.json; a test failure (and NaN) when the key is missing or its
+// value is not a number (null, for a figure the run never reached).
+double json_number(const std::string& json, const std::string& key) {
+  const std::string prefix = "\"" + key + "\": ";
+  const auto at = json.find(prefix);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no " << prefix << "in\n" << json;
+    return std::nan("");
+  }
+  const char* begin = json.c_str() + at + prefix.size();
+  char* end = nullptr;
+  const double value = std::strtod(begin, &end);
+  if (end == begin) {
+    ADD_FAILURE() << key << " is not a number in\n" << json;
+    return std::nan("");
+  }
+  return value;
+}
+
 // Runs divesim with the arguments (each quoted for the shell), capturing its streams.
 Result divesim(const testing::TempDir& dir, const std::vector<std::string>& args) {
   return testing::run_cli(DIVESIM_EXE, dir, args);
@@ -27,7 +46,9 @@ TEST(ClosedLoopCli, RunWritesMetricsJson) {
   EXPECT_NE(r.out.find("depth      t90 "), std::string::npos) << r.out;
   const std::string json = testing::read_file(dir / "out" / "metrics.json");
   EXPECT_NE(json.find("\"controller\": \"backstepping\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"rise_time_t90_s\": 7"), std::string::npos) << json;  // 70-80 s
+  const double t90 = json_number(json, "rise_time_t90_s");  // the 3 m step's rise time: 70-80 s
+  EXPECT_GE(t90, 70.0) << json;
+  EXPECT_LE(t90, 80.0) << json;
   // The controller's signals and gains read back from telemetry.csv.
   const telemetry::Telemetry t = telemetry::read_telemetry_csv(dir / "out" / "telemetry.csv");
   EXPECT_EQ(t.controller, "backstepping");
@@ -66,9 +87,7 @@ TEST(ClosedLoopCli, CompareCarriesTheNominalModelButNotTheTuning) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(testing::read_file(dir / "cmp" / "backstepping" / "scenario.toml").find("M_uw = 5785.5"), std::string::npos);
   const auto final_depth = [&](const char* name) {
-    const std::string json = testing::read_file(dir / "cmp" / name / "metrics.json");
-    const auto at = json.find("\"final_depth_m\": ");
-    return std::stod(json.substr(at + 16));
+    return json_number(testing::read_file(dir / "cmp" / name / "metrics.json"), "final_depth_m");
   };
   EXPECT_GT(std::abs(final_depth("backstepping") - 20.0), 0.05);
   EXPECT_LT(std::abs(final_depth("backstepping_adaptive") - 20.0), 0.01);

@@ -208,15 +208,31 @@ TEST(Hydrodynamics, FinLiftStallsBeyondTheStallAngle) {
 
 TEST(Hydrodynamics, HundredNewtonsOfThrustBalanceDragAtOnePointSixEight) {
   // model.md §2.3: T = 100 N drives u to sqrt(100 / 35.4) = 1.68 m/s; 8.85 N holds 0.5 m/s.
-  const Hydrodynamics h(testing::infante());
+  const VehicleParams p = testing::infante();
+  const Hydrodynamics h(p);
   auto surge_accel = [&](double u, double thrust) {
     Vec6 nu = Vec6::Zero();
     nu(0) = u;
     return h.acceleration(Vec6::Zero(), nu, {0, 0, thrust}, {})(0);
   };
-  EXPECT_NEAR(surge_accel(std::sqrt(100.0 / 35.4), 100.0), 0.0, 1e-12);
-  EXPECT_NEAR(std::sqrt(100.0 / 35.4), 1.68, 0.005);
-  EXPECT_NEAR(surge_accel(0.5, 8.85), 0.0, 1e-12);
+  // The speed at which the model's surge acceleration vanishes, found by bisection on the model alone
+  // (no coefficient enters): thrust exceeds drag below it and falls short above it.
+  auto terminal_speed = [&](double thrust) {
+    double lo = 0.0, hi = 10.0;
+    EXPECT_GT(surge_accel(lo, thrust), 0.0);
+    EXPECT_LT(surge_accel(hi, thrust), 0.0);
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (surge_accel(mid, thrust) > 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  // The model's equilibria are the ones the loaded vehicle's drag coefficient gives, u = sqrt(T / -X_uu) ...
+  EXPECT_NEAR(terminal_speed(100.0), std::sqrt(100.0 / -p.hydro.X_uu), 1e-9);
+  EXPECT_NEAR(terminal_speed(8.85), std::sqrt(8.85 / -p.hydro.X_uu), 1e-9);
+  // ... and the figures model.md quotes for the shipped vehicle.
+  EXPECT_NEAR(terminal_speed(100.0), 1.68, 0.005);
+  EXPECT_NEAR(terminal_speed(8.85), 0.5, 1e-3);
   EXPECT_GT(surge_accel(0.5, 100.0), 0.0);
   EXPECT_LT(surge_accel(2.0, 100.0), 0.0);
 }

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -74,26 +75,43 @@ std::vector<std::string> hidden_files(const fs::path& dir) {
   return names;
 }
 
-// Waits until the encoder's temporary video exists: frames are being rendered and encoded.
-bool wait_for_encoding(const fs::path& out) {
-  for (int i = 0; i < 3000; ++i) {
-    if (fs::exists(out)) {
-      for (const auto& name : hidden_files(out)) {
-        if (name.rfind(".dive.tmp-", 0) == 0) return true;
-      }
-    }
+// The encoder's temporary video beside dive.mp4, once ffmpeg has created it.
+std::optional<fs::path> encoding_file(const fs::path& out) {
+  if (!fs::exists(out)) return std::nullopt;
+  for (const auto& name : hidden_files(out)) {
+    if (name.rfind(".dive.tmp-", 0) == 0) return out / name;
+  }
+  return std::nullopt;
+}
+
+// Polls every 10 ms until ready() or 30 s have passed (a divesim that never gets there fails the
+// test rather than hanging it).
+template <typename Ready>
+bool wait_until(Ready ready) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (ready()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return false;
+  return ready();
+}
+
+// Frames are being rendered and encoded: the temporary video exists.
+bool wait_for_encoding(const fs::path& out) { return wait_until([&] { return encoding_file(out).has_value(); }); }
+
+// Some frames are in the video: with --frames, divesim hands each frame to the encoder and then to a
+// PNG writer thread, so the second PNG on disk means the encoder has had at least two frames.
+bool wait_for_frames_in_video(const fs::path& out) {
+  return wait_until([&] { return fs::exists(out / "frames" / "frame_00001.png"); });
 }
 
 void expect_clean_stop(int sig, const std::string& name) {
   divesim::testing::TempDir dir;
   const fs::path out = dir / "out";
   const pid_t pid = start(dir, {"render", scenario(dir), "-o", out.string(), "--size", "320x180", "--speed", "1",
-                                "--no-plots", "-q"});
+                                "--no-plots", "--frames", "-q"});
   ASSERT_TRUE(wait_for_encoding(out)) << divesim::testing::read_file(dir / "stderr");
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));  // some frames into the video
+  ASSERT_TRUE(wait_for_frames_in_video(out)) << divesim::testing::read_file(dir / "stderr");
   ASSERT_EQ(::kill(-pid, sig), 0);
   ASSERT_EQ(wait_status(pid), 130) << divesim::testing::read_file(dir / "stderr");
   const std::string err = divesim::testing::read_file(dir / "stderr");

@@ -1,7 +1,11 @@
 // Metrics on synthetic signals whose answers are known in closed form.
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "telemetry/metrics.hpp"
@@ -127,6 +131,30 @@ telemetry::Telemetry synthetic_dive(bool complete) {
   return tel;
 }
 
+// The "key": value pairs of metrics.json in the order written, the nested step figures' included
+// (an object's own line has the value "{"); the value without its trailing comma.
+std::vector<std::pair<std::string, std::string>> json_fields(const std::string& json) {
+  std::vector<std::pair<std::string, std::string>> fields;
+  std::istringstream in(json);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto open = line.find('"');
+    const auto colon = open == std::string::npos ? open : line.find("\": ", open + 1);
+    if (colon == std::string::npos) continue;
+    std::string value = line.substr(colon + 3);
+    if (!value.empty() && value.back() == ',') value.pop_back();
+    fields.emplace_back(line.substr(open + 1, colon - open - 1), value);
+  }
+  return fields;
+}
+
+// The shortest text that reads back to exactly v (std::to_chars), null for NaN.
+std::string shortest(double v) {
+  if (std::isnan(v)) return "null";
+  char text[64];
+  return std::string(text, std::to_chars(text, text + sizeof text, v).ptr);
+}
+
 TEST(Metrics, FromTelemetryPicksTheDepthStepAndWritesStableJson) {
   const telemetry::RunMetrics m = telemetry::compute_metrics(synthetic_dive(true), 0.436332);
   ASSERT_TRUE(m.depth.has_value());
@@ -138,7 +166,37 @@ TEST(Metrics, FromTelemetryPicksTheDepthStepAndWritesStableJson) {
   EXPECT_NEAR(m.stern_travel, 0.436332, 1e-12);
 
   const std::string json = telemetry::metrics_json(m);
-  EXPECT_EQ(json, telemetry::metrics_json(telemetry::compute_metrics(synthetic_dive(true), 0.436332)));  // same bytes
+  // Stable bytes: the keys in their fixed order, each number the shortest text that reads back to
+  // exactly the figure computed (no rounding, no run-dependent formatting).
+  const telemetry::StepResponse& d = *m.depth;
+  const std::vector<std::pair<std::string, std::string>> expected_fields = {
+      {"scenario", "\"quote\\\"d\""},
+      {"controller", "\"fuzzy_mrac\""},
+      {"complete", "true"},
+      {"duration_s", shortest(m.duration)},
+      {"depth", "{"},
+      {"step_time_s", shortest(d.step_time)},
+      {"initial_m", shortest(d.initial)},
+      {"target_m", shortest(d.target)},
+      {"rise_time_t90_s", shortest(d.rise_time)},
+      {"settling_time_5pct_s", shortest(d.settling_time_5)},
+      {"settling_time_2pct_s", shortest(d.settling_time_2)},
+      {"overshoot_pct", shortest(d.overshoot)},
+      {"steady_state_error_m", shortest(d.steady_state_error)},
+      {"iae_m_s", shortest(d.iae)},
+      {"rms_error_m", shortest(d.rms_error)},
+      {"max_error_m", shortest(d.max_error)},
+      {"pitch_min_rad", shortest(m.pitch_min)},
+      {"pitch_max_rad", shortest(m.pitch_max)},
+      {"pitch_excursion_rad", shortest(m.pitch_excursion)},
+      {"stern_travel_rad", shortest(m.stern_travel)},
+      {"stern_time_saturated_s", shortest(m.stern_time_saturated)},
+      {"stern_saturated_fraction", shortest(m.stern_saturated_fraction)},
+      {"final_depth_m", shortest(m.final_depth)},
+      {"final_pitch_rad", shortest(m.final_pitch)},
+      {"final_speed_m_s", shortest(m.final_speed)},
+  };
+  EXPECT_EQ(json_fields(json), expected_fields) << json;
   EXPECT_NE(json.find("\"scenario\": \"quote\\\"d\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"rise_time_t90_s\": 115."), std::string::npos) << json;
   EXPECT_NE(json.find("\"complete\": true"), std::string::npos);
