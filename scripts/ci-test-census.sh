@@ -98,7 +98,8 @@ for name in results:
         tally[label] = tally.get(label, 0) + 1
 for label in sorted(set(counts) | set(missed) | (set() if partial else labels)):
     print(f"{label}: {counts.get(label, 0)} run" + (f", {missed[label]} not run" if label in missed else ""))
-    if not partial and label in labels and counts.get(label, 0) == 0:
+    waived = all(name in allowed for name, ls in label_of.items() if label in ls)  # only allowed skips
+    if not partial and label in labels and counts.get(label, 0) == 0 and not waived:
         problems.append(f"no test with the label '{label}' ran")
 
 for p in problems:

@@ -20,6 +20,15 @@ function(divesim_gtest name)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}" TIMEOUT ${A_TIMEOUT} LABELS "${_labels}")
+    # CMake 3.25's discovery script splits every property value at ';', so a test of several labels
+    # kept only the first. A file ctest includes after the discovered tests sets the whole list.
+    list(LENGTH A_LABELS _label_count)
+    if(_label_count GREATER 1)
+      set(_labels_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+      file(WRITE "${_labels_file}"
+           "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${A_LABELS}\")\nendif()\n")
+      set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_labels_file}")
+    endif()
   endif()
 endfunction()
 
