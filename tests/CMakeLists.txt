@@ -20,7 +20,27 @@ function(divesim_gtest name)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR}" TIMEOUT ${A_TIMEOUT} LABELS "${_labels}")
+    # CMake 3.25's discovery script splits every property value at ';', so a test of several labels
+    # kept only the first. A file ctest includes after the discovered tests sets the whole list.
+    list(LENGTH A_LABELS _label_count)
+    if(_label_count GREATER 1)
+      set(_labels_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+      file(WRITE "${_labels_file}"
+           "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${A_LABELS}\")\nendif()\n")
+      set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_labels_file}")
+    endif()
   endif()
+endfunction()
+
+# The window tests run under a virtual X server (xvfb-run) and are registered only when it is found.
+# On CI (environment CI=true) its absence is a configure error, since the suite would silently be
+# smaller; elsewhere a warning (scripts/ci-test-census.sh then reports the unregistered tests).
+function(divesim_xvfb_missing what)
+  if("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "xvfb-run not found on CI (CI=true): ${what} would not be registered "
+                        "(apt-get install xvfb xauth)")
+  endif()
+  message(WARNING "xvfb-run not found: ${what} is built but not run (apt-get install xvfb xauth)")
 endfunction()
 
 foreach(dir unit/model unit/physics unit/control unit/sim unit/world unit/render scenario snapshot gui robustness sweep cli)
@@ -43,5 +63,8 @@ endif()
 
 # The installed program (scripts/test-install.sh): cmake --install into a temporary prefix, a copy
 # of the prefix alone used from another folder, and the .deb built by CPack and inspected.
-add_test(NAME install_and_package COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(install_and_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "install;slurm")
+# Not in sanitizer builds: it traces the program with strace, under which LeakSanitizer cannot run.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME install_and_package COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(install_and_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "install;slurm")
+endif()
