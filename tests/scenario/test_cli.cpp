@@ -128,10 +128,11 @@ TEST(Cli, VersionHelpAndUsageErrors) {
   const Result v = divesim(dir, {"--version"});
   EXPECT_EQ(v.status, 0);
   EXPECT_EQ(v.out.rfind("divesim ", 0), 0u) << v.out;
-  EXPECT_EQ(divesim(dir, {"run", "--help"}).status, 0);
+  const Result help = divesim(dir, {"run", "--help"});
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("default: out/<scenario name>"), std::string::npos) << help.out;
   EXPECT_EQ(divesim(dir, {}).status, 2);                               // a command is required
   EXPECT_EQ(divesim(dir, {"fly"}).status, 2);                          // no such command
-  EXPECT_EQ(divesim(dir, {"run", "neutral_hold"}).status, 2);          // -o is required
   const Result extra = divesim(dir, {"run", "neutral_hold", "-o", (dir / "o").string(), "--bogus"});
   EXPECT_EQ(extra.status, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "o"));
