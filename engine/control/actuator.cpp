@@ -71,13 +71,33 @@ double ThrustActuator::step(double command) {
   return thrust_;
 }
 
+PropellerActuator::PropellerActuator(const PropellerLimits& limits) : limits_(limits) {
+  if (!(limits.max_rpm >= 0) || !(limits.time_constant >= 0)) {
+    throw std::invalid_argument("PropellerActuator: max_rpm and the time constant must be >= 0 (got " +
+                                std::to_string(limits.max_rpm) + ", " + std::to_string(limits.time_constant) + ")");
+  }
+}
+
+void PropellerActuator::reset(double rpm) {
+  rpm_ = std::clamp(rpm, -limits_.max_rpm, limits_.max_rpm);
+  saturated_ = false;
+}
+
+double PropellerActuator::step(double command, double dt) {
+  const double target = std::clamp(command, -limits_.max_rpm, limits_.max_rpm);
+  saturated_ = std::abs(command) > limits_.max_rpm;
+  rpm_ = limits_.time_constant == 0.0 ? target : target + (rpm_ - target) * std::exp(-dt / limits_.time_constant);
+  return rpm_;
+}
+
 ActuatorSet::ActuatorSet(const ActuatorLimits& limits)
-    : stern_(limits.stern), rudder_(limits.rudder), thrust_(limits.thrust) {}
+    : stern_(limits.stern), rudder_(limits.rudder), thrust_(limits.thrust), propeller_(limits.propeller) {}
 
 void ActuatorSet::reset(const model::ActuatorState& initial) {
   stern_.reset(initial.stern);
   rudder_.reset(initial.rudder);
   thrust_.reset(initial.thrust);
+  propeller_.reset(initial.propeller_rpm);
 }
 
 model::ActuatorState ActuatorSet::step(const model::ActuatorState& command, double dt) {
@@ -85,10 +105,13 @@ model::ActuatorState ActuatorSet::step(const model::ActuatorState& command, doub
   s.stern = stern_.step(command.stern, dt);
   s.rudder = rudder_.step(command.rudder, dt);
   s.thrust = thrust_.step(command.thrust);
+  s.propeller_rpm = propeller_.step(command.propeller_rpm, dt);
   return s;
 }
 
-model::ActuatorState ActuatorSet::state() const { return {stern_.angle(), rudder_.angle(), thrust_.thrust()}; }
+model::ActuatorState ActuatorSet::state() const {
+  return {stern_.angle(), rudder_.angle(), thrust_.thrust(), propeller_.rpm()};
+}
 
 ActuatorFeedback ActuatorSet::feedback() const {
   ActuatorFeedback fb;

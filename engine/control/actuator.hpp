@@ -61,9 +61,33 @@ class ThrustActuator {
   bool saturated_ = false;
 };
 
+// Propeller shaft speed of vehicles driven in rpm (component build-up models): the command clamped to
+// [-max_rpm, max_rpm], then a first-order lag n_dot = (n_cmd - n) / T integrated exactly over each
+// step. max_rpm = 0: no propeller (the applied rpm stays 0).
+struct PropellerLimits {
+  double max_rpm = 0.0;        // [rpm]
+  double time_constant = 0.0;  // T [s]; 0 = the command at once
+};
+
+class PropellerActuator {
+ public:
+  explicit PropellerActuator(const PropellerLimits& limits = {});
+  void reset(double rpm = 0.0);
+  double step(double command, double dt);  // returns the applied rpm at the end of the step
+  double rpm() const { return rpm_; }
+  const PropellerLimits& limits() const { return limits_; }
+  bool saturated() const { return saturated_; }
+
+ private:
+  PropellerLimits limits_;
+  double rpm_ = 0.0;
+  bool saturated_ = false;
+};
+
 struct ActuatorLimits {
   FinLimits stern, rudder;
   ThrustLimits thrust;
+  PropellerLimits propeller;
 };
 
 // The three actuators of the vehicle, commanded together once per physics tick.
@@ -78,10 +102,12 @@ class ActuatorSet {
   const FinActuator& stern() const { return stern_; }
   const FinActuator& rudder() const { return rudder_; }
   const ThrustActuator& thrust() const { return thrust_; }
+  const PropellerActuator& propeller() const { return propeller_; }
 
  private:
   FinActuator stern_, rudder_;
   ThrustActuator thrust_;
+  PropellerActuator propeller_;
 };
 
 }  // namespace divesim::control

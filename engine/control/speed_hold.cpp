@@ -44,4 +44,42 @@ double SpeedHold::update(double u_d, double u, double dt) {
   return thrust_;
 }
 
+PropellerSpeedHold::PropellerSpeedHold() {
+  params_.add("K_p_rpm", "rpm/(m/s)", "proportional gain on the surge-speed error (propeller in rpm)", 0.0, 1e5, &K_p_);
+  params_.add("K_i_rpm", "rpm/m", "integral gain on the surge-speed error (propeller in rpm)", 0.0, 1e5, &K_i_);
+  params_.add("integral_band", "m/s", "the integral runs only while |u_d - u| is below this", 0.0, 10.0, &band_);
+  params_.add("rpm_per_speed", "rpm/(m/s)", "feed-forward: steady shaft speed per m/s of surge speed", 0.0, 1e5,
+              &rpm_per_speed_);
+  params_.add("rpm_min", "rpm", "smallest shaft-speed command (negative = reverse)", -1e5, 1e5, &rpm_min_);
+  params_.add("rpm_max", "rpm", "largest shaft-speed command", -1e5, 1e5, &rpm_max_);
+  signals_.add("u_error", "m/s", "surge-speed error u_d - u", &error_);
+  signals_.add("u_integral", "m", "its integral", &integral_);
+  signals_.add("rpm_feedforward", "rpm", "feed-forward rpm_per_speed u_d", &feedforward_);
+  signals_.add("rpm_cmd", "rpm", "shaft-speed command after the limits", &rpm_);
+  signals_.add("rpm_clamped", "-", "1 while the command is at an rpm limit", &clamped_);
+}
+
+void PropellerSpeedHold::set(std::string_view name, double value) {
+  const double old = params_.get(name);
+  params_.set(name, value);
+  if (rpm_min_ > rpm_max_) {
+    params_.set(name, old);
+    throw std::invalid_argument("speed_hold: rpm_min must not exceed rpm_max");
+  }
+}
+
+void PropellerSpeedHold::reset() { integral_ = error_ = feedforward_ = rpm_ = clamped_ = 0.0; }
+
+double PropellerSpeedHold::update(double u_d, double u, double dt) {
+  error_ = u_d - u;
+  feedforward_ = rpm_per_speed_ * u_d;
+  const double unclamped = feedforward_ + K_p_ * error_ + K_i_ * integral_;
+  rpm_ = std::clamp(unclamped, rpm_min_, rpm_max_);
+  const bool high = unclamped > rpm_max_, low = unclamped < rpm_min_;
+  clamped_ = high || low ? 1.0 : 0.0;
+  const bool winds_up = (high && error_ > 0.0) || (low && error_ < 0.0);
+  if (!winds_up && std::abs(error_) < band_) integral_ += error_ * dt;
+  return rpm_;
+}
+
 }  // namespace divesim::control

@@ -46,4 +46,41 @@ class SpeedHold {
   double integral_ = 0, error_ = 0, feedforward_ = 0, thrust_ = 0, clamped_ = 0;
 };
 
+// Surge-speed hold of vehicles whose propeller is commanded in rpm (component build-up models): PI on
+// the surge speed around the steady-state shaft speed,
+//   n = rpm_per_speed u_d + K_p (u_d - u) + K_i int(u_d - u),  clamped to [rpm_min, rpm_max],
+// with the same conditional integration as SpeedHold. The feed-forward is linear in u_d because
+// propeller thrust and hull drag both grow about as the square of their speeds; the closed-loop
+// source sets rpm_per_speed from the vehicle model at the reference speed (sim/closed_loop_source.hpp)
+// so that the integral only trims. Default gains for REMUS 100 (33 kg with added mass, about
+// 0.05 N of thrust per rpm at 1.5 m/s): 1 -> 1.5 m/s within 2 % in a few seconds.
+class PropellerSpeedHold {
+ public:
+  PropellerSpeedHold();
+  PropellerSpeedHold(const PropellerSpeedHold&) = delete;
+  PropellerSpeedHold& operator=(const PropellerSpeedHold&) = delete;
+
+  void reset();
+  // Shaft-speed command [rpm] for the speed reference u_d and measured surge speed u [m/s].
+  double update(double u_d, double u, double dt);
+
+  std::vector<ParamInfo> parameters() const { return params_.infos(); }
+  double get(std::string_view name) const { return params_.get(name); }
+  void set(std::string_view name, double value);  // throws std::invalid_argument like Controller::set
+  std::vector<SignalInfo> signals() const { return signals_.infos(); }
+  void signal_values(std::span<double> out) const { signals_.values(out); }
+
+ private:
+  double K_p_ = 300.0;            // [rpm/(m/s)]
+  double K_i_ = 30.0;             // [rpm/m]
+  double band_ = 0.05;            // [m/s]
+  double rpm_per_speed_ = 560.0;  // [rpm/(m/s)]
+  double rpm_min_ = 0.0;          // [rpm]
+  double rpm_max_ = 1525.0;       // [rpm]
+  ParameterTable params_{"speed_hold"};
+  SignalTable signals_;
+
+  double integral_ = 0, error_ = 0, feedforward_ = 0, rpm_ = 0, clamped_ = 0;
+};
+
 }  // namespace divesim::control

@@ -25,7 +25,13 @@ namespace divesim::scenario {
 struct VehicleConfig {
   std::filesystem::path file;   // resolved path of the vehicle file
   VehicleOverrides overrides;   // as written in the scenario (absent = the file's value)
-  model::VehicleParams params;  // the file with the overrides applied
+  model::VehicleParams params;  // the file with the overrides applied (component_buildup: the stand-in
+                                // of VehicleDescription, without hydrodynamic derivatives)
+  std::string model = std::string(kCoefficientsFamily);  // the file's model family (kModelFamilies)
+  std::optional<model::ComponentBuildupParams> buildup;   // component_buildup vehicles only
+  bool coefficients() const { return !buildup.has_value(); }
+  // Vehicles with a propeller commanded in rpm ([actuators.propeller], propeller_rpm in the schedule).
+  bool has_propeller() const { return buildup.has_value(); }
 };
 
 // [physics]: plant and the three rates. Physics runs every step; commands every
@@ -48,9 +54,12 @@ struct InitialState {
   model::RigidState state;  // eta = [x y z phi theta psi], nu = [u v w p q r]
 };
 
-// [actuators]: limits, rates and lag of stern plane and rudder; thrust limits.
+// [actuators]: limits, rates and lag of stern plane and rudder; thrust limits; the propeller (rpm)
+// of vehicles that have one.
 struct ActuatorsConfig {
   control::ActuatorLimits limits;
+  bool propeller_written = false;      // [actuators.propeller] is in the file
+  std::optional<double> initial_rpm;   // applied rpm at t = 0; absent = the first command
 };
 
 // One [[schedule]] entry: from time t on, the given commands (the others carry over).
@@ -60,6 +69,7 @@ struct ScheduleEntry {
   std::optional<double> stern;    // stern-plane command [rad]
   std::optional<double> rudder;   // rudder command [rad]
   std::optional<double> thrust;   // thrust command [N]
+  std::optional<double> propeller_rpm;  // propeller command [rpm] (vehicles with a propeller)
 };
 
 // [control]: closed loop, a registered controller (control/registry.hpp) with the speed hold.

@@ -13,7 +13,9 @@ constexpr double kDefaultLagS = 0.1;
 control::FinLimits parse_fin(TableReader s) {
   control::FinLimits f;
   f.angle_limit = common::deg_to_rad(s.number_or("limit_deg", kDefaultLimitDeg, Range::open_closed(0, 90), "deg"));
-  f.rate_limit = common::deg_to_rad(s.number_or("rate_deg_s", kDefaultRateDegS, Range::open_closed(0, 1000), "deg/s"));
+  // Up to 1e5 deg/s: a fin that is ideal within one physics step (validation against references
+  // with ideal actuators).
+  f.rate_limit = common::deg_to_rad(s.number_or("rate_deg_s", kDefaultRateDegS, Range::open_closed(0, 1e5), "deg/s"));
   f.lag = s.number_or("lag_s", kDefaultLagS, Range::closed(0, 10), "s");
   return f;
 }
@@ -38,6 +40,13 @@ ActuatorsConfig parse_actuators(TableReader s) {
     thrust.error("max_N", "expected max_N >= min_N = " + common::format_number(a.limits.thrust.min) + " N, got " +
                               common::format_number(a.limits.thrust.max));
   }
+  // Vehicles with a propeller (checked against the vehicle in scenario_file.cpp); max_rpm defaults to
+  // the vehicle's own saturation there.
+  TableReader propeller = s.section("propeller");
+  a.propeller_written = propeller.present();
+  if (const auto max = propeller.optional_number("max_rpm", Range::open_closed(0, 1e5), "rpm")) a.limits.propeller.max_rpm = *max;
+  a.limits.propeller.time_constant = propeller.number_or("time_constant_s", 0.0, Range::closed(0, 100), "s");
+  a.initial_rpm = propeller.optional_number("initial_rpm", Range::closed(-1e5, 1e5), "rpm");
   return a;
 }
 
@@ -47,6 +56,12 @@ void write_actuators(const ActuatorsConfig& a, TomlWriter& out) {
   out.table("actuators.thrust");
   out.number("min_N", a.limits.thrust.min);
   out.number("max_N", a.limits.thrust.max);
+  if (a.limits.propeller.max_rpm > 0) {
+    out.table("actuators.propeller");
+    out.number("max_rpm", a.limits.propeller.max_rpm);
+    out.number("time_constant_s", a.limits.propeller.time_constant);
+    if (a.initial_rpm) out.number("initial_rpm", *a.initial_rpm);
+  }
 }
 
 }  // namespace divesim::scenario::sections

@@ -93,6 +93,10 @@ std::optional<ControlConfig> parse_control(TableReader section, const std::files
   TableReader speed = section.section("speed_hold");
   control::SpeedHold hold;
   c.speed_hold = read_parameters(speed, hold);
+  // The rpm speed hold of vehicles with a propeller; which set applies is checked against the vehicle
+  // (scenario_file.cpp).
+  control::PropellerSpeedHold rpm_hold;
+  c.speed_hold.merge(read_parameters(speed, rpm_hold));
 
   const auto names = controller_names();
   if (std::find(names.begin(), names.end(), c.controller) == names.end()) {
@@ -147,6 +151,9 @@ void check_closed_loop(Scenario& s, TableReader root, const std::vector<TableRea
     if (s.schedule[i].stern)
       e.error("stern_deg", "the controller commands the stern plane in a closed-loop scenario ([control]); "
                            "only rudder_deg may be scheduled");
+    if (s.schedule[i].propeller_rpm)
+      e.error("propeller_rpm", "the speed hold commands the propeller in a closed-loop scenario; set "
+                               "reference.speed_m_s instead");
     if (s.schedule[i].thrust)
       e.error("thrust_N", "the speed hold commands the thrust in a closed-loop scenario; set reference.speed_m_s "
                           "instead");

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "control/speed_hold.hpp"
+#include "model/component_buildup.hpp"
 #include "model/linearization.hpp"
 #include "common/number_format.hpp"
 #include "scenario/scenario_disturbance_sections.hpp"
@@ -48,6 +50,108 @@ void check_across_sections(Scenario& s, TableReader root, TableReader initial, b
   }
 }
 
+// The keys that depend on the vehicle's model family: a propeller commanded in rpm for vehicles that
+// have one, thrust in newtons for the others; what only the coefficient family supports.
+void check_vehicle_family(Scenario& s, TableReader root, const std::vector<TableReader>& schedule_readers) {
+  const VehicleConfig& v = s.vehicle;
+  TableReader actuators = root.section("actuators");
+  if (v.buildup) {
+    // A fin limit the scenario does not write is the common 25 deg actuator, unless the vehicle's fins
+    // saturate earlier: then the vehicle's saturation.
+    for (const char* fin : {"stern", "rudder"}) {
+      auto& f = std::string_view(fin) == "stern" ? s.actuators.limits.stern : s.actuators.limits.rudder;
+      if (!actuators.section(fin).has("limit_deg")) f.angle_limit = std::min(f.angle_limit, v.buildup->max_fin_angle);
+    }
+  }
+  if (v.has_propeller()) {
+    const double vehicle_max = v.buildup->propeller.max_rpm;
+    auto& limits = s.actuators.limits.propeller;
+    if (limits.max_rpm == 0.0) {
+      limits.max_rpm = vehicle_max;
+    } else if (limits.max_rpm > vehicle_max * (1 + 1e-12)) {
+      actuators.section("propeller").error("max_rpm", "expected at most the vehicle's propeller.max_rpm = " +
+                                                          common::format_number(vehicle_max) + " rpm (" +
+                                                          v.file.filename().string() + "), got " +
+                                                          common::format_number(limits.max_rpm));
+    }
+    if (actuators.section("thrust").present()) {
+      actuators.section("thrust").table_error("table 'actuators.thrust': " + v.file.filename().string() +
+                                              " has a propeller commanded in rpm; set [actuators.propeller] instead");
+    }
+    for (std::size_t i = 0; i < s.schedule.size() && i < schedule_readers.size(); ++i) {
+      if (s.schedule[i].thrust)
+        TableReader(schedule_readers[i]).error("thrust_N", "this vehicle's propeller is commanded in rpm (" +
+                                                               v.file.filename().string() + "); schedule propeller_rpm");
+    }
+    if (s.physics.plant == "thesis_tf") {
+      root.section("physics").error("plant", "plant \"thesis_tf\" is INFANTE's printed transfer function; " +
+                                                 v.file.filename().string() + " needs \"bullet\" or \"rk4\"");
+    }
+  } else {
+    if (s.actuators.propeller_written) {
+      actuators.section("propeller").table_error("table 'actuators.propeller': the vehicle (" + v.file.filename().string() +
+                                                 ", model = \"" + v.model +
+                                                 "\") has no propeller in rpm; its thrust is set in [actuators.thrust]");
+    }
+    for (std::size_t i = 0; i < s.schedule.size() && i < schedule_readers.size(); ++i) {
+      if (s.schedule[i].propeller_rpm)
+        TableReader(schedule_readers[i]).error("propeller_rpm", "the vehicle (" + v.file.filename().string() +
+                                                                    ") has no propeller in rpm; schedule thrust_N");
+    }
+  }
+  if (s.control) {
+    // Each speed hold has its own parameters: thrust in newtons, or the propeller in rpm.
+    const control::SpeedHold thrust_hold;
+    const control::PropellerSpeedHold rpm_hold;
+    const auto has = [](const auto& hold, const std::string& name) {
+      for (const auto& info : hold.parameters())
+        if (info.name == name) return true;
+      return false;
+    };
+    TableReader speed = root.section("control").section("speed_hold");
+    for (const auto& [name, value] : s.control->speed_hold) {
+      if (v.has_propeller() && !has(rpm_hold, name))
+        speed.error(name, "the vehicle's propeller is commanded in rpm (" + v.file.filename().string() +
+                              "); its speed hold takes K_p_rpm, K_i_rpm, integral_band, rpm_per_speed, rpm_min, rpm_max");
+      if (!v.has_propeller() && !has(thrust_hold, name))
+        speed.error(name, "only for vehicles with a propeller commanded in rpm; the vehicle (" + v.file.filename().string() +
+                              ") has a thrust speed hold: K_p, K_i, integral_band, X_uu, thrust_min, thrust_max");
+    }
+  }
+  if (!v.coefficients()) {
+    const auto& w = s.environment.params.waves;
+    if (!w.regular.empty() || w.irregular) {
+      root.section("environment").error("waves", "waves are not supported for a model = \"" + v.model + "\" vehicle (" +
+                                                     v.file.filename().string() +
+                                                     "): the strip wave model takes a coefficient vehicle's added mass");
+    }
+  }
+}
+
+// The fastest pole of the build-up model's linearisation about straight and level flight at speed u
+// (nu and the roll and pitch angles, by central differences) [1/s].
+double fastest_buildup_pole(const model::ComponentBuildupParams& params, double u) {
+  const model::ComponentBuildup m(params);
+  Eigen::Matrix<double, 8, 8> A = Eigen::Matrix<double, 8, 8>::Zero();
+  model::Vec6 eta = model::Vec6::Zero(), nu = model::Vec6::Zero();
+  nu(0) = u;
+  const model::ActuatorState act{};
+  const model::Flow flow{};
+  constexpr double h = 1e-6;
+  for (int j = 0; j < 8; ++j) {
+    model::Vec6 e1 = eta, e2 = eta, n1 = nu, n2 = nu;
+    if (j < 6) {
+      n1(j) += h, n2(j) -= h;
+    } else {
+      e1(j - 3) += h, e2(j - 3) -= h;  // phi, theta
+    }
+    A.block<6, 1>(0, j) = (m.acceleration(e1, n1, act, flow) - m.acceleration(e2, n2, act, flow)) / (2 * h);
+  }
+  A(6, 3) = 1.0;  // phi_dot = p
+  A(7, 4) = 1.0;  // theta_dot = q
+  return Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>>(A, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
 // A step longer than this times the fastest time constant is refused: RK4 loses stability on a real
 // pole at |lambda| dt = 2.79 and the Bullet plant's semi-implicit Euler at 2; 0.5 keeps either well
 // inside its stable and accurate range.
@@ -59,24 +163,34 @@ constexpr double kMaxPoleStep = 0.5;
 // mode at the speeds of the run.
 void check_physical_limits(const Scenario& s, TableReader physics, TableReader actuators) {
   const double stall = s.vehicle.params.fins.stall_angle;
+  // component_buildup: the fins saturate at fins.max_angle_deg in the model (the stand-in's stall angle).
+  const char* stall_key = s.vehicle.coefficients() ? "fins.stall_angle_deg" : "fins.max_angle_deg";
+  const char* stall_why = s.vehicle.coefficients() ? " (lift collapses beyond it)" : " (the model saturates the fins there)";
   const std::pair<const char*, double> fins[] = {{"stern", s.actuators.limits.stern.angle_limit},
                                                  {"rudder", s.actuators.limits.rudder.angle_limit}};
   for (const auto& [fin, limit] : fins) {
     if (limit > stall * (1 + 1e-12)) {
-      actuators.section(fin).error("limit_deg", "expected at most the vehicle's stall angle fins.stall_angle_deg = " +
-                                                    common::format_number(common::rad_to_deg(stall)) + " deg (lift collapses beyond it), got " +
+      actuators.section(fin).error("limit_deg", std::string("expected at most the vehicle's ") +
+                                                    (s.vehicle.coefficients() ? "stall angle " : "fin saturation ") + stall_key + " = " +
+                                                    common::format_number(common::rad_to_deg(stall)) + " deg" + stall_why + ", got " +
                                                     common::format_number(common::rad_to_deg(limit)) + " deg");
     }
   }
   double speed = std::abs(s.initial.state.nu[0]);
   if (s.reference.speed) speed = std::max(speed, std::abs(*s.reference.speed));
-  const model::Hydrodynamics hydro(s.vehicle.params);
-  const auto lin = model::linearize_dive_plane(hydro, speed);
-  const double fastest = lin.A.eigenvalues().cwiseAbs().maxCoeff();  // [1/s]
+  double fastest = 0;  // [1/s]
+  if (s.vehicle.coefficients()) {
+    const model::Hydrodynamics hydro(s.vehicle.params);
+    const auto lin = model::linearize_dive_plane(hydro, speed);
+    fastest = lin.A.eigenvalues().cwiseAbs().maxCoeff();
+  } else {
+    fastest = fastest_buildup_pole(*s.vehicle.buildup, speed);
+  }
   if (std::isfinite(fastest) && fastest * s.physics.step > kMaxPoleStep) {
     physics.error("step_s", "expected at most " + common::format_number(kMaxPoleStep / fastest) + " s (" +
                                 common::format_number(kMaxPoleStep) + " / " + common::format_number(fastest) +
-                                " 1/s, the fastest dive-plane pole at u = " + common::format_number(speed) +
+                                (s.vehicle.coefficients() ? " 1/s, the fastest dive-plane pole at u = " : " 1/s, the fastest pole at u = ") +
+                                common::format_number(speed) +
                                 " m/s), got " + common::format_number(s.physics.step) + " s: too coarse to integrate");
   }
 }
@@ -122,6 +236,7 @@ Scenario parse_document(TomlDocument& doc, const std::filesystem::path& source, 
   s.reference = sections::parse_reference(root.section("reference"));
   sections::check_closed_loop(s, root, schedule_readers, root_ok && physics_ok);
   s.environment = sections::parse_environment(root.section("environment"));
+  if (!s.vehicle.file.empty()) check_vehicle_family(s, root, schedule_readers);
   s.sensors = sections::parse_sensors(root.section("sensors"), root.section("estimator"));
   s.uncertainty = sections::parse_uncertainty(root.section("uncertainty"), s.vehicle, diag);
   sections::check_disturbances(s, root, physics_ok);

@@ -17,8 +17,11 @@ std::vector<ScheduleEntry> parse_schedule(const std::vector<TableReader>& entrie
     if (const auto d = e.optional_number("stern_deg", Range::closed(-90, 90), "deg")) entry.stern = common::deg_to_rad(*d);
     if (const auto d = e.optional_number("rudder_deg", Range::closed(-90, 90), "deg")) entry.rudder = common::deg_to_rad(*d);
     entry.thrust = e.optional_number("thrust_N", Range::closed(-10000, 10000), "N");
+    // Vehicles with a propeller (checked against the vehicle in scenario_file.cpp).
+    entry.propeller_rpm = e.optional_number("propeller_rpm", Range::closed(-1e5, 1e5), "rpm");
     // An entry with other keys has misspelt them: the unknown-key message says so.
-    if (!entry.stern && !entry.rudder && !entry.thrust && e.present() && e.size() == (e.has("t_s") ? 1u : 0u)) {
+    if (!entry.stern && !entry.rudder && !entry.thrust && !entry.propeller_rpm && e.present() &&
+        e.size() == (e.has("t_s") ? 1u : 0u)) {
       e.table_error("table '" + e.path() + "': expected at least one of stern_deg, rudder_deg, thrust_N");
     }
     if (entry.t <= previous) {
@@ -38,6 +41,7 @@ void write_schedule(const std::vector<ScheduleEntry>& schedule, TomlWriter& out)
     if (e.stern) out.raw("stern_deg", common::format_degrees_exact(*e.stern));
     if (e.rudder) out.raw("rudder_deg", common::format_degrees_exact(*e.rudder));
     if (e.thrust) out.number("thrust_N", *e.thrust);
+    if (e.propeller_rpm) out.number("propeller_rpm", *e.propeller_rpm);
   }
 }
 

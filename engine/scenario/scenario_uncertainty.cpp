@@ -56,6 +56,13 @@ UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& ve
   UncertaintyConfig u;
   u.plant_nominal = vehicle.params;
   if (!section.present()) return u;
+  if (!vehicle.coefficients()) {
+    // The perturbations name coefficient-table entries (hydro.*, mass, inertia, ...).
+    section.table_error("table '" + section.path() + "': model uncertainty is not supported for a model = \"" +
+                        vehicle.model + "\" vehicle (" + vehicle.file.filename().string() +
+                        "); its parameters are those of a model = \"coefficients\" vehicle");
+    return u;
+  }
   u.present = true;
   u.plant_linear_set = section.optional_choice("plant_linear_set", model::kLinearSets);
   if (u.plant_linear_set && !vehicle.file.empty()) {

@@ -44,14 +44,23 @@ VehicleConfig parse_vehicle(TableReader section, const std::filesystem::path& sc
   v.overrides.gravity = section.optional_number("gravity_m_s2", Range::closed(9.7, 9.9), "m/s^2");
 
   std::string tried;
-  const auto resolved = resolve_vehicle(written, scenario_dir, tried);
+  // A bare name ("remus100") is a shipped vehicle: vehicles/<name>.toml.
+  const bool bare = !written.empty() && written.find_first_of("/\\.") == std::string::npos;
+  const auto resolved = resolve_vehicle(bare ? "vehicles/" + written + ".toml" : written, scenario_dir, tried);
   if (!resolved) {
     section.error("file", "vehicle file \"" + written + "\" not found; looked in: " + tried);
     return v;
   }
   v.file = *resolved;
   try {
-    v.params = load_vehicle(v.file, v.overrides);
+    VehicleDescription d = load_vehicle_file(v.file, v.overrides);
+    v.params = std::move(d.params);
+    v.model = d.model;
+    v.buildup = std::move(d.buildup);
+    if (v.buildup && v.overrides.linear_set) {
+      section.error("linear_set", "only a model = \"coefficients\" vehicle has linear sets; " + v.file.filename().string() +
+                                      " is model = \"" + v.model + "\"");
+    }
   } catch (const common::InputError& e) {
     diag.append(e);
   }

@@ -6,7 +6,10 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/input_error.hpp"
+#include "model/component_buildup.hpp"
 #include "model/hydrodynamics.hpp"
+#include "model/remus100.hpp"
 #include "common/number_format.hpp"
 #include "scenario/toml_reader.hpp"
 
@@ -106,15 +109,12 @@ void check_physics(model::VehicleParams& p, TableReader mass, TableReader hydros
   }
 }
 
-}  // namespace
-
-model::VehicleParams load_vehicle(const std::filesystem::path& path, const VehicleOverrides& overrides) {
-  TomlDocument doc = TomlDocument::parse_file(path);
+// The coefficient family (infante.toml): every key of model::VehicleParams.
+model::VehicleParams read_coefficients(TomlDocument& doc, TableReader vehicle, const std::filesystem::path& path,
+                                       const VehicleOverrides& overrides) {
   TableReader root = doc.root();
   model::VehicleParams p;
   p.source = path.string();
-
-  TableReader vehicle = root.table("vehicle");
   p.name = vehicle.string("name");
   p.length = vehicle.number("length_m", Range::positive(), "m");
   p.water_density = vehicle.number("water_density_kg_m3", Range::positive(), "kg/m^3");
@@ -169,8 +169,141 @@ model::VehicleParams load_vehicle(const std::filesystem::path& path, const Vehic
 
   // Combinations are only meaningful once every single value is valid.
   if (doc.diagnostics().empty()) check_physics(p, mass, hydrostatics, added_mass, overrides);
-  doc.finish();
   return p;
+}
+
+model::ControlSurfaceParams read_surface(TableReader t) {
+  model::ControlSurfaceParams c;
+  c.area = t.number("area_m2", Range::positive(), "m^2");
+  c.lift_slope = t.number("lift_slope_per_rad", Range::positive(), "1/rad");
+  c.x = t.number("x_m", Range::any(), "m");
+  return c;
+}
+
+// The component build-up family (remus100.toml): a torpedo-shaped AUV by its geometry
+// (model/component_buildup_params.hpp). Fills `stand_in` with what it shares with the coefficient table.
+model::ComponentBuildupParams read_buildup(TomlDocument& doc, TableReader vehicle, const std::filesystem::path& path,
+                                           const VehicleOverrides& overrides, model::VehicleParams& stand_in) {
+  TableReader root = doc.root();
+  model::ComponentBuildupParams p;
+  p.name = vehicle.string("name");
+
+  TableReader hull = root.table("hull");
+  p.length = hull.number("length_m", Range::positive(), "m");
+  p.diameter = hull.number("diameter_m", Range::positive(), "m");
+  p.spheroid_scale = hull.number_or("spheroid_scale", 1.0, Range::open_closed(0, 10), "");
+  p.planform_fraction = hull.number("planform_fraction", Range::open_closed(0, 1), "");
+  p.hull_drag_coefficient = hull.number("drag_coefficient", Range::non_negative(), "");
+  p.oswald_efficiency = hull.number("oswald_efficiency", Range::open_closed(0, 1), "");
+  p.cross_flow_strips = static_cast<int>(hull.integer_or("cross_flow_strips", 20, 2, 1000));
+
+  TableReader mass = root.table("mass");
+  p.r_G = mass.vec3("r_G_m", Range::any(), "m");
+  p.r_B = mass.vec3("r_B_m", Range::any(), "m");
+
+  TableReader water = root.table("water");
+  p.rho = water.number("density_kg_m3", Range::positive(), "kg/m^3");
+  p.rho_rigid_body = water.number_or("rigid_body_density_kg_m3", p.rho, Range::positive(), "kg/m^3");
+  p.rho_added_mass = water.number_or("added_mass_density_kg_m3", p.rho, Range::positive(), "kg/m^3");
+  p.rho_cross_flow = water.number_or("cross_flow_density_kg_m3", p.rho, Range::positive(), "kg/m^3");
+  p.kinematic_viscosity = water.number_or("kinematic_viscosity_m2_s", 1e-6, Range::positive(), "m^2/s");
+
+  TableReader hydrostatics = root.table("hydrostatics");
+  const auto g = hydrostatics.optional_number("gravity_m_s2", Range::positive(), "m/s^2");
+  const auto latitude = hydrostatics.optional_number("latitude_deg", Range::closed(-90, 90), "deg");
+  if (g && latitude) {
+    hydrostatics.error("latitude_deg", "give either gravity_m_s2 or latitude_deg (WGS-84 normal gravity), not both");
+  } else if (!g && !latitude && hydrostatics.present()) {
+    hydrostatics.table_error("table '" + hydrostatics.path() +
+                             "': expected gravity_m_s2 [m/s^2] or latitude_deg [deg] (WGS-84 normal gravity)");
+  }
+  p.gravity = g ? *g : model::wgs84_gravity(common::deg_to_rad(latitude.value_or(0.0)));
+  p.delta_weight = hydrostatics.number("delta_weight_N", Range::any(), "N");
+  if (overrides.gravity) p.gravity = *overrides.gravity;
+  if (overrides.delta_weight) p.delta_weight = *overrides.delta_weight;
+
+  TableReader added_mass = root.table("added_mass");
+  p.roll_added_inertia_ratio = added_mass.number("roll_inertia_ratio", Range::closed(0, 10), "");
+  p.drop_pitch_yaw_munk = added_mass.boolean_or("drop_pitch_yaw_munk", true);
+
+  TableReader damping = root.table("damping");
+  p.surge_time_constant = damping.number("surge_time_constant_s", Range::positive(), "s");
+  p.sway_time_constant = damping.number("sway_time_constant_s", Range::positive(), "s");
+  p.yaw_time_constant = damping.number("yaw_time_constant_s", Range::positive(), "s");
+  p.roll_damping_ratio = damping.number("roll_damping_ratio", Range::closed(0, 10), "");
+  p.pitch_damping_ratio = damping.number("pitch_damping_ratio", Range::closed(0, 10), "");
+  p.surge_fade_rate = damping.number_or("surge_fade_rate_s_m", 0.0, Range::non_negative(), "s/m");
+  p.surge_fade_speed_as_mss = damping.boolean_or("surge_fade_speed_as_mss", false);
+
+  TableReader prop = root.table("propeller");
+  auto& pr = p.propeller;
+  pr.diameter = prop.number("diameter_m", Range::positive(), "m");
+  pr.thrust_deduction = prop.number("thrust_deduction", Range::closed_open(0, 1), "");
+  pr.advance_speed_ratio = prop.number("advance_speed_ratio", Range::open_closed(0, 2), "");
+  pr.kt0 = prop.number("kt0", Range::non_negative(), "");
+  pr.kq0 = prop.number("kq0", Range::non_negative(), "");
+  pr.kt_max = prop.number("kt_max", Range::any(), "");
+  pr.kq_max = prop.number("kq_max", Range::any(), "");
+  pr.j_max = prop.number("j_max", Range::positive(), "");
+  pr.roll_torque_factor = prop.number_or("roll_torque_factor", 1.0, Range::closed(0, 1), "");
+  pr.max_rpm = prop.number("max_rpm", Range::open_closed(0, 1e5), "rpm");
+
+  p.rudder = read_surface(root.table("rudder"));
+  p.stern = read_surface(root.table("stern"));
+  TableReader fins = root.table("fins");
+  p.max_fin_angle = common::deg_to_rad(fins.number("max_angle_deg", Range::open_closed(0, 90), "deg"));
+
+  stand_in = model::VehicleParams{};
+  stand_in.source = path.string();
+  stand_in.name = p.name;
+  stand_in.length = p.length;
+  stand_in.water_density = p.rho;
+  stand_in.r_G = p.r_G;
+  stand_in.r_B = p.r_B;
+  stand_in.gravity = p.gravity;
+  stand_in.delta_weight = p.delta_weight;
+  stand_in.fins.stall_angle = p.max_fin_angle;
+  if (!doc.diagnostics().empty()) return p;
+  // The model refuses what it cannot represent (a spheroid that is not prolate, CG not below CB, ...).
+  try {
+    const model::ComponentBuildup buildup(p);
+    stand_in.mass = buildup.body_mass();
+    stand_in.inertia = buildup.body_inertia();
+    if (std::abs(p.delta_weight) >= buildup.weight()) {
+      hydrostatics.error("delta_weight_N", "W - B must be smaller in magnitude than the weight m g = " +
+                                               common::format_number(buildup.weight()) + " N, got " +
+                                               common::format_number(p.delta_weight) +
+                                               (overrides.delta_weight ? " (set by the scenario)" : ""));
+    }
+  } catch (const std::invalid_argument& e) {
+    hull.table_error("table '" + hull.path() + "': " + e.what());
+  }
+  return p;
+}
+
+}  // namespace
+
+VehicleDescription load_vehicle_file(const std::filesystem::path& path, const VehicleOverrides& overrides) {
+  TomlDocument doc = TomlDocument::parse_file(path);
+  TableReader vehicle = doc.root().table("vehicle");
+  VehicleDescription d;
+  d.model = vehicle.choice_or("model", kModelFamilies, kCoefficientsFamily);
+  if (d.model == kComponentBuildupFamily) {
+    d.buildup = read_buildup(doc, vehicle, path, overrides, d.params);
+  } else {
+    d.params = read_coefficients(doc, vehicle, path, overrides);
+  }
+  doc.finish();
+  return d;
+}
+
+model::VehicleParams load_vehicle(const std::filesystem::path& path, const VehicleOverrides& overrides) {
+  VehicleDescription d = load_vehicle_file(path, overrides);
+  if (d.model != kCoefficientsFamily) {
+    throw common::InputError({common::location_prefix(path.string(), 0, 0) + "[vehicle] model = \"" + d.model +
+                              "\": expected a \"coefficients\" vehicle file here (a table of hydrodynamic derivatives)"});
+  }
+  return std::move(d.params);
 }
 
 }  // namespace divesim::scenario

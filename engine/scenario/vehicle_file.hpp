@@ -1,12 +1,20 @@
-// Reads a vehicle file (assets/vehicles/*.toml) into model::VehicleParams. Keys map 1:1 onto the
-// fields of VehicleParams, grouped in tables as in infante.toml. Every coefficient is required (a
-// silent zero would be a wrong vehicle); physically meaningless values are refused with the reason.
+// Reads a vehicle file (assets/vehicles/*.toml, docs/vehicle-format.md). [vehicle] model says which
+// model family describes the vehicle:
+//   "coefficients" (the default when absent; infante.toml): a table of hydrodynamic derivatives, keys
+//     1:1 onto model::VehicleParams, for model::Hydrodynamics;
+//   "component_buildup" (remus100.toml): a torpedo-shaped AUV by its geometry, propeller and fins, keys
+//     onto model::ComponentBuildupParams, for model::ComponentBuildup.
+// Every value is required unless documented with a default (a silent zero would be a wrong vehicle);
+// physically meaningless values are refused with the reason.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
+#include "model/component_buildup_params.hpp"
 #include "model/vehicle_params.hpp"
 
 namespace divesim::scenario {
@@ -21,6 +29,25 @@ struct VehicleOverrides {
 
 // Throws InputError (file:line:column, key, expectation) for syntax errors, unknown, missing or
 // out-of-range keys and physically meaningless combinations.
+// A coefficient-family file only: a component_buildup file is refused with a message naming [vehicle] model.
 model::VehicleParams load_vehicle(const std::filesystem::path& path, const VehicleOverrides& overrides = {});
+
+inline constexpr std::string_view kCoefficientsFamily = "coefficients";
+inline constexpr std::string_view kComponentBuildupFamily = "component_buildup";
+inline constexpr std::array<std::string_view, 2> kModelFamilies = {kCoefficientsFamily, kComponentBuildupFamily};
+
+// A vehicle file of either family.
+struct VehicleDescription {
+  std::string model = std::string(kCoefficientsFamily);  // one of kModelFamilies
+  // coefficients: the file. component_buildup: a stand-in holding only what the family shares with the
+  // coefficient table (name, length, density, mass, inertia, r_G, r_B, g, W - B, fin stall angle =
+  // the fins' saturation); the hydrodynamic derivatives are zero and must not be used.
+  model::VehicleParams params;
+  std::optional<model::ComponentBuildupParams> buildup;  // component_buildup only
+  bool has_propeller() const { return buildup.has_value(); }
+};
+
+// Either family. The overrides apply to both (linear_set only to coefficients: refused otherwise).
+VehicleDescription load_vehicle_file(const std::filesystem::path& path, const VehicleOverrides& overrides = {});
 
 }  // namespace divesim::scenario

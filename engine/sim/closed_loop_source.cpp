@@ -1,5 +1,7 @@
 #include "sim/closed_loop_source.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -50,10 +52,76 @@ std::map<std::string, double> nominal_model_parameters(const model::VehicleParam
           {"X_uu", h.X_uu}};
 }
 
+namespace {
+
+// Pitch moment and surge force of the build-up model in level flight: every wrench but restoring.
+model::Vec6 level_wrench(const model::ComponentBuildup& m, const model::Vec6& nu, const model::ActuatorState& act) {
+  const model::WrenchBreakdown w = m.wrenches(model::Vec6::Zero(), nu, act, model::Flow{});
+  return w.total() - w.restoring;
+}
+
+model::Vec6 surge(double u) {
+  model::Vec6 nu = model::Vec6::Zero();
+  nu(0) = u;
+  return nu;
+}
+
+}  // namespace
+
+std::map<std::string, double> nominal_model_parameters(const model::ComponentBuildup& m, double u) {
+  const auto& p = m.params();
+  u = std::max(std::abs(u), 0.1);  // the derivatives are per u; a vehicle at rest is linearised at 0.1 m/s
+  const model::ActuatorState idle{};
+  const auto pitch = [&](const model::Vec6& nu, const model::ActuatorState& act) { return level_wrench(m, nu, act)(4); };
+  const double hw = 1e-4, hq = 1e-4, hd = 1e-4;
+  model::Vec6 w1 = surge(u), w2 = surge(u), q1 = surge(u), q2 = surge(u);
+  w1(2) += hw, w2(2) -= hw, q1(4) += hq, q2(4) -= hq;
+  const double dM_dw = (pitch(w1, idle) - pitch(w2, idle)) / (2 * hw);
+  const double dM_dq = (pitch(q1, idle) - pitch(q2, idle)) / (2 * hq);
+  model::ActuatorState s1{}, s2{};
+  s1.stern = hd, s2.stern = -hd;
+  const double dM_dds = (pitch(surge(u), s1) - pitch(surge(u), s2)) / (2 * hd);
+  // The quadratic part: what is left at q = 0.2 rad/s beyond the linear term,
+  // M(q) - M(0) - dM/dq q = M_qq q|q| (cross-flow drag of the hull strips).
+  const double q_big = 0.2;
+  model::Vec6 qb = surge(u);
+  qb(4) = q_big;
+  const double M_qq = std::min(0.0, (pitch(qb, idle) - pitch(surge(u), idle) - dM_dq * q_big) / (q_big * q_big));
+  const double weight = m.weight();
+  const double X_hull = level_wrench(m, surge(u), idle)(0);
+  return {{"M_uw", dM_dw / u},
+          {"M_uq", std::min(0.0, dM_dq / u)},
+          {"M_qq", M_qq},
+          {"BG_B", p.r_G.z() * weight - p.r_B.z() * m.buoyancy()},
+          {"M_ds", dM_dds / (u * u)},
+          {"J_pitch", m.mass_matrix()(4, 4)},
+          {"X_uu", std::min(0.0, X_hull / (u * u))}};
+}
+
+double steady_rpm(const model::ComponentBuildup& m, double u) {
+  const auto surge_force = [&](double rpm) {
+    model::ActuatorState act{};
+    act.propeller_rpm = rpm;
+    return level_wrench(m, surge(u), act)(0);
+  };
+  double lo = 0.0, hi = m.params().propeller.max_rpm;
+  if (surge_force(hi) <= 0.0) return hi;
+  if (surge_force(lo) >= 0.0) return lo;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (surge_force(mid) > 0.0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config, const model::VehicleParams& vehicle) {
+  return controller_parameters(config, nominal_model_parameters(vehicle));
+}
+
+std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config,
+                                                    const std::map<std::string, double>& model) {
   std::map<std::string, double> params = config.params;
   if (!config.model_from_vehicle) return params;
-  const auto model = nominal_model_parameters(vehicle);
   const auto probe = control::create_controller(config.controller, {},
                                                 control::ControllerFiles{config.rule_base});
   for (const auto& info : probe->parameters()) {
@@ -69,6 +137,23 @@ ClosedLoopSource::ClosedLoopSource(const scenario::Scenario& scenario)
       rudder_(rudder_only(scenario.schedule)),
       ticks_per_update_(scenario.control->control_ticks_per_update) {
   const scenario::ControlConfig& c = *scenario.control;
+  propeller_ = scenario.vehicle.has_propeller();
+  if (scenario.vehicle.buildup) {
+    const model::ComponentBuildup vehicle(*scenario.vehicle.buildup);
+    const double u = scenario.reference.speed.value_or(scenario.initial.state.nu[0]);
+    controller_ = control::create_controller(c.controller, controller_parameters(c, nominal_model_parameters(vehicle, u)),
+                                             control::ControllerFiles{c.rule_base});
+    rpm_hold_.set("rpm_max", c.speed_hold.contains("rpm_max") ? c.speed_hold.at("rpm_max")
+                                                               : scenario.actuators.limits.propeller.max_rpm);
+    if (c.model_from_vehicle && !c.speed_hold.contains("rpm_per_speed") && std::abs(u) > 0.0)
+      rpm_hold_.set("rpm_per_speed", steady_rpm(vehicle, u) / std::abs(u));
+    for (const auto& [name, value] : c.speed_hold)
+      if (name != "rpm_max") rpm_hold_.set(name, value);
+    controller_signals_ = controller_->signals().size();
+    speed_signals_ = rpm_hold_.signals().size();
+    reset();
+    return;
+  }
   controller_ = control::create_controller(c.controller, controller_parameters(c, scenario.vehicle.params),
                                            control::ControllerFiles{c.rule_base});
   // The thrust limits are the actuator's unless the scenario narrows them; max first, so that a
@@ -87,6 +172,7 @@ ClosedLoopSource::ClosedLoopSource(const scenario::Scenario& scenario)
 void ClosedLoopSource::reset() {
   controller_->reset();
   speed_hold_.reset();
+  rpm_hold_.reset();
   held_ = Command{};
 }
 
@@ -97,7 +183,11 @@ Command ClosedLoopSource::update(const ControlInput& in) {
     const control::Reference ref = reference_.at(in.t);
     const control::Output out = controller_->update(m, ref, in.feedback, dt);
     held_.actuators.stern = out.stern;
-    held_.actuators.thrust = speed_hold_.update(ref.u, m.u, dt);
+    if (propeller_) {
+      held_.actuators.propeller_rpm = rpm_hold_.update(ref.u, m.u, dt);
+    } else {
+      held_.actuators.thrust = speed_hold_.update(ref.u, m.u, dt);
+    }
     held_.pitch_cmd = out.theta_cmd;
     held_.depth_ref = role_ == control::ControllerRole::Pitch ? std::numeric_limits<double>::quiet_NaN() : ref.z;
     held_.speed_ref = ref.u;
@@ -109,7 +199,8 @@ Command ClosedLoopSource::update(const ControlInput& in) {
 std::vector<std::string> ClosedLoopSource::signal_names() const {
   std::vector<std::string> names;
   for (const auto& s : controller_->signals()) names.push_back(s.name + "[" + s.unit + "]");
-  for (const auto& s : speed_hold_.signals()) names.push_back("speed_hold." + s.name + "[" + s.unit + "]");
+  for (const auto& s : propeller_ ? rpm_hold_.signals() : speed_hold_.signals())
+    names.push_back("speed_hold." + s.name + "[" + s.unit + "]");
   return names;
 }
 
@@ -117,13 +208,21 @@ void ClosedLoopSource::signal_values(std::span<double> out) const {
   if (out.size() != controller_signals_ + speed_signals_)
     throw std::invalid_argument("ClosedLoopSource::signal_values: wrong span size");
   controller_->signal_values(out.first(controller_signals_));
-  speed_hold_.signal_values(out.subspan(controller_signals_));
+  if (propeller_) {
+    rpm_hold_.signal_values(out.subspan(controller_signals_));
+  } else {
+    speed_hold_.signal_values(out.subspan(controller_signals_));
+  }
 }
 
 std::map<std::string, double> ClosedLoopSource::gains() const {
   std::map<std::string, double> g;
   for (const auto& p : controller_->parameters()) g[p.name] = controller_->get(p.name);
-  for (const auto& p : speed_hold_.parameters()) g["speed_hold." + p.name] = speed_hold_.get(p.name);
+  if (propeller_) {
+    for (const auto& p : rpm_hold_.parameters()) g["speed_hold." + p.name] = rpm_hold_.get(p.name);
+  } else {
+    for (const auto& p : speed_hold_.parameters()) g["speed_hold." + p.name] = speed_hold_.get(p.name);
+  }
   return g;
 }
 

@@ -1,5 +1,8 @@
 // The closed-loop command source: a registered controller (control/registry.hpp) tracking the
-// scenario's [reference], the surge-speed hold on the thrust, and the [[schedule]]'s rudder. The
+// scenario's [reference], the surge-speed hold on the thrust (or, for vehicles with a propeller in
+// rpm, control::PropellerSpeedHold on the shaft speed), and the [[schedule]]'s rudder. For a
+// component build-up vehicle the nominal-model parameters come from its linearisation at the
+// reference speed (nominal_model_parameters below). The
 // controller sees ControlInput::measured when the scenario has sensors or a current (sim/surroundings.hpp),
 // else the true state, and runs every ControlConfig::control_ticks_per_update control ticks; its
 // command is held in between.
@@ -10,6 +13,7 @@
 #include "control/controller.hpp"
 #include "control/registry.hpp"
 #include "control/speed_hold.hpp"
+#include "model/component_buildup.hpp"
 #include "sim/command_source.hpp"
 #include "sim/reference_profile.hpp"
 #include "sim/schedule_source.hpp"
@@ -19,11 +23,22 @@ namespace divesim::sim {
 // The nominal-model parameters a controller may take from the vehicle when the scenario does not
 // give them: M_uw, M_uq, M_qq, BG_B (= z_G W - z_B B), M_ds, J_pitch (= I_y - M_qdot), X_uu.
 std::map<std::string, double> nominal_model_parameters(const model::VehicleParams& vehicle);
+// The same for a component build-up vehicle, from its model linearised about straight and level
+// flight at surge speed u [m/s] (central differences of the pitch moment): M_uw = dM/dw / u,
+// M_uq = dM/dq / u, M_ds = dM/d(delta_s) / u^2, M_qq from the curvature in q (at most 0), BG_B and
+// J_pitch = M(5,5) of the mass matrix; X_uu = X(u) / u^2 of the hull without the propeller.
+std::map<std::string, double> nominal_model_parameters(const model::ComponentBuildup& vehicle, double u);
+// The shaft speed [rpm] at which the propeller holds surge speed u [m/s] in straight and level flight
+// (bisection on the surge force; the vehicle's max_rpm when even that is too little).
+double steady_rpm(const model::ComponentBuildup& vehicle, double u);
 
 // The parameters the controller of config is built with: the written ones, plus (with
 // model_from_vehicle) every nominal-model parameter it has that was not written. Cascade children
 // match by the last part of the name ("inner.BG_B").
 std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config, const model::VehicleParams& vehicle);
+// The same from a nominal-model table (either family).
+std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config,
+                                                    const std::map<std::string, double>& model);
 
 class ClosedLoopSource final : public CommandSource {
  public:
@@ -45,11 +60,14 @@ class ClosedLoopSource final : public CommandSource {
     reference_ = ReferenceProfile(config, initial);
   }
   control::SpeedHold& speed_hold() { return speed_hold_; }
+  bool drives_propeller() const { return propeller_; }
 
  private:
   control::ControllerPtr controller_;
   control::ControllerRole role_;
   control::SpeedHold speed_hold_;
+  control::PropellerSpeedHold rpm_hold_;
+  bool propeller_ = false;
   ReferenceProfile reference_;
   ScheduleSource rudder_;
   std::int64_t ticks_per_update_;

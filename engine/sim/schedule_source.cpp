@@ -16,6 +16,7 @@ Command ScheduleSource::at_tick(std::int64_t tick) const {
     if (e.stern) c.actuators.stern = *e.stern;
     if (e.rudder) c.actuators.rudder = *e.rudder;
     if (e.thrust) c.actuators.thrust = *e.thrust;
+    if (e.propeller_rpm) c.actuators.propeller_rpm = *e.propeller_rpm;
   }
   return c;
 }

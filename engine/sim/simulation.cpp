@@ -5,6 +5,9 @@
 #include <span>
 #include <stdexcept>
 
+#include "model/buildup_forces.hpp"
+#include "model/component_buildup.hpp"
+#include "model/hydrodynamics.hpp"
 #include "physics/plant_diverged.hpp"
 #include "physics/plant_factory.hpp"
 #include "common/number_format.hpp"
@@ -12,11 +15,21 @@
 namespace divesim::sim {
 namespace {
 
-physics::PlantOptions plant_options(const scenario::PhysicsConfig& p) {
+physics::PlantOptions plant_options(const scenario::Scenario& s) {
+  const scenario::PhysicsConfig& p = s.physics;
   physics::PlantOptions o;
   o.seabed = p.seabed;
   o.seabed_depth = p.seabed_depth;
+  // The contact box of a torpedo-shaped hull: its length and diameter.
+  if (s.vehicle.buildup) o.hull_extents = model::Vec3(s.vehicle.buildup->length, s.vehicle.buildup->diameter,
+                                                      s.vehicle.buildup->diameter);
   return o;
+}
+
+std::shared_ptr<const model::VehicleModel> make_vehicle_model(const scenario::Scenario& s,
+                                                              const model::VehicleParams& plant) {
+  if (s.vehicle.buildup) return std::make_shared<const model::ComponentBuildup>(*s.vehicle.buildup);
+  return std::make_shared<const model::Hydrodynamics>(plant);
 }
 
 bool finite(const model::RigidState& s) { return s.eta.allFinite() && s.nu.allFinite(); }
@@ -70,7 +83,8 @@ Simulation::Simulation(const scenario::Scenario& scenario) : Simulation(scenario
 Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<CommandSource> source)
     : scenario_(scenario),
       plant_params_(sim::plant_parameters(scenario)),
-      plant_(physics::make_plant(scenario.physics.plant, plant_params_, plant_options(scenario.physics))),
+      vehicle_model_(make_vehicle_model(scenario, plant_params_)),
+      plant_(physics::make_plant(scenario.physics.plant, vehicle_model_, plant_options(scenario))),
       actuators_(scenario.actuators.limits),
       source_(std::move(source)),
       surroundings_(std::make_unique<Surroundings>(scenario, plant_params_)) {
@@ -96,6 +110,7 @@ void Simulation::reset() {
   telemetry_.controller = source_->name();
   telemetry_.gains = source_->gains();
   telemetry_.signal_names = source_->signal_names();
+  telemetry_.propeller = scenario_.vehicle.has_propeller();
   for (const std::string& name : surroundings_->signal_names()) telemetry_.signal_names.push_back(name);
   telemetry_.samples.reserve(
       static_cast<std::size_t>(scenario_.control_ticks / scenario_.physics.control_ticks_per_output + 1));
@@ -103,7 +118,9 @@ void Simulation::reset() {
   issue_command();
   // Thrust has no dynamics of its own: it is in force from t = 0, so the first sample shows it.
   // The fins start at rest and move at their rate limit.
-  actuators_.reset({0.0, 0.0, command_.actuators.thrust});
+  // A propeller in rpm starts at [actuators.propeller] initial_rpm, else at its first command.
+  actuators_.reset({0.0, 0.0, command_.actuators.thrust,
+                    scenario_.actuators.initial_rpm.value_or(command_.actuators.propeller_rpm)});
   update_sample();
   record();
 }
@@ -137,6 +154,15 @@ void Simulation::update_sample() {
   s.depth_ref = command_.depth_ref;
   s.pitch_cmd = command_.pitch_cmd;
   s.speed_ref = command_.speed_ref;
+  if (scenario_.vehicle.buildup) {
+    // Thrust the hull feels at the commanded and the applied shaft speed, at the speed of this sample.
+    const auto& b = *scenario_.vehicle.buildup;
+    const double speed = nu.head<3>().norm();
+    s.propeller_rpm_cmd = command_.actuators.propeller_rpm;
+    s.propeller_rpm = applied.propeller_rpm;
+    s.thrust_cmd = model::propeller_wrench(b.propeller, b.rho, s.propeller_rpm_cmd, speed)(0);
+    s.thrust = model::propeller_wrench(b.propeller, b.rho, s.propeller_rpm, speed)(0);
+  }
   s.signals.resize(telemetry_.signal_names.size());
   const std::size_t own = s.signals.size() - surroundings_->signal_names().size();
   source_->signal_values(std::span<double>(s.signals).first(own));

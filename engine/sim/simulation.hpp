@@ -1,4 +1,5 @@
-// The simulation loop (design.md §2): a Scenario becomes a plant (physics::make_plant), the
+// The simulation loop (design.md §2): a Scenario becomes a plant (physics::make_plant on the vehicle's
+// model::VehicleModel, either family of docs/vehicle-format.md), the
 // actuators and a command source; stepping records Telemetry. Fixed steps and exact tick counts:
 // time is always physics_tick * step, never a running sum.
 //
@@ -16,6 +17,7 @@
 
 #include "control/actuator.hpp"
 #include "model/types.hpp"
+#include "model/vehicle_model.hpp"
 #include "physics/plant.hpp"
 #include "sim/command_source.hpp"
 #include "scenario/scenario.hpp"
@@ -72,7 +74,10 @@ class Simulation {
   // Current, waves, sensors and estimator of the scenario (sim/surroundings.hpp), and the plant's
   // parameters (the vehicle's, or with [uncertainty] the perturbed ones the controller does not know).
   const Surroundings& surroundings() const { return *surroundings_; }
+  // For a component build-up vehicle plant_parameters() is the stand-in of scenario::VehicleDescription;
+  // vehicle_model() is the model the plant integrates, whatever the family.
   const model::VehicleParams& plant_parameters() const { return plant_params_; }
+  const model::VehicleModel& vehicle_model() const { return *vehicle_model_; }
   // Set before reset() or between ticks; takes effect from the next physics step and replaces the
   // scenario's [environment].
   void set_flow_source(FlowSource flow) { flow_ = std::move(flow); }
@@ -86,6 +91,9 @@ class Simulation {
 
   scenario::Scenario scenario_;
   model::VehicleParams plant_params_;
+  // The force model the plant integrates (model::Hydrodynamics of plant_params_, or the scenario's
+  // component build-up vehicle).
+  std::shared_ptr<const model::VehicleModel> vehicle_model_;
   std::unique_ptr<physics::Plant> plant_;
   control::ActuatorSet actuators_;
   std::unique_ptr<CommandSource> source_;

@@ -52,6 +52,18 @@ constexpr Column kColumns[] = {
 };
 constexpr std::size_t kFixed = sizeof kColumns / sizeof kColumns[0];
 
+constexpr Column kPropellerColumns[] = {
+    {"propeller_cmd_rpm", &Sample::propeller_rpm_cmd},
+    {"propeller_rpm", &Sample::propeller_rpm},
+};
+constexpr std::size_t kPropeller = sizeof kPropellerColumns / sizeof kPropellerColumns[0];
+
+bool is_column_name(std::string_view name) {
+  const auto named = [&](const Column& k) { return name == k.name; };
+  return std::any_of(std::begin(kColumns), std::end(kColumns), named) ||
+         std::any_of(std::begin(kPropellerColumns), std::end(kPropellerColumns), named);
+}
+
 bool writable_text(std::string_view s) {
   return s.find_first_of("\n\r") == std::string_view::npos;
 }
@@ -90,13 +102,22 @@ const std::vector<std::string>& telemetry_fixed_columns() {
   return names;
 }
 
+const std::vector<std::string>& telemetry_propeller_columns() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& c : kPropellerColumns) n.emplace_back(c.name);
+    return n;
+  }();
+  return names;
+}
+
 void write_telemetry_csv(const Telemetry& t, std::ostream& out) {
   require(writable_text(t.scenario), "scenario name '" + t.scenario + "'");
   require(writable_text(t.controller), "controller name '" + t.controller + "'");
   require(writable_text(t.stop_reason), "stop reason");
   const auto& fixed = telemetry_fixed_columns();
   for (const auto& name : t.signal_names) {
-    require(writable_name(name) && std::find(fixed.begin(), fixed.end(), name) == fixed.end(),
+    require(writable_name(name) && std::find(fixed.begin(), fixed.end(), name) == fixed.end() && !is_column_name(name),
             "signal name '" + name + "'");
   }
   std::string text;
@@ -113,6 +134,8 @@ void write_telemetry_csv(const Telemetry& t, std::ostream& out) {
     if (i) text += ',';
     text += kColumns[i].name;
   }
+  if (t.propeller)
+    for (const auto& c : kPropellerColumns) text += std::string(",") + c.name;
   for (const auto& name : t.signal_names) text += "," + name;
   text += "\n";
   out << text;
@@ -128,6 +151,12 @@ void write_telemetry_csv(const Telemetry& t, std::ostream& out) {
     for (std::size_t i = 0; i < kFixed; ++i) {
       if (i) row += ',';
       row += common::format_number(s.*(kColumns[i].member));
+    }
+    if (t.propeller) {
+      for (const auto& c : kPropellerColumns) {
+        row += ',';
+        row += common::format_number(s.*(c.member));
+      }
     }
     for (const double v : s.signals) {
       row += ',';
@@ -210,9 +239,18 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
   // Header: the fixed columns in order, then the signals.
   const std::uint32_t header_line = u32(i + 1);
   const std::vector<std::string_view> header = split(lines[i], ',');
+  // The propeller columns follow the fixed ones, both or neither.
+  t.propeller = header.size() >= kFixed + kPropeller && header[kFixed] == kPropellerColumns[0].name;
+  const std::size_t known = kFixed + (t.propeller ? kPropeller : 0);
   std::size_t column_pos = 1;
   for (std::size_t c = 0; c < header.size(); ++c) {
-    if (c < kFixed) {
+    if (c >= kFixed && c < known) {
+      if (header[c] != kPropellerColumns[c - kFixed].name) {
+        diag.error(header_line, u32(column_pos), "header column " + std::to_string(c + 1) + ": expected '" +
+                                                     kPropellerColumns[c - kFixed].name + "' after '" +
+                                                     kPropellerColumns[0].name + "', got '" + std::string(header[c]) + "'");
+      }
+    } else if (c < kFixed) {
       if (header[c] != kColumns[c].name) {
         diag.error(header_line, u32(column_pos), "header column " + std::to_string(c + 1) + ": expected '" +
                                                      kColumns[c].name + "', got '" + std::string(header[c]) + "'");
@@ -220,8 +258,7 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
     } else if (!writable_name(header[c])) {
       diag.error(header_line, u32(column_pos), "header column " + std::to_string(c + 1) + ": expected a signal name, got '" +
                                                    std::string(header[c]) + "'");
-    } else if (std::find_if(std::begin(kColumns), std::end(kColumns), [&](const auto& k) { return header[c] == k.name; }) !=
-               std::end(kColumns)) {
+    } else if (is_column_name(header[c])) {
       // Found by fuzz_telemetry: the writer refuses such a signal, so the reader must too.
       diag.error(header_line, u32(column_pos), "header column " + std::to_string(c + 1) + ": '" + std::string(header[c]) +
                                                    "' is one of the fixed columns; a signal needs a name of its own");
@@ -247,7 +284,7 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
       continue;
     }
     Sample s;
-    s.signals.resize(width - kFixed);
+    s.signals.resize(width > known ? width - known : 0);
     std::size_t pos = 1;
     bool time_read = false;
     for (std::size_t c = 0; c < width; ++c) {
@@ -258,8 +295,10 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
                                           std::string(fields[c]) + "'");
       } else if (c < kFixed) {
         s.*(kColumns[c].member) = *v;
+      } else if (c < known) {
+        s.*(kPropellerColumns[c - kFixed].member) = *v;
       } else {
-        s.signals[c - kFixed] = *v;
+        s.signals[c - known] = *v;
       }
       pos += fields[c].size() + 1;
     }

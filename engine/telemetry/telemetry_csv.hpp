@@ -9,7 +9,9 @@
 //   # gain <name>: <value>        (one line per controller parameter)
 //   # complete: true
 //   # stop_reason: <text>          (only when complete is false)
-//   t_s,x_m,y_m,z_m,roll_rad,...,speed_ref_m_s,<signal names>
+//   t_s,x_m,y_m,z_m,roll_rad,...,speed_ref_m_s,[propeller_cmd_rpm,propeller_rpm,]<signal names>
+// The two propeller columns are written only for vehicles with a propeller commanded in rpm
+// (Telemetry::propeller); a file without them reads back with propeller = false.
 //   0,0,0,20,0,...
 #pragma once
 
@@ -25,6 +27,8 @@ namespace divesim::telemetry {
 
 // The fixed columns, in file order (the controller's signals follow them).
 const std::vector<std::string>& telemetry_fixed_columns();
+// The propeller columns, in file order, after the fixed ones when Telemetry::propeller is set.
+const std::vector<std::string>& telemetry_propeller_columns();
 
 // Throws std::invalid_argument when a signal name or a metadata value cannot be written unambiguously
 // (empty, a comma, a quote or a line break; a signal named like a fixed column).

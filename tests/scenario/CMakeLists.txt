@@ -24,3 +24,11 @@ divesim_gtest(test_closed_loop_cli
   LABELS scenario cli control)
 target_compile_definitions(test_closed_loop_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
 add_dependencies(test_closed_loop_cli divesim)
+
+# REMUS 100 scenarios: the MSS references through the Simulation, closed-loop depth steps, the
+# component_buildup vehicle file and its family-specific scenario keys.
+divesim_gtest(test_remus_scenarios
+  SOURCES test_remus_scenarios.cpp
+  LIBS divesim_sim
+  TIMEOUT 600
+  LABELS scenario remus)
