@@ -288,6 +288,8 @@ VehicleDescription load_vehicle_file(const std::filesystem::path& path, const Ve
   TableReader vehicle = doc.root().table("vehicle");
   VehicleDescription d;
   d.model = vehicle.choice_or("model", kModelFamilies, kCoefficientsFamily);
+  // An unknown family: reading the rest as either family would only bury the one real mistake.
+  if (!doc.diagnostics().empty()) doc.diagnostics().throw_if_any();
   if (d.model == kComponentBuildupFamily) {
     d.buildup = read_buildup(doc, vehicle, path, overrides, d.params);
   } else {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -59,7 +60,9 @@ Reference read_reference(const std::string& file) {
       names = cells;
       continue;
     }
-    for (std::size_t i = 0; i < cells.size() && i < names.size(); ++i) r.columns[names[i]].push_back(std::stod(cells[i]));
+    // strtod: the lag columns decay into subnormals (5.7e-322), which std::stod refuses.
+    for (std::size_t i = 0; i < cells.size() && i < names.size(); ++i)
+      r.columns[names[i]].push_back(std::strtod(cells[i].c_str(), nullptr));
     ++r.rows;
   }
   return r;
@@ -215,8 +218,8 @@ TEST_P(RemusClosedLoop, ReachesTenMetresDeeper) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Controllers, RemusClosedLoop, ::testing::ValuesIn(kBounds),
-                         [](const auto& info) {
-                           std::string n = info.param.scenario;
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.scenario;
                            n.erase(std::remove(n.begin(), n.end(), '_'), n.end());
                            return n;
                          });
