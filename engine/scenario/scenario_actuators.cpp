@@ -53,10 +53,12 @@ ActuatorsConfig parse_actuators(TableReader s) {
 void write_actuators(const ActuatorsConfig& a, TomlWriter& out) {
   write_fin("actuators.stern", a.limits.stern, out);
   write_fin("actuators.rudder", a.limits.rudder, out);
-  out.table("actuators.thrust");
-  out.number("min_N", a.limits.thrust.min);
-  out.number("max_N", a.limits.thrust.max);
-  if (a.limits.propeller.max_rpm > 0) {
+  // A vehicle with a propeller in rpm refuses [actuators.thrust] (scenario_file.cpp).
+  if (a.limits.propeller.max_rpm == 0) {
+    out.table("actuators.thrust");
+    out.number("min_N", a.limits.thrust.min);
+    out.number("max_N", a.limits.thrust.max);
+  } else {
     out.table("actuators.propeller");
     out.number("max_rpm", a.limits.propeller.max_rpm);
     out.number("time_constant_s", a.limits.propeller.time_constant);

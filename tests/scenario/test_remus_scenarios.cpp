@@ -296,6 +296,21 @@ TEST(RemusScenarioErrors, FamilySpecificKeysFailClearly) {
             std::string::npos);
 }
 
+TEST(RemusScenarioFile, ResolvedCopyLoadsBack) {
+  // `divesim run` writes scenario.toml to repeat the run: it must load for a propeller vehicle too.
+  for (const char* name : {"remus_ref1_openloop", "remus_pid_10m"}) {
+    const scenario::Scenario s = shipped(name);
+    const std::string text = scenario::scenario_to_toml(s);
+    EXPECT_EQ(text.find("actuators.thrust"), std::string::npos) << name;
+    const scenario::Scenario back = scenario::parse_scenario(text, "resolved.toml", common::data_path("assets/scenarios"));
+    EXPECT_EQ(back.actuators.limits.propeller.max_rpm, s.actuators.limits.propeller.max_rpm);
+    EXPECT_EQ(back.actuators.limits.propeller.time_constant, s.actuators.limits.propeller.time_constant);
+    EXPECT_EQ(back.actuators.initial_rpm, s.actuators.initial_rpm);
+    EXPECT_EQ(back.schedule.size(), s.schedule.size());
+    EXPECT_EQ(scenario::scenario_to_toml(back), text);
+  }
+}
+
 TEST(RemusVehicleFileErrors, UnknownKeysAndRangesReadLikeInfantes) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "divesim_remus_vehicle";
   std::filesystem::create_directories(dir);
