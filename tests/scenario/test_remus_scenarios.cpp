@@ -307,7 +307,9 @@ TEST(RemusScenarioFile, ResolvedCopyLoadsBack) {
     EXPECT_EQ(back.actuators.limits.propeller.time_constant, s.actuators.limits.propeller.time_constant);
     EXPECT_EQ(back.actuators.initial_rpm, s.actuators.initial_rpm);
     EXPECT_EQ(back.schedule.size(), s.schedule.size());
-    EXPECT_EQ(scenario::scenario_to_toml(back), text);
+    // The same file again, but for the first comment line, which names the source.
+    const std::string again = scenario::scenario_to_toml(back);
+    EXPECT_EQ(again.substr(again.find('\n')), text.substr(text.find('\n')));
   }
 }
 

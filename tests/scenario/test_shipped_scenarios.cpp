@@ -65,7 +65,8 @@ TEST(ShippedScenarios, EveryOneLoadsAndDescribesItself) {
     EXPECT_EQ(s.name, f.stem().string());
     EXPECT_FALSE(s.description.empty());
     EXPECT_LT(s.description.size(), 120u);  // one line in `divesim scenarios`
-    EXPECT_EQ(s.vehicle.params.name, "INFANTE");
+    // The two shipped vehicles, one per model family (docs/vehicle-format.md).
+    EXPECT_EQ(s.vehicle.params.name, s.vehicle.coefficients() ? "INFANTE" : "REMUS 100");
   }
 }
 
