@@ -21,10 +21,13 @@ std::vector<ScheduleEntry> parse_schedule(const std::vector<TableReader>& entrie
     if (entry.thrust && entry.speed) {
       e.error("speed_m_s", "expected either thrust_N or speed_m_s in one entry: the speed hold sets the thrust");
     }
+    // Vehicles with a propeller (checked against the vehicle in scenario_file.cpp).
+    entry.propeller_rpm = e.optional_number("propeller_rpm", Range::closed(-1e5, 1e5), "rpm");
     // An entry with other keys has misspelt them: the unknown-key message says so.
-    if (!entry.stern && !entry.rudder && !entry.thrust && !entry.speed && e.present() &&
+    if (!entry.stern && !entry.rudder && !entry.thrust && !entry.speed && !entry.propeller_rpm && e.present() &&
         e.size() == (e.has("t_s") ? 1u : 0u)) {
-      e.table_error("table '" + e.path() + "': expected at least one of stern_deg, rudder_deg, thrust_N, speed_m_s");
+      e.table_error("table '" + e.path() +
+                    "': expected at least one of stern_deg, rudder_deg, thrust_N, speed_m_s, propeller_rpm");
     }
     if (entry.t <= previous) {
       e.error("t_s", "expected a time after the previous entry's " + common::format_number(previous) + " s, got " +
@@ -44,6 +47,7 @@ void write_schedule(const std::vector<ScheduleEntry>& schedule, TomlWriter& out)
     if (e.rudder) out.raw("rudder_deg", common::format_degrees_exact(*e.rudder));
     if (e.thrust) out.number("thrust_N", *e.thrust);
     if (e.speed) out.number("speed_m_s", *e.speed);
+    if (e.propeller_rpm) out.number("propeller_rpm", *e.propeller_rpm);
   }
 }
 

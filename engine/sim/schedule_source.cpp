@@ -29,6 +29,7 @@ Command ScheduleSource::at_tick(std::int64_t tick) const {
       c.speed_ref = std::numeric_limits<double>::quiet_NaN();
     }
     if (e.speed) c.speed_ref = *e.speed;
+    if (e.propeller_rpm) c.actuators.propeller_rpm = *e.propeller_rpm;
   }
   return c;
 }
