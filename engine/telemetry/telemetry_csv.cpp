@@ -156,8 +156,8 @@ void write_telemetry_csv(const Telemetry& t, std::ostream& out) {
     }
     if (t.propeller) {
       for (const auto& c : kPropellerColumns) {
-        row += ',';
-        row += common::format_number(s.*(c.member));
+        block += ',';
+        common::append_number(block, s.*(c.member));
       }
     }
     for (const double v : s.signals) {
