@@ -8,7 +8,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
-#include "common/paths.hpp"
+#include "scenario/shipped_scenarios.hpp"
 
 namespace divesim::app {
 
@@ -36,15 +36,7 @@ int run_cli(CLI::App& app, int argc, char** argv) {
 }
 
 std::filesystem::path resolve_scenario(const std::string& argument) {
-  const std::filesystem::path p(argument);
-  std::error_code ec;
-  if (std::filesystem::exists(p, ec) || argument.find('/') != std::string::npos) return p;
-  const std::string file = p.has_extension() ? argument : argument + ".toml";
-  try {
-    return common::data_path("assets/scenarios/" + file);
-  } catch (const std::runtime_error&) {
-    return p;  // not a shipped name either: let the loader say the file does not exist
-  }
+  return scenario::resolve_scenario_argument(argument);
 }
 
 void bad_input(std::string_view command, const std::string& message) {

@@ -37,7 +37,8 @@ class Exit : public std::exception {
 int run_cli(CLI::App& app, int argc, char** argv);
 
 // A scenario argument as a path, or as the name of a shipped scenario ("default" ->
-// assets/scenarios/default.toml) when no such file exists and it contains no '/'.
+// assets/scenarios/default.toml) when no such file exists and it contains no '/'. Throws InputError
+// (scenario::resolve_scenario_argument) for a name that is neither, with the closest shipped name.
 std::filesystem::path resolve_scenario(const std::string& argument);
 
 // Prints "divesim COMMAND: message" on stderr and ends the command with kExitBadInput.

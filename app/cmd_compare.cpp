@@ -58,8 +58,7 @@ scenario::Scenario scenario_for(const scenario::Scenario& base, const std::strin
     if (d.name == name) found = &d;
   }
   if (!found) {
-    std::string message = "unknown controller '" + name + "'";
-    if (const auto best = common::closest_match(name, names)) message += "; did you mean '" + *best + "'?";
+    const std::string message = "unknown controller '" + name + "'" + common::did_you_mean(name, names);
     bad_input("compare", message + " (`divesim controllers` lists them)");
   }
   if (found->role == control::ControllerRole::DepthOuter)

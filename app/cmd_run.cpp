@@ -12,6 +12,7 @@
 #include "app/interrupt.hpp"
 #include "app/metrics_report.hpp"
 #include "common/atomic_file.hpp"
+#include "common/units.hpp"
 #include "telemetry/metrics.hpp"
 #include "common/number_format.hpp"
 #include "telemetry/run_summary.hpp"

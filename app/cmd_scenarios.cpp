@@ -8,17 +8,14 @@
 #include "common/input_error.hpp"
 #include "common/paths.hpp"
 #include "scenario/scenario_file.hpp"
+#include "scenario/shipped_scenarios.hpp"
 
 namespace divesim::app {
 namespace {
 
 void list_scenarios() {
   const std::filesystem::path dir = common::data_path("assets/scenarios");
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".toml") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<std::filesystem::path> files = scenario::shipped_scenarios();
   std::size_t width = 0;
   for (const auto& f : files) width = std::max(width, f.stem().string().size());
 

@@ -18,6 +18,7 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "common/atomic_file.hpp"
+#include "common/units.hpp"
 #include "telemetry/metrics.hpp"
 #include "common/number_format.hpp"
 #include "scenario/scenario_file.hpp"

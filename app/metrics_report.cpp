@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "app/cli_support.hpp"
-#include "common/number_format.hpp"
+#include "common/units.hpp"
 
 namespace divesim::app {
 namespace {

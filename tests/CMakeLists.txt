@@ -23,7 +23,7 @@ function(divesim_gtest name)
   endif()
 endfunction()
 
-foreach(dir unit/model unit/physics unit/control unit/sim unit/world unit/render scenario snapshot gui robustness sweep)
+foreach(dir unit/common unit/model unit/physics unit/control unit/sim unit/world unit/render scenario snapshot gui robustness sweep)
   # Tests of pictures need the renderer; the window tests need GLFW too.
   if(dir STREQUAL "unit/render" AND NOT DIVESIM_RENDER)
     continue()

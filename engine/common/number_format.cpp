@@ -1,4 +1,5 @@
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 
 #include <charconv>
 #include <cmath>

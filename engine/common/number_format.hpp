@@ -28,9 +28,4 @@ inline void append_csv_field(std::string& out, std::string_view value) {
   out += value;
 }
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double deg_to_rad(double deg) { return deg * (kPi / 180.0); }
-constexpr double rad_to_deg(double rad) { return rad * (180.0 / kPi); }
-constexpr double kDegPerRad = 180.0 / kPi;  // for scaling series and axes to degrees
-
 }  // namespace divesim::common

@@ -31,4 +31,31 @@ std::filesystem::path data_path(std::string_view relative) {
   throw std::runtime_error("data file '" + std::string(relative) + "' not found; looked in:" + tried);
 }
 
+std::filesystem::path path_relative_to(const std::filesystem::path& dir, const std::string& written) {
+  const std::filesystem::path p(written);
+  return p.is_absolute() ? p : dir / p;
+}
+
+std::optional<std::filesystem::path> find_named_file(const std::string& written, const std::filesystem::path& dir,
+                                                     std::string& tried) {
+  const std::filesystem::path p(written);
+  std::vector<std::filesystem::path> candidates;
+  if (p.is_absolute()) {
+    candidates.push_back(p);
+  } else {
+    candidates.push_back(dir / p);
+    try {
+      candidates.push_back(data_path("assets/" + written));
+    } catch (const std::runtime_error&) {
+      candidates.push_back(std::filesystem::path("assets") / p);  // not there either: only for the message
+    }
+  }
+  for (const auto& c : candidates) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(c, ec)) return std::filesystem::weakly_canonical(c, ec);
+    tried += (tried.empty() ? "" : ", ") + c.string();
+  }
+  return std::nullopt;
+}
+
 }  // namespace divesim::common

@@ -1,17 +1,15 @@
-# Controllers and the actuator model: Eigen and the standard library only (design.md §3), plus
-# fuzzylite (kept out of the public headers) for the fuzzy rule base.
+# Controllers and the actuator model: Eigen, the standard library and divesim_common (design.md §3),
+# plus fuzzylite (kept out of the public headers) for the fuzzy rule base.
 add_library(divesim_control STATIC
   actuator.cpp
   backstepping.cpp
   backstepping_adaptive.cpp
   cascade.cpp
-  data_files.cpp
   fuzzy_depth.cpp
   fuzzy_fast_inference.cpp
   lyapunov.cpp
   mrac_lyapunov.cpp
   mrac_mit.cpp
-  name_lookup.cpp
   parameter_table.cpp
   pitch_command_limit.cpp
   pitch_model.cpp
@@ -24,5 +22,4 @@ add_library(divesim_control STATIC
   speed_schedule.cpp
 )
 target_include_directories(divesim_control PUBLIC ${PROJECT_SOURCE_DIR}/engine)
-target_compile_definitions(divesim_control PRIVATE DIVESIM_SOURCE_DIR="${DIVESIM_SOURCE_DIR}")
-target_link_libraries(divesim_control PUBLIC Eigen3::Eigen PRIVATE PkgConfig::FUZZYLITE divesim_warnings)
+target_link_libraries(divesim_control PUBLIC Eigen3::Eigen divesim_common PRIVATE PkgConfig::FUZZYLITE divesim_warnings)

@@ -1,9 +1,10 @@
 // The actuators between a controller's command and the water (design.md §4, docs/model.md §3):
 // stern plane and rudder with a mechanical angle limit, a rate limit and a first-order lag; thrust
-// with limits. Pure code on the standard library. Each reports when it is saturated, so controllers
+// with limits. Pure code on the standard library (and common's units). Each reports when it is saturated, so controllers
 // can freeze integrators and adaptation (anti-windup).
 #pragma once
 
+#include "common/units.hpp"
 #include "control/controller.hpp"
 #include "model/types.hpp"
 
@@ -11,8 +12,8 @@ namespace divesim::control {
 
 // Defaults: docs/model.md §3's common actuator (25 deg, 10 deg/s, 0.1 s).
 struct FinLimits {
-  double angle_limit = 25.0 * (3.14159265358979323846 / 180.0);  // |delta| <= limit [rad]
-  double rate_limit = 10.0 * (3.14159265358979323846 / 180.0);   // |delta_dot| <= rate [rad/s]
+  double angle_limit = common::deg_to_rad(25.0);  // |delta| <= limit [rad]
+  double rate_limit = common::deg_to_rad(10.0);   // |delta_dot| <= rate [rad/s]
   double lag = 0.1;  // first-order time constant T [s]; 0 = none
 };
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "control/name_lookup.hpp"
+#include "common/suggest.hpp"
 
 namespace divesim::control {
 namespace {
@@ -53,8 +53,8 @@ std::pair<Controller*, std::string_view> Cascade::route(std::string_view param) 
     names.push_back(info.name);
   }
   throw std::invalid_argument(name_ + ": unknown parameter '" + std::string(param) +
-                              "' (cascade parameters start with 'outer.' or 'inner.'); did you mean '" +
-                              closest_name(param, names) + "'?");
+                              "' (cascade parameters start with 'outer.' or 'inner.')" +
+                              common::did_you_mean(param, names));
 }
 
 double Cascade::get(std::string_view param) const {

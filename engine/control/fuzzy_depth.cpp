@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "common/input_error.hpp"
+#include "common/text_file.hpp"
 
 namespace divesim::control {
 
@@ -26,12 +28,13 @@ struct FuzzyDepth::Engine {
 
 namespace {
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("fuzzy rule base '" + path.string() + "' cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// A rule base that cannot be read is a bad constructor argument, like one that does not parse.
+std::string read_rule_base(const std::filesystem::path& path) {
+  try {
+    return common::read_text_file(path);
+  } catch (const common::InputError& e) {
+    throw std::invalid_argument(std::string("fuzzy rule base: ") + e.what());
+  }
 }
 
 // "fire_NB_PS" for 'if depth_error is NB and depth_error_rate is PS then ...'.
@@ -55,7 +58,7 @@ FuzzyDepth::FuzzyDepth(const std::filesystem::path& fll_file, std::string name)
     : BasicController(std::move(name)), engine_(std::make_unique<Engine>()) {
   const std::string where = "fuzzy rule base '" + fll_file.string() + "'";
   try {
-    engine_->engine.reset(fl::FllImporter().fromString(read_file(fll_file)));
+    engine_->engine.reset(fl::FllImporter().fromString(read_rule_base(fll_file)));
   } catch (const fl::Exception& ex) {
     throw std::invalid_argument(where + ": " + ex.getWhat());
   }

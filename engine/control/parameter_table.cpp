@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "control/name_lookup.hpp"
+#include "common/suggest.hpp"
 
 namespace divesim::control {
 
@@ -34,8 +34,7 @@ const ParameterTable::Entry& ParameterTable::find(std::string_view name) const {
     if (e.info.name == name) return e;
   std::vector<std::string> names;
   for (const auto& e : entries_) names.push_back(e.info.name);
-  std::string message = owner_ + ": unknown parameter '" + std::string(name) + "'";
-  if (auto best = closest_name(name, names); !best.empty()) message += "; did you mean '" + best + "'?";
+  const std::string message = owner_ + ": unknown parameter '" + std::string(name) + "'" + common::did_you_mean(name, names);
   throw std::invalid_argument(message);
 }
 

@@ -4,14 +4,14 @@
 #include <functional>
 #include <stdexcept>
 
+#include "common/paths.hpp"
+#include "common/suggest.hpp"
 #include "control/backstepping.hpp"
 #include "control/backstepping_adaptive.hpp"
 #include "control/cascade.hpp"
-#include "control/data_files.hpp"
 #include "control/fuzzy_depth.hpp"
 #include "control/mrac_lyapunov.hpp"
 #include "control/mrac_mit.hpp"
-#include "control/name_lookup.hpp"
 #include "control/pid_depth.hpp"
 #include "control/pitch_pid.hpp"
 
@@ -26,7 +26,7 @@ struct Entry {
 };
 
 std::filesystem::path rule_base(const ControllerFiles& files) {
-  return files.fuzzy_rule_base.empty() ? find_data_file(FuzzyDepth::kDefaultRuleBase) : files.fuzzy_rule_base;
+  return files.fuzzy_rule_base.empty() ? common::data_path(FuzzyDepth::kDefaultRuleBase) : files.fuzzy_rule_base;
 }
 
 ControllerPtr fuzzy_over(std::string name, ControllerPtr inner, const ControllerFiles& files) {
@@ -106,8 +106,8 @@ ControllerPtr create_controller(std::string_view name, const std::map<std::strin
   if (it == table.end()) {
     std::vector<std::string> names;
     for (const auto& e : table) names.emplace_back(e.name);
-    throw std::invalid_argument("unknown controller '" + std::string(name) + "'; did you mean '" +
-                                closest_name(name, names) + "'? (`divesim controllers` lists them)");
+    throw std::invalid_argument("unknown controller '" + std::string(name) + "'" + common::did_you_mean(name, names) +
+                                " (`divesim controllers` lists them)");
   }
   ControllerPtr controller = it->make(files);
   for (const auto& [param, value] : params) controller->set(param, value);

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <numbers>
+
+#include "common/units.hpp"
 
 namespace divesim::control {
 
@@ -12,7 +13,7 @@ double pitch_limit_for_speed(double u) {
   };
   // model.md §2.5.
   static constexpr std::array<Point, 4> table{{{0.5, 8.0}, {1.0, 15.0}, {1.5, 20.0}, {2.0, 25.0}}};
-  constexpr double deg = std::numbers::pi / 180.0;
+  constexpr double deg = common::kRadPerDeg;
   if (u <= table.front().speed) return table.front().limit_deg * deg;
   for (std::size_t i = 1; i < table.size(); ++i) {
     if (u <= table[i].speed) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/units.hpp"
 #include "gui/gui_script.hpp"
 #include "gui/live_session.hpp"
 #include "gui/panel_picture.hpp"
@@ -31,7 +32,6 @@
 #include "render/scene_renderer.hpp"
 #include "render/timeline.hpp"
 #include "common/input_error.hpp"
-#include "common/number_format.hpp"
 
 namespace divesim::gui {
 namespace {

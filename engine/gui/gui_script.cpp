@@ -2,11 +2,12 @@
 
 #include <array>
 #include <charconv>
-#include <fstream>
 #include <sstream>
 #include <utility>
 
 #include "common/input_error.hpp"
+#include "common/paths.hpp"
+#include "common/text_file.hpp"
 
 namespace divesim::gui {
 namespace {
@@ -76,8 +77,7 @@ std::string check_arguments(Verb verb, const std::vector<std::string>& args) {
 }  // namespace
 
 std::filesystem::path Script::resolve(const std::string& file) const {
-  const std::filesystem::path p(file);
-  return p.is_absolute() ? p : base_dir / p;
+  return common::path_relative_to(base_dir, file);
 }
 
 Script parse_script(std::string_view text, const std::string& display_name, const std::filesystem::path& base_dir) {
@@ -133,11 +133,7 @@ Script parse_script(std::string_view text, const std::string& display_name, cons
 }
 
 Script load_script(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw common::InputError({file.string() + ": cannot read the script"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_script(text.str(), file.string(), file.parent_path());
+  return parse_script(common::read_text_file(file), file.string(), file.parent_path());
 }
 
 const ScriptAction* ScriptRunner::due(double sim_time, bool advancing) const {

@@ -7,9 +7,9 @@
 #include <charconv>
 #include <cmath>
 
+#include "common/units.hpp"
 #include "control/registry.hpp"
 #include "gui/parameter_panel.hpp"
-#include "common/number_format.hpp"
 
 namespace divesim::gui {
 

@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "common/units.hpp"
 #include "render/chart.hpp"
-#include "common/number_format.hpp"
 
 namespace divesim::gui {
 namespace {

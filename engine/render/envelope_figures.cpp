@@ -7,8 +7,8 @@
 #include <functional>
 #include <string>
 
+#include "common/units.hpp"
 #include "render/figure_grid.hpp"
-#include "common/number_format.hpp"
 
 namespace divesim::render {
 namespace {

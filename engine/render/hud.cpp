@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <string>
 
+#include "common/units.hpp"
 #include "render/chart.hpp"
 #include "render/hud_layer_cache.hpp"
 #include "render/imgui_layer.hpp"
-#include "common/number_format.hpp"
 
 namespace divesim::render {
 namespace {

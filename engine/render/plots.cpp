@@ -7,11 +7,11 @@
 #include <functional>
 #include <string>
 
+#include "common/units.hpp"
 #include "render/chart.hpp"
 #include "render/figure_page.hpp"
 #include "render/rule_map.hpp"
 #include "common/atomic_file.hpp"
-#include "common/number_format.hpp"
 
 namespace divesim::render {
 namespace {

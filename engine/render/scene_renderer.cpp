@@ -18,6 +18,7 @@
 #include "render/transforms.hpp"
 #include "render/uncovered_area.hpp"
 #include "common/paths.hpp"
+#include "common/units.hpp"
 
 namespace divesim::render {
 
@@ -70,7 +71,7 @@ Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const telemetry::Sa
     case PartMotion::stern_plane: angle = static_cast<float>(s.stern); axis = Eigen::Vector3f::UnitY(); break;
     case PartMotion::rudder: angle = static_cast<float>(s.rudder); axis = Eigen::Vector3f::UnitZ(); break;
     case PartMotion::propeller:
-      angle = static_cast<float>(std::fmod(propeller_angle, 2.0 * 3.141592653589793)) * part.spin_sign;
+      angle = static_cast<float>(std::fmod(propeller_angle, 2.0 * common::kPi)) * part.spin_sign;
       break;
   }
   hinge.translate(part.pivot);

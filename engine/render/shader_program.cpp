@@ -1,24 +1,18 @@
 #include "render/shader_program.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "render/gl.hpp"
 #include "common/paths.hpp"
+#include "common/text_file.hpp"
 
 namespace divesim::render {
 namespace {
 
 std::string read_shader(std::string_view relative) {
-  const auto path = common::data_path("shaders/" + std::string(relative));
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read shader " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return common::read_text_file(common::data_path("shaders/" + std::string(relative)));
 }
 
 GLuint compile_stage(GLenum stage, std::initializer_list<std::string_view> files) {

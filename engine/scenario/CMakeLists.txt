@@ -1,5 +1,5 @@
 # The scenario and vehicle file formats: the checked TOML reader and the writer, one file per
-# section, and the Scenario structs they fill.
+# section, the Scenario structs they fill, and the shipped scenarios by name.
 add_library(divesim_scenario STATIC
   toml_reader.cpp
   toml_writer.cpp
@@ -15,7 +15,8 @@ add_library(divesim_scenario STATIC
   scenario_environment.cpp
   scenario_sensors.cpp
   scenario_uncertainty.cpp
-  scenario_disturbance_checks.cpp)
+  scenario_disturbance_checks.cpp
+  shipped_scenarios.cpp)
 target_include_directories(divesim_scenario PUBLIC ${PROJECT_SOURCE_DIR}/engine)
 target_link_libraries(divesim_scenario
   PUBLIC divesim_common divesim_model divesim_control divesim_physics divesim_world

@@ -1,5 +1,6 @@
 // [actuators] section of a scenario: stern plane and rudder (limit, rate, lag) and thrust limits.
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "scenario/scenario_sections.hpp"
 
 namespace divesim::scenario::sections {

@@ -2,7 +2,6 @@
 // controller's own list, ranges and units), the speed hold, the controller's rate.
 #include <algorithm>
 #include <cmath>
-#include <system_error>
 
 #include "control/registry.hpp"
 #include "control/speed_hold.hpp"
@@ -51,28 +50,6 @@ std::map<std::string, double> read_parameters(TableReader table, Object& object)
   return out;
 }
 
-std::optional<std::filesystem::path> resolve_rule_base(const std::string& written, const std::filesystem::path& dir,
-                                                       std::string& tried) {
-  const std::filesystem::path p(written);
-  std::vector<std::filesystem::path> candidates;
-  if (p.is_absolute()) {
-    candidates.push_back(p);
-  } else {
-    candidates.push_back(dir / p);
-    try {
-      candidates.push_back(common::data_path("assets/" + written));
-    } catch (const std::runtime_error&) {
-      candidates.push_back(std::filesystem::path("assets") / p);
-    }
-  }
-  for (const auto& c : candidates) {
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(c, ec)) return std::filesystem::weakly_canonical(c, ec);
-    tried += (tried.empty() ? "" : ", ") + c.string();
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 std::optional<ControlConfig> parse_control(TableReader section, const std::filesystem::path& scenario_dir) {
@@ -83,7 +60,7 @@ std::optional<ControlConfig> parse_control(TableReader section, const std::files
   c.model_from_vehicle = section.boolean_or("model_from_vehicle", true);
   if (const auto written = section.optional_string("rule_base")) {
     std::string tried;
-    if (const auto path = resolve_rule_base(*written, scenario_dir, tried)) {
+    if (const auto path = common::find_named_file(*written, scenario_dir, tried)) {
       c.rule_base = *path;
     } else {
       section.error("rule_base", "fuzzy rule base \"" + *written + "\" not found; looked in: " + tried);
@@ -97,8 +74,7 @@ std::optional<ControlConfig> parse_control(TableReader section, const std::files
   const auto names = controller_names();
   if (std::find(names.begin(), names.end(), c.controller) == names.end()) {
     if (section.has("controller")) {
-      std::string message = "unknown controller \"" + c.controller + "\"";
-      if (const auto best = common::closest_match(c.controller, names)) message += "; did you mean \"" + *best + "\"?";
+      const std::string message = "unknown controller '" + c.controller + "'" + common::did_you_mean(c.controller, names);
       section.error("controller", message + " (`divesim controllers` lists them)");
     }
     return c;  // parameters cannot be checked against an unknown controller

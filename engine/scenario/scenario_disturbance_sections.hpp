@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "common/units.hpp"
 #include "scenario/disturbance_config.hpp"
 #include "common/number_format.hpp"
 #include "scenario/scenario.hpp"

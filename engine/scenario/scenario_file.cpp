@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/units.hpp"
 #include "model/linearization.hpp"
 #include "common/number_format.hpp"
 #include "scenario/scenario_disturbance_sections.hpp"

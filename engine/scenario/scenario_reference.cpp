@@ -1,6 +1,7 @@
 // [reference] section of a scenario: the surge-speed reference and the depth and pitch profiles the
 // closed loop tracks.
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "scenario/scenario_sections.hpp"
 
 namespace divesim::scenario::sections {
@@ -34,16 +35,20 @@ ReferenceConfig parse_reference(TableReader section) {
   return r;
 }
 
-void write_reference(const ReferenceConfig& r, TomlWriter& out) {
-  if (!r.speed && r.depth.empty() && r.pitch.empty()) return;
-  out.table("reference");
-  if (r.speed) out.number("speed_m_s", *r.speed);
-  for (const auto& p : r.depth) {
-    out.array_table("reference.depth");
+void write_depth_points(const std::vector<DepthPoint>& points, std::string_view table, TomlWriter& out) {
+  for (const auto& p : points) {
+    out.array_table(table);
     out.number("t_s", p.t);
     out.number("depth_m", p.depth);
     if (p.rate) out.number("rate_m_s", *p.rate);
   }
+}
+
+void write_reference(const ReferenceConfig& r, TomlWriter& out) {
+  if (!r.speed && r.depth.empty() && r.pitch.empty()) return;
+  out.table("reference");
+  if (r.speed) out.number("speed_m_s", *r.speed);
+  write_depth_points(r.depth, "reference.depth", out);
   for (const auto& p : r.pitch) {
     out.array_table("reference.pitch");
     out.number("t_s", p.t);

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "scenario/scenario_sections.hpp"
 
 namespace divesim::scenario::sections {

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string_view>
+#include <vector>
 
 #include "scenario/scenario.hpp"
 #include "scenario/toml_reader.hpp"
@@ -46,5 +48,8 @@ void check_closed_loop(Scenario& s, TableReader root, const std::vector<TableRea
 // [reference]: speed, [[reference.depth]] and [[reference.pitch]] profiles.
 ReferenceConfig parse_reference(TableReader section);
 void write_reference(const ReferenceConfig& reference, TomlWriter& out);
+// Depth points as [[table]] entries of t_s, depth_m and (when set) rate_m_s: the scenario's
+// [[reference.depth]] and a sweep plan's [[manoeuvre.depth]].
+void write_depth_points(const std::vector<DepthPoint>& points, std::string_view table, TomlWriter& out);
 
 }  // namespace divesim::scenario::sections

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "scenario/scenario_disturbance_sections.hpp"
 
 namespace divesim::scenario::sections {

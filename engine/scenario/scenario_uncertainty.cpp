@@ -42,8 +42,7 @@ std::optional<world::Perturbation> parse_perturbation(TableReader t, const std::
   p.mode = percent ? world::PerturbationMode::Relative : world::PerturbationMode::Absolute;
   p.amount = percent ? *percent : *amount;
   if (t.has("parameter") && std::find(names.begin(), names.end(), p.parameter) == names.end()) {
-    std::string message = "unknown parameter \"" + p.parameter + "\"";
-    if (const auto near = common::closest_match(p.parameter, names)) message += "; did you mean \"" + *near + "\"?";
+    const std::string message = "unknown parameter '" + p.parameter + "'" + common::did_you_mean(p.parameter, names);
     t.error("parameter", message + " (docs/environment.md §8 lists them)");
     return std::nullopt;
   }

@@ -1,7 +1,6 @@
 // [vehicle] section of a scenario.
 #include <array>
 #include <string_view>
-#include <system_error>
 
 #include "common/paths.hpp"
 #include "scenario/scenario_sections.hpp"
@@ -10,29 +9,6 @@ namespace divesim::scenario::sections {
 namespace {
 
 constexpr std::string_view kDefaultVehicle = "vehicles/infante.toml";
-
-// The first existing candidate: absolute as written, else beside the scenario, else under assets/.
-std::optional<std::filesystem::path> resolve_vehicle(const std::string& written, const std::filesystem::path& scenario_dir,
-                                                     std::string& tried) {
-  const std::filesystem::path p(written);
-  std::vector<std::filesystem::path> candidates;
-  if (p.is_absolute()) {
-    candidates.push_back(p);
-  } else {
-    candidates.push_back(scenario_dir / p);
-    try {
-      candidates.push_back(common::data_path("assets/" + written));
-    } catch (const std::runtime_error&) {
-      candidates.push_back(std::filesystem::path("assets") / p);  // only for the message
-    }
-  }
-  for (const auto& c : candidates) {
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(c, ec)) return std::filesystem::weakly_canonical(c, ec);
-    tried += (tried.empty() ? "" : ", ") + c.string();
-  }
-  return std::nullopt;
-}
 
 }  // namespace
 
@@ -44,7 +20,7 @@ VehicleConfig parse_vehicle(TableReader section, const std::filesystem::path& sc
   v.overrides.gravity = section.optional_number("gravity_m_s2", Range::closed(9.7, 9.9), "m/s^2");
 
   std::string tried;
-  const auto resolved = resolve_vehicle(written, scenario_dir, tried);
+  const auto resolved = common::find_named_file(written, scenario_dir, tried);
   if (!resolved) {
     section.error("file", "vehicle file \"" + written + "\" not found; looked in: " + tried);
     return v;

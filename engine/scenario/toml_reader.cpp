@@ -1,14 +1,12 @@
 #include "scenario/toml_reader.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "common/number_format.hpp"
 #include "common/suggest.hpp"
+#include "common/text_file.hpp"
 
 namespace divesim::scenario {
 namespace {
@@ -218,7 +216,7 @@ std::optional<std::string> TableReader::optional_choice(std::string_view key, st
   message += quoted_list(allowed) + ", got " + describe_value(*node);
   if (s) {
     const std::vector<std::string> candidates(allowed.begin(), allowed.end());
-    if (const auto near = common::closest_match(s->get(), candidates)) message += "; did you mean \"" + *near + "\"?";
+    message += common::did_you_mean(s->get(), candidates);
   }
   report(key, message);
   return std::nullopt;
@@ -345,14 +343,7 @@ TomlDocument TomlDocument::parse_string(std::string_view text, const std::string
 }
 
 TomlDocument TomlDocument::parse_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw common::InputError({common::location_prefix(path.string(), 0, 0) + "cannot open: " + std::strerror(errno)});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw common::InputError({common::location_prefix(path.string(), 0, 0) + "cannot read: " + std::strerror(errno)});
-  return parse_string(text.str(), path.string());
+  return parse_string(common::read_text_file(path), path.string());
 }
 
 TableReader TomlDocument::root() { return TableReader(this, root_.get(), "", 1, 1); }
@@ -366,8 +357,8 @@ void TomlDocument::check_unknown(const toml::table& table, const std::string& pa
     const std::string full = path.empty() ? name : path + "." + name;
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       std::string message = "key '" + full + "': unknown key";
-      if (const auto near = common::closest_match(name, known)) {
-        message += "; did you mean '" + *near + "'?";
+      if (const std::string hint = common::did_you_mean(name, known); !hint.empty()) {
+        message += hint;
       } else if (!known.empty()) {
         std::vector<std::string> sorted = known;
         std::sort(sorted.begin(), sorted.end());

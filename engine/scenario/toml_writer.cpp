@@ -1,31 +1,24 @@
 #include "scenario/toml_writer.hpp"
 
-#include <cstdio>
-
+#include "common/json_string.hpp"
 #include "common/number_format.hpp"
 
 namespace divesim::scenario {
 
 std::string toml_quote(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-          out += buf;
-        } else {
-          out += c;
-        }
+  // A TOML basic string takes the escapes of a JSON string (\b \t \n \f \r \" \\ \uXXXX), and
+  // wants DEL escaped as well, which JSON lets through.
+  const std::string json = common::json_string(s);
+  std::string out;
+  out.reserve(json.size());
+  for (const char c : json) {
+    if (c == '\x7f') {
+      out += "\\u007f";
+    } else {
+      out += c;
     }
   }
-  return out + "\"";
+  return out;
 }
 
 void TomlWriter::comment(std::string_view text) {

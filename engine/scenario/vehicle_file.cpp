@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/units.hpp"
 #include "model/hydrodynamics.hpp"
 #include "common/number_format.hpp"
 #include "scenario/toml_reader.hpp"

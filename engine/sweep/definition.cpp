@@ -8,6 +8,8 @@
 #include <set>
 
 #include "common/number_format.hpp"
+#include "common/paths.hpp"
+#include "common/units.hpp"
 #include "scenario/scenario_disturbance_sections.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_sections.hpp"
@@ -34,11 +36,6 @@ void check_label(scenario::TableReader t, std::string_view key, const std::strin
   } else if (!seen.insert(label).second) {
     t.error(key, "the " + std::string(what) + " name \"" + label + "\" is used twice");
   }
-}
-
-std::filesystem::path resolve_base(const std::string& written, const std::filesystem::path& dir) {
-  const std::filesystem::path p(written);
-  return p.is_absolute() ? p : dir / p;
 }
 
 // Builds the case's scenario from the base and the axes, writes it and loads it back: the whole
@@ -107,7 +104,7 @@ SweepDefinition parse_document(scenario::TomlDocument& doc, const std::filesyste
   std::optional<scenario::Scenario> base;
   if (root.has("scenario")) {
     try {
-      base = scenario::load_scenario(resolve_base(written, dir));
+      base = scenario::load_scenario(common::path_relative_to(dir, written));
     } catch (const common::InputError& e) {
       diag.append(e);
     }

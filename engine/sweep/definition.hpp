@@ -16,13 +16,14 @@
 #include <string_view>
 #include <vector>
 
+#include "common/units.hpp"
 #include "scenario/scenario.hpp"
 
 namespace divesim::sweep {
 
 // When a run counts as failed, and how (a run may fail in several ways at once).
 struct FailureLimits {
-  double max_pitch = 30.0 * (3.14159265358979323846 / 180.0);  // |theta| beyond: "pitch_limit" [rad]
+  double max_pitch = common::deg_to_rad(30.0);  // |theta| beyond: "pitch_limit" [rad]
   double min_depth = 0.5;    // shallower than this: "broached" [m]
   double settle_band = 0.5;  // |steady-state depth error| beyond: "not_settled" [m]
 };

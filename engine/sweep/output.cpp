@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
+#include "common/text_file.hpp"
 #include "sweep/records.hpp"
 #include "sweep/summary.hpp"
 #include "scenario/toml_reader.hpp"
@@ -59,12 +60,12 @@ ShardOnDisk read_shard_definition(const std::filesystem::path& dir) {
   s.runs = root.integer_or("runs", -1, 0, std::numeric_limits<std::int64_t>::max());
   doc.finish();
 
-  s.plan_text = read_text_file(dir / "plan.toml");
+  s.plan_text = common::read_text_file(dir / "plan.toml");
   s.files.plan = parse_plan(s.plan_text, (dir / "plan.toml").string());
   for (std::size_t c = 0; c < s.files.plan.case_count(); ++c) {
     const std::string id = s.files.plan.case_id(c);
     s.files.case_ids.push_back(id);
-    s.files.case_texts.push_back(read_text_file(dir / "cases" / (id + ".toml")));
+    s.files.case_texts.push_back(common::read_text_file(dir / "cases" / (id + ".toml")));
   }
   return s;
 }

@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "common/number_format.hpp"
+#include "common/units.hpp"
+#include "scenario/scenario_sections.hpp"
 #include "sweep/run.hpp"
 #include "scenario/toml_reader.hpp"
 #include "scenario/toml_writer.hpp"
@@ -75,12 +77,7 @@ std::string plan_toml(const SweepPlan& p) {
     out.array_table("manoeuvre");
     out.string("name", p.manoeuvres[m]);
     out.number("start_depth_m", p.start_depths[m]);
-    for (const scenario::DepthPoint& d : p.depth_points[m]) {
-      out.array_table("manoeuvre.depth");
-      out.number("t_s", d.t);
-      out.number("depth_m", d.depth);
-      if (d.rate) out.number("rate_m_s", *d.rate);
-    }
+    scenario::sections::write_depth_points(p.depth_points[m], "manoeuvre.depth", out);
   }
   for (const auto& d : p.disturbances) {
     out.array_table("disturbance");

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "common/input_error.hpp"
 #include "common/number_format.hpp"
+#include "common/text_file.hpp"
 
 namespace divesim::sweep {
 namespace {
@@ -71,7 +70,7 @@ struct Line {
 class RecordFile {
  public:
   RecordFile(const std::filesystem::path& path, std::string_view magic)
-      : name_(path.string()), text_(read_text_file(path)) {
+      : name_(path.string()), text_(common::read_text_file(path)) {
     std::uint32_t n = 0;
     std::size_t start = 0;
     while (start < text_.size()) {
@@ -109,14 +108,6 @@ std::size_t find_index(const std::vector<std::string>& names, std::string_view n
 }
 
 }  // namespace
-
-std::string read_text_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw common::InputError({path.string() + ": cannot read the file"});
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string runs_csv(const SweepPlan& plan, std::span<const RunRecord> records) {
   std::string out(kRunsMagic);

@@ -35,7 +35,4 @@ std::string traces_csv(const SweepPlan& plan, std::span<const RunRecord> records
 std::vector<RunRecord> read_records(const SweepPlan& plan, const std::filesystem::path& runs,
                                     const std::filesystem::path& traces);
 
-// The whole file as text; throws InputError naming the file when it cannot be read.
-std::string read_text_file(const std::filesystem::path& path);
-
 }  // namespace divesim::sweep

@@ -6,22 +6,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/json_string.hpp"
 #include "common/number_format.hpp"
 #include "sim/reference_profile.hpp"
 
 namespace divesim::sweep {
 namespace {
 
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) { return std::isfinite(v) ? common::format_number(v) : "null"; }
+using common::json_number;
+using common::json_string;
 
 // Groups of runs as index lists, over all runs of `plan` in index order.
 GroupSummary summarize_group(std::string controller, std::string manoeuvre, std::string disturbance,

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/json_string.hpp"
 #include "common/number_format.hpp"
 
 namespace divesim::telemetry {
@@ -146,29 +147,8 @@ RunMetrics compute_metrics(const Telemetry& telemetry, double stern_limit, doubl
 
 namespace {
 
-std::string json_number(double v) { return std::isfinite(v) ? common::format_number(v) : "null"; }
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          static const char* hex = "0123456789abcdef";
-          out += "\\u00";
-          out += hex[(c >> 4) & 0xf];
-          out += hex[c & 0xf];
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
+using common::json_number;
+using common::json_string;
 
 void write_step(std::ostringstream& o, const char* name, const StepResponse& s, const char* unit) {
   const std::string u = unit;

@@ -1,19 +1,17 @@
 #include "telemetry/telemetry_csv.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <ostream>
-#include <sstream>
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 #include "common/number_format.hpp"
+#include "common/text_file.hpp"
 
 namespace divesim::telemetry {
 namespace {
@@ -275,11 +273,7 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
 }
 
 Telemetry read_telemetry_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw common::InputError({common::location_prefix(path.string(), 0, 0) + "cannot open: " + std::strerror(errno)});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_telemetry_csv(text.str(), path.string());
+  return parse_telemetry_csv(common::read_text_file(path), path.string());
 }
 
 }  // namespace divesim::telemetry

@@ -6,6 +6,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "common/suggest.hpp"
+
 namespace divesim::world {
 
 namespace {
@@ -53,35 +55,12 @@ const std::vector<Entry>& table() {
 
 constexpr std::string_view kZq = "hydro.Z_qdot", kMw = "hydro.M_wdot";
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      const std::size_t subst = diag + (a[i - 1] == b[j - 1] ? 0U : 1U);
-      row[j] = std::min({up + 1, row[j - 1] + 1, subst});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 const Entry& find_entry(std::string_view name) {
-  const Entry* best = nullptr;
-  std::size_t best_d = static_cast<std::size_t>(-1);
-  for (const Entry& e : table()) {
+  for (const Entry& e : table())
     if (e.name == name) return e;
-    const std::size_t d = edit_distance(name, e.name);
-    if (d < best_d) {
-      best_d = d;
-      best = &e;
-    }
-  }
-  throw std::invalid_argument("uncertainty: unknown parameter \"" + std::string(name) + "\"; did you mean \"" +
-                              std::string(best->name) + "\"?");
+  const std::vector<std::string> names = parameter_names();
+  throw std::invalid_argument("uncertainty: unknown parameter '" + std::string(name) + "'" +
+                              common::did_you_mean(name, names));
 }
 
 double draw(const Perturbation& p, Rng& rng) {

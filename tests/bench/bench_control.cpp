@@ -8,7 +8,6 @@
 #include <cmath>
 #include <vector>
 
-#include "control/data_files.hpp"
 #include "control/fuzzy_depth.hpp"
 #include "control/registry.hpp"
 #include "common/paths.hpp"
@@ -51,7 +50,7 @@ BENCHMARK_CAPTURE(BM_ControllerUpdate, pid, "pid");
 // The fuzzy static map alone, through FuzzyFastInference and through fuzzylite's Engine::process()
 // (the same numbers, bit for bit): what the fast path saves per update.
 void BM_FuzzyInference(benchmark::State& state, bool through_fuzzylite) {
-  control::FuzzyDepth f(control::find_data_file(control::FuzzyDepth::kDefaultRuleBase));
+  control::FuzzyDepth f(common::data_path(control::FuzzyDepth::kDefaultRuleBase));
   double t = 0;
   for (auto _ : state) {
     t += 0.02;

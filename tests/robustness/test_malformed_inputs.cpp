@@ -56,7 +56,7 @@ const std::filesystem::path kBaseScenario = std::filesystem::path(DIVESIM_SOURCE
 const std::vector<Edit> kScenarioEdits = {
     {"misspelt key", "duration_s = 400", "duraton_s = 400", "did you mean 'duration_s'?"},
     {"misspelt section", "[physics]", "[physcs]", "did you mean 'physics'?"},
-    {"misspelt plant", "plant = \"bullet\"", "plant = \"bulet\"", "did you mean \"bullet\"?"},
+    {"misspelt plant", "plant = \"bullet\"", "plant = \"bulet\"", "did you mean 'bullet'?"},
     {"negative duration", "duration_s = 400", "duration_s = -400", "key 'duration_s': expected"},
     {"infinite duration", "duration_s = 400", "duration_s = inf", "key 'duration_s': expected a finite number"},
     {"NaN duration", "duration_s = 400", "duration_s = nan", "key 'duration_s': expected a finite number"},

@@ -50,6 +50,25 @@ TEST(Cli, MissingScenarioFileExitsTwo) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+TEST(Cli, MisspeltScenarioNameSaysSoAndSuggestsTheShippedOne) {
+  testing::TempDir dir;
+  const Result typo = divesim(dir, {"run", "defualt", "-o", (dir / "out").string()});
+  EXPECT_EQ(typo.status, 2);
+  EXPECT_EQ(typo.err,
+            "unknown scenario 'defualt': no such file and no shipped scenario of that name; did you mean 'default'?\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  const Result with_extension = divesim(dir, {"run", "neutral_hodl.toml", "-o", (dir / "out").string()});
+  EXPECT_EQ(with_extension.status, 2);
+  EXPECT_EQ(with_extension.err,
+            "unknown scenario 'neutral_hodl.toml': no such file and no shipped scenario of that name; did you mean "
+            "'neutral_hold'?\n");
+  const Result nothing_close = divesim(dir, {"run", "zzzz", "-o", (dir / "out").string()});
+  EXPECT_EQ(nothing_close.status, 2);
+  EXPECT_EQ(nothing_close.err, "unknown scenario 'zzzz': no such file and no shipped scenario of that name\n");
+  // A shipped name given with its extension still runs it.
+  EXPECT_EQ(divesim(dir, {"run", "neutral_hold.toml", "-o", (dir / "ok").string(), "-q"}).status, 0);
+}
+
 TEST(Cli, UnwritableOutputDirectoryFailsBeforeSimulating) {
   testing::TempDir dir;
   testing::write_file(dir / "file", "x");

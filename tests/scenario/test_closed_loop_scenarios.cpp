@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "common/input_error.hpp"
+#include "common/units.hpp"
 #include "telemetry/metrics.hpp"
-#include "common/number_format.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 #include "unit/sim/sim_test_support.hpp"
@@ -283,7 +283,7 @@ TEST(ClosedLoopScenarioErrors, TheValidOneLoads) { EXPECT_TRUE(errors(kClosed).e
 
 TEST(ClosedLoopScenarioErrors, UnknownControllerSuggestsTheClosest) {
   EXPECT_EQ(only_error(closed_with("\"fuzzy_mrac\"", "\"fuzy_mrac\"")),
-            "x.toml:8:1: key 'control.controller': unknown controller \"fuzy_mrac\"; did you mean \"fuzzy_mrac\"? "
+            "x.toml:8:1: key 'control.controller': unknown controller 'fuzy_mrac'; did you mean 'fuzzy_mrac'? "
             "(`divesim controllers` lists them)");
 }
 

@@ -83,7 +83,7 @@ TEST(ScenarioErrors, MissingRequiredKey) {
 
 TEST(ScenarioErrors, BadEnumValue) {
   EXPECT_EQ(only_error(with("step_s = 0.005", "plant = \"bulet\"\nstep_s = 0.005")),
-            "x.toml:6:1: key 'physics.plant': expected one of \"bullet\", \"rk4\", \"thesis_tf\", got \"bulet\"; did you mean \"bullet\"?");
+            "x.toml:6:1: key 'physics.plant': expected one of \"bullet\", \"rk4\", \"thesis_tf\", got \"bulet\"; did you mean 'bullet'?");
   EXPECT_EQ(only_error(with("file = \"vehicles/infante.toml\"", "file = \"vehicles/infante.toml\"\nlinear_set = \"C\"")),
             "x.toml:5:1: key 'vehicle.linear_set': expected one of \"A\", \"B\", got \"C\"");
 }

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "telemetry/run_summary.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"

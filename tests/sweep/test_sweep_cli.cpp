@@ -5,7 +5,9 @@
 
 #include <cstdlib>
 #include <map>
+#include <utility>
 
+#include "scenario/toml_writer.hpp"
 #include "sweep/sweep_test_support.hpp"
 #include "support/cli_run.hpp"
 #include "unit/sim/sim_test_support.hpp"
@@ -58,6 +60,29 @@ TEST(SweepCli, OneRunRepeatedWithItsTelemetryIsReproducedByDivesimRun) {
   const Result again = divesim(dir, {"run", (dir / "run10" / "scenario.toml").string(), "-o", (dir / "again").string(), "-q"});
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_EQ(testing::read_file(dir / "again" / "telemetry.csv"), testing::read_file(dir / "run10" / "telemetry.csv"));
+}
+
+// summary.json is JSON whatever the description holds: a tab (a control character) comes out as \t.
+TEST(SweepCli, SummaryJsonEscapesControlCharactersInTheDescription) {
+  testing::TempDir dir;
+  std::string sweep = testing::read_file(kSweep);
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"description = \"test sweep\"", "description = \"tab\\there \\\"quoted\\\"\""},
+        {"scenario = \"small_base.toml\"", "scenario = " + scenario::toml_quote(testing::sweep_data("small_base.toml").string())},
+        {"samples = 3", "samples = 1"}}) {
+    const auto at = sweep.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    sweep.replace(at, from.size(), to);
+  }
+  testing::write_file(dir / "tab.toml", sweep);
+  const Result r = divesim(dir, {"sweep", (dir / "tab.toml").string(), "-o", (dir / "out").string(), "-q"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string json = testing::read_file(dir / "out" / "summary.json");
+  EXPECT_NE(json.find("\"description\": \"tab\\there \\\"quoted\\\"\""), std::string::npos) << json;
+  const std::string check = "python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); "
+                            "sys.exit(d[\"description\"] != \"tab\\there \\\"quoted\\\"\")' " +
+                            testing::shell_quoted((dir / "out" / "summary.json").string());
+  EXPECT_EQ(std::system(check.c_str()), 0) << json;
 }
 
 TEST(SweepCli, BadInputExitsTwoAndRunsNothing) {

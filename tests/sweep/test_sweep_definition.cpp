@@ -98,7 +98,7 @@ TEST(SweepDefinition, ThePlanReadsBackToTheSameText) {
 TEST(SweepDefinition, ErrorsPointIntoTheSweepFile) {
   const std::string unknown = error_of("controller = \"backstepping\"", "controller = \"backsteping\"");
   EXPECT_NE(unknown.find("bad_sweep.toml:"), std::string::npos) << unknown;
-  EXPECT_NE(unknown.find("did you mean \"backstepping\""), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("did you mean 'backstepping'"), std::string::npos) << unknown;
 
   const std::string twice = error_of("label = \"bs\"", "label = \"pid\"");
   EXPECT_NE(twice.find("\"pid\" is used twice"), std::string::npos) << twice;

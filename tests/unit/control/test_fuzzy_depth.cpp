@@ -7,9 +7,9 @@
 #include <cmath>
 #include <fstream>
 #include <numeric>
-#include <sstream>
 
-#include "control/data_files.hpp"
+#include "common/paths.hpp"
+#include "common/text_file.hpp"
 #include "control/fuzzy_depth.hpp"
 #include "dive_plane_rig.hpp"
 
@@ -19,7 +19,7 @@ namespace {
 constexpr std::array<double, 7> kCentres{-1.0, -2.0 / 3, -1.0 / 3, 0.0, 1.0 / 3, 2.0 / 3, 1.0};
 const std::array<std::string, 7> kTerms{"NB", "NM", "NS", "ZO", "PS", "PM", "PB"};
 
-FuzzyDepth make() { return FuzzyDepth(find_data_file(FuzzyDepth::kDefaultRuleBase)); }
+FuzzyDepth make() { return FuzzyDepth(common::data_path(FuzzyDepth::kDefaultRuleBase)); }
 
 // Independent reference: the rule base of model.md §3b written out by hand, defuzzified by the
 // trapezoid rule on 20 001 points (exact to ~1e-8 for these piecewise-linear shapes).
@@ -206,10 +206,7 @@ TEST(FuzzyDepth, FastInferenceIsBitForBitFuzzylite) {
 // A rule base outside the fast path's form (product implication) is evaluated by fuzzylite itself,
 // and really with the product: the result differs from the min-implication map.
 TEST(FuzzyDepth, OtherOperatorsFallBackToFuzzylite) {
-  std::ifstream in(find_data_file(FuzzyDepth::kDefaultRuleBase));
-  std::ostringstream file;
-  file << in.rdbuf();
-  std::string text = file.str();
+  std::string text = common::read_text_file(common::data_path(FuzzyDepth::kDefaultRuleBase));
   const std::string from = "implication: Minimum";
   const auto at = text.find(from);
   ASSERT_NE(at, std::string::npos);
@@ -244,7 +241,13 @@ TEST(FuzzyDepth, RejectsARuleBaseWithoutTheExpectedVariables) {
     EXPECT_NE(std::string(e.what()).find("depth_error"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("bad_rule_base.fll"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(FuzzyDepth(std::filesystem::path(DIVESIM_BINARY_DIR) / "missing.fll"), std::invalid_argument);
+  const auto missing = std::filesystem::path(DIVESIM_BINARY_DIR) / "missing.fll";
+  try {
+    FuzzyDepth f(missing);
+    FAIL() << "accepted a rule base that does not exist";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "fuzzy rule base: " + missing.string() + ": cannot open: No such file or directory");
+  }
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The plumbing the controllers share: name lookup, parameter and signal tables, the exactly
+// The plumbing the controllers share: parameter and signal tables, the exactly
 // discretised critically damped filter, the Lyapunov solver and the pitch-limit schedule.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,6 @@
 #include <string>
 
 #include "control/lyapunov.hpp"
-#include "control/name_lookup.hpp"
 #include "control/parameter_table.hpp"
 #include "control/second_order_filter.hpp"
 #include "control/speed_schedule.hpp"
@@ -16,16 +15,6 @@ namespace divesim::control {
 namespace {
 
 using test_support::message_of;
-
-TEST(NameLookup, EditDistanceAndClosestName) {
-  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
-  EXPECT_EQ(edit_distance("", "abc"), 3u);
-  EXPECT_EQ(edit_distance("gamma", "gamma"), 0u);
-  const std::vector<std::string> names{"fuzzy_mrac", "fuzzy_pid", "pid", "backstepping"};
-  EXPECT_EQ(closest_name("fuzy_mrac", names), "fuzzy_mrac");
-  EXPECT_EQ(closest_name("backsteping", names), "backstepping");
-  EXPECT_EQ(closest_name("x", std::vector<std::string>{}), "");
-}
 
 TEST(ParameterTable, SetsGetsAndRejectsWithNameRangeAndUnit) {
   double gain = 1.0, steps = 10.0, flag = 0.0;
@@ -45,7 +34,8 @@ TEST(ParameterTable, SetsGetsAndRejectsWithNameRangeAndUnit) {
   EXPECT_NE(range.find("1/s"), std::string::npos) << range;
   EXPECT_EQ(gain, 2.5);  // a rejected value changes nothing
 
-  EXPECT_NE(message_of([&] { t.set("gian", 1.0); }).find("did you mean 'gain'"), std::string::npos);
+  EXPECT_EQ(message_of([&] { t.set("gian", 1.0); }), "demo: unknown parameter 'gian'; did you mean 'gain'?");
+  EXPECT_EQ(message_of([&] { t.set("velocity", 1.0); }), "demo: unknown parameter 'velocity'");  // nothing close
   EXPECT_NE(message_of([&] { (void)t.get("step"); }).find("did you mean 'steps'"), std::string::npos);
   EXPECT_NE(message_of([&] { t.set("steps", 2.5); }).find("whole number"), std::string::npos);
   EXPECT_NE(message_of([&] { t.set("enabled", 0.5); }).find("flag"), std::string::npos);

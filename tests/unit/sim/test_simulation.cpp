@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 #include "telemetry/telemetry_csv.hpp"

@@ -1,4 +1,4 @@
-// Numbers as text (round trip, exact degrees) and the edit distance behind "did you mean".
+// Numbers as text (round trip, exact degrees) and TOML strings.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -6,9 +6,12 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <string>
+
+#include <toml++/toml.h>
 
 #include "common/number_format.hpp"
-#include "common/suggest.hpp"
+#include "common/units.hpp"
 #include "scenario/toml_writer.hpp"
 
 namespace divesim::sim {
@@ -57,24 +60,14 @@ TEST(NumberFormat, DegreesWrittenBackReloadToTheSameRadians) {
   }
 }
 
-TEST(Suggest, EditDistanceCountsEditsAndTranspositionsIgnoringCase) {
-  EXPECT_EQ(common::edit_distance("kitten", "sitting"), 3u);
-  EXPECT_EQ(common::edit_distance("duraton_s", "duration_s"), 1u);
-  EXPECT_EQ(common::edit_distance("phyiscs", "physics"), 1u);
-  EXPECT_EQ(common::edit_distance("STEP_S", "step_s"), 0u);
-  EXPECT_EQ(common::edit_distance("", "abc"), 3u);
-}
-
-TEST(Suggest, ClosestMatchOnlyForPlausibleTypos) {
-  const std::vector<std::string> keys = {"duration_s", "seed", "name", "description"};
-  EXPECT_EQ(common::closest_match("duraton_s", keys), "duration_s");
-  EXPECT_EQ(common::closest_match("sed", keys), "seed");
-  EXPECT_EQ(common::closest_match("descripton", keys), "description");
-  EXPECT_FALSE(common::closest_match("velocity", keys).has_value());
-}
-
 TEST(TomlWriter, QuotesAndEscapesStrings) {
   EXPECT_EQ(scenario::toml_quote("a \"b\" \\ c\n"), "\"a \\\"b\\\" \\\\ c\\n\"");
+  EXPECT_EQ(scenario::toml_quote("\t\x01\x7f\b"), "\"\\t\\u0001\\u007f\\b\"");
+  // Every byte below 0x80 reads back as it was written.
+  std::string all;
+  for (int c = 1; c < 0x80; ++c) all += static_cast<char>(c);
+  const auto table = toml::parse("s = " + scenario::toml_quote(all) + "\n");
+  EXPECT_EQ(table["s"].value<std::string>(), all);
   scenario::TomlWriter w;
   w.comment("two\nlines");
   w.table("t");

@@ -99,7 +99,7 @@ TEST(TomlReader, ChoiceListsAllowedValuesAndSuggests) {
   const std::string message = only_error("[physics]\nplant = \"bulet\"\n", [](scenario::TableReader root) {
     root.section("physics").choice_or("plant", kinds, "bullet");
   });
-  EXPECT_EQ(message, "x.toml:2:1: key 'physics.plant': expected one of \"bullet\", \"rk4\", got \"bulet\"; did you mean \"bullet\"?");
+  EXPECT_EQ(message, "x.toml:2:1: key 'physics.plant': expected one of \"bullet\", \"rk4\", got \"bulet\"; did you mean 'bullet'?");
 }
 
 TEST(TomlReader, Vec3ChecksLengthAndEachElementAtItsOwnColumn) {

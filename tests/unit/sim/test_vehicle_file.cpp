@@ -5,7 +5,7 @@
 #include <regex>
 
 #include "common/input_error.hpp"
-#include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "scenario/vehicle_file.hpp"
 #include "unit/sim/sim_test_support.hpp"
 

@@ -3,6 +3,7 @@
 
 #include <numbers>
 
+#include "common/units.hpp"
 #include "model/types.hpp"
 
 namespace divesim::world::test_support {

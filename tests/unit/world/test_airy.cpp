@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "common/units.hpp"
 #include "world/random.hpp"
 #include "world/wave_field.hpp"
 #include "env_test_support.hpp"

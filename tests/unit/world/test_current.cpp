@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "common/units.hpp"
 #include "model/kinematics.hpp"
 #include "world/current.hpp"
 #include "env_test_support.hpp"

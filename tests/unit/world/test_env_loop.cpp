@@ -10,6 +10,7 @@
 
 #include "common/input_error.hpp"
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 #include "telemetry/telemetry_csv.hpp"
@@ -161,13 +162,13 @@ TEST(EnvLoopSections, ErrorsNameTheKeyAndTheFix) {
             std::string::npos);
   EXPECT_NE(error_of(closed_loop("[estimator]\nkind = \"kalman\"\n")).find("add a [sensors] section"), std::string::npos);
   EXPECT_NE(error_of(closed_loop("[estimator]\nkind = \"kalmann\"\n[sensors.depth]\nsigma_m = 0.1\n"))
-                .find("did you mean \"kalman\""),
+                .find("did you mean 'kalman'"),
             std::string::npos);
   EXPECT_NE(error_of(closed_loop("[[uncertainty.perturbation]]\nparameter = \"hydro.M_uw\"\npercent = 5\namount = 1\n"))
                 .find("exactly one of percent (relative) and amount (absolute)"),
             std::string::npos);
   EXPECT_NE(error_of(closed_loop("[[uncertainty.perturbation]]\nparameter = \"hydro.M_wu\"\npercent = 5\n"))
-                .find("did you mean \"hydro.M_uw\""),
+                .find("did you mean 'hydro.M_uw'"),
             std::string::npos);
   EXPECT_NE(error_of(closed_loop("[[uncertainty.perturbation]]\nparameter = \"delta_weight\"\npercent = 5\n"))
                 .find("delta_weight"),

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "common/units.hpp"
 #include "support/infante.hpp"
 #include "model/hydrodynamics.hpp"
 #include "world/environment.hpp"

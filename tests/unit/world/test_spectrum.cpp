@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "common/units.hpp"
 #include "world/wave_field.hpp"
 #include "world/wave_spectrum.hpp"
 #include "stats.hpp"

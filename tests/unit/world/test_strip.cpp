@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "common/units.hpp"
 #include "model/kinematics.hpp"
 #include "world/hull_strips.hpp"
 #include "env_test_support.hpp"

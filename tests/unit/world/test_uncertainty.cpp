@@ -130,7 +130,7 @@ TEST(Uncertainty, RejectsSpecsThatCannotMeanAnything) {
     perturb(nominal, one("hydro.M_uww", PerturbationMode::Relative, 10.0), rng);
     FAIL() << "unknown name accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("did you mean \"hydro.M_uw\""), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()), "uncertainty: unknown parameter 'hydro.M_uww'; did you mean 'hydro.M_uw'?");
   }
   // X_qq is 0 (model.md §1.3): a relative perturbation would silently do nothing.
   EXPECT_THROW(perturb(nominal, one("hydro.X_qq", PerturbationMode::Relative, 10.0), rng), std::invalid_argument);
