@@ -46,9 +46,11 @@ std::optional<std::string> closest_match(std::string_view word, std::span<const 
   return best;
 }
 
+std::string suggestion(std::string_view name) { return "; did you mean '" + std::string(name) + "'?"; }
+
 std::string did_you_mean(std::string_view word, std::span<const std::string> candidates) {
   const auto best = closest_match(word, candidates);
-  return best ? "; did you mean '" + *best + "'?" : std::string{};
+  return best ? suggestion(*best) : std::string{};
 }
 
 }  // namespace divesim::common

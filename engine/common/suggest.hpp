@@ -18,8 +18,11 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 // gets no suggestion of another letter). Ties go to the first candidate in the list.
 std::optional<std::string> closest_match(std::string_view word, std::span<const std::string> candidates);
 
-// "; did you mean 'NAME'?" with the closest candidate, to append to a message that names the
-// unknown word; empty when no candidate is close enough.
+// "; did you mean 'NAME'?": the wording of every suggestion, to append to a message that names the
+// unknown word.
+std::string suggestion(std::string_view name);
+
+// suggestion() of the closest candidate; empty when no candidate is close enough.
 std::string did_you_mean(std::string_view word, std::span<const std::string> candidates);
 
 }  // namespace divesim::common

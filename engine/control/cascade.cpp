@@ -1,6 +1,9 @@
 #include "control/cascade.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "common/suggest.hpp"
 
@@ -52,9 +55,19 @@ std::pair<Controller*, std::string_view> Cascade::route(std::string_view param) 
     }
     names.push_back(info.name);
   }
+  std::string hint = common::did_you_mean(param, names);
+  if (hint.empty()) {
+    // A child's parameter written without its prefix ("gamma" for "inner.gamma", or a typo of it) is
+    // matched on the name after the prefix, and the fix suggested is the prefixed name.
+    std::vector<std::string> unprefixed;
+    for (const auto& n : names) unprefixed.push_back(n.substr(n.find('.') + 1));
+    if (const auto best = common::closest_match(param, unprefixed)) {
+      const auto at = std::find(unprefixed.begin(), unprefixed.end(), *best) - unprefixed.begin();
+      hint = common::suggestion(names[static_cast<std::size_t>(at)]);
+    }
+  }
   throw std::invalid_argument(name_ + ": unknown parameter '" + std::string(param) +
-                              "' (cascade parameters start with 'outer.' or 'inner.')" +
-                              common::did_you_mean(param, names));
+                              "' (cascade parameters start with 'outer.' or 'inner.')" + hint);
 }
 
 double Cascade::get(std::string_view param) const {

@@ -45,6 +45,7 @@ TEST(Suggest, TiesGoToTheFirstCandidate) {
 }
 
 TEST(Suggest, DidYouMeanIsOneWordingOrNothing) {
+  EXPECT_EQ(suggestion("inner.gamma"), "; did you mean 'inner.gamma'?");
   const std::vector<std::string> names{"default", "depth_profile", "neutral_hold"};
   EXPECT_EQ(did_you_mean("defualt", names), "; did you mean 'default'?");
   EXPECT_EQ(did_you_mean("neutral_hodl", names), "; did you mean 'neutral_hold'?");

@@ -69,7 +69,11 @@ TEST(Cascade, ParametersAndSignalsAreTheChildrensPrefixed) {
   EXPECT_EQ(c->get("inner.gamma"), 0.7);
 
   const std::string unprefixed = message_of([&] { c->set("gamma", 1.0); });
-  EXPECT_NE(unprefixed.find("did you mean 'inner.gamma'"), std::string::npos) << unprefixed;
+  EXPECT_EQ(unprefixed,
+            "fuzzy_mrac: unknown parameter 'gamma' (cascade parameters start with 'outer.' or 'inner.'); did you mean "
+            "'inner.gamma'?");
+  EXPECT_NE(message_of([&] { c->set("gama", 1.0); }).find("; did you mean 'inner.gamma'?"), std::string::npos);
+  EXPECT_NE(message_of([&] { c->set("inner.gama", 1.0); }).find("; did you mean 'inner.gamma'?"), std::string::npos);
   const std::string range = message_of([&] { c->set("inner.gamma", 1e6); });
   EXPECT_NE(range.find("inner loop"), std::string::npos) << range;
   EXPECT_NE(range.find("'gamma'"), std::string::npos) << range;
