@@ -36,8 +36,8 @@ std::filesystem::path path_relative_to(const std::filesystem::path& dir, const s
   return p.is_absolute() ? p : dir / p;
 }
 
-std::optional<std::filesystem::path> find_named_file(const std::string& written, const std::filesystem::path& dir,
-                                                     std::string& tried) {
+std::optional<std::filesystem::path> find_named_file(const std::string& written,
+                                                     const std::filesystem::path& dir, std::string& tried) {
   const std::filesystem::path p(written);
   std::vector<std::filesystem::path> candidates;
   if (p.is_absolute()) {

@@ -21,7 +21,7 @@ std::filesystem::path path_relative_to(const std::filesystem::path& dir, const s
 // A file that a scenario names (its vehicle file, a fuzzy rule base): as written when absolute, else
 // beside the scenario (dir), else under the data root's assets/. The first candidate that is a regular
 // file, made canonical; nullopt when none is, and then tried lists every candidate, ", " between.
-std::optional<std::filesystem::path> find_named_file(const std::string& written, const std::filesystem::path& dir,
-                                                     std::string& tried);
+std::optional<std::filesystem::path> find_named_file(const std::string& written,
+                                                     const std::filesystem::path& dir, std::string& tried);
 
 }  // namespace divesim::common

@@ -35,7 +35,8 @@ std::filesystem::path resolve_scenario_argument(const std::string& argument) {
     if (file.stem() == stem) return file;
     names.push_back(file.stem().string());
   }
-  throw common::InputError({"unknown scenario '" + argument + "': no such file and no shipped scenario of that name" +
+  throw common::InputError({"unknown scenario '" + argument +
+                            "': no such file and no shipped scenario of that name" +
                             common::did_you_mean(stem, names)});
 }
 

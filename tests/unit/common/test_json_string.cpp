@@ -32,7 +32,7 @@ TEST(JsonString, ControlCharactersHaveShortFormsOrHexEscapes) {
 }
 
 TEST(JsonString, OtherBytesPassThrough) {
-  EXPECT_EQ(json_string("\x7f"), "\"\x7f\"");                       // DEL is allowed in JSON
+  EXPECT_EQ(json_string("\x7f"), "\"\x7f\"");                            // DEL is allowed in JSON
   EXPECT_EQ(json_string("\xc3\xa9t\xc3\xa9"), "\"\xc3\xa9t\xc3\xa9\"");  // UTF-8 "été"
 }
 

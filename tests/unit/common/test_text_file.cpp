@@ -31,7 +31,8 @@ TEST(TextFile, ReadsTheBytesAsTheyAre) {
 
 TEST(TextFile, AMissingFileOrAFolderIsAnInputErrorNamingIt) {
   testing::TempDir dir;
-  EXPECT_EQ(error_of(dir / "none.toml"), (dir / "none.toml").string() + ": cannot open: No such file or directory");
+  EXPECT_EQ(error_of(dir / "none.toml"),
+            (dir / "none.toml").string() + ": cannot open: No such file or directory");
   EXPECT_EQ(error_of(dir.path()), dir.path().string() + ": cannot open: Is a directory");
 }
 
