@@ -12,6 +12,7 @@
 #include "app/metrics_report.hpp"
 #include "app/simulate.hpp"
 #include "common/atomic_file.hpp"
+#include "common/units.hpp"
 #include "common/number_format.hpp"
 #include "telemetry/run_summary.hpp"
 #include "scenario/scenario_file.hpp"

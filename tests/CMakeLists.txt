@@ -43,7 +43,7 @@ function(divesim_xvfb_missing what)
   message(WARNING "xvfb-run not found: ${what} is built but not run (apt-get install xvfb xauth)")
 endfunction()
 
-foreach(dir unit/model unit/physics unit/control unit/sim unit/world unit/render scenario snapshot gui robustness sweep cli)
+foreach(dir unit/common unit/model unit/physics unit/control unit/sim unit/world unit/render scenario snapshot gui robustness sweep cli)
   # Tests of pictures need the renderer; the window tests need GLFW too.
   if(dir STREQUAL "unit/render" AND NOT DIVESIM_RENDER)
     continue()

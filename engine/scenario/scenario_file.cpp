@@ -7,6 +7,7 @@
 
 #include "control/speed_hold.hpp"
 #include "model/component_buildup.hpp"
+#include "common/units.hpp"
 #include "model/linearization.hpp"
 #include "common/number_format.hpp"
 #include "scenario/scenario_disturbance_sections.hpp"

@@ -8,6 +8,7 @@
 
 #include "common/input_error.hpp"
 #include "model/component_buildup.hpp"
+#include "common/units.hpp"
 #include "model/hydrodynamics.hpp"
 #include "model/remus100.hpp"
 #include "common/number_format.hpp"
