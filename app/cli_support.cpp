@@ -1,11 +1,10 @@
 #include "app/cli_support.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
@@ -40,7 +39,8 @@ std::filesystem::path output_dir(const std::string& option, const std::string& n
   if (!option.empty()) return option;
   // One folder under out/ whatever the name holds: only letters, digits, '.', '-' and '_' are kept.
   std::string folder;
-  for (const char c : name) folder += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '_';
+  for (const char c : name)
+    folder += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '_';
   if (folder.empty() || folder == "." || folder == "..") folder = "run";
   return std::filesystem::path("out") / folder;
 }

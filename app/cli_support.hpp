@@ -15,9 +15,9 @@ namespace divesim::app {
 // The process exit statuses (documented in `divesim --help`).
 enum ExitStatus : int {
   kExitOk = 0,
-  kExitFailure = 1,     // could not finish the work (I/O error while writing, internal error)
-  kExitBadInput = 2,    // bad command line, scenario, vehicle or output directory: nothing was run
-  kExitIncomplete = 3,  // the simulation stopped early (non-finite state); partial outputs written
+  kExitFailure = 1,        // could not finish the work (I/O error while writing, internal error)
+  kExitBadInput = 2,       // bad command line, scenario, vehicle or output directory: nothing was run
+  kExitIncomplete = 3,     // the simulation stopped early (non-finite state); partial outputs written
   kExitInterrupted = 130,  // SIGINT or SIGTERM (app/interrupt.hpp): outputs so far written, marked incomplete
 };
 
@@ -44,7 +44,8 @@ std::filesystem::path resolve_scenario(const std::string& argument);
 // The output directory a command writes to: the -o argument, or out/<name> (name: the scenario's,
 // or for a replay the recorded telemetry's) when -o was not given.
 std::filesystem::path output_dir(const std::string& option, const std::string& name);
-inline constexpr const char* kOutputHelp = "output directory (created if missing; default: out/<scenario name>)";
+inline constexpr const char* kOutputHelp =
+    "output directory (created if missing; default: out/<scenario name>)";
 
 // Prints "divesim COMMAND: message" on stderr and ends the command with kExitBadInput.
 [[noreturn]] void bad_input(std::string_view command, const std::string& message);

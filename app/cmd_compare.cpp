@@ -13,13 +13,13 @@
 #include "app/interrupt.hpp"
 #include "app/metrics_report.hpp"
 #include "app/simulate.hpp"
-#include "control/registry.hpp"
 #include "common/atomic_file.hpp"
-#include "sim/closed_loop_source.hpp"
-#include "scenario/scenario_file.hpp"
-#include "sim/simulation.hpp"
 #include "common/suggest.hpp"
+#include "control/registry.hpp"
+#include "scenario/scenario_file.hpp"
+#include "sim/closed_loop_source.hpp"
 #include "sim/run_output.hpp"
+#include "sim/simulation.hpp"
 
 namespace divesim::app {
 namespace {
@@ -30,12 +30,15 @@ struct CompareOptions {
   std::string output;
 };
 
-std::string last_part(const std::string& name) { return name.substr(name.rfind('.') + 1); }
+std::string last_part(const std::string& name) {
+  return name.substr(name.rfind('.') + 1);
+}
 
 // The nominal-model values of `params` (matched by the last part of the name, so "inner.BG_B"
 // feeds "BG_B"), mapped onto the parameters of controller `name` that have the same meaning.
 std::map<std::string, double> carried_model_parameters(const std::map<std::string, double>& params,
-                                                       const std::string& name, const std::filesystem::path& rule_base) {
+                                                       const std::string& name,
+                                                       const std::filesystem::path& rule_base) {
   const auto model_names = sim::nominal_model_parameters(model::VehicleParams{});
   std::map<std::string, double> model_values;
   for (const auto& [key, value] : params)
@@ -44,7 +47,8 @@ std::map<std::string, double> carried_model_parameters(const std::map<std::strin
   if (model_values.empty()) return out;
   const auto probe = control::create_controller(name, {}, control::ControllerFiles{rule_base});
   for (const auto& info : probe->parameters())
-    if (const auto it = model_values.find(last_part(info.name)); it != model_values.end()) out[info.name] = it->second;
+    if (const auto it = model_values.find(last_part(info.name)); it != model_values.end())
+      out[info.name] = it->second;
   return out;
 }
 
@@ -62,7 +66,8 @@ scenario::Scenario scenario_for(const scenario::Scenario& base, const std::strin
     bad_input("compare", message + " (`divesim controllers` lists them)");
   }
   if (found->role == control::ControllerRole::DepthOuter)
-    bad_input("compare", "'" + name + "' only turns depth into a pitch command; compare a cascade such as fuzzy_mrac");
+    bad_input("compare",
+              "'" + name + "' only turns depth into a pitch command; compare a cascade such as fuzzy_mrac");
   if (found->role == control::ControllerRole::Pitch && base.reference.pitch.empty())
     bad_input("compare", "'" + name + "' is a pitch loop and the scenario has no [[reference.pitch]]");
   if (found->role != control::ControllerRole::Pitch && base.reference.depth.empty())
@@ -78,7 +83,9 @@ scenario::Scenario scenario_for(const scenario::Scenario& base, const std::strin
 void compare(const CompareOptions& opt) {
   install_interrupt_handlers();
   const scenario::Scenario base = scenario::load_scenario(resolve_scenario(opt.scenario));
-  if (!base.control) bad_input("compare", base.source.string() + " is open loop: compare needs a [control] and a [reference] section");
+  if (!base.control)
+    bad_input("compare",
+              base.source.string() + " is open loop: compare needs a [control] and a [reference] section");
   if (opt.controllers.empty()) bad_input("compare", "--controllers needs at least one name");
   std::vector<scenario::Scenario> runs;
   for (const auto& name : opt.controllers) runs.push_back(scenario_for(base, name));
@@ -124,8 +131,10 @@ void register_compare(CLI::App& app) {
   auto opt = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand(
       "compare", "Run one closed-loop scenario with several controllers; print their step-response figures");
-  cmd->add_option("scenario", opt->scenario, "closed-loop scenario file, or the name of a shipped one")->required();
-  cmd->add_option("-c,--controllers", opt->controllers, "comma-separated controller names (see `divesim controllers`)")
+  cmd->add_option("scenario", opt->scenario, "closed-loop scenario file, or the name of a shipped one")
+      ->required();
+  cmd->add_option("-c,--controllers", opt->controllers,
+                  "comma-separated controller names (see `divesim controllers`)")
       ->required()
       ->delimiter(',');
   cmd->add_option("-o,--output", opt->output,

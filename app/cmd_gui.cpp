@@ -28,11 +28,13 @@ struct GuiCommandOptions {
 void run_gui_command(const GuiCommandOptions& opt) {
   static const std::regex size_pattern(R"(^([0-9]{3,4})x([0-9]{3,4})$)");
   std::smatch match;
-  if (!std::regex_match(opt.size, match, size_pattern)) bad_input("gui", "--size: expected WIDTHxHEIGHT such as 1280x720");
+  if (!std::regex_match(opt.size, match, size_pattern))
+    bad_input("gui", "--size: expected WIDTHxHEIGHT such as 1280x720");
   gui::GuiOptions options;
   options.width = std::stoi(match[1]);
   options.height = std::stoi(match[2]);
-  if (options.width < 800 || options.height < 500) bad_input("gui", "--size: the panels need at least 800x500");
+  if (options.width < 800 || options.height < 500)
+    bad_input("gui", "--size: the panels need at least 800x500");
   options.speed = opt.speed;
   options.camera = opt.camera;
   options.print_fps = opt.fps;
@@ -53,9 +55,10 @@ void run_gui_command(const GuiCommandOptions& opt) {
     bad_input("gui", e.what());
   }
   if (opt.fps) {
-    const double cpu_ms = result.frames > 1 ? 1e3 * result.cpu_s / static_cast<double>(result.frames - 1) : 0.0;
-    std::printf("frames %zu in %.2f s wall: %.1f frames/s, %.1f ms CPU per frame, at %dx%d (%s)\n", result.frames,
-                result.wall_s, result.frames_per_second, cpu_ms, options.width, options.height,
+    const double cpu_ms =
+        result.frames > 1 ? 1e3 * result.cpu_s / static_cast<double>(result.frames - 1) : 0.0;
+    std::printf("frames %zu in %.2f s wall: %.1f frames/s, %.1f ms CPU per frame, at %dx%d (%s)\n",
+                result.frames, result.wall_s, result.frames_per_second, cpu_ms, options.width, options.height,
                 result.gl_renderer.c_str());
   }
 }
@@ -65,8 +68,10 @@ void run_gui_command(const GuiCommandOptions& opt) {
 void register_gui(CLI::App& app) {
   auto opt = std::make_shared<GuiCommandOptions>();
   CLI::App* cmd = app.add_subcommand("gui", kGuiDescription);
-  cmd->add_option("scenario", opt->scenario, "scenario file, or the name of a shipped one")->capture_default_str();
-  cmd->add_option("--script", opt->script, "run the UI actions of this file (see docs/gui.md), e.g. for tests");
+  cmd->add_option("scenario", opt->scenario, "scenario file, or the name of a shipped one")
+      ->capture_default_str();
+  cmd->add_option("--script", opt->script,
+                  "run the UI actions of this file (see docs/gui.md), e.g. for tests");
   cmd->add_option("--size", opt->size, "window size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--speed", opt->speed, "realtime, max (as fast as possible) or a factor such as 10")
       ->capture_default_str();

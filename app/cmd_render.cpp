@@ -17,13 +17,13 @@
 #include "app/graphics_module.hpp"
 #include "app/interrupt.hpp"
 #include "app/simulate.hpp"
+#include "common/atomic_file.hpp"
+#include "common/input_error.hpp"
+#include "common/number_format.hpp"
 #include "render/dive_video.hpp"
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/plots.hpp"
-#include "common/atomic_file.hpp"
-#include "common/input_error.hpp"
-#include "common/number_format.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/run_output.hpp"
 #include "sim/simulation.hpp"
@@ -57,12 +57,14 @@ struct Size {
 Size parse_size(const std::string& text) {
   static const std::regex pattern(R"(^([0-9]{2,5})x([0-9]{2,5})$)");
   std::smatch match;
-  if (!std::regex_match(text, match, pattern)) bad_input("render", "--size: expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
+  if (!std::regex_match(text, match, pattern))
+    bad_input("render", "--size: expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
   const Size size{std::stoi(match[1]), std::stoi(match[2])};
   if (size.width < 64 || size.height < 64 || size.width > 7680 || size.height > 4320) {
     bad_input("render", "--size: expected 64x64 to 7680x4320, got " + text);
   }
-  if (size.width % 2 != 0 || size.height % 2 != 0) bad_input("render", "--size: H.264 in yuv420p needs even sizes, got " + text);
+  if (size.width % 2 != 0 || size.height % 2 != 0)
+    bad_input("render", "--size: H.264 in yuv420p needs even sizes, got " + text);
   return size;
 }
 
@@ -89,7 +91,8 @@ std::vector<render::SurfaceWave> surface_waves(const world::Environment* environ
 // A replay's sea comes from its scenario: the one named on the command line, else the scenario.toml
 // that `divesim run` and `render` write beside telemetry.csv (the resolved input, seed included, so
 // the same wave phases). Without either the surface is drawn calm, and the user is told.
-std::optional<scenario::Scenario> replay_scenario(const RenderOptions& opt, std::optional<scenario::Scenario> given) {
+std::optional<scenario::Scenario> replay_scenario(const RenderOptions& opt,
+                                                  std::optional<scenario::Scenario> given) {
   if (given) return given;
   const auto beside = std::filesystem::path(opt.from).parent_path() / "scenario.toml";
   if (std::filesystem::exists(beside)) {
@@ -113,15 +116,19 @@ void render(const RenderOptions& opt) {
   install_interrupt_handlers();
   // All input is checked before anything is written.
   const Size size = parse_size(opt.size);
-  if (!(opt.fps > 0.0 && opt.fps <= 240.0)) bad_input("render", "--fps: expected (0, 240], got " + std::to_string(opt.fps));
+  if (!(opt.fps > 0.0 && opt.fps <= 240.0))
+    bad_input("render", "--fps: expected (0, 240], got " + std::to_string(opt.fps));
   const auto camera = render::parse_camera_mode(opt.camera);
-  if (!camera) bad_input("render", "--camera: expected chase, side, orbit or fixed, got '" + opt.camera + "'");
+  if (!camera)
+    bad_input("render", "--camera: expected chase, side, orbit or fixed, got '" + opt.camera + "'");
   if (opt.msaa != 0 && opt.msaa != 1 && opt.msaa != 2 && opt.msaa != 4) {
     bad_input("render", "--msaa: expected 0, 2 or 4 samples, got " + std::to_string(opt.msaa));
   }
-  if (opt.speed < 0.0) bad_input("render", "--speed: expected a positive number of sim seconds per video second");
+  if (opt.speed < 0.0)
+    bad_input("render", "--speed: expected a positive number of sim seconds per video second");
   if (opt.t0 && opt.t1 && !(*opt.t1 > *opt.t0)) bad_input("render", "--t1 must be later than --t0");
-  if (opt.scenario.empty() && opt.from.empty()) bad_input("render", "give a SCENARIO to simulate, or --from telemetry.csv");
+  if (opt.scenario.empty() && opt.from.empty())
+    bad_input("render", "give a SCENARIO to simulate, or --from telemetry.csv");
 
   std::optional<scenario::Scenario> scenario;
   if (!opt.scenario.empty()) scenario = scenario::load_scenario(resolve_scenario(opt.scenario));
@@ -144,7 +151,8 @@ void render(const RenderOptions& opt) {
   std::vector<render::SurfaceWave> waves;
   if (replay) {
     telemetry = std::move(*replay);
-    print_line(opt.quiet, "replaying  " + opt.from + " (" + std::to_string(telemetry.samples.size()) + " samples)");
+    print_line(opt.quiet,
+               "replaying  " + opt.from + " (" + std::to_string(telemetry.samples.size()) + " samples)");
     if (scenario) {
       const sim::Surroundings surroundings(*scenario, sim::plant_parameters(*scenario));
       waves = surface_waves(surroundings.environment());
@@ -181,8 +189,8 @@ void render(const RenderOptions& opt) {
   render::OsmesaContext context(16, 16);
   const render::GlInfo gl = render::load_gl(context);
   if (opt.msaa > gl.max_samples) {
-    bad_input("render", "--msaa " + std::to_string(opt.msaa) + ": this GL (" + gl.renderer + ") allows at most " +
-              std::to_string(gl.max_samples));
+    bad_input("render", "--msaa " + std::to_string(opt.msaa) + ": this GL (" + gl.renderer +
+                            ") allows at most " + std::to_string(gl.max_samples));
   }
 
   if (!opt.no_plots) {
@@ -215,24 +223,30 @@ void render(const RenderOptions& opt) {
     bad_input("render", e.what());
   }
   char line[256];
-  std::snprintf(line, sizeof(line), "video      %zu frames of %dx%d at %g fps, %.1f s of sim time per video second "
+  std::snprintf(line, sizeof(line),
+                "video      %zu frames of %dx%d at %g fps, %.1f s of sim time per video second "
                 "(%.1f s of video) in %.1f s wall (%.1f frames/s)",
-                result.frames, size.width, size.height, opt.fps, result.speed, result.video_seconds, result.wall_s,
+                result.frames, size.width, size.height, opt.fps, result.speed, result.video_seconds,
+                result.wall_s,
                 result.wall_s > 0.0 ? static_cast<double>(result.frames) / result.wall_s : 0.0);
   print_line(opt.quiet, line);
   if (result.video_written) print_line(opt.quiet, "           " + job.video.string());
-  if (result.frames_written) print_line(opt.quiet, "           " + result.frames_dir.string() + "/frame_*.png");
+  if (result.frames_written)
+    print_line(opt.quiet, "           " + result.frames_dir.string() + "/frame_*.png");
   if (result.stopped) {
     const int sig = interrupt_signal();
-    std::cerr << "divesim render: interrupted by " << interrupt_name(sig) << ": the video ends at t = "
-              << common::format_number(result.last_frame_t) << " s after " << result.frames << " frames\n";
+    std::cerr << "divesim render: interrupted by " << interrupt_name(sig)
+              << ": the video ends at t = " << common::format_number(result.last_frame_t) << " s after "
+              << result.frames << " frames\n";
     if (!replay) {
       // The telemetry written beside it ends where the video does, marked as cut short. A replayed
       // file is input and is left alone.
-      cut_at(telemetry, result.last_frame_t, "interrupted by " + interrupt_name(sig) + " at t = " +
-                                                 common::format_number(result.last_frame_t) + " s (while rendering)");
+      cut_at(telemetry, result.last_frame_t,
+             "interrupted by " + interrupt_name(sig) +
+                 " at t = " + common::format_number(result.last_frame_t) + " s (while rendering)");
       sim::write_run_output(dir, *scenario, telemetry);
-      std::cerr << "(telemetry.csv and metrics.json end there too; the telemetry is marked complete: false)\n";
+      std::cerr
+          << "(telemetry.csv and metrics.json end there too; the telemetry is marked complete: false)\n";
     }
     throw Exit(kExitInterrupted);
   }
@@ -248,7 +262,8 @@ void register_render(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", kRenderDescription);
   cmd->add_option("scenario", opt->scenario,
-                  "scenario file, or the name of a shipped one; optional with --from (then its seabed and waves are drawn; "
+                  "scenario file, or the name of a shipped one; optional with --from (then its seabed and "
+                  "waves are drawn; "
                   "default: the scenario.toml beside the telemetry)");
   cmd->add_option("-o,--output", opt->output, kOutputHelp);
   cmd->add_option("--from", opt->from, "render this telemetry.csv instead of simulating");

@@ -12,12 +12,12 @@
 #include "app/metrics_report.hpp"
 #include "app/simulate.hpp"
 #include "common/atomic_file.hpp"
-#include "common/units.hpp"
 #include "common/number_format.hpp"
-#include "telemetry/run_summary.hpp"
+#include "common/units.hpp"
 #include "scenario/scenario_file.hpp"
-#include "sim/simulation.hpp"
 #include "sim/run_output.hpp"
+#include "sim/simulation.hpp"
+#include "telemetry/run_summary.hpp"
 
 namespace divesim::app {
 namespace {
@@ -28,23 +28,24 @@ struct RunOptions {
   bool quiet = false;
 };
 
-void print_summary(const scenario::Scenario& sc, const sim::Simulation& sim, const telemetry::RunSummary& r, double wall_s,
-                   const std::filesystem::path& dir) {
+void print_summary(const scenario::Scenario& sc, const sim::Simulation& sim, const telemetry::RunSummary& r,
+                   double wall_s, const std::filesystem::path& dir) {
   const auto& p = sc.physics;
   const std::int64_t physics_steps = sim.control_tick() * p.physics_steps_per_control;
-  std::cout << "scenario   " << sc.name << " (" << p.plant << " plant; physics " << common::format_number(1.0 / p.step)
-            << " Hz, control " << common::format_number(p.control_rate) << " Hz, output " << common::format_number(p.output_rate)
-            << " Hz)\n";
-  std::cout << "simulated  " << common::format_number(r.t_end) << " s of " << common::format_number(sc.duration) << " s: "
-            << sim.control_tick() << " control ticks, " << physics_steps << " physics steps; wall " << fixed(wall_s, 3)
-            << " s";
+  std::cout << "scenario   " << sc.name << " (" << p.plant << " plant; physics "
+            << common::format_number(1.0 / p.step) << " Hz, control " << common::format_number(p.control_rate)
+            << " Hz, output " << common::format_number(p.output_rate) << " Hz)\n";
+  std::cout << "simulated  " << common::format_number(r.t_end) << " s of "
+            << common::format_number(sc.duration) << " s: " << sim.control_tick() << " control ticks, "
+            << physics_steps << " physics steps; wall " << fixed(wall_s, 3) << " s";
   if (wall_s > 0) std::cout << " (" << fixed(r.t_end / wall_s, 0) << "x real time)";
   std::cout << "\n";
   std::cout << "depth      " << fixed(r.start_depth, 3) << " -> " << fixed(r.final_depth, 3) << " m (change "
-            << fixed(r.depth_change, 3, true) << " m); dz/dt over the last quarter " << fixed(r.late_depth_rate, 4, true)
-            << " m/s\n";
+            << fixed(r.depth_change, 3, true) << " m); dz/dt over the last quarter "
+            << fixed(r.late_depth_rate, 4, true) << " m/s\n";
   std::cout << "pitch      final " << fixed(common::rad_to_deg(r.final_pitch), 2) << " deg, min "
-            << fixed(common::rad_to_deg(r.min_pitch), 2) << " deg, max " << fixed(common::rad_to_deg(r.max_pitch), 2) << " deg\n";
+            << fixed(common::rad_to_deg(r.min_pitch), 2) << " deg, max "
+            << fixed(common::rad_to_deg(r.max_pitch), 2) << " deg\n";
   std::cout << "speed      final u " << fixed(r.final_speed, 3) << " m/s\n";
   const sim::RunOutputPaths paths = sim::run_output_paths(dir);
   std::cout << "outputs    " << paths.telemetry.string() << " (" << r.samples << " samples), "
@@ -89,8 +90,10 @@ void run(const RunOptions& opt) {
 
 void register_run(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();
-  CLI::App* cmd = app.add_subcommand("run", "Simulate a scenario; write DIR/telemetry.csv, DIR/scenario.toml and DIR/metrics.json");
-  cmd->add_option("scenario", opt->scenario, "scenario file, or the name of a shipped one (see `divesim scenarios`)")
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Simulate a scenario; write DIR/telemetry.csv, DIR/scenario.toml and DIR/metrics.json");
+  cmd->add_option("scenario", opt->scenario,
+                  "scenario file, or the name of a shipped one (see `divesim scenarios`)")
       ->required();
   cmd->add_option("-o,--output", opt->output, kOutputHelp);
   cmd->add_flag("-q,--quiet", opt->quiet, "no progress display on stderr");

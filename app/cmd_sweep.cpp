@@ -18,15 +18,15 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "common/atomic_file.hpp"
-#include "common/units.hpp"
-#include "telemetry/metrics.hpp"
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "scenario/scenario_file.hpp"
+#include "sim/run_output.hpp"
 #include "sweep/definition.hpp"
 #include "sweep/output.hpp"
 #include "sweep/run.hpp"
 #include "sweep/summary.hpp"
-#include "sim/run_output.hpp"
+#include "telemetry/metrics.hpp"
 #ifdef DIVESIM_HAVE_RENDER
 #include "app/graphics_module.hpp"
 #endif
@@ -70,17 +70,19 @@ void print_summary(const sweep::SweepPlan& plan, const sweep::SweepSummary& s) {
   std::printf("%-24s %6s %7s %10s %10s %12s %12s\n", "", "", "", "[s]", "[m s]", "[m]", "[deg]");
   for (const sweep::GroupSummary& g : s.controllers) {
     std::printf("%-24s %6zu %7zu %10s %10s %12s %12s\n", g.controller.c_str(), g.runs, g.failed,
-                fixed(g.metrics[metric("t90_s")].p50, 1).c_str(), fixed(g.metrics[metric("iae_m_s")].p50, 0).c_str(),
+                fixed(g.metrics[metric("t90_s")].p50, 1).c_str(),
+                fixed(g.metrics[metric("iae_m_s")].p50, 0).c_str(),
                 fixed(g.metrics[metric("abs_steady_error_m")].p95, 3).c_str(),
                 fixed(common::rad_to_deg(g.metrics[metric("pitch_excursion_rad")].p95), 2).c_str());
   }
   for (const sweep::ComparisonSummary& c : s.comparisons) {
     if (c.manoeuvre != "*" || c.disturbance != "*") continue;
-    std::printf("%s vs %s on %s: lower in %zu of %zu paired runs (%zu higher, %zu equal); median %s vs %s, "
-                "median difference %s\n",
-                c.better.c_str(), c.baseline.c_str(), c.metric.c_str(), c.wins, c.pairs, c.losses, c.ties,
-                common::format_number(c.better_median).c_str(), common::format_number(c.baseline_median).c_str(),
-                common::format_number(c.difference.p50).c_str());
+    std::printf(
+        "%s vs %s on %s: lower in %zu of %zu paired runs (%zu higher, %zu equal); median %s vs %s, "
+        "median difference %s\n",
+        c.better.c_str(), c.baseline.c_str(), c.metric.c_str(), c.wins, c.pairs, c.losses, c.ties,
+        common::format_number(c.better_median).c_str(), common::format_number(c.baseline_median).c_str(),
+        common::format_number(c.difference.p50).c_str());
   }
   (void)plan;
 }
@@ -94,15 +96,18 @@ bool write_envelope_figures(const std::filesystem::path& dir, const sweep::Sweep
 #ifdef DIVESIM_HAVE_RENDER
   const GraphicsModule* module = load_graphics_module("sweep");
   if (module == nullptr) {
-    std::cerr << "divesim sweep: no envelope figures; the tables are written (envelopes.csv holds the bands)\n";
+    std::cerr
+        << "divesim sweep: no envelope figures; the tables are written (envelopes.csv holds the bands)\n";
     return false;
   }
   std::cout << "figures";
-  for (const auto& file : module->write_envelope_figures(dir, plan, records)) std::cout << " " << file.filename().string();
+  for (const auto& file : module->write_envelope_figures(dir, plan, records))
+    std::cout << " " << file.filename().string();
   std::cout << "\n";
 #else
   (void)dir, (void)plan, (void)records;
-  std::cout << "no envelope figures: this build has no rendering (DIVESIM_RENDER=OFF); envelopes.csv holds the bands\n";
+  std::cout << "no envelope figures: this build has no rendering (DIVESIM_RENDER=OFF); envelopes.csv holds "
+               "the bands\n";
 #endif
   return true;
 }
@@ -113,19 +118,21 @@ unsigned thread_count(unsigned requested) {
 }
 
 // One run with everything `divesim run` would write.
-void write_single_run(const sweep::SweepDefinition& def, std::int64_t index, const std::filesystem::path& dir) {
+void write_single_run(const sweep::SweepDefinition& def, std::int64_t index,
+                      const std::filesystem::path& dir) {
   if (index >= def.run_count())
-    bad_input("sweep", "--run " + std::to_string(index) + ": the sweep has runs 0.." + std::to_string(def.run_count() - 1));
+    bad_input("sweep", "--run " + std::to_string(index) + ": the sweep has runs 0.." +
+                           std::to_string(def.run_count() - 1));
   const scenario::Scenario scenario = sweep::run_scenario(def, index);
   telemetry::Telemetry telemetry;
   const sweep::RunRecord r = sweep::run_one(def, index, &telemetry);
   sim::write_run_output(dir, scenario, telemetry, def.final_window);
-  std::cout << "run " << index << ": case " << def.cases[r.case_index].id << ", sample " << r.sample << ", seed "
-            << r.seed << (r.failures.empty() ? "" : ", failed:");
+  std::cout << "run " << index << ": case " << def.cases[r.case_index].id << ", sample " << r.sample
+            << ", seed " << r.seed << (r.failures.empty() ? "" : ", failed:");
   for (const auto& f : r.failures) std::cout << " " << f;
   const sim::RunOutputPaths paths = sim::run_output_paths(dir);
-  std::cout << "\noutputs " << paths.telemetry.string() << ", " << paths.scenario.string() << ", " << paths.metrics.string()
-            << "\n";
+  std::cout << "\noutputs " << paths.telemetry.string() << ", " << paths.scenario.string() << ", "
+            << paths.metrics.string() << "\n";
   if (!telemetry.complete) throw Exit(kExitIncomplete);
 }
 
@@ -145,13 +152,15 @@ void run(const SweepOptions& opt) {
   prepare_output(dir);
   if (opt.run >= 0) return write_single_run(def, opt.run, dir);
 
-  const std::vector<std::int64_t> indices = sweep::shard_indices(def.run_count(), shard.value_or(sweep::ShardSpec{}));
+  const std::vector<std::int64_t> indices =
+      sweep::shard_indices(def.run_count(), shard.value_or(sweep::ShardSpec{}));
   const unsigned threads = thread_count(opt.threads);
   const bool show_progress = !opt.quiet && ::isatty(STDERR_FILENO);
-  std::cout << "sweep " << def.name << ": " << def.controllers.size() << " controllers x " << def.manoeuvres.size()
-            << " manoeuvres x " << def.disturbances.size() << " disturbances x " << def.samples << " samples = "
-            << def.run_count() << " runs";
-  if (shard) std::cout << "; shard " << shard->index << "/" << shard->count << ": " << indices.size() << " runs";
+  std::cout << "sweep " << def.name << ": " << def.controllers.size() << " controllers x "
+            << def.manoeuvres.size() << " manoeuvres x " << def.disturbances.size() << " disturbances x "
+            << def.samples << " samples = " << def.run_count() << " runs";
+  if (shard)
+    std::cout << "; shard " << shard->index << "/" << shard->count << ": " << indices.size() << " runs";
   std::cout << " on " << threads << " threads\n";
 
   const auto start = std::chrono::steady_clock::now();
@@ -196,7 +205,8 @@ void merge(const MergeOptions& opt) {
   sweep::write_sweep_result(dir, merged.files, merged.records);
   const bool figures_written = write_envelope_figures(dir, merged.files.plan, merged.records);
   print_summary(merged.files.plan, sweep::summarize_sweep(merged.files.plan, merged.records));
-  std::cout << "merged " << dirs.size() << " shards, " << merged.records.size() << " runs, into " << dir.string() << "\n";
+  std::cout << "merged " << dirs.size() << " shards, " << merged.records.size() << " runs, into "
+            << dir.string() << "\n";
   if (!figures_written) throw Exit(kExitFailure);
 }
 
@@ -211,16 +221,21 @@ void register_sweep(CLI::App& app) {
   cmd->add_option("sweep", opt->sweep, "sweep file (e.g. assets/sweeps/uncertainty.toml)");
   cmd->add_option("-o,--output", opt->output, "output directory (created if missing)");
   cmd->add_option("--shard", opt->shard, "run only shard K of N (runs i with i % N == K - 1), e.g. 3/16");
-  cmd->add_option("--threads", opt->threads, "worker threads (default: all cores)")->check(CLI::Range(1u, 1024u));
-  cmd->add_option("--samples", opt->samples, "override the sweep's samples per case (a quicker, smaller sweep)")
+  cmd->add_option("--threads", opt->threads, "worker threads (default: all cores)")
+      ->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--samples", opt->samples,
+                  "override the sweep's samples per case (a quicker, smaller sweep)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000}));
   cmd->add_option("--run", opt->run, "repeat one run (its index in runs.csv) with full telemetry")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   cmd->add_flag("-q,--quiet", opt->quiet, "no progress display on stderr");
 
-  CLI::App* merge_cmd = cmd->add_subcommand("merge", "Combine the shard directories of one sweep into its result");
-  merge_cmd->add_option("shards", merge_opt->shards, "shard directories (written by --shard K/N)")->required();
-  merge_cmd->add_option("-o,--output", merge_opt->output, "output directory (created if missing)")->required();
+  CLI::App* merge_cmd =
+      cmd->add_subcommand("merge", "Combine the shard directories of one sweep into its result");
+  merge_cmd->add_option("shards", merge_opt->shards, "shard directories (written by --shard K/N)")
+      ->required();
+  merge_cmd->add_option("-o,--output", merge_opt->output, "output directory (created if missing)")
+      ->required();
   merge_cmd->callback([merge_opt] { merge(*merge_opt); });
 
   cmd->callback([cmd, merge_cmd, opt] {

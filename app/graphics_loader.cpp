@@ -2,13 +2,12 @@
 // render and gui entries of the command line that stand for it until a command needs it.
 #include <dlfcn.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
-
-#include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
 #include "app/graphics_module.hpp"
@@ -44,7 +43,8 @@ const GraphicsModule* open_module(const std::filesystem::path& path, std::string
   if (module == nullptr) {
     error = path.string() + " is not a divesim graphics module (no " + kGraphicsModuleEntry + ")";
   } else if (module->abi != kGraphicsModuleAbi || std::string_view(module->version) != DIVESIM_VERSION ||
-             module->cli_app_size != sizeof(CLI::App) || module->run_record_size != sizeof(sweep::RunRecord)) {
+             module->cli_app_size != sizeof(CLI::App) ||
+             module->run_record_size != sizeof(sweep::RunRecord)) {
     error = path.string() + " is from another build of divesim (module " + module->version + ", interface " +
             std::to_string(module->abi) + "; this divesim " + DIVESIM_VERSION + ", interface " +
             std::to_string(kGraphicsModuleAbi) + "); rebuild or reinstall both together";

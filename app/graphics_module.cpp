@@ -13,7 +13,8 @@
 namespace divesim::app {
 namespace {
 
-std::vector<std::filesystem::path> draw_envelope_figures(const std::filesystem::path& dir, const sweep::SweepPlan& plan,
+std::vector<std::filesystem::path> draw_envelope_figures(const std::filesystem::path& dir,
+                                                         const sweep::SweepPlan& plan,
                                                          std::span<const sweep::RunRecord> records) {
   // The figures draw into framebuffer objects; the context's own buffer only has to exist.
   render::OsmesaContext context(16, 16);
@@ -40,7 +41,8 @@ GraphicsModule make_module_table() {
 }  // namespace
 }  // namespace divesim::app
 
-extern "C" __attribute__((visibility("default"))) const divesim::app::GraphicsModule* divesim_graphics_module() {
+extern "C" __attribute__((visibility("default"))) const divesim::app::GraphicsModule*
+divesim_graphics_module() {
   static const divesim::app::GraphicsModule table = divesim::app::make_module_table();
   return &table;
 }

@@ -29,7 +29,8 @@ namespace divesim::app {
 // The one-line descriptions in `divesim --help`; the executable lists the commands with them without
 // loading the module, which registers the commands with all their options under the same text.
 inline constexpr const char* kRenderDescription =
-    "Simulate a scenario (or replay a telemetry.csv) and write telemetry.csv, metrics.json, figures and dive.mp4";
+    "Simulate a scenario (or replay a telemetry.csv) and write telemetry.csv, metrics.json, figures and "
+    "dive.mp4";
 inline constexpr const char* kGuiDescription =
     "Open a window with a live dive: 3D view, strip charts, controller tuning, saving (needs a display)";
 
@@ -44,16 +45,16 @@ inline constexpr const char* kGraphicsModuleEntry = "divesim_graphics_module";
 inline constexpr int kGraphicsModuleAbi = 1;
 
 struct GraphicsModule {
-  int abi = 0;                  // kGraphicsModuleAbi of the module's build
-  const char* version = "";     // DIVESIM_VERSION of the module's build
-  std::size_t cli_app_size = 0;   // sizeof(CLI::App), sizeof(sweep::RunRecord) in the module's build:
+  int abi = 0;                      // kGraphicsModuleAbi of the module's build
+  const char* version = "";         // DIVESIM_VERSION of the module's build
+  std::size_t cli_app_size = 0;     // sizeof(CLI::App), sizeof(sweep::RunRecord) in the module's build:
   std::size_t run_record_size = 0;  // a mismatch is a module from another build or compiler
   void (*register_render)(CLI::App& app) = nullptr;  // adds `divesim render`
   void (*register_gui)(CLI::App& app) = nullptr;     // adds `divesim gui`; null when built without GLFW
   // Draws DIR/envelope_depth.png and DIR/envelope_pitch.png offscreen and returns their paths.
-  std::vector<std::filesystem::path> (*write_envelope_figures)(const std::filesystem::path& dir,
-                                                               const sweep::SweepPlan& plan,
-                                                               std::span<const sweep::RunRecord> records) = nullptr;
+  std::vector<std::filesystem::path> (*write_envelope_figures)(
+      const std::filesystem::path& dir, const sweep::SweepPlan& plan,
+      std::span<const sweep::RunRecord> records) = nullptr;
 };
 
 // The loaded module, loading it on first use. When it is missing, unloadable or from another build,

@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
   divesim::app::register_controllers(app);
   divesim::app::register_sweep(app);
 #ifdef DIVESIM_HAVE_RENDER
-  if (const int status = divesim::app::register_graphics_commands(app, named_command(argc, argv)); status != 0) {
+  if (const int status = divesim::app::register_graphics_commands(app, named_command(argc, argv));
+      status != 0) {
     return status;
   }
 #endif

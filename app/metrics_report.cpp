@@ -26,12 +26,13 @@ std::string metrics_line(const telemetry::RunMetrics& m) {
   const char* unit = depth ? "m" : "deg";
   o << (depth ? "depth      " : "pitch      ") << "t90 " << fixed(s->rise_time, 1) << " s, settled 5 % "
     << fixed(s->settling_time_5, 1) << " s, 2 % " << fixed(s->settling_time_2, 1) << " s, overshoot "
-    << fixed(s->overshoot, 1) << " %, steady error " << fixed(s->steady_state_error * scale, 3, true) << " " << unit
-    << ", IAE " << fixed(s->iae * scale, 1) << " " << unit << " s, RMS error " << fixed(s->rms_error * scale, 3)
-    << " " << unit << ", max " << fixed(s->max_error * scale, 2) << " " << unit << "\n";
+    << fixed(s->overshoot, 1) << " %, steady error " << fixed(s->steady_state_error * scale, 3, true) << " "
+    << unit << ", IAE " << fixed(s->iae * scale, 1) << " " << unit << " s, RMS error "
+    << fixed(s->rms_error * scale, 3) << " " << unit << ", max " << fixed(s->max_error * scale, 2) << " "
+    << unit << "\n";
   o << "stern      travel " << fixed(common::rad_to_deg(m.stern_travel), 0) << " deg, at its limit "
-    << fixed(m.stern_time_saturated, 1) << " s (" << fixed(100 * m.stern_saturated_fraction, 1) << " %); max |pitch| "
-    << fixed(common::rad_to_deg(m.pitch_excursion), 2) << " deg\n";
+    << fixed(m.stern_time_saturated, 1) << " s (" << fixed(100 * m.stern_saturated_fraction, 1)
+    << " %); max |pitch| " << fixed(common::rad_to_deg(m.pitch_excursion), 2) << " deg\n";
   return o.str();
 }
 
@@ -40,10 +41,10 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows) {
     std::string title;
     std::vector<std::string> cells;
   };
-  std::vector<Column> cols{{"controller", {}}, {"t90 s", {}},        {"5% s", {}},      {"2% s", {}},
-                           {"overshoot %", {}}, {"steady err", {}}, {"IAE", {}},       {"RMS err", {}},
-                           {"max|pitch| deg", {}},
-                           {"stern travel deg", {}}, {"at limit s", {}}, {"wall s", {}}};
+  std::vector<Column> cols{
+      {"controller", {}}, {"t90 s", {}}, {"5% s", {}},    {"2% s", {}},           {"overshoot %", {}},
+      {"steady err", {}}, {"IAE", {}},   {"RMS err", {}}, {"max|pitch| deg", {}}, {"stern travel deg", {}},
+      {"at limit s", {}}, {"wall s", {}}};
   for (const auto& r : rows) {
     const auto& m = r.metrics;
     bool depth = false;
@@ -74,8 +75,10 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows) {
   const auto line = [&](const auto& cell_of) {
     for (std::size_t i = 0; i < cols.size(); ++i) {
       const std::string text = cell_of(i);
-      if (i == 0) o << text << std::string(width[i] - text.size(), ' ');
-      else o << "  " << std::string(width[i] - text.size(), ' ') << text;
+      if (i == 0)
+        o << text << std::string(width[i] - text.size(), ' ');
+      else
+        o << "  " << std::string(width[i] - text.size(), ' ') << text;
     }
     o << "\n";
   };

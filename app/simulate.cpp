@@ -31,8 +31,8 @@ SimulatedRun simulate(sim::Simulation& simulation, const std::string& label, boo
   out.telemetry = simulation.take_telemetry();
   if (out.stop_signal != 0) {
     out.telemetry.complete = false;
-    out.telemetry.stop_reason = "interrupted by " + interrupt_name(out.stop_signal) + " at t = " +
-                                common::format_number(simulation.time()) + " s";
+    out.telemetry.stop_reason = "interrupted by " + interrupt_name(out.stop_signal) +
+                                " at t = " + common::format_number(simulation.time()) + " s";
   }
   return out;
 }

@@ -14,7 +14,8 @@ struct SimulatedRun {
   sim::RunStatus status = sim::RunStatus::Running;
   int stop_signal = 0;  // the signal that stopped the run, or 0
   double wall_s = 0;    // wall time of the simulation [s]
-  telemetry::Telemetry telemetry;  // taken from the simulation; stop_reason says "interrupted by ..." when stopped
+  telemetry::Telemetry
+      telemetry;  // taken from the simulation; stop_reason says "interrupted by ..." when stopped
 };
 
 // Runs `simulation` to its end; with show_progress, "label: NN %  t = T / D s" on stderr.

@@ -20,7 +20,8 @@ std::filesystem::path temp_name_for(const std::filesystem::path& target) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)), temp_(temp_name_for(target_)) {}
+AtomicFile::AtomicFile(std::filesystem::path target)
+    : target_(std::move(target)), temp_(temp_name_for(target_)) {}
 
 AtomicFile::~AtomicFile() {
   if (committed_) return;
@@ -42,10 +43,12 @@ void AtomicFile::commit() {
     out_.flush();
     const bool ok = static_cast<bool>(out_);
     out_.close();
-    if (!ok || out_.fail()) throw OutputError("cannot write '" + temp_.string() + "': " + std::strerror(errno));
+    if (!ok || out_.fail())
+      throw OutputError("cannot write '" + temp_.string() + "': " + std::strerror(errno));
   }
   if (std::rename(temp_.c_str(), target_.c_str()) != 0) {
-    throw OutputError("cannot rename '" + temp_.string() + "' to '" + target_.string() + "': " + std::strerror(errno));
+    throw OutputError("cannot rename '" + temp_.string() + "' to '" + target_.string() +
+                      "': " + std::strerror(errno));
   }
   committed_ = true;
 }
@@ -60,10 +63,12 @@ void ensure_writable_directory(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw OutputError("cannot create output directory '" + dir.string() + "': " + ec.message());
-  if (!std::filesystem::is_directory(dir, ec)) throw OutputError("output path '" + dir.string() + "' is not a directory");
+  if (!std::filesystem::is_directory(dir, ec))
+    throw OutputError("output path '" + dir.string() + "' is not a directory");
   const auto probe = dir / (".divesim-probe-" + std::to_string(::getpid()));
   std::FILE* f = std::fopen(probe.c_str(), "wb");
-  if (!f) throw OutputError("output directory '" + dir.string() + "' is not writable: " + std::strerror(errno));
+  if (!f)
+    throw OutputError("output directory '" + dir.string() + "' is not writable: " + std::strerror(errno));
   std::fclose(f);
   std::filesystem::remove(probe, ec);
 }

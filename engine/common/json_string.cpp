@@ -13,13 +13,27 @@ std::string json_string(std::string_view s) {
   out += '"';
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default: {
         const auto u = static_cast<unsigned char>(c);
         if (u < 0x20) {
@@ -36,6 +50,8 @@ std::string json_string(std::string_view s) {
   return out;
 }
 
-std::string json_number(double v) { return std::isfinite(v) ? format_number(v) : "null"; }
+std::string json_number(double v) {
+  return std::isfinite(v) ? format_number(v) : "null";
+}
 
 }  // namespace divesim::common

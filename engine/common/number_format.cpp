@@ -1,9 +1,10 @@
 #include "common/number_format.hpp"
-#include "common/units.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <system_error>
+
+#include "common/units.hpp"
 
 namespace divesim::common {
 

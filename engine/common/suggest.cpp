@@ -7,7 +7,9 @@
 namespace divesim::common {
 namespace {
 
-char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
+char lower(char c) {
+  return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+}
 
 }  // namespace
 
@@ -46,7 +48,9 @@ std::optional<std::string> closest_match(std::string_view word, std::span<const 
   return best;
 }
 
-std::string suggestion(std::string_view name) { return "; did you mean '" + std::string(name) + "'?"; }
+std::string suggestion(std::string_view name) {
+  return "; did you mean '" + std::string(name) + "'?";
+}
 
 std::string did_you_mean(std::string_view word, std::span<const std::string> candidates) {
   const auto best = closest_match(word, candidates);

@@ -10,7 +10,11 @@ inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kRadPerDeg = kPi / 180.0;
 inline constexpr double kDegPerRad = 180.0 / kPi;  // for scaling series and axes to degrees
 
-constexpr double deg_to_rad(double deg) { return deg * kRadPerDeg; }
-constexpr double rad_to_deg(double rad) { return rad * kDegPerRad; }
+constexpr double deg_to_rad(double deg) {
+  return deg * kRadPerDeg;
+}
+constexpr double rad_to_deg(double rad) {
+  return rad * kDegPerRad;
+}
 
 }  // namespace divesim::common

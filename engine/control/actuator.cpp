@@ -10,8 +10,8 @@ namespace divesim::control {
 FinActuator::FinActuator(const FinLimits& limits) : limits_(limits) {
   if (!(limits.angle_limit > 0) || !(limits.rate_limit > 0) || !(limits.lag >= 0)) {
     throw std::invalid_argument("FinActuator: angle and rate limits must be > 0 and the lag >= 0 (got " +
-                                std::to_string(limits.angle_limit) + ", " + std::to_string(limits.rate_limit) +
-                                ", " + std::to_string(limits.lag) + ")");
+                                std::to_string(limits.angle_limit) + ", " +
+                                std::to_string(limits.rate_limit) + ", " + std::to_string(limits.lag) + ")");
   }
 }
 
@@ -55,8 +55,8 @@ double FinActuator::step(double command, double dt) {
 
 ThrustActuator::ThrustActuator(const ThrustLimits& limits) : limits_(limits) {
   if (!(limits.min <= limits.max)) {
-    throw std::invalid_argument("ThrustActuator: min thrust must not exceed max (got " + std::to_string(limits.min) +
-                                " > " + std::to_string(limits.max) + ")");
+    throw std::invalid_argument("ThrustActuator: min thrust must not exceed max (got " +
+                                std::to_string(limits.min) + " > " + std::to_string(limits.max) + ")");
   }
 }
 
@@ -74,7 +74,8 @@ double ThrustActuator::step(double command) {
 PropellerActuator::PropellerActuator(const PropellerLimits& limits) : limits_(limits) {
   if (!(limits.max_rpm >= 0) || !(limits.time_constant >= 0)) {
     throw std::invalid_argument("PropellerActuator: max_rpm and the time constant must be >= 0 (got " +
-                                std::to_string(limits.max_rpm) + ", " + std::to_string(limits.time_constant) + ")");
+                                std::to_string(limits.max_rpm) + ", " + std::to_string(limits.time_constant) +
+                                ")");
   }
 }
 
@@ -86,7 +87,8 @@ void PropellerActuator::reset(double rpm) {
 double PropellerActuator::step(double command, double dt) {
   const double target = std::clamp(command, -limits_.max_rpm, limits_.max_rpm);
   saturated_ = std::abs(command) > limits_.max_rpm;
-  rpm_ = limits_.time_constant == 0.0 ? target : target + (rpm_ - target) * std::exp(-dt / limits_.time_constant);
+  rpm_ = limits_.time_constant == 0.0 ? target
+                                      : target + (rpm_ - target) * std::exp(-dt / limits_.time_constant);
   return rpm_;
 }
 

@@ -1,7 +1,7 @@
 // The actuators between a controller's command and the water (design.md §4, docs/model.md §3):
 // stern plane and rudder with a mechanical angle limit, a rate limit and a first-order lag; thrust
-// with limits. Pure code on the standard library (and common's units). Each reports when it is saturated, so controllers
-// can freeze integrators and adaptation (anti-windup).
+// with limits. Pure code on the standard library (and common's units). Each reports when it is saturated, so
+// controllers can freeze integrators and adaptation (anti-windup).
 #pragma once
 
 #include "common/units.hpp"
@@ -14,7 +14,7 @@ namespace divesim::control {
 struct FinLimits {
   double angle_limit = common::deg_to_rad(25.0);  // |delta| <= limit [rad]
   double rate_limit = common::deg_to_rad(10.0);   // |delta_dot| <= rate [rad/s]
-  double lag = 0.1;  // first-order time constant T [s]; 0 = none
+  double lag = 0.1;                               // first-order time constant T [s]; 0 = none
 };
 
 // One control surface: delta_dot = clamp((clamp(cmd, ±limit) - delta) / T, ±rate).

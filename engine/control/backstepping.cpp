@@ -17,10 +17,11 @@ Backstepping::Backstepping(std::string name, const BacksteppingGains& gains)
   p.add("lambda", "m^2/rad^2", "weight of the depth error in V = z~^2/(2 lambda) + ...", 1e-3, 1e6,
         &gains_.lambda);
   p.add("omega_f", "rad/s", "bandwidth of the theta_d and q_d command filters", 0.01, 50.0, &gains_.omega_f);
-  p.add("heave_filter_omega", "rad/s", "low-pass on w before it enters phi_w; 0 uses w as measured", 0.0, 10.0,
-        &heave_omega_);
-  p.add("keep_natural_damping", "-", "1: cancel only the damping of q_f, the vehicle damps q~ itself; 0: cancel all",
-        0.0, 1.0, &keep_natural_damping_, ParamKind::Flag);
+  p.add("heave_filter_omega", "rad/s", "low-pass on w before it enters phi_w; 0 uses w as measured", 0.0,
+        10.0, &heave_omega_);
+  p.add("keep_natural_damping", "-",
+        "1: cancel only the damping of q_f, the vehicle damps q~ itself; 0: cancel all", 0.0, 1.0,
+        &keep_natural_damping_, ParamKind::Flag);
   p.add("prefilter_omega", "rad/s", "depth-reference prefilter bandwidth; 0 uses the reference as given", 0.0,
         10.0, &prefilter_omega_);
   command_limit_.add_parameters(p);
@@ -39,7 +40,8 @@ Backstepping::Backstepping(std::string name, const BacksteppingGains& gains)
   s.add("q_f_dot", "rad/s^2", "its rate", &q_f_dot_);
   s.add("q_tilde", "rad/s", "pitch-rate error q - q_f", &q_tilde_);
   s.add("V", "-", "Lyapunov function z~^2/(2 lambda) + theta~^2/2 + q~^2/2", &v_);
-  s.add("V_dot_nominal", "1/s", "its nominal rate -k_z z~^2/lambda - k_theta theta~^2 - k_q q~^2", &v_dot_nominal_);
+  s.add("V_dot_nominal", "1/s", "its nominal rate -k_z z~^2/lambda - k_theta theta~^2 - k_q q~^2",
+        &v_dot_nominal_);
   s.add("delta_s", "rad", "stern-plane command", &delta_s_);
   parameters_changed();
   reset();
@@ -59,7 +61,8 @@ void Backstepping::reset() {
   reset_adaptation();
 }
 
-Output Backstepping::update(const Measurement& m, const Reference& ref, const ActuatorFeedback& fb, double dt) {
+Output Backstepping::update(const Measurement& m, const Reference& ref, const ActuatorFeedback& fb,
+                            double dt) {
   if (!initialised_) {
     // Filters start at rest at the vehicle's current state: no artificial initial errors.
     prefilter_.reset(m.z);
@@ -108,9 +111,10 @@ Output Backstepping::update(const Measurement& m, const Reference& ref, const Ac
   delta_s_ = (desired_moment - step3_moment(m, u, q_cancel)) / model_.fin_moment_per_rad(u);
   after_step3(m, u, q_cancel, q_tilde_, fb.stern_saturated, dt);
 
-  v_ = z_tilde_ * z_tilde_ / (2.0 * gains_.lambda) + 0.5 * theta_tilde_ * theta_tilde_ + 0.5 * q_tilde_ * q_tilde_;
-  v_dot_nominal_ = -gains_.k_z * z_tilde_ * z_tilde_ / gains_.lambda - gains_.k_theta * theta_tilde_ * theta_tilde_ -
-                   gains_.k_q * q_tilde_ * q_tilde_;
+  v_ = z_tilde_ * z_tilde_ / (2.0 * gains_.lambda) + 0.5 * theta_tilde_ * theta_tilde_ +
+       0.5 * q_tilde_ * q_tilde_;
+  v_dot_nominal_ = -gains_.k_z * z_tilde_ * z_tilde_ / gains_.lambda -
+                   gains_.k_theta * theta_tilde_ * theta_tilde_ - gains_.k_q * q_tilde_ * q_tilde_;
 
   Output out;
   out.stern = delta_s_;

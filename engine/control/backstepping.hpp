@@ -79,7 +79,7 @@ class Backstepping : public BasicController {
   PitchCommandLimit command_limit_;
   double prefilter_omega_ = 0.0;  // [rad/s]; 0 = use the reference as given
 
-  double heave_omega_ = 0.1;         // [rad/s]
+  double heave_omega_ = 0.1;           // [rad/s]
   double keep_natural_damping_ = 1.0;  // flag
   CriticallyDampedFilter prefilter_, theta_filter_, q_filter_, heave_filter_;
   bool initialised_ = false;

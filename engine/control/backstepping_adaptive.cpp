@@ -22,8 +22,8 @@ AdaptiveBackstepping::AdaptiveBackstepping() : Backstepping("backstepping_adapti
     p.add(n + "_max", u, "projection box: upper bound of the " + n + " estimate", -1e7, 1e7, &upper_[i]);
   }
   p.add("M_0_initial", "N m", "initial estimate of the constant pitch moment", -1e4, 1e4, &m0_initial_);
-  p.add("freeze_when_saturated", "-", "1: no adaptation while the stern plane is saturated (anti-windup)", 0.0,
-        1.0, &freeze_when_saturated_, ParamKind::Flag);
+  p.add("freeze_when_saturated", "-", "1: no adaptation while the stern plane is saturated (anti-windup)",
+        0.0, 1.0, &freeze_when_saturated_, ParamKind::Flag);
 
   auto& s = signal_table();
   for (std::size_t i = 0; i < 4; ++i)
@@ -35,7 +35,8 @@ AdaptiveBackstepping::AdaptiveBackstepping() : Backstepping("backstepping_adapti
 void AdaptiveBackstepping::reset_adaptation() {
   // The nominal model is the initial estimate; M_0 starts at its own parameter.
   estimate_ = {model().M_uw, model().M_uq, -model().BG_B, m0_initial_};
-  for (std::size_t i = 0; i < 4; ++i) estimate_[i] = std::clamp(estimate_[i], lower_[i], std::max(lower_[i], upper_[i]));
+  for (std::size_t i = 0; i < 4; ++i)
+    estimate_[i] = std::clamp(estimate_[i], lower_[i], std::max(lower_[i], upper_[i]));
   adapting_ = 0.0;
 }
 

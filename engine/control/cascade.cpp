@@ -15,7 +15,8 @@ constexpr std::string_view kInner = "inner.";
 
 Cascade::Cascade(std::string name, ControllerPtr outer, ControllerPtr inner)
     : name_(std::move(name)), outer_(std::move(outer)), inner_(std::move(inner)) {
-  if (!outer_ || !inner_) throw std::invalid_argument("cascade '" + name_ + "' needs an outer and an inner controller");
+  if (!outer_ || !inner_)
+    throw std::invalid_argument("cascade '" + name_ + "' needs an outer and an inner controller");
   outer_signal_count_ = outer_->signals().size();
   inner_signal_count_ = inner_->signals().size();
 }
@@ -81,7 +82,8 @@ void Cascade::set(std::string_view param, double value) {
     child->set(local, value);
   } catch (const std::invalid_argument& e) {
     // The child names itself and the unprefixed parameter; say which loop of which cascade it is.
-    throw std::invalid_argument(name_ + " (" + std::string(param.substr(0, param.find('.'))) + " loop): " + e.what());
+    throw std::invalid_argument(name_ + " (" + std::string(param.substr(0, param.find('.'))) +
+                                " loop): " + e.what());
   }
 }
 

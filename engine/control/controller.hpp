@@ -14,11 +14,11 @@ namespace divesim::control {
 // What the controller is told about the vehicle (true state or sensor/estimator output).
 struct Measurement {
   double t = 0;
-  double x = 0, y = 0, z = 0;              // NED position [m]; z = depth
-  double phi = 0, theta = 0, psi = 0;      // attitude [rad]
-  double u = 0, v = 0, w = 0;              // body velocity [m/s]
-  double p = 0, q = 0, r = 0;              // body rates [rad/s]
-  double z_dot = 0;                        // depth rate [m/s]
+  double x = 0, y = 0, z = 0;          // NED position [m]; z = depth
+  double phi = 0, theta = 0, psi = 0;  // attitude [rad]
+  double u = 0, v = 0, w = 0;          // body velocity [m/s]
+  double p = 0, q = 0, r = 0;          // body rates [rad/s]
+  double z_dot = 0;                    // depth rate [m/s]
 };
 
 // What it is asked to do. Depth references come with their derivatives (from a prefilter or the
@@ -48,10 +48,10 @@ enum class ParamKind {
 };
 
 struct ParamInfo {
-  std::string name;         // e.g. "gamma", "k_z"
-  std::string unit;         // e.g. "1/s", "rad/m", "-"
-  std::string description;  // one line for --help and GUI tooltips
-  double min = 0, max = 0;  // valid range (checked when set)
+  std::string name;                  // e.g. "gamma", "k_z"
+  std::string unit;                  // e.g. "1/s", "rad/m", "-"
+  std::string description;           // one line for --help and GUI tooltips
+  double min = 0, max = 0;           // valid range (checked when set)
   ParamKind kind = ParamKind::Real;  // the GUI shows a flag as a checkbox, an integer as a whole-step slider
 };
 

@@ -2,8 +2,6 @@
 
 #include <fl/Headers.h>
 
-#include "control/fuzzy_fast_inference.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,6 +10,7 @@
 
 #include "common/input_error.hpp"
 #include "common/text_file.hpp"
+#include "control/fuzzy_fast_inference.hpp"
 
 namespace divesim::control {
 
@@ -69,10 +68,12 @@ FuzzyDepth::FuzzyDepth(const std::filesystem::path& fll_file, std::string name)
   };
   engine_->error = need(e.hasInputVariable("depth_error") ? e.getInputVariable("depth_error") : nullptr,
                         "input variable 'depth_error'");
-  engine_->rate = need(e.hasInputVariable("depth_error_rate") ? e.getInputVariable("depth_error_rate") : nullptr,
-                       "input variable 'depth_error_rate'");
-  engine_->output = need(e.hasOutputVariable("pitch_command") ? e.getOutputVariable("pitch_command") : nullptr,
-                         "output variable 'pitch_command'");
+  engine_->rate =
+      need(e.hasInputVariable("depth_error_rate") ? e.getInputVariable("depth_error_rate") : nullptr,
+           "input variable 'depth_error_rate'");
+  engine_->output =
+      need(e.hasOutputVariable("pitch_command") ? e.getOutputVariable("pitch_command") : nullptr,
+           "output variable 'pitch_command'");
   engine_->defuzzifier = need(dynamic_cast<fl::IntegralDefuzzifier*>(engine_->output->getDefuzzifier()),
                               "integral (e.g. Centroid) defuzzifier on 'pitch_command'");
   if (e.numberOfRuleBlocks() == 0) throw std::invalid_argument(where + ": no rule block");
@@ -92,10 +93,10 @@ FuzzyDepth::FuzzyDepth(const std::filesystem::path& fll_file, std::string name)
         1000.0, &error_scale_);
   p.add("rate_scale", "m/s", "Edot: depth-error rate mapped to the edge of the input range", 1e-4, 10.0,
         &rate_scale_);
-  p.add("pitch_scale_deg", "deg", "Theta: pitch command at y = 1 (8 deg at 0.5 m/s, 20 deg above 1.5 m/s)", 0.0,
-        45.0, &pitch_scale_deg_);
-  p.add("centroid_resolution", "-", "samples of fuzzylite's midpoint-rule centroid", 10.0, 100000.0, &resolution_,
-        ParamKind::Integer);
+  p.add("pitch_scale_deg", "deg", "Theta: pitch command at y = 1 (8 deg at 0.5 m/s, 20 deg above 1.5 m/s)",
+        0.0, 45.0, &pitch_scale_deg_);
+  p.add("centroid_resolution", "-", "samples of fuzzylite's midpoint-rule centroid", 10.0, 100000.0,
+        &resolution_, ParamKind::Integer);
 
   const std::size_t term_count = engine_->output->numberOfTerms();
   output_terms_.reserve(term_count);
@@ -125,9 +126,13 @@ void FuzzyDepth::parameters_changed() {
   if (engine_->fast) engine_->fast->tabulate();
 }
 
-bool FuzzyDepth::uses_fast_inference() const { return engine_->fast != nullptr; }
+bool FuzzyDepth::uses_fast_inference() const {
+  return engine_->fast != nullptr;
+}
 
-const std::string& FuzzyDepth::fast_inference_refusal() const { return engine_->fast_refusal; }
+const std::string& FuzzyDepth::fast_inference_refusal() const {
+  return engine_->fast_refusal;
+}
 
 void FuzzyDepth::reset() {
   engine_->engine->restart();
@@ -150,7 +155,8 @@ double FuzzyDepth::evaluate_with_fuzzylite(double e_normalised, double edot_norm
   engine_->error->setValue(e_n_);
   engine_->rate->setValue(edot_n_);
   engine_->engine->process();
-  for (std::size_t r = 0; r < engine_->rules.size(); ++r) firing_[r] = engine_->rules[r]->getActivationDegree();
+  for (std::size_t r = 0; r < engine_->rules.size(); ++r)
+    firing_[r] = engine_->rules[r]->getActivationDegree();
   const fl::Aggregated* aggregated = engine_->output->fuzzyOutput();
   for (std::size_t t = 0; t < activation_.size(); ++t)
     activation_[t] = aggregated->activationDegree(engine_->output->getTerm(t));

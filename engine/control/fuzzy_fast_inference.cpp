@@ -21,15 +21,17 @@ double stored_value(const fl::Variable& variable, double value) {
                                        : value;
 }
 
-bool plain(const fl::Proposition* p) { return p != nullptr && p->term != nullptr && p->hedges.empty(); }
+bool plain(const fl::Proposition* p) {
+  return p != nullptr && p->term != nullptr && p->hedges.empty();
+}
 
 }  // namespace
 
 std::unique_ptr<FuzzyFastInference> FuzzyFastInference::compile(const fl::Engine& engine,
-                                                                 const fl::InputVariable& first,
-                                                                 const fl::InputVariable& second,
-                                                                 const fl::OutputVariable& output,
-                                                                 std::string* why_not) {
+                                                                const fl::InputVariable& first,
+                                                                const fl::InputVariable& second,
+                                                                const fl::OutputVariable& output,
+                                                                std::string* why_not) {
   const auto refuse = [&](const std::string& reason) -> std::unique_ptr<FuzzyFastInference> {
     if (why_not) *why_not = reason;
     return nullptr;
@@ -39,18 +41,23 @@ std::unique_ptr<FuzzyFastInference> FuzzyFastInference::compile(const fl::Engine
   if (!block.isEnabled()) return refuse("the rule block is disabled");
   if (block.getActivation() != nullptr && dynamic_cast<const fl::General*>(block.getActivation()) == nullptr)
     return refuse("activation other than General");
-  if (dynamic_cast<const fl::Minimum*>(block.getConjunction()) == nullptr) return refuse("conjunction other than Minimum");
-  if (dynamic_cast<const fl::Minimum*>(block.getImplication()) == nullptr) return refuse("implication other than Minimum");
-  if (dynamic_cast<const fl::Maximum*>(output.getAggregation()) == nullptr) return refuse("aggregation other than Maximum");
+  if (dynamic_cast<const fl::Minimum*>(block.getConjunction()) == nullptr)
+    return refuse("conjunction other than Minimum");
+  if (dynamic_cast<const fl::Minimum*>(block.getImplication()) == nullptr)
+    return refuse("implication other than Minimum");
+  if (dynamic_cast<const fl::Maximum*>(output.getAggregation()) == nullptr)
+    return refuse("aggregation other than Maximum");
   if (dynamic_cast<const fl::Centroid*>(output.getDefuzzifier()) == nullptr)
     return refuse("defuzzifier other than Centroid");
   if (output.isLockPreviousValue()) return refuse("lock-previous is on");
-  if (!first.isEnabled() || !second.isEnabled() || !output.isEnabled()) return refuse("a variable is disabled");
+  if (!first.isEnabled() || !second.isEnabled() || !output.isEnabled())
+    return refuse("a variable is disabled");
 
   std::vector<Rule> rules;
   for (std::size_t r = 0; r < block.numberOfRules(); ++r) {
     const fl::Rule& rule = *block.getRule(r);
-    if (!rule.isEnabled() || !rule.isLoaded()) return refuse("rule " + std::to_string(r + 1) + " is not active");
+    if (!rule.isEnabled() || !rule.isLoaded())
+      return refuse("rule " + std::to_string(r + 1) + " is not active");
     const auto* root = dynamic_cast<const fl::Operator*>(rule.getAntecedent()->getExpression());
     const auto* left = root ? dynamic_cast<const fl::Proposition*>(root->left) : nullptr;
     const auto* right = root ? dynamic_cast<const fl::Proposition*>(root->right) : nullptr;
@@ -108,7 +115,8 @@ double FuzzyFastInference::evaluate(double first, double second, std::vector<dou
                                     std::vector<double>& activation) {
   const double a = stored_value(first_, first);
   const double b = stored_value(second_, second);
-  for (std::size_t t = 0; t < first_membership_.size(); ++t) first_membership_[t] = first_.getTerm(t)->membership(a);
+  for (std::size_t t = 0; t < first_membership_.size(); ++t)
+    first_membership_[t] = first_.getTerm(t)->membership(a);
   for (std::size_t t = 0; t < second_membership_.size(); ++t)
     second_membership_[t] = second_.getTerm(t)->membership(b);
 

@@ -13,12 +13,14 @@ LyapunovMrac::LyapunovMrac() : BasicController("mrac_lyapunov") {
         &omega_m_);
   p.add("gamma_x1", "1/(rad^2 s)", "adaptation gain of k_x1 (feedback on theta)", 0.0, 1e5, &gamma_x1_);
   p.add("gamma_x2", "1/(rad^2 s)", "adaptation gain of k_x2 (feedback on q)", 0.0, 1e5, &gamma_x2_);
-  p.add("gamma_r", "1/(rad^2 s)", "adaptation gain of k_r (feed-forward on the command)", 0.0, 1e5, &gamma_r_);
+  p.add("gamma_r", "1/(rad^2 s)", "adaptation gain of k_r (feed-forward on the command)", 0.0, 1e5,
+        &gamma_r_);
   p.add("dead_zone", "rad", "no adaptation while |e' P b| is below this (measurement noise)", 0.0, 1.0,
         &dead_zone_);
-  p.add("gain_bound", "-", "projection: every gain stays in [-gain_bound, gain_bound]", 0.0, 1e4, &gain_bound_);
-  p.add("freeze_when_saturated", "-", "1: no adaptation while the stern plane is saturated (anti-windup)", 0.0,
-        1.0, &freeze_when_saturated_, ParamKind::Flag);
+  p.add("gain_bound", "-", "projection: every gain stays in [-gain_bound, gain_bound]", 0.0, 1e4,
+        &gain_bound_);
+  p.add("freeze_when_saturated", "-", "1: no adaptation while the stern plane is saturated (anti-windup)",
+        0.0, 1.0, &freeze_when_saturated_, ParamKind::Flag);
   command_limit_.add_parameters(p);
 
   auto& s = signal_table();
@@ -55,7 +57,8 @@ void LyapunovMrac::reset() {
   r_ = theta_m_ = q_m_ = e_theta_ = e_q_ = e_pb_ = v_e_ = u_tilde_ = adapting_ = 0.0;
 }
 
-Output LyapunovMrac::update(const Measurement& m, const Reference& ref, const ActuatorFeedback& fb, double dt) {
+Output LyapunovMrac::update(const Measurement& m, const Reference& ref, const ActuatorFeedback& fb,
+                            double dt) {
   const double limit = command_limit_.limit(m.u);
   r_ = std::clamp(ref.theta, -limit, limit);
   if (!initialised_) {

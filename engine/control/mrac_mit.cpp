@@ -14,8 +14,8 @@ MitMrac::MitMrac(std::string name, MitRule rule)
   } else {
     // [D-sim] gamma >= 5 oscillates, gamma = 20 diverges.
     p.add("gamma", "1/s", "normalised MIT-rule adaptation gain", 0.0, 100.0, &gamma_);
-    p.add("alpha", "rad^2", "normalisation floor: vartheta_dot = -gamma phi e / (alpha + phi'phi)", 1e-12, 10.0,
-          &alpha_);
+    p.add("alpha", "rad^2", "normalisation floor: vartheta_dot = -gamma phi e / (alpha + phi'phi)", 1e-12,
+          10.0, &alpha_);
   }
   p.add("omega_m", "rad/s", "reference-model bandwidth, omega_m^2/(s + omega_m)^2 (0.15-0.25 at 0.5 m/s)",
         0.01, 5.0, &omega_m_);
@@ -25,8 +25,8 @@ MitMrac::MitMrac(std::string name, MitRule rule)
   p.add("vartheta12_max", "-", "projection: vartheta1, vartheta2 in [0, vartheta12_max]", 0.0, 1e4,
         &vartheta12_max_);
   p.add("vartheta3_max", "s", "projection: vartheta3 in [0, vartheta3_max]", 0.0, 1e4, &vartheta3_max_);
-  p.add("freeze_when_saturated", "-", "1: no adaptation while the stern plane is saturated (anti-windup)", 0.0,
-        1.0, &freeze_when_saturated_, ParamKind::Flag);
+  p.add("freeze_when_saturated", "-", "1: no adaptation while the stern plane is saturated (anti-windup)",
+        0.0, 1.0, &freeze_when_saturated_, ParamKind::Flag);
   command_limit_.add_parameters(p);
 
   auto& s = signal_table();

@@ -8,12 +8,13 @@
 
 namespace divesim::control {
 
-void ParameterTable::add(std::string name, std::string unit, std::string description, double min,
-                         double max, double* value, ParamKind kind) {
+void ParameterTable::add(std::string name, std::string unit, std::string description, double min, double max,
+                         double* value, ParamKind kind) {
   if (contains(name)) throw std::logic_error(owner_ + ": parameter '" + name + "' declared twice");
   if (!(min <= max) || !(*value >= min && *value <= max))
     throw std::logic_error(owner_ + ": default of parameter '" + name + "' is outside its range");
-  entries_.push_back({ParamInfo{std::move(name), std::move(unit), std::move(description), min, max, kind}, value});
+  entries_.push_back(
+      {ParamInfo{std::move(name), std::move(unit), std::move(description), min, max, kind}, value});
 }
 
 std::vector<ParamInfo> ParameterTable::infos() const {
@@ -34,11 +35,14 @@ const ParameterTable::Entry& ParameterTable::find(std::string_view name) const {
     if (e.info.name == name) return e;
   std::vector<std::string> names;
   for (const auto& e : entries_) names.push_back(e.info.name);
-  const std::string message = owner_ + ": unknown parameter '" + std::string(name) + "'" + common::did_you_mean(name, names);
+  const std::string message =
+      owner_ + ": unknown parameter '" + std::string(name) + "'" + common::did_you_mean(name, names);
   throw std::invalid_argument(message);
 }
 
-double ParameterTable::get(std::string_view name) const { return *find(name).value; }
+double ParameterTable::get(std::string_view name) const {
+  return *find(name).value;
+}
 
 void ParameterTable::set(std::string_view name, double value) {
   const Entry& e = find(name);

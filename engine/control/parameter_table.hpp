@@ -20,8 +20,8 @@ class ParameterTable {
 
   // Binds a parameter to the double that holds it. The table never owns the value; the owner must
   // outlive the table and must not move (controllers are neither copyable nor movable).
-  void add(std::string name, std::string unit, std::string description, double min, double max,
-           double* value, ParamKind kind = ParamKind::Real);
+  void add(std::string name, std::string unit, std::string description, double min, double max, double* value,
+           ParamKind kind = ParamKind::Real);
 
   std::vector<ParamInfo> infos() const;
   bool contains(std::string_view name) const;

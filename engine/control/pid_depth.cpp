@@ -12,7 +12,8 @@ PidDepth::PidDepth() : BasicController("pid") {
   p.add("prefilter_omega", "rad/s", "depth-reference prefilter bandwidth; 0 uses the reference as given", 0.0,
         10.0, &prefilter_omega_);
   p.add("K_pz", "rad/m", "depth proportional gain at <= 0.5 m/s", 0.0, 10.0, &K_pz_);
-  p.add("K_pz_fast", "rad/m", "depth proportional gain at >= 1 m/s (linear in between)", 0.0, 10.0, &K_pz_fast_);
+  p.add("K_pz_fast", "rad/m", "depth proportional gain at >= 1 m/s (linear in between)", 0.0, 10.0,
+        &K_pz_fast_);
   p.add("K_iz", "rad/(m s)", "depth integral gain", 0.0, 1.0, &K_iz_);
   command_limit_.add_parameters(p);
   inner_.add_parameters(p);
@@ -32,7 +33,9 @@ PidDepth::PidDepth() : BasicController("pid") {
   reset();
 }
 
-void PidDepth::parameters_changed() { prefilter_.set_omega(prefilter_omega_ > 0.0 ? prefilter_omega_ : 1.0); }
+void PidDepth::parameters_changed() {
+  prefilter_.set_omega(prefilter_omega_ > 0.0 ? prefilter_omega_ : 1.0);
+}
 
 void PidDepth::reset() {
   initialised_ = false;

@@ -8,8 +8,8 @@
 namespace divesim::control {
 
 struct PitchCommandLimit {
-  double schedule = 1.0;        // flag: 1 = pitch_limit_for_speed(u), 0 = theta_max_deg
-  double theta_max_deg = 8.0;   // fixed limit [deg] when not scheduled
+  double schedule = 1.0;       // flag: 1 = pitch_limit_for_speed(u), 0 = theta_max_deg
+  double theta_max_deg = 8.0;  // fixed limit [deg] when not scheduled
 
   void add_parameters(ParameterTable& table);
   // Current limit [rad] at surge speed u.

@@ -10,12 +10,12 @@
 namespace divesim::control {
 
 struct NominalPitchModel {
-  double M_uw = 3857.0;     // [kg]
-  double M_uq = -12607.0;   // [kg m]
-  double M_qq = -2800.0;    // [kg m^2], multiplies q|q|
-  double BG_B = 897.8;      // pitch restoring stiffness (z_G W - z_B B) [N m/rad]
-  double M_ds = -791.3;     // [kg], multiplies u^2 delta_s
-  double J = 3392.3;        // I_y - M_qdot [kg m^2]
+  double M_uw = 3857.0;    // [kg]
+  double M_uq = -12607.0;  // [kg m]
+  double M_qq = -2800.0;   // [kg m^2], multiplies q|q|
+  double BG_B = 897.8;     // pitch restoring stiffness (z_G W - z_B B) [N m/rad]
+  double M_ds = -791.3;    // [kg], multiplies u^2 delta_s
+  double J = 3392.3;       // I_y - M_qdot [kg m^2]
 
   // Registers the six values as parameters "M_uw", "M_uq", "M_qq", "BG_B", "M_ds", "J_pitch".
   void add_parameters(ParameterTable& table);

@@ -5,7 +5,8 @@
 namespace divesim::control {
 
 void PitchPidLaw::add_parameters(ParameterTable& t) {
-  t.add("K_p", "-", "pitch proportional gain (at u_ref): delta_s per rad of theta - theta_d", 0.0, 100.0, &K_p);
+  t.add("K_p", "-", "pitch proportional gain (at u_ref): delta_s per rad of theta - theta_d", 0.0, 100.0,
+        &K_p);
   t.add("K_d", "s", "pitch-rate gain (at u_ref): delta_s per rad/s of q", 0.0, 200.0, &K_d);
   t.add("K_i", "1/s", "pitch integral gain (at u_ref)", 0.0, 50.0, &K_i);
   t.add("schedule_gains", "-", "1: scale K_p, K_d, K_i by (u_ref/u)^2", 0.0, 1.0, &schedule, ParamKind::Flag);

@@ -12,13 +12,13 @@ namespace divesim::control {
 
 class PitchPidLaw {
  public:
-  double K_p = 3.0;        // [-] (rad/rad) at u_ref
-  double K_d = 4.0;        // [s] at u_ref
-  double K_i = 0.3;        // [1/s] at u_ref
-  double schedule = 1.0;   // flag: scale K_p, K_d, K_i by (u_ref/u)^2
-  double u_ref = 0.5;      // speed the gains are given for [m/s]
-  double BG_B = 897.8;     // model: hydrostatic pitch stiffness [N m/rad]
-  double M_ds = -791.3;    // model: fin moment per u^2 delta_s [kg]
+  double K_p = 3.0;       // [-] (rad/rad) at u_ref
+  double K_d = 4.0;       // [s] at u_ref
+  double K_i = 0.3;       // [1/s] at u_ref
+  double schedule = 1.0;  // flag: scale K_p, K_d, K_i by (u_ref/u)^2
+  double u_ref = 0.5;     // speed the gains are given for [m/s]
+  double BG_B = 897.8;    // model: hydrostatic pitch stiffness [N m/rad]
+  double M_ds = -791.3;   // model: fin moment per u^2 delta_s [kg]
 
   void add_parameters(ParameterTable& table);
   void reset() { integral_ = 0.0; }

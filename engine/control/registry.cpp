@@ -26,18 +26,20 @@ struct Entry {
 };
 
 std::filesystem::path rule_base(const ControllerFiles& files) {
-  return files.fuzzy_rule_base.empty() ? common::data_path(FuzzyDepth::kDefaultRuleBase) : files.fuzzy_rule_base;
+  return files.fuzzy_rule_base.empty() ? common::data_path(FuzzyDepth::kDefaultRuleBase)
+                                       : files.fuzzy_rule_base;
 }
 
 ControllerPtr fuzzy_over(std::string name, ControllerPtr inner, const ControllerFiles& files) {
-  return std::make_unique<Cascade>(std::move(name), std::make_unique<FuzzyDepth>(rule_base(files)), std::move(inner));
+  return std::make_unique<Cascade>(std::move(name), std::make_unique<FuzzyDepth>(rule_base(files)),
+                                   std::move(inner));
 }
 
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> table{
-      {"backstepping", "command-filtered Lyapunov backstepping depth controller, corrected gains (model.md 3c)",
-       ControllerRole::Depth,
-       [](const ControllerFiles&) { return std::make_unique<Backstepping>(); }},
+      {"backstepping",
+       "command-filtered Lyapunov backstepping depth controller, corrected gains (model.md 3c)",
+       ControllerRole::Depth, [](const ControllerFiles&) { return std::make_unique<Backstepping>(); }},
       {"backstepping_adaptive", "backstepping with adapted pitch model and projection (model.md 3c)",
        ControllerRole::Depth,
        [](const ControllerFiles&) { return std::make_unique<AdaptiveBackstepping>(); }},
@@ -54,11 +56,13 @@ const std::vector<Entry>& entries() {
       {"fuzzy_mrac", "the thesis' cascade: fuzzy depth loop over normalised-MIT MRAC pitch loop",
        ControllerRole::Depth,
        [](const ControllerFiles& f) {
-         return fuzzy_over("fuzzy_mrac", std::make_unique<MitMrac>("mrac_normalised", MitRule::Normalised), f);
+         return fuzzy_over("fuzzy_mrac", std::make_unique<MitMrac>("mrac_normalised", MitRule::Normalised),
+                           f);
        }},
-      {"fuzzy_mrac_lyapunov", "fuzzy depth loop over Lyapunov-rule MRAC pitch loop",
-       ControllerRole::Depth,
-       [](const ControllerFiles& f) { return fuzzy_over("fuzzy_mrac_lyapunov", std::make_unique<LyapunovMrac>(), f); }},
+      {"fuzzy_mrac_lyapunov", "fuzzy depth loop over Lyapunov-rule MRAC pitch loop", ControllerRole::Depth,
+       [](const ControllerFiles& f) {
+         return fuzzy_over("fuzzy_mrac_lyapunov", std::make_unique<LyapunovMrac>(), f);
+       }},
       {"fuzzy_mrac_mit", "fuzzy depth loop over plain MIT-rule MRAC pitch loop (amplitude-sensitive)",
        ControllerRole::Depth,
        [](const ControllerFiles& f) {
@@ -68,20 +72,19 @@ const std::vector<Entry>& entries() {
        ControllerRole::Depth,
        [](const ControllerFiles& f) { return fuzzy_over("fuzzy_pid", std::make_unique<PitchPid>(), f); }},
       {"mrac_lyapunov", "Lyapunov-rule MRAC pitch loop, P from A_m'P + PA_m = -I (model.md 3a)",
-       ControllerRole::Pitch,
-       [](const ControllerFiles&) { return std::make_unique<LyapunovMrac>(); }},
+       ControllerRole::Pitch, [](const ControllerFiles&) { return std::make_unique<LyapunovMrac>(); }},
       {"mrac_mit", "MIT-rule MRAC pitch loop, corrected thesis eqs. 3.8-3.16 (model.md 3a)",
        ControllerRole::Pitch,
        [](const ControllerFiles&) { return std::make_unique<MitMrac>("mrac_mit", MitRule::Plain); }},
       {"mrac_normalised", "normalised MIT-rule MRAC pitch loop, amplitude-insensitive (model.md 3a)",
        ControllerRole::Pitch,
-       [](const ControllerFiles&) { return std::make_unique<MitMrac>("mrac_normalised", MitRule::Normalised); }},
+       [](const ControllerFiles&) {
+         return std::make_unique<MitMrac>("mrac_normalised", MitRule::Normalised);
+       }},
       {"pid", "cascade PID depth autopilot: prefilter, PI depth, PID pitch + feed-forward (model.md 3d)",
-       ControllerRole::Depth,
-       [](const ControllerFiles&) { return std::make_unique<PidDepth>(); }},
+       ControllerRole::Depth, [](const ControllerFiles&) { return std::make_unique<PidDepth>(); }},
       {"pitch_pid", "PID pitch loop with hydrostatic feed-forward and gain schedule (inner loop of pid)",
-       ControllerRole::Pitch,
-       [](const ControllerFiles&) { return std::make_unique<PitchPid>(); }},
+       ControllerRole::Pitch, [](const ControllerFiles&) { return std::make_unique<PitchPid>(); }},
   };
   return table;
 }
@@ -106,8 +109,8 @@ ControllerPtr create_controller(std::string_view name, const std::map<std::strin
   if (it == table.end()) {
     std::vector<std::string> names;
     for (const auto& e : table) names.emplace_back(e.name);
-    throw std::invalid_argument("unknown controller '" + std::string(name) + "'" + common::did_you_mean(name, names) +
-                                " (`divesim controllers` lists them)");
+    throw std::invalid_argument("unknown controller '" + std::string(name) + "'" +
+                                common::did_you_mean(name, names) + " (`divesim controllers` lists them)");
   }
   ControllerPtr controller = it->make(files);
   for (const auto& [param, value] : params) controller->set(param, value);

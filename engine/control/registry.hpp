@@ -34,7 +34,8 @@ ControllerPtr create_controller(std::string_view name, const std::map<std::strin
 
 // Files a controller reads; empty members mean the shipped defaults.
 struct ControllerFiles {
-  std::filesystem::path fuzzy_rule_base;  // FLL file of the fuzzy loops (default assets/fuzzy/depth_fuzzy.fll)
+  std::filesystem::path
+      fuzzy_rule_base;  // FLL file of the fuzzy loops (default assets/fuzzy/depth_fuzzy.fll)
 };
 
 // As above, with the controllers' data files given (e.g. a scenario's own rule base).

@@ -9,8 +9,10 @@ namespace divesim::control {
 SpeedHold::SpeedHold() {
   params_.add("K_p", "N/(m/s)", "proportional gain on the surge-speed error", 0.0, 1e5, &K_p_);
   params_.add("K_i", "N/m", "integral gain on the surge-speed error", 0.0, 1e5, &K_i_);
-  params_.add("integral_band", "m/s", "the integral runs only while |u_d - u| is below this", 0.0, 10.0, &band_);
-  params_.add("X_uu", "kg/m", "model: quadratic surge drag for the feed-forward (negative)", -1e4, 0.0, &X_uu_);
+  params_.add("integral_band", "m/s", "the integral runs only while |u_d - u| is below this", 0.0, 10.0,
+              &band_);
+  params_.add("X_uu", "kg/m", "model: quadratic surge drag for the feed-forward (negative)", -1e4, 0.0,
+              &X_uu_);
   params_.add("thrust_min", "N", "smallest thrust the propellers give (negative = reverse)", -1e5, 1e5,
               &thrust_min_);
   params_.add("thrust_max", "N", "largest thrust the propellers give", -1e5, 1e5, &thrust_max_);
@@ -30,7 +32,9 @@ void SpeedHold::set(std::string_view name, double value) {
   }
 }
 
-void SpeedHold::reset() { integral_ = error_ = feedforward_ = thrust_ = clamped_ = 0.0; }
+void SpeedHold::reset() {
+  integral_ = error_ = feedforward_ = thrust_ = clamped_ = 0.0;
+}
 
 double SpeedHold::update(double u_d, double u, double dt) {
   error_ = u_d - u;
@@ -45,11 +49,14 @@ double SpeedHold::update(double u_d, double u, double dt) {
 }
 
 PropellerSpeedHold::PropellerSpeedHold() {
-  params_.add("K_p_rpm", "rpm/(m/s)", "proportional gain on the surge-speed error (propeller in rpm)", 0.0, 1e5, &K_p_);
-  params_.add("K_i_rpm", "rpm/m", "integral gain on the surge-speed error (propeller in rpm)", 0.0, 1e5, &K_i_);
-  params_.add("integral_band", "m/s", "the integral runs only while |u_d - u| is below this", 0.0, 10.0, &band_);
-  params_.add("rpm_per_speed", "rpm/(m/s)", "feed-forward: steady shaft speed per m/s of surge speed", 0.0, 1e5,
-              &rpm_per_speed_);
+  params_.add("K_p_rpm", "rpm/(m/s)", "proportional gain on the surge-speed error (propeller in rpm)", 0.0,
+              1e5, &K_p_);
+  params_.add("K_i_rpm", "rpm/m", "integral gain on the surge-speed error (propeller in rpm)", 0.0, 1e5,
+              &K_i_);
+  params_.add("integral_band", "m/s", "the integral runs only while |u_d - u| is below this", 0.0, 10.0,
+              &band_);
+  params_.add("rpm_per_speed", "rpm/(m/s)", "feed-forward: steady shaft speed per m/s of surge speed", 0.0,
+              1e5, &rpm_per_speed_);
   params_.add("rpm_min", "rpm", "smallest shaft-speed command (negative = reverse)", -1e5, 1e5, &rpm_min_);
   params_.add("rpm_max", "rpm", "largest shaft-speed command", -1e5, 1e5, &rpm_max_);
   signals_.add("u_error", "m/s", "surge-speed error u_d - u", &error_);
@@ -68,7 +75,9 @@ void PropellerSpeedHold::set(std::string_view name, double value) {
   }
 }
 
-void PropellerSpeedHold::reset() { integral_ = error_ = feedforward_ = rpm_ = clamped_ = 0.0; }
+void PropellerSpeedHold::reset() {
+  integral_ = error_ = feedforward_ = rpm_ = clamped_ = 0.0;
+}
 
 double PropellerSpeedHold::update(double u_d, double u, double dt) {
   error_ = u_d - u;

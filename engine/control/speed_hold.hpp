@@ -34,10 +34,10 @@ class SpeedHold {
   double thrust_max() const { return thrust_max_; }
 
  private:
-  double K_p_ = 400.0;      // [N/(m/s)]
-  double K_i_ = 10.0;       // [N/m]
-  double band_ = 0.05;      // [m/s]
-  double X_uu_ = -35.4;     // [kg/m]
+  double K_p_ = 400.0;         // [N/(m/s)]
+  double K_i_ = 10.0;          // [N/m]
+  double band_ = 0.05;         // [m/s]
+  double X_uu_ = -35.4;        // [kg/m]
   double thrust_min_ = 0.0;    // [N]
   double thrust_max_ = 200.0;  // [N]
   ParameterTable params_{"speed_hold"};

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/input_error.hpp"
 #include "common/units.hpp"
 #include "gui/gui_script.hpp"
 #include "gui/live_session.hpp"
@@ -31,16 +32,17 @@
 #include "render/imgui_layer.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/timeline.hpp"
-#include "common/input_error.hpp"
 
 namespace divesim::gui {
 namespace {
 
-constexpr float kPanelWidth = 380.0F;   // [px] the side panel
-constexpr float kChartsHeight = 270.0F; // [px] the strip charts under the 3D view
-constexpr double kStepBudget_s = 0.012; // wall time a frame may spend stepping when running flat out
+constexpr float kPanelWidth = 380.0F;    // [px] the side panel
+constexpr float kChartsHeight = 270.0F;  // [px] the strip charts under the 3D view
+constexpr double kStepBudget_s = 0.012;  // wall time a frame may spend stepping when running flat out
 
-double seconds() { return glfwGetTime(); }
+double seconds() {
+  return glfwGetTime();
+}
 
 double process_cpu_seconds() {
   timespec t{};
@@ -61,8 +63,9 @@ std::unique_ptr<render::GlfwContext> open_window(const GuiOptions& options) {
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0')) {
-    throw NoDisplayError("no display (DISPLAY is not set): the GUI needs a window. Use `divesim render SCENARIO -o DIR` "
-                         "for an offscreen video and figures, or run under `xvfb-run -a -s \"-screen 0 1280x720x24\"`.");
+    throw NoDisplayError(
+        "no display (DISPLAY is not set): the GUI needs a window. Use `divesim render SCENARIO -o DIR` "
+        "for an offscreen video and figures, or run under `xvfb-run -a -s \"-screen 0 1280x720x24\"`.");
   }
   try {
     return std::make_unique<render::GlfwContext>(options.width, options.height, "DiveSim", !options.hidden);
@@ -96,13 +99,16 @@ class GuiApp {
         pace_(RunPace::parse(options.speed)) {
     if (options.script) script_.emplace(load_script(*options.script));
     const auto mode = render::parse_camera_mode(options.camera);
-    if (!mode) throw std::invalid_argument("camera: expected chase, side, orbit or fixed, got '" + options.camera + "'");
+    if (!mode)
+      throw std::invalid_argument("camera: expected chase, side, orbit or fixed, got '" + options.camera +
+                                  "'");
     camera_.mode = *mode;
     camera_.tripod = render::tripod_for(session_.simulation().current());
     scenario_file_ = session_.scenario().name + "_tuned.toml";
     telemetry_file_ = session_.scenario().name + "_session.csv";
     video_file_ = session_.scenario().name + "_session.mp4";
-    for (std::size_t i = 0; i < std::min<std::size_t>(2, session_.simulation().telemetry().signal_names.size()); ++i)
+    for (std::size_t i = 0;
+         i < std::min<std::size_t>(2, session_.simulation().telemetry().signal_names.size()); ++i)
       charts_.signals.push_back(i);
   }
 
@@ -131,7 +137,8 @@ class GuiApp {
     if (script_error_) throw ScriptError(*script_error_);
     result.wall_s = seconds() - first_frame;
     result.cpu_s = process_cpu_seconds() - first_frame_cpu;
-    result.frames_per_second = result.frames > 1 ? static_cast<double>(result.frames - 1) / result.wall_s : 0.0;
+    result.frames_per_second =
+        result.frames > 1 ? static_cast<double>(result.frames - 1) / result.wall_s : 0.0;
     return result;
   }
 
@@ -206,15 +213,21 @@ class GuiApp {
 
   // A panel request or a script action. Throws on a refused edit or a failed write.
   void execute(const UiCommand& c, const Script* script) {
-    auto file = [&](std::size_t i) { return script ? script->resolve(c.args[i]) : std::filesystem::path(c.args[i]); };
+    auto file = [&](std::size_t i) {
+      return script ? script->resolve(c.args[i]) : std::filesystem::path(c.args[i]);
+    };
     auto number = [&](std::size_t i) { return std::stod(c.args[i]); };
     switch (c.verb) {
       case Verb::set: {
         const std::string& name = c.args[0];
-        if (name == "reference.depth") session_.set_depth_reference(number(1));
-        else if (name == "reference.speed") session_.set_speed_reference(number(1));
-        else if (name == "reference.pitch_deg") session_.set_pitch_reference(common::deg_to_rad(number(1)));
-        else session_.set_parameter(name, number(1));
+        if (name == "reference.depth")
+          session_.set_depth_reference(number(1));
+        else if (name == "reference.speed")
+          session_.set_speed_reference(number(1));
+        else if (name == "reference.pitch_deg")
+          session_.set_pitch_reference(common::deg_to_rad(number(1)));
+        else
+          session_.set_parameter(name, number(1));
         report(name + " = " + c.args[1] + " at t = " + number_text(session_.time()) + " s");
         break;
       }
@@ -223,8 +236,12 @@ class GuiApp {
         charts_.signals.clear();
         report("controller " + c.args[0] + " (run restarted)");
         break;
-      case Verb::pause: pace_.paused = true; break;
-      case Verb::resume: pace_.paused = false; break;
+      case Verb::pause:
+        pace_.paused = true;
+        break;
+      case Verb::resume:
+        pace_.paused = false;
+        break;
       case Verb::step: {
         const long n = c.args.empty() ? 1 : std::stol(c.args[0]);
         for (long i = 0; i < n && session_.running(); ++i) session_.step();
@@ -246,23 +263,39 @@ class GuiApp {
         camera_.mode = *render::parse_camera_mode(c.args[0]);
         view_.clear();
         break;
-      case Verb::orbit: view_.yaw += common::deg_to_rad(number(0)), view_.pitch += common::deg_to_rad(number(1)); break;
-      case Verb::zoom: view_.zoom *= number(0); break;
-      case Verb::environment: session_.set_environment(c.args[0] == "on"); break;
-      case Verb::sensors: session_.set_sensors(c.args[0] == "on"); break;
-      case Verb::click: input_.inject_click(static_cast<float>(number(0)), static_cast<float>(number(1))); break;
-      case Verb::screenshot: pending_screenshot_ = file(0); break;
+      case Verb::orbit:
+        view_.yaw += common::deg_to_rad(number(0)), view_.pitch += common::deg_to_rad(number(1));
+        break;
+      case Verb::zoom:
+        view_.zoom *= number(0);
+        break;
+      case Verb::environment:
+        session_.set_environment(c.args[0] == "on");
+        break;
+      case Verb::sensors:
+        session_.set_sensors(c.args[0] == "on");
+        break;
+      case Verb::click:
+        input_.inject_click(static_cast<float>(number(0)), static_cast<float>(number(1)));
+        break;
+      case Verb::screenshot:
+        pending_screenshot_ = file(0);
+        break;
       case Verb::save:
         session_.save_scenario(file(0));
         report("saved " + file(0).string());
         break;
       case Verb::record:
         session_.save_telemetry(file(0));
-        report("recorded " + std::to_string(session_.simulation().telemetry().samples.size()) + " samples to " +
-               file(0).string());
+        report("recorded " + std::to_string(session_.simulation().telemetry().samples.size()) +
+               " samples to " + file(0).string());
         break;
-      case Verb::video: render_video(file(0)); break;
-      case Verb::quit: quit_ = true; break;
+      case Verb::video:
+        render_video(file(0));
+        break;
+      case Verb::quit:
+        quit_ = true;
+        break;
     }
   }
 
@@ -310,11 +343,12 @@ class GuiApp {
     const auto labels = scene_->draw(in);
     view_fb_->resolve();
 
-    // Into the window's top-left corner (window rows are bottom-up); resolve() left the view bound for reading.
-    // The view, the charts and the panel picture tile the window, so it needs no clearing.
+    // Into the window's top-left corner (window rows are bottom-up); resolve() left the view bound for
+    // reading. The view, the charts and the panel picture tile the window, so it needs no clearing.
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
-    glBlitFramebuffer(0, 0, view_w, view_h, 0, height - view_h, view_w, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, view_w, view_h, 0, height - view_h, view_w, height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
     // The strip charts under it, redrawn only when a sample arrives.
     chart_view_.update(telemetry, session_.run_number(), charts_, view_w, height - view_h, seconds(),
                        pending_screenshot_.has_value());
@@ -330,8 +364,8 @@ class GuiApp {
     for (const auto& label : labels) {
       const ImU32 colour = ImGui::ColorConvertFloat4ToU32(
           ImVec4(label.colour[0], label.colour[1], label.colour[2], label.colour[3]));
-      back->AddText(fonts.small, fonts.small->FontSize, ImVec2(label.pixel.x(), label.pixel.y() - 7.0F), colour,
-                    label.text.c_str());
+      back->AddText(fonts.small, fonts.small->FontSize, ImVec2(label.pixel.x(), label.pixel.y() - 7.0F),
+                    colour, label.text.c_str());
     }
     mouse_on_view(view_w, view_h);
     PanelState state;
@@ -345,8 +379,9 @@ class GuiApp {
     state.scenario_file = &scenario_file_;
     state.telemetry_file = &telemetry_file_;
     state.video_file = &video_file_;
-    const auto requests = draw_side_panel(state, static_cast<float>(view_w), static_cast<float>(width - view_w),
-                                          static_cast<float>(height), fonts);
+    const auto requests =
+        draw_side_panel(state, static_cast<float>(view_w), static_cast<float>(width - view_w),
+                        static_cast<float>(height), fonts);
     ImGui::Render();  // the layer's context and backend, drawn through the panel's picture
     panel_.render(*ImGui::GetDrawData(), PixelRect{view_w, 0, width - view_w, height}, height);
     for (const auto& r : requests) {
@@ -361,13 +396,15 @@ class GuiApp {
   // Orbit, pan and zoom when the mouse is over the 3D view and not over a panel.
   void mouse_on_view(int view_w, int view_h) {
     const ImGuiIO& io = ImGui::GetIO();
-    const bool over_view = io.MousePos.x >= 0 && io.MousePos.y >= 0 && io.MousePos.x < static_cast<float>(view_w) &&
+    const bool over_view = io.MousePos.x >= 0 && io.MousePos.y >= 0 &&
+                           io.MousePos.x < static_cast<float>(view_w) &&
                            io.MousePos.y < static_cast<float>(view_h);
     if (!over_view || io.WantCaptureMouse) return;
-    if (io.MouseDown[0]) view_.orbit_by_pixels(static_cast<double>(io.MouseDelta.x), static_cast<double>(io.MouseDelta.y));
+    if (io.MouseDown[0])
+      view_.orbit_by_pixels(static_cast<double>(io.MouseDelta.x), static_cast<double>(io.MouseDelta.y));
     if (io.MouseDown[1] || io.MouseDown[2])
-      view_.pan_by_pixels(last_pose_, static_cast<double>(io.MouseDelta.x), static_cast<double>(io.MouseDelta.y),
-                          static_cast<double>(view_h));
+      view_.pan_by_pixels(last_pose_, static_cast<double>(io.MouseDelta.x),
+                          static_cast<double>(io.MouseDelta.y), static_cast<double>(view_h));
     if (io.MouseWheel != 0.0F) view_.zoom_by_wheel(static_cast<double>(io.MouseWheel));
   }
 

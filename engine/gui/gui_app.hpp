@@ -13,12 +13,12 @@
 namespace divesim::gui {
 
 struct GuiOptions {
-  int width = 1280, height = 720;             // window size [px]
+  int width = 1280, height = 720;  // window size [px]
   std::optional<std::filesystem::path> script;
-  std::string speed = "realtime";             // RunPace::parse
+  std::string speed = "realtime";  // RunPace::parse
   std::string camera = "chase";
-  bool print_fps = false;                     // frames per second on stdout at the end
-  bool hidden = false;                        // no visible window (benchmarks)
+  bool print_fps = false;  // frames per second on stdout at the end
+  bool hidden = false;     // no visible window (benchmarks)
 };
 
 // There is no display to open a window on, or GLFW could not open one there.
@@ -35,7 +35,7 @@ class ScriptError : public std::runtime_error {
 
 struct GuiResult {
   std::size_t frames = 0;
-  double wall_s = 0.0;           // from the first frame to the last
+  double wall_s = 0.0;  // from the first frame to the last
   double frames_per_second = 0.0;
   // CPU time of the whole process over the same frames, llvmpipe's raster threads included: the cost
   // of a frame on a shared machine, where the wall-clock rate depends on what else runs.

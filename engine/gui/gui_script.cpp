@@ -54,13 +54,16 @@ std::string check_arguments(Verb verb, const std::vector<std::string>& args) {
       return number_at(1) ? "" : "expected a number after the name, got '" + args[1] + "'";
     case Verb::step:
       return args.empty() || (number_at(0) && x >= 1 && x == static_cast<double>(static_cast<long>(x)))
-                 ? "" : "expected a whole number of control ticks >= 1";
+                 ? ""
+                 : "expected a whole number of control ticks >= 1";
     case Verb::speed:
       return args[0] == "realtime" || args[0] == "max" || (number_at(0) && x > 0)
-                 ? "" : "expected realtime, max or a factor > 0, got '" + args[0] + "'";
+                 ? ""
+                 : "expected realtime, max or a factor > 0, got '" + args[0] + "'";
     case Verb::camera:
       return args[0] == "chase" || args[0] == "side" || args[0] == "orbit" || args[0] == "fixed"
-                 ? "" : "expected chase, side, orbit or fixed, got '" + args[0] + "'";
+                 ? ""
+                 : "expected chase, side, orbit or fixed, got '" + args[0] + "'";
     case Verb::orbit:
     case Verb::click:
       return number_at(0) && number_at(1) ? "" : "expected two numbers";
@@ -80,7 +83,8 @@ std::filesystem::path Script::resolve(const std::string& file) const {
   return common::path_relative_to(base_dir, file);
 }
 
-Script parse_script(std::string_view text, const std::string& display_name, const std::filesystem::path& base_dir) {
+Script parse_script(std::string_view text, const std::string& display_name,
+                    const std::filesystem::path& base_dir) {
   Script script;
   script.base_dir = base_dir;
   std::vector<std::string> errors;

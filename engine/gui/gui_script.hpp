@@ -20,11 +20,11 @@
 namespace divesim::gui {
 
 enum class Verb {
-  set,          // NAME VALUE
-  controller,   // NAME
+  set,         // NAME VALUE
+  controller,  // NAME
   pause,
   resume,
-  step,         // [N] control ticks (while paused)
+  step,  // [N] control ticks (while paused)
   reset,
   speed,        // realtime | max | FACTOR
   camera,       // chase | side | orbit | fixed
@@ -54,7 +54,8 @@ struct Script {
 };
 
 // Throws sim::InputError listing every bad line as file:line: message.
-Script parse_script(std::string_view text, const std::string& display_name, const std::filesystem::path& base_dir);
+Script parse_script(std::string_view text, const std::string& display_name,
+                    const std::filesystem::path& base_dir);
 Script load_script(const std::filesystem::path& file);
 
 // Walks a script in order: which action is due at a given state of the run.

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "control/registry.hpp"
 #include "common/atomic_file.hpp"
-#include "sim/reference_profile.hpp"
+#include "control/registry.hpp"
 #include "scenario/scenario_file.hpp"
+#include "sim/reference_profile.hpp"
 #include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::gui {
@@ -57,9 +57,10 @@ LiveSession::LiveSession(scenario::Scenario scenario)
 
 void LiveSession::rebuild() {
   // Through the file text: the run is then the one `divesim run` makes of the saved file.
-  const std::filesystem::path base = edited_.source.empty() ? std::filesystem::current_path()
-                                                           : edited_.source.parent_path();
-  scenario::Scenario reloaded = scenario::parse_scenario(scenario::scenario_to_toml(edited_), edited_.name + " (as edited)", base);
+  const std::filesystem::path base =
+      edited_.source.empty() ? std::filesystem::current_path() : edited_.source.parent_path();
+  scenario::Scenario reloaded =
+      scenario::parse_scenario(scenario::scenario_to_toml(edited_), edited_.name + " (as edited)", base);
   reloaded.source = edited_.source;
   auto source = std::make_unique<sim::ClosedLoopSource>(reloaded);
   source_ = source.get();
@@ -74,9 +75,13 @@ sim::RunStatus LiveSession::step() {
   return simulation_->advance();
 }
 
-void LiveSession::reset() { rebuild(); }
+void LiveSession::reset() {
+  rebuild();
+}
 
-double LiveSession::next_edit_time() const { return time() + 0.5 * edited_.control_period(); }
+double LiveSession::next_edit_time() const {
+  return time() + 0.5 * edited_.control_period();
+}
 
 void LiveSession::note_live_edit() {
   if (!tuned_live_at_) tuned_live_at_ = time();
@@ -162,7 +167,9 @@ void LiveSession::set_sensors(bool on) {
   rebuild();
 }
 
-std::string LiveSession::scenario_toml() const { return scenario::scenario_to_toml(edited_); }
+std::string LiveSession::scenario_toml() const {
+  return scenario::scenario_to_toml(edited_);
+}
 
 void LiveSession::save_scenario(const std::filesystem::path& file) const {
   common::write_atomically(file, scenario_toml());

@@ -16,8 +16,8 @@
 #include <string>
 
 #include "control/controller.hpp"
-#include "sim/closed_loop_source.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/closed_loop_source.hpp"
 #include "sim/simulation.hpp"
 
 namespace divesim::gui {

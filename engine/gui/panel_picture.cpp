@@ -33,7 +33,8 @@ bool drawn_inside(const ImDrawList& list, PixelRect r) {
     const ImVec4 a = drawn_area(list, c);
     constexpr float slack = 1.5F;
     return a.x >= static_cast<float>(r.x) - slack && a.y >= static_cast<float>(r.y) - slack &&
-           a.z <= static_cast<float>(r.x + r.width) + slack && a.w <= static_cast<float>(r.y + r.height) + slack;
+           a.z <= static_cast<float>(r.x + r.width) + slack &&
+           a.w <= static_cast<float>(r.y + r.height) + slack;
   });
 }
 

@@ -21,9 +21,12 @@ SliderRange slider_range(double min, double max, double value) {
 
 double snap_to_kind(control::ParamKind kind, double value) {
   switch (kind) {
-    case control::ParamKind::Real: return value;
-    case control::ParamKind::Integer: return std::round(value);
-    case control::ParamKind::Flag: return value >= 0.5 ? 1.0 : 0.0;
+    case control::ParamKind::Real:
+      return value;
+    case control::ParamKind::Integer:
+      return std::round(value);
+    case control::ParamKind::Flag:
+      return value >= 0.5 ? 1.0 : 0.0;
   }
   return value;
 }
@@ -53,13 +56,15 @@ std::optional<ParameterEdit> draw_parameter_panel(const control::Controller& con
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.description.c_str());
     double slider = value;
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - field_width - ImGui::GetStyle().ItemSpacing.x);
-    const ImGuiSliderFlags flags = ImGuiSliderFlags_NoInput | (r.logarithmic ? static_cast<int>(ImGuiSliderFlags_Logarithmic) : 0);
+    const ImGuiSliderFlags flags =
+        ImGuiSliderFlags_NoInput | (r.logarithmic ? static_cast<int>(ImGuiSliderFlags_Logarithmic) : 0);
     const char* format = p.kind == control::ParamKind::Integer ? "%.0f" : "%.4g";
     if (ImGui::SliderScalar("##slider", ImGuiDataType_Double, &slider, &r.lo, &r.hi, format, flags)) {
       const double snapped = snap_to_kind(p.kind, std::clamp(slider, p.min, p.max));
       if (snapped != value) edit = ParameterEdit{p.name, snapped};
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\nrange %g .. %g %s", p.description.c_str(), p.min, p.max, p.unit.c_str());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s\nrange %g .. %g %s", p.description.c_str(), p.min, p.max, p.unit.c_str());
     ImGui::SameLine();
     ImGui::SetNextItemWidth(field_width);
     double exact = value;

@@ -9,7 +9,6 @@
 
 #include "control/controller.hpp"
 
-
 namespace divesim::gui {
 
 struct ParameterEdit {

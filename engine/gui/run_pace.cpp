@@ -21,7 +21,8 @@ RunPace RunPace::parse(const std::string& text) {
     used = 0;
   }
   if (used != text.size() || !(factor > 0.0 && factor <= 10000.0)) {
-    throw std::invalid_argument("speed: expected realtime, max or a factor in (0, 10000], got '" + text + "'");
+    throw std::invalid_argument("speed: expected realtime, max or a factor in (0, 10000], got '" + text +
+                                "'");
   }
   pace.factor = factor;
   return pace;

@@ -35,7 +35,9 @@ class PaceClock {
   void restart() { restart_ = true; }
   // Whether the next tick (from sim_time, tick long) belongs to this frame: it does when it ends nearer
   // the target than it starts, so the run stays within half a tick of the wall clock.
-  static bool tick_due(double sim_time, double tick, double target) { return sim_time + 0.5 * tick <= target; }
+  static bool tick_due(double sim_time, double tick, double target) {
+    return sim_time + 0.5 * tick <= target;
+  }
 
  private:
   double target_ = 0.0;

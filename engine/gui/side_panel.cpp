@@ -21,12 +21,14 @@ std::string number_text(double value) {
 
 namespace {
 
-
 const char* role_text(control::ControllerRole role) {
   switch (role) {
-    case control::ControllerRole::Pitch: return "pitch loop";
-    case control::ControllerRole::Depth: return "depth control";
-    case control::ControllerRole::DepthOuter: return "depth outer loop";
+    case control::ControllerRole::Pitch:
+      return "pitch loop";
+    case control::ControllerRole::Depth:
+      return "depth control";
+    case control::ControllerRole::DepthOuter:
+      return "depth outer loop";
   }
   return "";
 }
@@ -52,7 +54,8 @@ void run_section(const PanelState& s, std::vector<UiCommand>& out) {
   static const char* kLabels[] = {"real time", "2x", "5x", "10x", "50x", "as fast as possible"};
   static const char* kArgs[] = {"realtime", "2", "5", "10", "50", "max"};
   int current = 0;
-  if (s.pace.as_fast_as_possible) current = 5;
+  if (s.pace.as_fast_as_possible)
+    current = 5;
   else
     for (int i = 1; i < 5; ++i)
       if (s.pace.factor == std::stod(kArgs[i])) current = i;
@@ -78,7 +81,8 @@ void reference_section(const PanelState& s, std::vector<UiCommand>& out) {
   if (session.role() == control::ControllerRole::Pitch) {
     double pitch_deg = session.pitch_reference() * common::kDegPerRad;
     ImGui::SetNextItemWidth(width);
-    if (ImGui::InputDouble("pitch [\xC2\xB0]", &pitch_deg, 1.0, 5.0, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue))
+    if (ImGui::InputDouble("pitch [\xC2\xB0]", &pitch_deg, 1.0, 5.0, "%.2f",
+                           ImGuiInputTextFlags_EnterReturnsTrue))
       out.push_back({Verb::set, {"reference.pitch_deg", number_text(pitch_deg)}});
   } else {
     double depth = session.depth_reference();
@@ -92,8 +96,9 @@ void reference_section(const PanelState& s, std::vector<UiCommand>& out) {
     out.push_back({Verb::set, {"reference.speed", number_text(speed)}});
   if (const auto t = session.tuned_live_at()) {
     ImGui::PushTextWrapPos(0.0F);
-    ImGui::TextColored(ImVec4(1.0F, 0.8F, 0.3F, 1.0F),
-                       "tuned live from t = %.1f s: the saved file starts with these values; Reset replays it", *t);
+    ImGui::TextColored(
+        ImVec4(1.0F, 0.8F, 0.3F, 1.0F),
+        "tuned live from t = %.1f s: the saved file starts with these values; Reset replays it", *t);
     ImGui::PopTextWrapPos();
   }
 }
@@ -122,8 +127,10 @@ void signals_section(const PanelState& s) {
   for (std::size_t i = 0; i < telemetry.signal_names.size(); ++i) {
     bool on = std::find(picked.begin(), picked.end(), i) != picked.end();
     if (ImGui::Checkbox(telemetry.signal_names[i].c_str(), &on)) {
-      if (on) picked.push_back(i);
-      else std::erase(picked, i);
+      if (on)
+        picked.push_back(i);
+      else
+        std::erase(picked, i);
     }
     if (i < now.signals.size()) {
       ImGui::SameLine(ImGui::GetContentRegionAvail().x - 70.0F);
@@ -145,7 +152,8 @@ void disturbance_section(const PanelState& s, std::vector<UiCommand>& out) {
   }
   if (session.has_sensors()) {
     bool on = session.sensors_on();
-    if (ImGui::Checkbox("sensor noise and estimator", &on)) out.push_back({Verb::sensors, {on ? "on" : "off"}});
+    if (ImGui::Checkbox("sensor noise and estimator", &on))
+      out.push_back({Verb::sensors, {on ? "on" : "off"}});
   }
   ImGui::TextDisabled("switching restarts the run");
 }
@@ -183,8 +191,9 @@ std::vector<UiCommand> draw_side_panel(const PanelState& s, float x, float width
   std::vector<UiCommand> out;
   ImGui::SetNextWindowPos(ImVec2(x, 0.0F));
   ImGui::SetNextWindowSize(ImVec2(width, height));
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoTitleBar;
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoTitleBar;
   ImGui::Begin("DiveSim", nullptr, flags);
   ImGui::PushFont(fonts.large);
   ImGui::TextUnformatted(s.session->scenario().name.c_str());

@@ -20,8 +20,9 @@ StripChartView::StripChartView() {
   ImGui::SetCurrentContext(current);  // ImGuiLayer leaves its own current when there was none
 }
 
-bool StripChartView::update(const telemetry::Telemetry& telemetry, std::size_t run, const StripChartOptions& options,
-                            int width, int height, double wall_s, bool latest) {
+bool StripChartView::update(const telemetry::Telemetry& telemetry, std::size_t run,
+                            const StripChartOptions& options, int width, int height, double wall_s,
+                            bool latest) {
   Content now{run, telemetry.samples.size(), options.window_s, options.signals, width, height};
   if (picture_ && now == drawn_) return false;
   Content only_new_samples = now;
@@ -40,8 +41,8 @@ bool StripChartView::update(const telemetry::Telemetry& telemetry, std::size_t r
   const auto w = static_cast<float>(width), h = static_cast<float>(height);
   // The 1 px frame ImGui draws around a window, as the panel has.
   layer_->background()->AddRect(ImVec2(0.0F, 0.0F), ImVec2(w, h), ImGui::GetColorU32(ImGuiCol_Border));
-  draw_strip_charts(layer_->background(), ImVec2(kInset, kInset), ImVec2(w - kInset, h - kInset), telemetry, options,
-                    layer_->fonts());
+  draw_strip_charts(layer_->background(), ImVec2(kInset, kInset), ImVec2(w - kInset, h - kInset), telemetry,
+                    options, layer_->fonts());
   layer_->render();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   ImGui::SetCurrentContext(current);

@@ -28,8 +28,8 @@ class StripChartView {
   // that changes whenever the telemetry belongs to a new run. True when it was redrawn.
   // wall_s: the wall clock [s], for the cap on redraws for new samples only; latest: no cap (the frame
   // is about to be saved as a screenshot and must show the run as it is).
-  bool update(const telemetry::Telemetry& telemetry, std::size_t run, const StripChartOptions& options, int width,
-              int height, double wall_s, bool latest = false);
+  bool update(const telemetry::Telemetry& telemetry, std::size_t run, const StripChartOptions& options,
+              int width, int height, double wall_s, bool latest = false);
   // Copies the picture into the bound draw framebuffer with its bottom-left corner at (x, y).
   void blit_to(unsigned target, int x, int y) const;
   // The last picture drawn (nullptr before the first update).

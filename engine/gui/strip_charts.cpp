@@ -13,9 +13,9 @@
 namespace divesim::gui {
 namespace {
 
-constexpr std::array<ImU32, 6> kSignalColours{IM_COL32(255, 170, 60, 255), IM_COL32(120, 220, 120, 255),
+constexpr std::array<ImU32, 6> kSignalColours{IM_COL32(255, 170, 60, 255),  IM_COL32(120, 220, 120, 255),
                                               IM_COL32(230, 110, 200, 255), IM_COL32(110, 200, 255, 255),
-                                              IM_COL32(240, 230, 90, 255), IM_COL32(255, 110, 110, 255)};
+                                              IM_COL32(240, 230, 90, 255),  IM_COL32(255, 110, 110, 255)};
 
 render::ChartStyle dark_style(const render::Fonts& fonts) {
   render::ChartStyle s;
@@ -35,8 +35,8 @@ render::ChartStyle dark_style(const render::Fonts& fonts) {
 
 // The samples within [t_lo, now] as x/y series of one quantity.
 template <typename Get>
-render::ChartSeries series_of(const std::vector<telemetry::Sample>& samples, std::size_t first, Get get, ImU32 colour,
-                              bool dashed, std::string label) {
+render::ChartSeries series_of(const std::vector<telemetry::Sample>& samples, std::size_t first, Get get,
+                              ImU32 colour, bool dashed, std::string label) {
   render::ChartSeries s;
   s.colour = colour;
   s.dashed = dashed;
@@ -61,10 +61,12 @@ void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const telemetry
   const double t_lo = std::max(samples.front().t, t_now - options.window_s);
   const double t_hi = std::max(t_lo + options.window_s, t_now);
   const auto first = static_cast<std::size_t>(
-      std::lower_bound(samples.begin(), samples.end(), t_lo, [](const telemetry::Sample& s, double t) { return s.t < t; }) -
+      std::lower_bound(samples.begin(), samples.end(), t_lo,
+                       [](const telemetry::Sample& s, double t) { return s.t < t; }) -
       samples.begin());
 
-  auto spec = [&](const char* title, const char* y_label, bool inverted, std::vector<render::ChartSeries> series) {
+  auto spec = [&](const char* title, const char* y_label, bool inverted,
+                  std::vector<render::ChartSeries> series) {
     render::ChartSpec c;
     c.title = title;
     c.x = {"t [s]", t_lo, t_hi, false, 6};
@@ -76,20 +78,29 @@ void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const telemetry
   const ImU32 blue = IM_COL32(90, 170, 255, 255), white = IM_COL32(235, 235, 235, 255);
   const ImU32 green = IM_COL32(110, 220, 140, 255), orange = IM_COL32(255, 170, 70, 255);
   std::vector<render::ChartSpec> charts;
-  charts.push_back(spec("Depth", "z [m]", true,
-                        {series_of(samples, first, [](const telemetry::Sample& s) { return s.z; }, blue, false, "depth"),
-                         series_of(samples, first, [](const telemetry::Sample& s) { return s.depth_ref; }, white, true,
-                                   "reference")}));
-  charts.push_back(spec("Pitch", "\xCE\xB8 [\xC2\xB0]", false,
-                        {series_of(samples, first, [](const telemetry::Sample& s) { return s.pitch * common::kDegPerRad; }, green, false,
-                                   "pitch"),
-                         series_of(samples, first, [](const telemetry::Sample& s) { return s.pitch_cmd * common::kDegPerRad; }, white,
-                                   true, "command")}));
-  charts.push_back(spec("Stern plane", "\xCE\xB4s [\xC2\xB0]", false,
-                        {series_of(samples, first, [](const telemetry::Sample& s) { return s.stern * common::kDegPerRad; }, orange, false,
-                                   "applied"),
-                         series_of(samples, first, [](const telemetry::Sample& s) { return s.stern_cmd * common::kDegPerRad; }, white,
-                                   true, "command")}));
+  charts.push_back(
+      spec("Depth", "z [m]", true,
+           {series_of(
+                samples, first, [](const telemetry::Sample& s) { return s.z; }, blue, false, "depth"),
+            series_of(
+                samples, first, [](const telemetry::Sample& s) { return s.depth_ref; }, white, true,
+                "reference")}));
+  charts.push_back(
+      spec("Pitch", "\xCE\xB8 [\xC2\xB0]", false,
+           {series_of(
+                samples, first, [](const telemetry::Sample& s) { return s.pitch * common::kDegPerRad; },
+                green, false, "pitch"),
+            series_of(
+                samples, first, [](const telemetry::Sample& s) { return s.pitch_cmd * common::kDegPerRad; },
+                white, true, "command")}));
+  charts.push_back(
+      spec("Stern plane", "\xCE\xB4s [\xC2\xB0]", false,
+           {series_of(
+                samples, first, [](const telemetry::Sample& s) { return s.stern * common::kDegPerRad; },
+                orange, false, "applied"),
+            series_of(
+                samples, first, [](const telemetry::Sample& s) { return s.stern_cmd * common::kDegPerRad; },
+                white, true, "command")}));
   std::vector<render::ChartSeries> signal_series;
   for (std::size_t k = 0; k < options.signals.size(); ++k) {
     const std::size_t index = options.signals[k];
@@ -101,8 +112,9 @@ void draw_strip_charts(ImDrawList* list, ImVec2 min, ImVec2 max, const telemetry
         },
         kSignalColours[k % kSignalColours.size()], false, telemetry.signal_names[index]));
   }
-  charts.push_back(spec(options.signals.empty() ? "Controller signals (pick them in the panel)" : "Controller signals",
-                        "value", false, std::move(signal_series)));
+  charts.push_back(
+      spec(options.signals.empty() ? "Controller signals (pick them in the panel)" : "Controller signals",
+           "value", false, std::move(signal_series)));
 
   const render::ChartStyle style = dark_style(fonts);
   const float gap = 4.0F;

@@ -14,8 +14,8 @@
 namespace divesim::gui {
 
 struct StripChartOptions {
-  double window_s = 60.0;               // time span shown, ending now
-  std::vector<std::size_t> signals;     // indices into Telemetry::signal_names
+  double window_s = 60.0;            // time span shown, ending now
+  std::vector<std::size_t> signals;  // indices into Telemetry::signal_names
 };
 
 // Four charts in a 2 x 2 grid filling [min, max] of the list's window.

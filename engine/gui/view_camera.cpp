@@ -18,7 +18,8 @@ void ViewAdjustment::orbit_by_pixels(double dx, double dy) {
   pitch = std::clamp(pitch + dy * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
 }
 
-void ViewAdjustment::pan_by_pixels(const render::CameraPose& pose, double dx, double dy, double view_height_px) {
+void ViewAdjustment::pan_by_pixels(const render::CameraPose& pose, double dx, double dy,
+                                   double view_height_px) {
   // Move by what the pixels span at the target's distance, so the point under the mouse follows it.
   const Eigen::Vector3d forward = (pose.target - pose.eye).normalized();
   const Eigen::Vector3d right = forward.cross(pose.up).normalized();

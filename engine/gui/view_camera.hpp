@@ -8,9 +8,9 @@
 namespace divesim::gui {
 
 struct ViewAdjustment {
-  double yaw = 0.0;    // turn about the target, around the NED down axis [rad]
-  double pitch = 0.0;  // tilt above (+) or below the rig's line of sight [rad]
-  double zoom = 1.0;   // > 1: closer
+  double yaw = 0.0;                               // turn about the target, around the NED down axis [rad]
+  double pitch = 0.0;                             // tilt above (+) or below the rig's line of sight [rad]
+  double zoom = 1.0;                              // > 1: closer
   Eigen::Vector3d pan = Eigen::Vector3d::Zero();  // shift of eye and target [m, NED]
 
   // A mouse drag of (dx, dy) pixels: left button orbits, right (or middle) button pans.

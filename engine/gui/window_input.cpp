@@ -28,10 +28,10 @@ void map_keys(ImGuiIO& io) {
   io.KeyMap[ImGuiKey_X] = GLFW_KEY_X;
 }
 
-constexpr int kTrackedKeys[] = {GLFW_KEY_TAB,    GLFW_KEY_LEFT,      GLFW_KEY_RIGHT,     GLFW_KEY_UP,
-                                GLFW_KEY_DOWN,   GLFW_KEY_HOME,      GLFW_KEY_END,       GLFW_KEY_DELETE,
-                                GLFW_KEY_BACKSPACE, GLFW_KEY_ENTER,  GLFW_KEY_KP_ENTER,  GLFW_KEY_ESCAPE,
-                                GLFW_KEY_A,      GLFW_KEY_C,         GLFW_KEY_V,         GLFW_KEY_X};
+constexpr int kTrackedKeys[] = {GLFW_KEY_TAB,       GLFW_KEY_LEFT,  GLFW_KEY_RIGHT,    GLFW_KEY_UP,
+                                GLFW_KEY_DOWN,      GLFW_KEY_HOME,  GLFW_KEY_END,      GLFW_KEY_DELETE,
+                                GLFW_KEY_BACKSPACE, GLFW_KEY_ENTER, GLFW_KEY_KP_ENTER, GLFW_KEY_ESCAPE,
+                                GLFW_KEY_A,         GLFW_KEY_C,     GLFW_KEY_V,        GLFW_KEY_X};
 
 }  // namespace
 
@@ -42,7 +42,8 @@ WindowInput::WindowInput(GLFWwindow* window) : window_(window) {
 }
 
 void WindowInput::on_char(GLFWwindow* window, unsigned int codepoint) {
-  static_cast<WindowInput*>(glfwGetWindowUserPointer(window))->typed_.push_back(static_cast<char32_t>(codepoint));
+  static_cast<WindowInput*>(glfwGetWindowUserPointer(window))
+      ->typed_.push_back(static_cast<char32_t>(codepoint));
 }
 
 void WindowInput::on_scroll(GLFWwindow* window, double, double dy) {

@@ -114,11 +114,11 @@ Vec6 Hydrodynamics::restoring(const Vec6& eta) const {
   const Vec3 wg = w * params_.r_G, bb = b * params_.r_B;
   const Vec3 d = wg - bb;  // (x_G W - x_B B, y_G W - y_B B, z_G W - z_B B)
   Vec6 g;
-  g << (w - b) * st,                                 //
-      -(w - b) * ct * sf,                            //
-      -(w - b) * ct * cf,                            //
-      -d.y() * ct * cf + d.z() * ct * sf,            //
-      d.z() * st + d.x() * ct * cf,                  //
+  g << (w - b) * st,                       //
+      -(w - b) * ct * sf,                  //
+      -(w - b) * ct * cf,                  //
+      -d.y() * ct * cf + d.z() * ct * sf,  //
+      d.z() * st + d.x() * ct * cf,        //
       -d.x() * ct * sf - d.y() * st;
   return g;
 }
@@ -184,7 +184,8 @@ WrenchBreakdown Hydrodynamics::wrenches(const Vec6& eta, const Vec6& nu, const A
   WrenchBreakdown out;
   out.rigid_coriolis = -rigid_coriolis_matrix(nu) * nu;
   out.added_coriolis = -added_coriolis_matrix(nu_r) * nu_r;
-  if (params_.coriolis_form == CoriolisForm::Totals) out.added_coriolis -= added_coriolis_u_linear(m_a_, nu_r);
+  if (params_.coriolis_form == CoriolisForm::Totals)
+    out.added_coriolis -= added_coriolis_u_linear(m_a_, nu_r);
   out.damping = -damping(nu_r);
   out.restoring = -restoring(eta);
   out.control = control(nu_r, act);

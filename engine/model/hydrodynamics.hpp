@@ -18,17 +18,17 @@ class Hydrodynamics final : public VehicleModel {
 
   std::string_view name() const override { return params_.name; }
   const VehicleParams& params() const { return params_; }
-  const Mat6& rigid_body_mass() const { return m_rb_; }  // M_RB
-  const Mat6& added_mass() const { return m_a_; }        // M_A (symmetric, positive semi-definite)
+  const Mat6& rigid_body_mass() const { return m_rb_; }    // M_RB
+  const Mat6& added_mass() const { return m_a_; }          // M_A (symmetric, positive semi-definite)
   const Mat6& mass_matrix() const override { return m_; }  // M_RB + M_A
   // The Bullet carrier gets the table's mass and principal moments about the CG.
   double body_mass() const override { return params_.mass; }
   Vec3 body_inertia() const override { return params_.inertia; }
 
-  Mat6 rigid_coriolis_matrix(const Vec6& nu) const;     // C_RB(nu), skew-symmetric
-  Mat6 added_coriolis_matrix(const Vec6& nu_r) const;   // full C_A(nu_r), skew-symmetric
-  Vec6 restoring(const Vec6& eta) const;                // g(eta) (left-hand-side sign)
-  Vec6 damping(const Vec6& nu_r) const;                 // D(nu_r) nu_r (left-hand-side sign)
+  Mat6 rigid_coriolis_matrix(const Vec6& nu) const;                // C_RB(nu), skew-symmetric
+  Mat6 added_coriolis_matrix(const Vec6& nu_r) const;              // full C_A(nu_r), skew-symmetric
+  Vec6 restoring(const Vec6& eta) const;                           // g(eta) (left-hand-side sign)
+  Vec6 damping(const Vec6& nu_r) const;                            // D(nu_r) nu_r (left-hand-side sign)
   Vec6 control(const Vec6& nu_r, const ActuatorState& act) const;  // tau (right-hand side)
 
   // Body-frame current velocity nu_c (linear part; angular part zero) for this attitude.

@@ -12,7 +12,7 @@ Mat3 rotation_zyx(double phi, double theta, double psi) {
   const double cp = std::cos(psi), sp = std::sin(psi);
   Mat3 r;
   r << cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st,  //
-      sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf,    //
+      sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf,   //
       -st, ct * sf, ct * cf;
   return r;
 }

@@ -45,8 +45,8 @@ DivePlaneLinear linearize_dive_plane(const Hydrodynamics& hydro, double speed) {
   lin.B.setZero();
   for (int k = 0; k < 3; ++k) lin.A.block<2, 1>(0, k) = diff(k);
   lin.B.head<2>() = diff(3);
-  lin.A(2, 1) = 1.0;     // theta_dot = q (phi = 0)
-  lin.A(3, 0) = 1.0;     // z_dot = -u sin(theta) + w cos(theta) ~ w - U theta
+  lin.A(2, 1) = 1.0;  // theta_dot = q (phi = 0)
+  lin.A(3, 0) = 1.0;  // z_dot = -u sin(theta) + w cos(theta) ~ w - U theta
   lin.A(3, 2) = -speed;
   return lin;
 }

@@ -56,17 +56,17 @@ inline constexpr std::array<std::string_view, 2> kLinearSets = {"A", "B"};
 
 struct VehicleParams {
   std::string name = "unnamed";
-  std::string source;       // file it was loaded from (for messages)
-  std::string linear_set;   // "A" or "B": which estimate of the missing linear terms (model.md §1.4)
+  std::string source;      // file it was loaded from (for messages)
+  std::string linear_set;  // "A" or "B": which estimate of the missing linear terms (model.md §1.4)
 
-  double mass = 0;             // m [kg]
-  Vec3 inertia = Vec3::Zero(); // I_x, I_y, I_z about the CG [kg m^2] (products of inertia zero)
-  Vec3 r_G = Vec3::Zero();     // centre of gravity in the body frame [m]
-  Vec3 r_B = Vec3::Zero();     // centre of buoyancy in the body frame [m] (z < 0: above the CG)
-  double gravity = 9.81;       // g [m/s^2]; W = m g
-  double delta_weight = 0;     // W - B [N]; 0 = neutrally buoyant (default, model.md §1.3)
-  double length = 0;           // hull length L [m] (prime system, rendering, strip theory)
-  double water_density = 1030; // rho [kg/m^3]
+  double mass = 0;              // m [kg]
+  Vec3 inertia = Vec3::Zero();  // I_x, I_y, I_z about the CG [kg m^2] (products of inertia zero)
+  Vec3 r_G = Vec3::Zero();      // centre of gravity in the body frame [m]
+  Vec3 r_B = Vec3::Zero();      // centre of buoyancy in the body frame [m] (z < 0: above the CG)
+  double gravity = 9.81;        // g [m/s^2]; W = m g
+  double delta_weight = 0;      // W - B [N]; 0 = neutrally buoyant (default, model.md §1.3)
+  double length = 0;            // hull length L [m] (prime system, rendering, strip theory)
+  double water_density = 1030;  // rho [kg/m^3]
 
   CoriolisForm coriolis_form = CoriolisForm::Totals;
   HydroCoefficients hydro;

@@ -8,9 +8,13 @@
 
 namespace divesim::physics {
 
-inline btVector3 bt_vector(const model::Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
+inline btVector3 bt_vector(const model::Vec3& v) {
+  return btVector3(v.x(), v.y(), v.z());
+}
 
-inline model::Vec3 eigen_vector(const btVector3& v) { return model::Vec3(v.x(), v.y(), v.z()); }
+inline model::Vec3 eigen_vector(const btVector3& v) {
+  return model::Vec3(v.x(), v.y(), v.z());
+}
 
 inline btMatrix3x3 bt_matrix(const model::Mat3& m) {
   return btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));

@@ -16,7 +16,8 @@ struct BulletPlant::Impl {
   Impl(std::shared_ptr<const model::VehicleModel> model, const PlantOptions& options)
       : vehicle(checked(std::move(model))), world(vehicle->body_mass(), vehicle->body_inertia(), options) {}
 
-  static std::shared_ptr<const model::VehicleModel> checked(std::shared_ptr<const model::VehicleModel> model) {
+  static std::shared_ptr<const model::VehicleModel> checked(
+      std::shared_ptr<const model::VehicleModel> model) {
     if (!model) throw std::invalid_argument("BulletPlant: no vehicle model");
     return model;
   }
@@ -41,8 +42,8 @@ struct BulletPlant::Impl {
     hull.clearForces();
     const model::RigidState& s = self->current;  // nothing moves the hull between ticks
     const model::Vec6 nu_dot = self->vehicle->acceleration(s.eta, s.nu, self->act, self->flow);
-    const WorldWrench wrench =
-        compensated_wrench(self->world.body_to_world(), s.nu, nu_dot, self->world.mass(), self->world.inertia());
+    const WorldWrench wrench = compensated_wrench(self->world.body_to_world(), s.nu, nu_dot,
+                                                  self->world.mass(), self->world.inertia());
     ++self->ticks;
     if (!wrench.force.allFinite() || !wrench.torque.allFinite()) {
       // A NaN in Bullet's broadphase corrupts the world; integrate this tick force-free instead and
@@ -79,7 +80,8 @@ void BulletPlant::reset(const model::RigidState& initial) {
 
 void BulletPlant::step(const model::ActuatorState& act, const model::Flow& flow, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) {
-    throw std::invalid_argument("BulletPlant::step: dt must be positive and finite, got " + std::to_string(dt));
+    throw std::invalid_argument("BulletPlant::step: dt must be positive and finite, got " +
+                                std::to_string(dt));
   }
   impl_->act = act;
   impl_->flow = flow;
@@ -101,9 +103,13 @@ void BulletPlant::step(const model::ActuatorState& act, const model::Flow& flow,
   impl_->last_acceleration = (impl_->current.nu - nu_start) / dt;
 }
 
-model::RigidState BulletPlant::state() const { return impl_->current; }
+model::RigidState BulletPlant::state() const {
+  return impl_->current;
+}
 
-model::Vec6 BulletPlant::last_acceleration() const { return impl_->last_acceleration; }
+model::Vec6 BulletPlant::last_acceleration() const {
+  return impl_->last_acceleration;
+}
 
 BulletDiagnostics BulletPlant::diagnostics() const {
   const btRigidBody& hull = impl_->world.hull();
@@ -111,14 +117,16 @@ BulletDiagnostics BulletPlant::diagnostics() const {
   d.double_precision = btIsDoublePrecision() && sizeof(btScalar) == sizeof(double);
   d.bullet_version = btGetVersion();
   d.ticks = impl_->ticks;
-  d.gyroscopic_term = (hull.getFlags() & (BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
-                                          BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY)) != 0;
+  d.gyroscopic_term =
+      (hull.getFlags() & (BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
+                          BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY)) != 0;
   d.can_sleep = hull.getActivationState() != DISABLE_DEACTIVATION;
   d.linear_damping = hull.getLinearDamping();
   d.angular_damping = hull.getAngularDamping();
   d.gravity = eigen_vector(impl_->world.world().getGravity());
   d.seabed_contact_points = impl_->world.seabed_contact_points();
-  d.broadphase_pairs = impl_->world.world().getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs();
+  d.broadphase_pairs =
+      impl_->world.world().getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs();
   return d;
 }
 

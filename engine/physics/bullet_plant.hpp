@@ -1,7 +1,7 @@
 // The production plant: Bullet integrates the hull (pose, velocities, seabed contact) and the force
 // module, run on Bullet's pre-tick callback, applies the compensated wrench that makes the rigid
-// body follow the vehicle model's acceleration (full Fossen model with added mass) (design.md §4, derivation in
-// compensated_wrench.cpp). Bullet types stay out of this header.
+// body follow the vehicle model's acceleration (full Fossen model with added mass) (design.md §4, derivation
+// in compensated_wrench.cpp). Bullet types stay out of this header.
 #pragma once
 
 #include <cstdint>

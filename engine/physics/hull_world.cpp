@@ -79,8 +79,9 @@ HullWorld::HullWorld(double mass, const model::Vec3& inertia, const PlantOptions
   world_.setGravity(btVector3(0, 0, 0));
 
   // Fossen's C_RB(nu) nu (inside the model's nu_dot) already holds omega x (I omega).
-  hull_.setFlags(hull_.getFlags() & ~(BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
-                                      BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY));
+  hull_.setFlags(hull_.getFlags() &
+                 ~(BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
+                   BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY));
   // No continuous collision: at a few m/s the hull moves centimetres per tick, and the half-space
   // seabed catches any penetration. Without CCD the broadphase box is the current pose only, which
   // is what LeanDynamicsWorld's skipped interpolation pass relies on.
@@ -123,12 +124,15 @@ void HullWorld::set_state(const model::RigidState& s) {
   hull_.clearForces();
   // Contacts cached at the old pose would push the teleported hull.
   if (hull_.getBroadphaseHandle() != nullptr) {
-    world_.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(hull_.getBroadphaseHandle(), &dispatcher_);
+    world_.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(hull_.getBroadphaseHandle(),
+                                                                           &dispatcher_);
   }
   solver_.reset();
 }
 
-model::Mat3 HullWorld::body_to_world() const { return eigen_matrix(hull_.getCenterOfMassTransform().getBasis()); }
+model::Mat3 HullWorld::body_to_world() const {
+  return eigen_matrix(hull_.getCenterOfMassTransform().getBasis());
+}
 
 model::RigidState HullWorld::state() const {
   const btTransform& tf = hull_.getCenterOfMassTransform();

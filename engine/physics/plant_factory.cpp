@@ -25,7 +25,9 @@ constexpr std::array<std::string_view, 3> kKinds = {"bullet", "rk4", "thesis_tf"
 
 }  // namespace
 
-std::span<const std::string_view> plant_kinds() { return kKinds; }
+std::span<const std::string_view> plant_kinds() {
+  return kKinds;
+}
 
 std::unique_ptr<Plant> make_plant(std::string_view kind, const model::VehicleParams& params,
                                   const PlantOptions& options) {

@@ -35,7 +35,8 @@ void Rk4Plant::reset(const model::RigidState& initial) {
   last_acceleration_.setZero();
 }
 
-Rk4Plant::Point Rk4Plant::derivative(const Point& x, const model::ActuatorState& act, const model::Flow& flow) const {
+Rk4Plant::Point Rk4Plant::derivative(const Point& x, const model::ActuatorState& act,
+                                     const model::Flow& flow) const {
   // Intermediate stages are not renormalised (that would break the order); the rotation used for
   // the kinematics and the Euler angles is that of the normalised quaternion.
   const model::Mat3 r = unit_quaternion(x.attitude).toRotationMatrix();
@@ -47,8 +48,8 @@ Rk4Plant::Point Rk4Plant::derivative(const Point& x, const model::ActuatorState&
   Point d;
   d.position = r * x.nu.head<3>();
   // q_dot = 1/2 q (x) [0, omega_body]
-  d.attitude = 0.5 * Eigen::Vector4d(-qx * p - qy * q - qz * rr, w * p + qy * rr - qz * q, w * q + qz * p - qx * rr,
-                                     w * rr + qx * q - qy * p);
+  d.attitude = 0.5 * Eigen::Vector4d(-qx * p - qy * q - qz * rr, w * p + qy * rr - qz * q,
+                                     w * q + qz * p - qx * rr, w * rr + qx * q - qy * p);
   d.nu = vehicle_->acceleration(eta, x.nu, act, flow);
   return d;
 }

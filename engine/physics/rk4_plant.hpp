@@ -6,7 +6,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <memory>
 
 #include "model/hydrodynamics.hpp"
@@ -34,7 +33,7 @@ class Rk4Plant final : public Plant {
 
  private:
   struct Point {
-    model::Vec3 position = model::Vec3::Zero();       // NED [m]
+    model::Vec3 position = model::Vec3::Zero();              // NED [m]
     Eigen::Vector4d attitude = Eigen::Vector4d(1, 0, 0, 0);  // quaternion (w, x, y, z), body -> NED
     model::Vec6 nu = model::Vec6::Zero();
   };

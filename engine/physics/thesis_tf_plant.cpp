@@ -30,7 +30,8 @@ ThesisTfPlant::Vec5 ThesisTfPlant::derivative(const Vec5& x, double delta) const
 }
 
 void ThesisTfPlant::step(const model::ActuatorState& act, const model::Flow&, double dt) {
-  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("ThesisTfPlant::step: dt must be > 0 and finite");
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw std::invalid_argument("ThesisTfPlant::step: dt must be > 0 and finite");
   const double q0 = kB0 * x_[0] + kB1 * x_[1];
   const Vec5 k1 = derivative(x_, act.stern);
   const Vec5 k2 = derivative(x_ + 0.5 * dt * k1, act.stern);

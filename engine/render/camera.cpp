@@ -21,10 +21,14 @@ std::optional<CameraMode> parse_camera_mode(std::string_view name) {
 
 std::string to_string(CameraMode mode) {
   switch (mode) {
-    case CameraMode::chase: return "chase";
-    case CameraMode::side: return "side";
-    case CameraMode::orbit: return "orbit";
-    case CameraMode::fixed: return "fixed";
+    case CameraMode::chase:
+      return "chase";
+    case CameraMode::side:
+      return "side";
+    case CameraMode::orbit:
+      return "orbit";
+    case CameraMode::fixed:
+      return "fixed";
   }
   return "chase";
 }
@@ -37,8 +41,8 @@ CameraPose camera_pose(const CameraSettings& s, const telemetry::Sample& vehicle
       // Heading only: following pitch and roll as well makes a dive look level and hides what it shows.
       // The camera sits off to port by chase_offset so the vehicle's profile (and its pitch) shows.
       const Eigen::Vector3d heading(std::cos(vehicle.yaw), std::sin(vehicle.yaw), 0.0);
-      const Eigen::Vector3d back(std::cos(vehicle.yaw - s.chase_offset_rad), std::sin(vehicle.yaw - s.chase_offset_rad),
-                                 0.0);
+      const Eigen::Vector3d back(std::cos(vehicle.yaw - s.chase_offset_rad),
+                                 std::sin(vehicle.yaw - s.chase_offset_rad), 0.0);
       pose.eye = p - s.chase_distance_m * back + s.chase_height_m * kUp;
       pose.target = p + 1.5 * heading;
       break;
@@ -50,8 +54,8 @@ CameraPose camera_pose(const CameraSettings& s, const telemetry::Sample& vehicle
       break;
     case CameraMode::orbit: {
       const double azimuth = 2.0 * std::numbers::pi * vehicle.t / s.orbit_period_s;
-      pose.eye = p + Eigen::Vector3d(s.orbit_radius_m * std::cos(azimuth), s.orbit_radius_m * std::sin(azimuth),
-                                     -0.3 * s.orbit_radius_m);
+      pose.eye = p + Eigen::Vector3d(s.orbit_radius_m * std::cos(azimuth),
+                                     s.orbit_radius_m * std::sin(azimuth), -0.3 * s.orbit_radius_m);
       pose.target = p;
       break;
     }

@@ -59,8 +59,14 @@ std::vector<ImVec2> decimate(const ChartFrame& f, const ChartSeries& s) {
       lo = hi = p;
       lo_i = hi_i = i;
     } else {
-      if (p.y < lo.y) { lo = p; lo_i = i; }
-      if (p.y > hi.y) { hi = p; hi_i = i; }
+      if (p.y < lo.y) {
+        lo = p;
+        lo_i = i;
+      }
+      if (p.y > hi.y) {
+        hi = p;
+        hi_i = i;
+      }
     }
   }
   flush();
@@ -86,9 +92,10 @@ std::vector<ImVec2> simplify(const std::vector<ImVec2>& points, float tolerance)
     std::size_t worst_i = a;
     for (std::size_t i = a + 1; i < b; ++i) {
       // Distance to the segment, not its line: a path that doubles back (x-y tracks) keeps its turn.
-      const float u = length2 > 0.0F
-                          ? std::clamp(((points[i].x - pa.x) * dx + (points[i].y - pa.y) * dy) / length2, 0.0F, 1.0F)
-                          : 0.0F;
+      const float u =
+          length2 > 0.0F
+              ? std::clamp(((points[i].x - pa.x) * dx + (points[i].y - pa.y) * dy) / length2, 0.0F, 1.0F)
+              : 0.0F;
       const float d = std::hypot(points[i].x - (pa.x + u * dx), points[i].y - (pa.y + u * dy));
       if (d > worst) {
         worst = d;
@@ -164,12 +171,15 @@ void add_band(ImDrawList* list, const ChartFrame& f, const ChartBand& band) {
   for (std::size_t i = 0; i + 1 < n; ++i) {
     if (!finite(i) || !finite(i + 1)) continue;
     list->AddQuadFilled(f.to_screen(band.x[i], band.lo[i]), f.to_screen(band.x[i + 1], band.lo[i + 1]),
-                        f.to_screen(band.x[i + 1], band.hi[i + 1]), f.to_screen(band.x[i], band.hi[i]), band.colour);
+                        f.to_screen(band.x[i + 1], band.hi[i + 1]), f.to_screen(band.x[i], band.hi[i]),
+                        band.colour);
   }
   list->Flags = flags;
 }
 
-ImFont* or_default(ImFont* font) { return font != nullptr ? font : ImGui::GetFont(); }
+ImFont* or_default(ImFont* font) {
+  return font != nullptr ? font : ImGui::GetFont();
+}
 
 }  // namespace
 
@@ -198,7 +208,8 @@ void add_vertical_text(ImDrawList* list, ImFont* font, ImVec2 centre, ImU32 colo
   }
 }
 
-ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec& spec, const ChartStyle& style) {
+ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec& spec,
+                      const ChartStyle& style) {
   return draw_chart(ChartLists{list, list}, min, max, spec, style);
 }
 
@@ -227,7 +238,8 @@ ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const Cha
   float widest_y_tick = 0.0F;
   for (double v : yt.values) {
     const auto text = format_tick(v, yt.step);
-    widest_y_tick = std::max(widest_y_tick, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, text.c_str()).x);
+    widest_y_tick =
+        std::max(widest_y_tick, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, text.c_str()).x);
   }
   const float pad = style.padding;
   const float left = pad + (spec.y.label.empty() ? 0.0F : label_font->FontSize + pad * 0.6F) + widest_y_tick +
@@ -238,14 +250,20 @@ ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const Cha
   const float right = pad + 0.5F * tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, "0000").x;
 
   list->AddRectFilled(min, max, style.background, style.rounding);
-  ChartFrame f{ImVec2(min.x + left, min.y + top), ImVec2(max.x - right, max.y - bottom), xt.lo, xt.hi, yt.lo,
-               yt.hi, spec.y.inverted};
+  ChartFrame f{ImVec2(min.x + left, min.y + top),
+               ImVec2(max.x - right, max.y - bottom),
+               xt.lo,
+               xt.hi,
+               yt.lo,
+               yt.hi,
+               spec.y.inverted};
   list->AddRectFilled(f.plot_min, f.plot_max, style.plot_background);
 
   if (!spec.title.empty()) {
     const ImVec2 size = title_font->CalcTextSizeA(title_font->FontSize, 1e9F, 0.0F, spec.title.c_str());
     list->AddText(title_font, title_font->FontSize,
-                  ImVec2(0.5F * (f.plot_min.x + f.plot_max.x - size.x), min.y + pad), style.text, spec.title.c_str());
+                  ImVec2(0.5F * (f.plot_min.x + f.plot_max.x - size.x), min.y + pad), style.text,
+                  spec.title.c_str());
   }
   // Grid and ticks.
   ImDrawList* x_axis = lists.x_axis != nullptr ? lists.x_axis : list;
@@ -276,8 +294,8 @@ ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const Cha
                   style.text, spec.x.label.c_str());
   }
   if (!spec.y.label.empty()) {
-    add_vertical_text(list, label_font, ImVec2(min.x + pad + 0.5F * label_font->FontSize,
-                                               0.5F * (f.plot_min.y + f.plot_max.y)),
+    add_vertical_text(list, label_font,
+                      ImVec2(min.x + pad + 0.5F * label_font->FontSize, 0.5F * (f.plot_min.y + f.plot_max.y)),
                       style.text, spec.y.label);
   }
   // Data, clipped to the plot area.
@@ -308,10 +326,12 @@ ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const Cha
     const float swatch = tick_font->FontSize * 2.0F;
     float widest = 0.0F;
     for (const auto* s : labelled) {
-      widest = std::max(widest, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, s->label.c_str()).x);
+      widest =
+          std::max(widest, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, s->label.c_str()).x);
     }
     for (const auto* b : labelled_bands) {
-      widest = std::max(widest, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, b->label.c_str()).x);
+      widest =
+          std::max(widest, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, b->label.c_str()).x);
     }
     const float box_w = swatch + widest + 3.0F * pad * 0.6F;
     const float box_h = line * static_cast<float>(labelled.size() + labelled_bands.size()) + pad * 0.6F;

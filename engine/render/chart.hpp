@@ -1,6 +1,6 @@
-// Line charts (with optional filled bands) drawn onto an ImGui draw list: axes with nice ticks and numbers, grid, units, legend, title,
-// solid or dashed series, optional inverted y (depth grows downward). The HUD's strip charts and the
-// PNG figures are the same code at different sizes.
+// Line charts (with optional filled bands) drawn onto an ImGui draw list: axes with nice ticks and numbers,
+// grid, units, legend, title, solid or dashed series, optional inverted y (depth grows downward). The HUD's
+// strip charts and the PNG figures are the same code at different sizes.
 #pragma once
 
 #include <imgui.h>
@@ -43,16 +43,16 @@ struct ChartBand {
 };
 
 struct ChartAxis {
-  std::string label;                 // with unit, e.g. "depth z [m]"
-  std::optional<double> min, max;    // fixed limits; unset: from the data, widened to whole ticks
-  bool inverted = false;             // larger values downward (depth)
-  int ticks = 6;                     // about this many intervals
+  std::string label;               // with unit, e.g. "depth z [m]"
+  std::optional<double> min, max;  // fixed limits; unset: from the data, widened to whole ticks
+  bool inverted = false;           // larger values downward (depth)
+  int ticks = 6;                   // about this many intervals
 };
 
 struct ChartSpec {
   std::string title;
   ChartAxis x, y;
-  std::vector<ChartBand> bands;   // drawn first, in order
+  std::vector<ChartBand> bands;  // drawn first, in order
   std::vector<ChartSeries> series;
   bool legend = true;
 };
@@ -67,9 +67,9 @@ struct ChartStyle {
   ImU32 grid = IM_COL32(220, 222, 228, 255);
   ImU32 text = IM_COL32(20, 20, 20, 255);
   ImU32 legend_background = IM_COL32(255, 255, 255, 230);
-  float padding = 12.0F;      // around everything [px]
-  float tick_length = 6.0F;   // [px]
-  float rounding = 0.0F;      // background corner radius [px]
+  float padding = 12.0F;     // around everything [px]
+  float tick_length = 6.0F;  // [px]
+  float rounding = 0.0F;     // background corner radius [px]
 };
 
 // The rectangle the data occupies, for callers that annotate it (markers, current-value dots).
@@ -80,7 +80,8 @@ struct ChartFrame {
   ImVec2 to_screen(double x, double y) const;
 };
 
-ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec& spec, const ChartStyle& style);
+ChartFrame draw_chart(ImDrawList* list, ImVec2 min, ImVec2 max, const ChartSpec& spec,
+                      const ChartStyle& style);
 
 // The same onto two lists: `axes` gets what depends on the axes only (title, grid, ticks and their
 // numbers, axis labels), `data` the rest, drawn after it (bands, series, the plot's frame over them, the

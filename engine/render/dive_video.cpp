@@ -12,7 +12,9 @@
 
 namespace divesim::render {
 
-double default_video_speed(double span_s) { return std::max(1.0, span_s / 50.0); }
+double default_video_speed(double span_s) {
+  return std::max(1.0, span_s / 50.0);
+}
 
 std::size_t frame_count(double span_s, double speed, double fps) {
   return static_cast<std::size_t>(std::floor(span_s * fps / speed + 1e-9)) + 1U;
@@ -43,8 +45,8 @@ DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const D
   std::filesystem::path frames_dir = job.frames_dir;
   if (!job.video.empty()) {
     try {
-      sinks.push_back(std::make_unique<VideoWriter>(job.video, job.frame.width, job.frame.height, job.fps,
-                                                    job.encoding));
+      sinks.push_back(
+          std::make_unique<VideoWriter>(job.video, job.frame.width, job.frame.height, job.fps, job.encoding));
       result.video_written = true;
     } catch (const EncoderUnavailable& e) {
       if (frames_dir.empty()) frames_dir = job.video.parent_path() / "frames";

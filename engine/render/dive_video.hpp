@@ -19,20 +19,20 @@ struct DiveVideoJob {
   std::filesystem::path frames_dir;  // PNG frames; empty: none (used as the fallback when ffmpeg is missing)
   FrameSettings frame;
   double fps = 30.0;
-  double speed = 0.0;                // sim seconds per video second; <= 0: default_video_speed(span)
-  std::optional<double> t0, t1;      // span of sim time [s]; default: the whole run
+  double speed = 0.0;            // sim seconds per video second; <= 0: default_video_speed(span)
+  std::optional<double> t0, t1;  // span of sim time [s]; default: the whole run
   CameraMode camera = CameraMode::chase;
   VideoEncoding encoding;
-  bool progress = true;              // progress bar on stderr
+  bool progress = true;  // progress bar on stderr
   // Asked before every frame after the first: true ends the video there, cleanly (the encoder is
   // closed, so the MP4 is valid and shorter). For SIGINT/SIGTERM; empty: never.
   std::function<bool()> stop_requested;
 };
 
 struct DiveVideoResult {
-  std::size_t frames = 0;            // rendered (fewer than planned when stopped)
-  bool stopped = false;              // stop_requested ended the video early
-  double last_frame_t = 0.0;         // sim time of the last rendered frame [s]
+  std::size_t frames = 0;     // rendered (fewer than planned when stopped)
+  bool stopped = false;       // stop_requested ended the video early
+  double last_frame_t = 0.0;  // sim time of the last rendered frame [s]
   double speed = 1.0;
   double t0 = 0.0, t1 = 0.0;
   double video_seconds = 0.0;

@@ -14,9 +14,9 @@ namespace divesim::render {
 namespace {
 
 // Okabe-Ito, one per controller (cycled past seven).
-const ImU32 kControllerColours[] = {IM_COL32(0, 114, 178, 255),  IM_COL32(213, 94, 0, 255),
-                                    IM_COL32(0, 158, 115, 255),  IM_COL32(204, 121, 167, 255),
-                                    IM_COL32(230, 159, 0, 255),  IM_COL32(86, 180, 233, 255),
+const ImU32 kControllerColours[] = {IM_COL32(0, 114, 178, 255), IM_COL32(213, 94, 0, 255),
+                                    IM_COL32(0, 158, 115, 255), IM_COL32(204, 121, 167, 255),
+                                    IM_COL32(230, 159, 0, 255), IM_COL32(86, 180, 233, 255),
                                     IM_COL32(90, 90, 90, 255)};
 const ImU32 kReference = IM_COL32(20, 20, 20, 255);
 
@@ -46,26 +46,29 @@ std::vector<double> scaled(const std::vector<double>& v, double k) {
 }  // namespace
 
 sweep::Envelope controller_envelope(const sweep::SweepPlan& plan, std::span<const sweep::RunRecord> records,
-                                  std::size_t controller, std::size_t manoeuvre) {
+                                    std::size_t controller, std::size_t manoeuvre) {
   // case_envelope takes the runs of one case: hand it this controller's runs of the manoeuvre under
   // every disturbance as if they were the runs of its first-disturbance case (same grid, reference).
   const std::size_t first_case = (controller * plan.manoeuvres.size() + manoeuvre) * plan.disturbances.size();
   std::vector<sweep::RunRecord> pooled;
   for (const sweep::RunRecord& r : records) {
-    if (plan.controller_of(r.case_index) != controller || plan.manoeuvre_of(r.case_index) != manoeuvre) continue;
+    if (plan.controller_of(r.case_index) != controller || plan.manoeuvre_of(r.case_index) != manoeuvre)
+      continue;
     pooled.push_back(r);
     pooled.back().case_index = first_case;
   }
   return sweep::case_envelope(plan, pooled, first_case);
 }
 
-std::vector<EnvelopeFigure> write_envelope_figures(const sweep::SweepPlan& plan, std::span<const sweep::RunRecord> records,
+std::vector<EnvelopeFigure> write_envelope_figures(const sweep::SweepPlan& plan,
+                                                   std::span<const sweep::RunRecord> records,
                                                    const std::filesystem::path& dir) {
   const std::size_t controllers = plan.controllers.size();
   const std::size_t manoeuvres = plan.manoeuvres.size();
   std::vector<sweep::Envelope> envelopes;  // row-major, as the panels
   for (std::size_t m = 0; m < manoeuvres; ++m) {
-    for (std::size_t c = 0; c < controllers; ++c) envelopes.push_back(controller_envelope(plan, records, c, m));
+    for (std::size_t c = 0; c < controllers; ++c)
+      envelopes.push_back(controller_envelope(plan, records, c, m));
   }
   const Quantity quantities[] = {
       {"envelope_depth.png", "Depth envelopes", "depth z [m]", true, 1.0,
@@ -106,11 +109,14 @@ std::vector<EnvelopeFigure> write_envelope_figures(const sweep::SweepPlan& plan,
         const sweep::Band& b = q.band(e);
         const ImU32 colour = kControllerColours[c % std::size(kControllerColours)];
         ChartSpec spec;
-        spec.title = plan.controllers[c] + " \xC2\xB7 " + plan.manoeuvres[m] + " (" + std::to_string(e.runs) + " runs)";
+        spec.title = plan.controllers[c] + " \xC2\xB7 " + plan.manoeuvres[m] + " (" + std::to_string(e.runs) +
+                     " runs)";
         spec.x = {"time t [s]", e.t.empty() ? 0.0 : e.t.front(), e.t.empty() ? 1.0 : e.t.back(), false, 6};
         spec.y = {q.axis, lo - pad, hi + pad, q.inverted, 6};
-        spec.bands.push_back({e.t, scaled(b.min, q.scale), scaled(b.max, q.scale), tint(colour, 0.22F), "min-max"});
-        spec.bands.push_back({e.t, scaled(b.p05, q.scale), scaled(b.p95, q.scale), tint(colour, 0.5F), "5-95 %"});
+        spec.bands.push_back(
+            {e.t, scaled(b.min, q.scale), scaled(b.max, q.scale), tint(colour, 0.22F), "min-max"});
+        spec.bands.push_back(
+            {e.t, scaled(b.p05, q.scale), scaled(b.p95, q.scale), tint(colour, 0.5F), "5-95 %"});
         spec.series.push_back({e.t, scaled(b.p50, q.scale), colour, 2.0F, false, "median"});
         if (q.with_reference) spec.series.push_back({e.t, e.reference, kReference, 1.6F, true, "reference"});
         spec.legend = c == 0;  // the same key for every panel: once, in the first of each row

@@ -20,7 +20,7 @@ namespace divesim::render {
 // The bands of one controller on one manoeuvre, over all its runs of every disturbance (the same
 // statistics as envelopes.csv, whose rows are per disturbance).
 sweep::Envelope controller_envelope(const sweep::SweepPlan& plan, std::span<const sweep::RunRecord> records,
-                                  std::size_t controller, std::size_t manoeuvre);
+                                    std::size_t controller, std::size_t manoeuvre);
 
 struct EnvelopeFigure {
   std::filesystem::path file;
@@ -29,7 +29,8 @@ struct EnvelopeFigure {
 
 // Writes DIR/envelope_depth.png and DIR/envelope_pitch.png (atomically) from all of a sweep's
 // records. Throws sim::OutputError when a file cannot be written.
-std::vector<EnvelopeFigure> write_envelope_figures(const sweep::SweepPlan& plan, std::span<const sweep::RunRecord> records,
+std::vector<EnvelopeFigure> write_envelope_figures(const sweep::SweepPlan& plan,
+                                                   std::span<const sweep::RunRecord> records,
                                                    const std::filesystem::path& dir);
 
 }  // namespace divesim::render

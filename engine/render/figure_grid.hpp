@@ -13,9 +13,9 @@
 namespace divesim::render {
 
 struct FigureGrid {
-  std::string title;               // over the whole figure
-  std::string caption;             // small, bottom left: what the figure was made from
-  int columns = 1;                 // panels fill rows left to right
+  std::string title;    // over the whole figure
+  std::string caption;  // small, bottom left: what the figure was made from
+  int columns = 1;      // panels fill rows left to right
   std::vector<ChartSpec> panels;
   int width = 1800, height = 1000;  // [px]
 };

@@ -2,7 +2,8 @@
 
 namespace divesim::render {
 
-FrameQueue::FrameQueue(std::size_t capacity, std::size_t frame_bytes) : storage_(capacity, Frame(frame_bytes)) {
+FrameQueue::FrameQueue(std::size_t capacity, std::size_t frame_bytes)
+    : storage_(capacity, Frame(frame_bytes)) {
   for (auto& frame : storage_) free_.push_back(&frame);
 }
 

@@ -1,7 +1,6 @@
 #include "render/glfw_context.hpp"
 
 #include <GLFW/glfw3.h>  // GLFW_INCLUDE_NONE is defined by the build: no GL header comes with it
-
 #include <dlfcn.h>
 #include <link.h>
 
@@ -20,7 +19,9 @@
 namespace divesim::render {
 namespace {
 
-GlProc glfw_proc(const char* name) { return glfwGetProcAddress(name); }
+GlProc glfw_proc(const char* name) {
+  return glfwGetProcAddress(name);
+}
 
 std::string glfw_error() {
   const char* description = nullptr;
@@ -72,11 +73,17 @@ GlfwContext::~GlfwContext() {
   glfwTerminate();
 }
 
-void GlfwContext::make_current() { glfwMakeContextCurrent(window_); }
+void GlfwContext::make_current() {
+  glfwMakeContextCurrent(window_);
+}
 
-GlProcLoader GlfwContext::proc_loader() const { return &glfw_proc; }
+GlProcLoader GlfwContext::proc_loader() const {
+  return &glfw_proc;
+}
 
-void GlfwContext::present() { glfwSwapBuffers(window_); }
+void GlfwContext::present() {
+  glfwSwapBuffers(window_);
+}
 
 int GlfwContext::width() const {
   int w = 0, h = 0;
@@ -90,6 +97,8 @@ int GlfwContext::height() const {
   return h;
 }
 
-bool GlfwContext::should_close() const { return glfwWindowShouldClose(window_) != 0; }
+bool GlfwContext::should_close() const {
+  return glfwWindowShouldClose(window_) != 0;
+}
 
 }  // namespace divesim::render

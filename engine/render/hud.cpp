@@ -50,7 +50,9 @@ std::string general(double value) {
 // The text, shortened with an ellipsis to fit `width` pixels: long gain and signal names
 // ("inner.freeze_when_saturated") must not run into the value column.
 std::string fitted(ImFont* font, const std::string& text, float width) {
-  auto fits = [&](const std::string& t) { return font->CalcTextSizeA(font->FontSize, 1e9F, 0.0F, t.c_str()).x <= width; };
+  auto fits = [&](const std::string& t) {
+    return font->CalcTextSizeA(font->FontSize, 1e9F, 0.0F, t.c_str()).x <= width;
+  };
   if (fits(text)) return text;
   const std::string ellipsis = "\xE2\x80\xA6";
   std::string cut = text;
@@ -68,11 +70,13 @@ struct Row {
 };
 
 PixelRect whole_pixels(float x, float y, float width, float height) {
-  return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)), static_cast<int>(std::lround(width)),
-          static_cast<int>(std::lround(height))};
+  return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)),
+          static_cast<int>(std::lround(width)), static_cast<int>(std::lround(height))};
 }
 
-ImVec2 top_left(const PixelRect& r) { return {static_cast<float>(r.x), static_cast<float>(r.y)}; }
+ImVec2 top_left(const PixelRect& r) {
+  return {static_cast<float>(r.x), static_cast<float>(r.y)};
+}
 ImVec2 bottom_right(const PixelRect& r) {
   return {static_cast<float>(r.x + r.width), static_cast<float>(r.y + r.height)};
 }
@@ -86,10 +90,13 @@ bool overlaps(const PixelRect& r, ImVec2 min, ImVec2 max) {
 std::vector<Row> state_rows(const telemetry::Sample& now) {
   return {
       {"time", number(now.t, 1, " s"), ""},
-      {"depth", number(now.z, 2, " m"), std::isfinite(now.depth_ref) ? number(now.depth_ref, 2, " m", false, "ref ") : ""},
+      {"depth", number(now.z, 2, " m"),
+       std::isfinite(now.depth_ref) ? number(now.depth_ref, 2, " m", false, "ref ") : ""},
       {"pitch", number(now.pitch * common::kDegPerRad, 2, kDegSign, true),
-       std::isfinite(now.pitch_cmd) ? number(now.pitch_cmd * common::kDegPerRad, 2, kDegSign, true, "cmd ") : ""},
-      {"stern plane", number(now.stern * common::kDegPerRad, 1, kDegSign, true), number(now.stern_cmd * common::kDegPerRad, 1, kDegSign, true, "cmd ")},
+       std::isfinite(now.pitch_cmd) ? number(now.pitch_cmd * common::kDegPerRad, 2, kDegSign, true, "cmd ")
+                                    : ""},
+      {"stern plane", number(now.stern * common::kDegPerRad, 1, kDegSign, true),
+       number(now.stern_cmd * common::kDegPerRad, 1, kDegSign, true, "cmd ")},
       {"rudder", number(now.rudder * common::kDegPerRad, 1, kDegSign, true), ""},
       {"speed u", number(now.u, 3, " m/s"),
        std::isfinite(now.speed_ref) ? number(now.speed_ref, 2, " m/s", false, "ref ") : ""},
@@ -116,7 +123,9 @@ bool shows_stop_warning(const Timeline& timeline, const telemetry::Sample& now) 
   return !timeline.telemetry().complete && now.t >= timeline.end_time() - 1e-9;
 }
 
-std::string stop_warning(const telemetry::Telemetry& telemetry) { return "run stopped early: " + telemetry.stop_reason; }
+std::string stop_warning(const telemetry::Telemetry& telemetry) {
+  return "run stopped early: " + telemetry.stop_reason;
+}
 
 }  // namespace
 
@@ -197,7 +206,7 @@ struct Hud::Impl {
     style.title_font = f.bold;
     style.label_font = f.small;
     style.tick_font = f.small;
-    style.background = IM_COL32(0, 0, 0, 0);  // the scene filled the panel
+    style.background = IM_COL32(0, 0, 0, 0);       // the scene filled the panel
     style.plot_background = IM_COL32(0, 0, 0, 0);  // none: one translucent layer is enough (and cheaper)
     style.frame = IM_COL32(150, 185, 205, 200);
     style.grid = IM_COL32(120, 160, 190, 60);
@@ -262,13 +271,14 @@ void Hud::draw(const Timeline& timeline, const telemetry::Sample& now, const std
     const ImVec2 at(label.pixel.x(), label.pixel.y() - 0.5F * fonts.small->FontSize);
     const ImVec2 size = fonts.small->CalcTextSizeA(fonts.small->FontSize, 1e9F, 0.0F, label.text.c_str());
     const ImVec2 end(at.x + size.x + 1.0F, at.y + size.y + 1.0F);
-    if (std::any_of(panels.begin(), panels.end(), [&](const OpaquePanel& p) { return overlaps(p.rect, at, end); })) {
+    if (std::any_of(panels.begin(), panels.end(),
+                    [&](const OpaquePanel& p) { return overlaps(p.rect, at, end); })) {
       continue;
     }
-    const ImU32 colour = ImGui::ColorConvertFloat4ToU32(ImVec4(label.colour[0], label.colour[1], label.colour[2],
-                                                               label.colour[3]));
-    list->AddText(fonts.small, fonts.small->FontSize, ImVec2(at.x + 1.0F, at.y + 1.0F), IM_COL32(0, 0, 0, 160),
-                  label.text.c_str());
+    const ImU32 colour = ImGui::ColorConvertFloat4ToU32(
+        ImVec4(label.colour[0], label.colour[1], label.colour[2], label.colour[3]));
+    list->AddText(fonts.small, fonts.small->FontSize, ImVec2(at.x + 1.0F, at.y + 1.0F),
+                  IM_COL32(0, 0, 0, 160), label.text.c_str());
     list->AddText(fonts.small, fonts.small->FontSize, at, colour, label.text.c_str());
   }
 
@@ -322,8 +332,10 @@ void Hud::draw(const Timeline& timeline, const telemetry::Sample& now, const std
       return spec;
     };
     const ChartStyle style = m.chart_style();
-    const bool has_ref = std::any_of(depth_ref.y.begin(), depth_ref.y.end(), [](double v) { return std::isfinite(v); });
-    const bool has_cmd = std::any_of(pitch_cmd.y.begin(), pitch_cmd.y.end(), [](double v) { return std::isfinite(v); });
+    const bool has_ref =
+        std::any_of(depth_ref.y.begin(), depth_ref.y.end(), [](double v) { return std::isfinite(v); });
+    const bool has_cmd =
+        std::any_of(pitch_cmd.y.begin(), pitch_cmd.y.end(), [](double v) { return std::isfinite(v); });
     std::vector<ChartSeries> depth_series{depth};
     if (has_ref) depth_series.push_back(depth_ref);
     std::vector<ChartSeries> pitch_series{pitch};

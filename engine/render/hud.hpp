@@ -54,9 +54,10 @@ class Hud {
   // What only tests and benchmarks change, through testing::RenderHooks: parts of the HUD left out, and
   // the reference way of drawing that the cache is compared with.
   struct Variant {
-    bool panels = true;             // the text panels
-    bool charts = true;             // the strip charts
-    bool cache_fixed_layer = true;  // false: the fixed layer drawn into every frame, the same pixels at more cost
+    bool panels = true;  // the text panels
+    bool charts = true;  // the strip charts
+    bool cache_fixed_layer =
+        true;  // false: the fixed layer drawn into every frame, the same pixels at more cost
   };
   friend struct testing::RenderHooks;
 

@@ -2,9 +2,9 @@
 // numbers), kept in a framebuffer of its own and copied into each frame's panels; it is rasterised again
 // only when its draw list changes (a scrolling chart axis, another run). llvmpipe sets up each glyph's two
 // triangles on the CPU, so drawing this layer into every frame costs far more than copying it, a
-// row-by-row memcpy (bench_render FrameWithout720p/7 draws it every frame; engine/render/README.md "Speed"). The frame's pixels are the
-// same bytes as with every item drawn in one pass: no item of this layer covers a pixel that an item of
-// the changing layer, drawn after it, covers too.
+// row-by-row memcpy (bench_render FrameWithout720p/7 draws it every frame; engine/render/README.md "Speed").
+// The frame's pixels are the same bytes as with every item drawn in one pass: no item of this layer covers a
+// pixel that an item of the changing layer, drawn after it, covers too.
 #pragma once
 
 #include <imgui.h>

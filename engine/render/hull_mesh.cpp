@@ -167,11 +167,13 @@ Mesh propeller(float hub_radius, float blade_radius) {
 
 }  // namespace
 
-Eigen::Vector3f hull_albedo() { return {0.95F, 0.74F, 0.06F}; }
+Eigen::Vector3f hull_albedo() {
+  return {0.95F, 0.74F, 0.06F};
+}
 
 std::vector<VehiclePart> make_infante_model(const VehicleGeometry& g) {
   const float half_length = 0.5F * g.length_m;
-  const float pod_half_y = 0.235F * g.beam_m;   // two pods side by side fill the beam
+  const float pod_half_y = 0.235F * g.beam_m;  // two pods side by side fill the beam
   const float pod_offset_y = 0.5F * g.beam_m - pod_half_y;
   const float pod_half_z = 0.5F * g.height_m;
   const float x_aft = -half_length;

@@ -1,8 +1,8 @@
 // The project's own INFANTE-like vehicle, generated in code (no mesh file to keep in sync): a box-like
 // twin hull about 4.5 x 1.1 x 0.6 m joined by a deck, two stern planes and two rudders on hinges, and two
 // three-bladed propellers. Parts are separate meshes so the renderer can turn each about its own hinge.
-// The whole model stays under 5k triangles because llvmpipe sets up every triangle on the CPU (platform.md §4).
-// Every part is made of closed surfaces whose triangles turn counter-clockwise seen from outside
+// The whole model stays under 5k triangles because llvmpipe sets up every triangle on the CPU (platform.md
+// §4). Every part is made of closed surfaces whose triangles turn counter-clockwise seen from outside
 // ((b - a) x (c - a) points out, body axes being right-handed), so the renderer culls back faces.
 #pragma once
 
@@ -14,17 +14,17 @@
 namespace divesim::render {
 
 enum class PartMotion {
-  fixed,       // the hull body
-  stern_plane, // turns about +y by the applied stern angle (positive: trailing edge down -> dive)
-  rudder,      // turns about +z by the applied rudder angle (positive: trailing edge to port -> turn to port)
-  propeller,   // spins about +x with the propeller phase
+  fixed,        // the hull body
+  stern_plane,  // turns about +y by the applied stern angle (positive: trailing edge down -> dive)
+  rudder,     // turns about +z by the applied rudder angle (positive: trailing edge to port -> turn to port)
+  propeller,  // spins about +x with the propeller phase
 };
 
 struct VehiclePart {
-  Mesh mesh;                 // in body axes, metres
-  Eigen::Vector3f pivot;     // hinge or shaft point in body axes [m]
+  Mesh mesh;              // in body axes, metres
+  Eigen::Vector3f pivot;  // hinge or shaft point in body axes [m]
   PartMotion motion = PartMotion::fixed;
-  float spin_sign = 1.0F;    // propellers counter-rotate so the roll torque cancels
+  float spin_sign = 1.0F;  // propellers counter-rotate so the roll torque cancels
 };
 
 struct VehicleGeometry {

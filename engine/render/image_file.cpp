@@ -8,7 +8,8 @@
 
 namespace divesim::render {
 
-void write_png(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb) {
+void write_png(const std::filesystem::path& file, int width, int height,
+               const std::vector<std::uint8_t>& rgb) {
   if (rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3U) {
     throw std::invalid_argument("write_png: pixel buffer does not match " + std::to_string(width) + "x" +
                                 std::to_string(height));

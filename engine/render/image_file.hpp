@@ -9,6 +9,7 @@
 namespace divesim::render {
 
 // rgb: width*height*3 bytes, top row first. Throws sim::OutputError when the file cannot be written.
-void write_png(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb);
+void write_png(const std::filesystem::path& file, int width, int height,
+               const std::vector<std::uint8_t>& rgb);
 
 }  // namespace divesim::render

@@ -68,8 +68,12 @@ void ImGuiLayer::begin_frame(int width, int height, float dt) {
   ImGui::NewFrame();
 }
 
-ImDrawList* ImGuiLayer::background() const { return ImGui::GetBackgroundDrawList(); }
-ImDrawList* ImGuiLayer::foreground() const { return ImGui::GetForegroundDrawList(); }
+ImDrawList* ImGuiLayer::background() const {
+  return ImGui::GetBackgroundDrawList();
+}
+ImDrawList* ImGuiLayer::foreground() const {
+  return ImGui::GetForegroundDrawList();
+}
 
 void ImGuiLayer::render() {
   end_frame();

@@ -13,10 +13,10 @@ struct ImDrawData;
 namespace divesim::render {
 
 struct Fonts {
-  ImFont* small = nullptr;   // tick labels, legends
-  ImFont* regular = nullptr; // text
-  ImFont* bold = nullptr;    // values, titles
-  ImFont* large = nullptr;   // headings
+  ImFont* small = nullptr;    // tick labels, legends
+  ImFont* regular = nullptr;  // text
+  ImFont* bold = nullptr;     // values, titles
+  ImFont* large = nullptr;    // headings
 };
 
 class ImGuiLayer {

@@ -6,7 +6,8 @@
 
 namespace divesim::render {
 
-IndexedTriangles::IndexedTriangles(std::span<const float> vertices, std::initializer_list<int> attribute_sizes,
+IndexedTriangles::IndexedTriangles(std::span<const float> vertices,
+                                   std::initializer_list<int> attribute_sizes,
                                    std::span<const std::uint32_t> indices, bool streamed)
     : index_count_(indices.size()) {
   glGenVertexArrays(1, &vao_);
@@ -17,7 +18,8 @@ IndexedTriangles::IndexedTriangles(std::span<const float> vertices, std::initial
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size_bytes()), vertices.data(),
                streamed ? GL_STREAM_DRAW : GL_STATIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size_bytes()), indices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size_bytes()), indices.data(),
+               GL_STATIC_DRAW);
   std::size_t stride = 0;  // [floats]
   for (const int size : attribute_sizes) stride += static_cast<std::size_t>(size);
   GLuint attribute = 0;

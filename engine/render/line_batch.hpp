@@ -20,7 +20,8 @@ class LineBatch {
   void add_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector4f& colour,
                    float width_px);
   // Joins consecutive points.
-  void add_polyline(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector4f& colour, float width_px);
+  void add_polyline(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector4f& colour,
+                    float width_px);
   // Uploads and draws with the bound line program (its u_view_projection and u_viewport already set).
   void draw();
   std::size_t segment_count() const { return vertices_.size() / 6; }

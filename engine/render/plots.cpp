@@ -7,11 +7,11 @@
 #include <functional>
 #include <string>
 
+#include "common/atomic_file.hpp"
 #include "common/units.hpp"
 #include "render/chart.hpp"
 #include "render/figure_page.hpp"
 #include "render/rule_map.hpp"
-#include "common/atomic_file.hpp"
 
 namespace divesim::render {
 namespace {
@@ -27,8 +27,8 @@ const ImU32 kSeries[] = {kBlue, kVermillion, kGreen, kPurple, kOrange, kSky};
 
 using Getter = std::function<double(const telemetry::Sample&)>;
 
-ChartSeries series_of(const telemetry::Telemetry& t, const Getter& x, const Getter& y, ImU32 colour, bool dashed,
-                      std::string label, float thickness) {
+ChartSeries series_of(const telemetry::Telemetry& t, const Getter& x, const Getter& y, ImU32 colour,
+                      bool dashed, std::string label, float thickness) {
   ChartSeries s;
   s.colour = colour;
   s.dashed = dashed;
@@ -66,7 +66,8 @@ std::string caption_of(const telemetry::Telemetry& t) {
 
 class FigureWriter {
  public:
-  FigureWriter(const telemetry::Telemetry& telemetry, const std::filesystem::path& dir, const PlotOptions& options)
+  FigureWriter(const telemetry::Telemetry& telemetry, const std::filesystem::path& dir,
+               const PlotOptions& options)
       : telemetry_(telemetry),
         dir_(dir),
         page_(options.width, options.height,
@@ -126,8 +127,8 @@ ChartSpec time_chart(double t0, double t1, std::string title, std::string y_labe
 
 }  // namespace
 
-std::vector<std::filesystem::path> write_plots(const telemetry::Telemetry& t, const std::filesystem::path& dir,
-                                               const PlotOptions& options) {
+std::vector<std::filesystem::path> write_plots(const telemetry::Telemetry& t,
+                                               const std::filesystem::path& dir, const PlotOptions& options) {
   common::ensure_writable_directory(dir);
   FigureWriter figures(t, dir, options);
   const float thick = 2.6F * static_cast<float>(options.height) / 900.0F;
@@ -136,44 +137,61 @@ std::vector<std::filesystem::path> write_plots(const telemetry::Telemetry& t, co
   const double t0 = t.samples.empty() ? 0.0 : t.samples.front().t;
   const double t1 = t.samples.empty() ? 1.0 : std::max(t.samples.back().t, t0 + 1e-3);
 
-  figures.write("depth.png",
-                {time_chart(t0, t1, "Depth and reference", "depth z [m]", true,
-                            {series_of(t, time, [](const telemetry::Sample& s) { return s.z; }, kBlue, false, "depth z",
-                                       thick),
-                             series_of(t, time, [](const telemetry::Sample& s) { return s.depth_ref; }, kVermillion, true,
-                                       "reference z_d", thin)})});
-  figures.write("pitch.png",
-                {time_chart(t0, t1, "Pitch angle and command", "pitch \xCE\xB8 [\xC2\xB0]", false,
-                            {series_of(t, time, [](const telemetry::Sample& s) { return s.pitch * common::kDegPerRad; }, kBlue, false,
-                                       "pitch \xCE\xB8", thick),
-                             series_of(t, time, [](const telemetry::Sample& s) { return s.pitch_cmd * common::kDegPerRad; }, kVermillion,
-                                       true, "command \xCE\xB8_d", thin)})});
-  figures.write("heave_rate.png",
-                {time_chart(t0, t1, "Heave rate along the path", "heave rate w [m/s]", false,
-                            {series_of(t, time, [](const telemetry::Sample& s) { return s.w; }, kGreen, false, "w", thick)})});
-  figures.write("stern_plane.png",
-                {time_chart(t0, t1, "Stern plane", "stern plane \xCE\xB4s [\xC2\xB0]", false,
-                            {series_of(t, time, [](const telemetry::Sample& s) { return s.stern * common::kDegPerRad; }, kBlue, false,
-                                       "applied \xCE\xB4s", thick),
-                             series_of(t, time, [](const telemetry::Sample& s) { return s.stern_cmd * common::kDegPerRad; }, kVermillion,
-                                       true, "commanded", thin)})});
-  auto rudder = series_of(t, time, [](const telemetry::Sample& s) { return s.rudder * common::kDegPerRad; }, kBlue, false,
-                          "applied \xCE\xB4r", thick);
-  auto rudder_cmd = series_of(t, time, [](const telemetry::Sample& s) { return s.rudder_cmd * common::kDegPerRad; }, kVermillion, true,
-                              "commanded", thin);
+  figures.write("depth.png", {time_chart(t0, t1, "Depth and reference", "depth z [m]", true,
+                                         {series_of(
+                                              t, time, [](const telemetry::Sample& s) { return s.z; }, kBlue,
+                                              false, "depth z", thick),
+                                          series_of(
+                                              t, time, [](const telemetry::Sample& s) { return s.depth_ref; },
+                                              kVermillion, true, "reference z_d", thin)})});
+  figures.write(
+      "pitch.png",
+      {time_chart(t0, t1, "Pitch angle and command", "pitch \xCE\xB8 [\xC2\xB0]", false,
+                  {series_of(
+                       t, time, [](const telemetry::Sample& s) { return s.pitch * common::kDegPerRad; },
+                       kBlue, false, "pitch \xCE\xB8", thick),
+                   series_of(
+                       t, time, [](const telemetry::Sample& s) { return s.pitch_cmd * common::kDegPerRad; },
+                       kVermillion, true, "command \xCE\xB8_d", thin)})});
+  figures.write(
+      "heave_rate.png",
+      {time_chart(t0, t1, "Heave rate along the path", "heave rate w [m/s]", false,
+                  {series_of(
+                      t, time, [](const telemetry::Sample& s) { return s.w; }, kGreen, false, "w", thick)})});
+  figures.write(
+      "stern_plane.png",
+      {time_chart(t0, t1, "Stern plane", "stern plane \xCE\xB4s [\xC2\xB0]", false,
+                  {series_of(
+                       t, time, [](const telemetry::Sample& s) { return s.stern * common::kDegPerRad; },
+                       kBlue, false, "applied \xCE\xB4s", thick),
+                   series_of(
+                       t, time, [](const telemetry::Sample& s) { return s.stern_cmd * common::kDegPerRad; },
+                       kVermillion, true, "commanded", thin)})});
+  auto rudder = series_of(
+      t, time, [](const telemetry::Sample& s) { return s.rudder * common::kDegPerRad; }, kBlue, false,
+      "applied \xCE\xB4r", thick);
+  auto rudder_cmd = series_of(
+      t, time, [](const telemetry::Sample& s) { return s.rudder_cmd * common::kDegPerRad; }, kVermillion,
+      true, "commanded", thin);
   if (nonzero(rudder) || nonzero(rudder_cmd)) {
-    figures.write("rudder.png", {time_chart(t0, t1, "Rudder", "rudder \xCE\xB4r [\xC2\xB0]", false, {rudder, rudder_cmd})});
+    figures.write("rudder.png",
+                  {time_chart(t0, t1, "Rudder", "rudder \xCE\xB4r [\xC2\xB0]", false, {rudder, rudder_cmd})});
   }
-  figures.write("speed.png",
-                {time_chart(t0, t1, "Surge speed", "surge speed u [m/s]", false,
-                            {series_of(t, time, [](const telemetry::Sample& s) { return s.u; }, kBlue, false, "u", thick),
-                             series_of(t, time, [](const telemetry::Sample& s) { return s.speed_ref; }, kVermillion, true,
-                                       "reference", thin)}),
-                 time_chart(t0, t1, "Propeller thrust", "thrust [N]", false,
-                            {series_of(t, time, [](const telemetry::Sample& s) { return s.thrust; }, kGreen, false,
-                                       "applied", thick),
-                             series_of(t, time, [](const telemetry::Sample& s) { return s.thrust_cmd; }, kVermillion,
-                                       true, "commanded", thin)})});
+  figures.write(
+      "speed.png",
+      {time_chart(t0, t1, "Surge speed", "surge speed u [m/s]", false,
+                  {series_of(
+                       t, time, [](const telemetry::Sample& s) { return s.u; }, kBlue, false, "u", thick),
+                   series_of(
+                       t, time, [](const telemetry::Sample& s) { return s.speed_ref; }, kVermillion, true,
+                       "reference", thin)}),
+       time_chart(t0, t1, "Propeller thrust", "thrust [N]", false,
+                  {series_of(
+                       t, time, [](const telemetry::Sample& s) { return s.thrust; }, kGreen, false, "applied",
+                       thick),
+                   series_of(
+                       t, time, [](const telemetry::Sample& s) { return s.thrust_cmd; }, kVermillion, true,
+                       "commanded", thin)})});
 
   // Trajectories (thesis Figs 2.2-2.4): depth against north, and the horizontal path at equal scales.
   {
@@ -182,10 +200,12 @@ std::vector<std::filesystem::path> write_plots(const telemetry::Telemetry& t, co
     xz.x.label = "north x [m]";
     xz.y.label = "depth z [m]";
     xz.y.inverted = true;
-    xz.series = {series_of(t, [](const telemetry::Sample& s) { return s.x; }, [](const telemetry::Sample& s) { return s.z; },
-                           kBlue, false, "vehicle", thick)};
-    ChartSeries ref = series_of(t, [](const telemetry::Sample& s) { return s.x; },
-                                [](const telemetry::Sample& s) { return s.depth_ref; }, kVermillion, true, "reference", thin);
+    xz.series = {series_of(
+        t, [](const telemetry::Sample& s) { return s.x; }, [](const telemetry::Sample& s) { return s.z; },
+        kBlue, false, "vehicle", thick)};
+    ChartSeries ref = series_of(
+        t, [](const telemetry::Sample& s) { return s.x; },
+        [](const telemetry::Sample& s) { return s.depth_ref; }, kVermillion, true, "reference", thin);
     if (has_data(ref)) xz.series.push_back(ref);
     figures.write("trajectory_xz.png", {xz});
 
@@ -193,8 +213,9 @@ std::vector<std::filesystem::path> write_plots(const telemetry::Telemetry& t, co
     xy.title = "Trajectory in the horizontal plane";
     xy.x.label = "north x [m]";
     xy.y.label = "east y [m]";
-    xy.series = {series_of(t, [](const telemetry::Sample& s) { return s.x; }, [](const telemetry::Sample& s) { return s.y; },
-                           kBlue, false, "vehicle", thick)};
+    xy.series = {series_of(
+        t, [](const telemetry::Sample& s) { return s.x; }, [](const telemetry::Sample& s) { return s.y; },
+        kBlue, false, "vehicle", thick)};
     // Equal metres per pixel on both axes so a turning circle looks like a circle.
     double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
     for (const auto& s : t.samples) {

@@ -20,7 +20,8 @@ struct PlotOptions {
 
 // Writes the figures into dir (created if needed) and returns their paths. Needs a current GL context
 // with the loader filled. Throws sim::OutputError when a file cannot be written.
-std::vector<std::filesystem::path> write_plots(const telemetry::Telemetry& telemetry, const std::filesystem::path& dir,
+std::vector<std::filesystem::path> write_plots(const telemetry::Telemetry& telemetry,
+                                               const std::filesystem::path& dir,
                                                const PlotOptions& options = {});
 
 }  // namespace divesim::render

@@ -4,8 +4,8 @@
 #include <cstring>
 #include <exception>
 
-#include "render/image_file.hpp"
 #include "common/atomic_file.hpp"
+#include "render/image_file.hpp"
 
 namespace divesim::render {
 

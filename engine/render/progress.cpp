@@ -41,8 +41,8 @@ void Progress::update(std::size_t done) {
     const int filled = static_cast<int>(fraction * kWidth);
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(kWidth, '-');
-    std::fprintf(stderr, "\r%s [%s] %3.0f%% %zu/%zu  %.1f/s  ETA %s ", what_.c_str(), bar.c_str(), 100.0 * fraction,
-                 done, total_, rate, clock_text(eta).c_str());
+    std::fprintf(stderr, "\r%s [%s] %3.0f%% %zu/%zu  %.1f/s  ETA %s ", what_.c_str(), bar.c_str(),
+                 100.0 * fraction, done, total_, rate, clock_text(eta).c_str());
     std::fflush(stderr);
   } else {
     const int decile = static_cast<int>(fraction * 10.0);

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <optional>
 
+#include "common/paths.hpp"
+#include "common/units.hpp"
 #include "render/gl.hpp"
 #include "render/hull_mesh.hpp"
 #include "render/level_grid.hpp"
@@ -17,8 +19,6 @@
 #include "render/texture.hpp"
 #include "render/transforms.hpp"
 #include "render/uncovered_area.hpp"
-#include "common/paths.hpp"
-#include "common/units.hpp"
 
 namespace divesim::render {
 
@@ -46,7 +46,7 @@ constexpr double kQuadHalfSize = 400.0;  // [m]; fog hides the edges long before
 // The reference sheet is local to the vehicle: it marks the depth where it matters and, being translucent,
 // costs a blend per pixel it covers.
 constexpr double kReferencePlaneHalfSize = 20.0;  // [m]
-constexpr double kSeabedTile = 9.0;      // texture repeat [m]
+constexpr double kSeabedTile = 9.0;               // texture repeat [m]
 // The seabed's rings reach this far from the camera, inside the far clip plane (900 m): the fog has made
 // the floor the water's colour long before, so where it ends does not show.
 constexpr double kSeabedRadius = 800.0;  // [m]
@@ -62,14 +62,22 @@ constexpr int kWaveGridCells = 96;
 // to 9 m on the 40 m sheet): the pixels stay within 2 levels of the per-pixel terms.
 constexpr int kSheetGridCells = 8;
 
-Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const telemetry::Sample& s, double propeller_angle) {
+Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const telemetry::Sample& s,
+                               double propeller_angle) {
   Eigen::Affine3f hinge = Eigen::Affine3f::Identity();
   float angle = 0.0F;
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();
   switch (part.motion) {
-    case PartMotion::fixed: return Eigen::Matrix4f::Identity();
-    case PartMotion::stern_plane: angle = static_cast<float>(s.stern); axis = Eigen::Vector3f::UnitY(); break;
-    case PartMotion::rudder: angle = static_cast<float>(s.rudder); axis = Eigen::Vector3f::UnitZ(); break;
+    case PartMotion::fixed:
+      return Eigen::Matrix4f::Identity();
+    case PartMotion::stern_plane:
+      angle = static_cast<float>(s.stern);
+      axis = Eigen::Vector3f::UnitY();
+      break;
+    case PartMotion::rudder:
+      angle = static_cast<float>(s.rudder);
+      axis = Eigen::Vector3f::UnitZ();
+      break;
     case PartMotion::propeller:
       angle = static_cast<float>(std::fmod(propeller_angle, 2.0 * common::kPi)) * part.spin_sign;
       break;
@@ -133,7 +141,8 @@ struct SceneRenderer::Impl {
   ShaderProgram lit{{"lit.vert"}, {"water.glsl", "lit.frag"}};
   ShaderProgram seabed{{"water.glsl", "seabed.vert"}, {"water.glsl", "seabed.glsl", "seabed.frag"}};
   ShaderProgram seabed_far{{"water.glsl", "seabed.vert"}, {"water.glsl", "seabed.glsl", "seabed_far.frag"}};
-  ShaderProgram surface{{"water.glsl", "surface.glsl", "surface.vert"}, {"water.glsl", "surface.glsl", "surface.frag"}};
+  ShaderProgram surface{{"water.glsl", "surface.glsl", "surface.vert"},
+                        {"water.glsl", "surface.glsl", "surface.frag"}};
   std::unique_ptr<ShaderProgram> wave_shader;  // only with waves
   std::unique_ptr<WaveSurface> waves;
   double wave_lift = 0.0;  // [m]: the highest the waves' crests can rise above z = 0 (sum of amplitudes)
@@ -149,9 +158,9 @@ struct SceneRenderer::Impl {
 
   explicit Impl(const SceneOptions& o) : options(o) {
     if (!options.waves.empty()) {
-      wave_shader = std::make_unique<ShaderProgram>(std::initializer_list<std::string_view>{"water.glsl", "wave_surface.vert"},
-                                                    std::initializer_list<std::string_view>{"water.glsl", "surface.glsl",
-                                                                                            "wave_surface.frag"});
+      wave_shader = std::make_unique<ShaderProgram>(
+          std::initializer_list<std::string_view>{"water.glsl", "wave_surface.vert"},
+          std::initializer_list<std::string_view>{"water.glsl", "surface.glsl", "wave_surface.frag"});
       waves = std::make_unique<WaveSurface>(options.waves, kQuadHalfSize, kWaveGridCells);
       for (const auto& wave : options.waves) wave_lift += std::abs(wave.amplitude);
     }
@@ -196,7 +205,8 @@ struct SceneRenderer::Impl {
     glBindVertexArray(quad_vao);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   }
-  static void draw_grid(const ShaderProgram& p, const LevelGrid& grid, const Vector3d& centre, double half_size) {
+  static void draw_grid(const ShaderProgram& p, const LevelGrid& grid, const Vector3d& centre,
+                        double half_size) {
     place_level(p, centre, half_size);
     grid.draw();
   }
@@ -323,7 +333,8 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
     const std::size_t stride = std::max<std::size_t>(1, samples.size() / kMaxTrailPoints);
     const std::size_t last = in.timeline->index_at(s.t);
     std::vector<Vector3d> trail;
-    for (std::size_t i = 0; i <= last; i += stride) trail.emplace_back(samples[i].x, samples[i].y, samples[i].z);
+    for (std::size_t i = 0; i <= last; i += stride)
+      trail.emplace_back(samples[i].x, samples[i].y, samples[i].z);
     trail.push_back(p);
     m.lines.add_polyline(trail, kTrailColour, 3.0F);
   }

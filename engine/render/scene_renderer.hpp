@@ -45,17 +45,18 @@ void fill_panels(const std::vector<OpaquePanel>& panels, int frame_height);
 
 struct SceneInput {
   const Timeline* timeline = nullptr;
-  telemetry::Sample now;              // the interpolated state to draw
-  double propeller_angle = 0.0; // [rad]
+  telemetry::Sample now;         // the interpolated state to draw
+  double propeller_angle = 0.0;  // [rad]
   CameraPose camera;
-  double animation_time_s = 0.0;  // drives caustics and ripples
-  int width = 0, height = 0;      // [px]
+  double animation_time_s = 0.0;    // drives caustics and ripples
+  int width = 0, height = 0;        // [px]
   std::vector<OpaquePanel> panels;  // filled first; nothing behind them is drawn
   // The frame outside the panels as disjoint rectangles (uncovered_area; empty: the whole frame). The
   // scene is scissored to their bounding box, so llvmpipe skips the chart strip's tiles, where a panel's
   // nearest depth only fails the depth test block by block; the calm surface and open water, three large
-  // triangles that reach into the top panels, are drawn once per rectangle. Not the seabed, reference and wave grids: setting up their hundreds or thousands of
-  // triangles once per rectangle costs what it saves or more. The same pixels either way.
+  // triangles that reach into the top panels, are drawn once per rectangle. Not the seabed, reference and
+  // wave grids: setting up their hundreds or thousands of triangles once per rectangle costs what it saves or
+  // more. The same pixels either way.
   std::vector<PixelRect> open_areas;
 };
 

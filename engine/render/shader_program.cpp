@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "render/gl.hpp"
 #include "common/paths.hpp"
 #include "common/text_file.hpp"
+#include "render/gl.hpp"
 
 namespace divesim::render {
 namespace {
@@ -74,12 +74,20 @@ ShaderProgram::~ShaderProgram() {
   if (program_ != 0) glDeleteProgram(program_);
 }
 
-void ShaderProgram::use() const { glUseProgram(program_); }
+void ShaderProgram::use() const {
+  glUseProgram(program_);
+}
 
-int ShaderProgram::location(const char* name) const { return glGetUniformLocation(program_, name); }
+int ShaderProgram::location(const char* name) const {
+  return glGetUniformLocation(program_, name);
+}
 
-void ShaderProgram::set(const char* name, float value) const { glUniform1f(location(name), value); }
-void ShaderProgram::set(const char* name, int value) const { glUniform1i(location(name), value); }
+void ShaderProgram::set(const char* name, float value) const {
+  glUniform1f(location(name), value);
+}
+void ShaderProgram::set(const char* name, int value) const {
+  glUniform1i(location(name), value);
+}
 void ShaderProgram::set(const char* name, const Eigen::Vector2f& value) const {
   glUniform2fv(location(name), 1, value.data());
 }

@@ -7,7 +7,7 @@
 namespace divesim::render {
 
 struct AxisTicks {
-  double lo = 0.0, hi = 1.0;   // the axis range, widened outward to whole steps
+  double lo = 0.0, hi = 1.0;  // the axis range, widened outward to whole steps
   double step = 0.2;
   std::vector<double> values;  // tick positions, lo..hi inclusive
 };

@@ -8,7 +8,9 @@
 namespace divesim::render {
 namespace {
 
-double lerp(double a, double b, double s) { return a + (b - a) * s; }
+double lerp(double a, double b, double s) {
+  return a + (b - a) * s;
+}
 
 // NaN marks "no such signal" (open loop): keep it NaN rather than mixing it with a number.
 double lerp_signal(double a, double b, double s) {
@@ -26,8 +28,8 @@ double lerp_angle(double a, double b, double s) {
 
 }  // namespace
 
-Timeline::Timeline(const telemetry::Telemetry& telemetry, double video_speed, double propeller_rev_per_s_at_ref,
-                   double reference_thrust_N)
+Timeline::Timeline(const telemetry::Telemetry& telemetry, double video_speed,
+                   double propeller_rev_per_s_at_ref, double reference_thrust_N)
     : telemetry_(&telemetry) {
   const auto& samples = telemetry.samples;
   if (samples.empty()) throw std::invalid_argument("telemetry has no samples to render");
@@ -58,8 +60,12 @@ Timeline::Timeline(const telemetry::Telemetry& telemetry, double video_speed, do
   }
 }
 
-double Timeline::start_time() const { return telemetry_->samples.front().t; }
-double Timeline::end_time() const { return telemetry_->samples.back().t; }
+double Timeline::start_time() const {
+  return telemetry_->samples.front().t;
+}
+double Timeline::end_time() const {
+  return telemetry_->samples.back().t;
+}
 
 std::size_t Timeline::index_at(double t) const {
   const auto& samples = telemetry_->samples;
@@ -104,7 +110,8 @@ telemetry::Sample Timeline::at(double t) const {
   s.pitch_cmd = lerp_signal(a.pitch_cmd, b.pitch_cmd, f);
   s.speed_ref = lerp_signal(a.speed_ref, b.speed_ref, f);
   s.signals.resize(std::min(a.signals.size(), b.signals.size()));
-  for (std::size_t k = 0; k < s.signals.size(); ++k) s.signals[k] = lerp_signal(a.signals[k], b.signals[k], f);
+  for (std::size_t k = 0; k < s.signals.size(); ++k)
+    s.signals[k] = lerp_signal(a.signals[k], b.signals[k], f);
   return s;
 }
 

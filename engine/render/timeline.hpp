@@ -15,8 +15,8 @@ class Timeline {
  public:
   // propeller_rev_per_s_at_ref: the shown spin rate at reference_thrust_N, in revolutions per second of
   // *video* time (spin ~ sqrt(thrust), as for a fixed-pitch propeller); video_speed: sim seconds per video
-  // second. Showing spin in video time keeps a 3-bladed propeller below the 30 fps aliasing limit at any speed.
-  // Throws std::invalid_argument when the telemetry has no samples or its times do not increase.
+  // second. Showing spin in video time keeps a 3-bladed propeller below the 30 fps aliasing limit at any
+  // speed. Throws std::invalid_argument when the telemetry has no samples or its times do not increase.
   explicit Timeline(const telemetry::Telemetry& telemetry, double video_speed = 1.0,
                     double propeller_rev_per_s_at_ref = 1.5, double reference_thrust_N = 10.0);
 

@@ -36,8 +36,8 @@ VideoWriter::VideoWriter(std::filesystem::path target, int width, int height, do
       frame_bytes_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4U),
       queue_(kQueueFrames, frame_bytes_) {
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
-    throw std::invalid_argument("video size must be positive and even (yuv420p), got " + std::to_string(width) +
-                                "x" + std::to_string(height));
+    throw std::invalid_argument("video size must be positive and even (yuv420p), got " +
+                                std::to_string(width) + "x" + std::to_string(height));
   }
   if (!(fps > 0.0)) throw std::invalid_argument("video fps must be positive");
   temp_ = std::make_unique<common::AtomicFile>(target_);
@@ -204,7 +204,7 @@ void VideoWriter::finish() {
   if (!why.empty()) {
     temp_.reset();  // removes the temporary
     throw common::OutputError("video " + target_.string() + " not written: " + why +
-                           (encoder_log_.empty() ? "" : "\nffmpeg: " + encoder_log_));
+                              (encoder_log_.empty() ? "" : "\nffmpeg: " + encoder_log_));
   }
   temp_->commit();
 }

@@ -30,11 +30,11 @@ class EncoderUnavailable : public std::runtime_error {
 };
 
 struct VideoEncoding {
-  std::string ffmpeg = "ffmpeg";     // program name (searched in PATH) or path
-  std::string preset = "veryfast";   // x264 preset; see README "Rendering speed" for the choice
-  int crf = 20;                      // x264 constant rate factor (lower: better, bigger)
-  // x264 threads, pinned: the same input gives the same bytes only for the same thread count (platform.md §6).
-  // One: x264 keeps one core while llvmpipe renders on the other, so encoding hides the rendering
+  std::string ffmpeg = "ffmpeg";    // program name (searched in PATH) or path
+  std::string preset = "veryfast";  // x264 preset; see README "Rendering speed" for the choice
+  int crf = 20;                     // x264 constant rate factor (lower: better, bigger)
+  // x264 threads, pinned: the same input gives the same bytes only for the same thread count (platform.md
+  // §6). One: x264 keeps one core while llvmpipe renders on the other, so encoding hides the rendering
   // (engine/render/README.md, "Speed").
   int threads = 1;
 };
@@ -47,7 +47,8 @@ class VideoWriter final : public FrameSink {
  public:
   // Starts ffmpeg. Throws EncoderUnavailable when it cannot be started, std::invalid_argument for odd sizes
   // (yuv420p needs even ones) or a non-positive fps.
-  VideoWriter(std::filesystem::path target, int width, int height, double fps, const VideoEncoding& encoding = {});
+  VideoWriter(std::filesystem::path target, int width, int height, double fps,
+              const VideoEncoding& encoding = {});
   ~VideoWriter() override;  // without finish(): stops ffmpeg and removes the temporary
 
   void write(const std::vector<std::uint8_t>& rgbx) override;

@@ -51,7 +51,8 @@ std::vector<std::uint32_t> grid_cell_indices(std::size_t n) {
   indices.reserve((n - 1) * (n - 1) * 6);
   for (std::size_t j = 0; j + 1 < n; ++j) {
     for (std::size_t i = 0; i + 1 < n; ++i) {
-      const auto a = static_cast<std::uint32_t>(j * n + i), b = a + 1, c = a + static_cast<std::uint32_t>(n), d = c + 1;
+      const auto a = static_cast<std::uint32_t>(j * n + i), b = a + 1, c = a + static_cast<std::uint32_t>(n),
+                 d = c + 1;
       indices.insert(indices.end(), {a, b, d, a, d, c});
     }
   }

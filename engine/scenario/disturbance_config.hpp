@@ -29,7 +29,9 @@ struct EnvironmentConfig {
   // Derived on load: physics steps per wave evaluation (1 when wave_update_rate is 0).
   std::int64_t physics_steps_per_wave_update = 1;
 
-  bool still_water() const { return !params.current && params.waves.regular.empty() && !params.waves.irregular; }
+  bool still_water() const {
+    return !params.current && params.waves.regular.empty() && !params.waves.irregular;
+  }
 };
 
 // [sensors] and [estimator]: when [sensors] is present the controller sees the sensor readings
@@ -46,7 +48,7 @@ struct UncertaintyConfig {
   // keep the scenario's vehicle either way.
   std::optional<std::string> plant_linear_set;  // "A" or "B"; absent = the scenario's set
   model::VehicleParams plant_nominal;           // derived on load
-  world::UncertaintySpec spec;                    // drawn from the scenario seed for every run
+  world::UncertaintySpec spec;                  // drawn from the scenario seed for every run
 
   bool present = false;  // the section was written (a plant differing from the vehicle)
 };

@@ -28,7 +28,7 @@ struct VehicleConfig {
   model::VehicleParams params;  // the file with the overrides applied (component_buildup: the stand-in
                                 // of VehicleDescription, without hydrodynamic derivatives)
   std::string model = std::string(kCoefficientsFamily);  // the file's model family (kModelFamilies)
-  std::optional<model::ComponentBuildupParams> buildup;   // component_buildup vehicles only
+  std::optional<model::ComponentBuildupParams> buildup;  // component_buildup vehicles only
   bool coefficients() const { return !buildup.has_value(); }
   // Vehicles with a propeller commanded in rpm ([actuators.propeller], propeller_rpm in the schedule).
   bool has_propeller() const { return buildup.has_value(); }
@@ -58,8 +58,8 @@ struct InitialState {
 // of vehicles that have one.
 struct ActuatorsConfig {
   control::ActuatorLimits limits;
-  bool propeller_written = false;      // [actuators.propeller] is in the file
-  std::optional<double> initial_rpm;   // applied rpm at t = 0; absent = the first command
+  bool propeller_written = false;     // [actuators.propeller] is in the file
+  std::optional<double> initial_rpm;  // applied rpm at t = 0; absent = the first command
 };
 
 // One [[schedule]] entry: from time t on, the given commands (the others carry over).
@@ -76,12 +76,12 @@ struct ScheduleEntry {
 // [control]: closed loop, a registered controller (control/registry.hpp) with the speed hold.
 // Absent: open loop from [[schedule]].
 struct ControlConfig {
-  std::string controller;                      // registry name
-  std::map<std::string, double> params;        // [control.params] as written (cascades: "outer.x", "inner.y")
-  std::map<std::string, double> speed_hold;    // [control.speed_hold] as written
-  double rate = 0.0;                           // controller updates per second [Hz]; a divisor of control_rate_hz
-  bool model_from_vehicle = true;              // nominal-model parameters not written come from the vehicle
-  std::filesystem::path rule_base;             // FLL file of the fuzzy loops (empty: the shipped one)
+  std::string controller;                    // registry name
+  std::map<std::string, double> params;      // [control.params] as written (cascades: "outer.x", "inner.y")
+  std::map<std::string, double> speed_hold;  // [control.speed_hold] as written
+  double rate = 0.0;                // controller updates per second [Hz]; a divisor of control_rate_hz
+  bool model_from_vehicle = true;   // nominal-model parameters not written come from the vehicle
+  std::filesystem::path rule_base;  // FLL file of the fuzzy loops (empty: the shipped one)
 
   // Derived on load: the controller runs every control_ticks_per_update control ticks.
   std::int64_t control_ticks_per_update = 1;
@@ -90,9 +90,9 @@ struct ControlConfig {
 // One [[reference.depth]] entry: from time t on the depth reference goes to depth, at once or, with
 // a rate, as a ramp.
 struct DepthPoint {
-  double t = 0.0;               // [s]
-  double depth = 0.0;           // [m]
-  std::optional<double> rate;   // ramp rate [m/s]; absent = a step
+  double t = 0.0;              // [s]
+  double depth = 0.0;          // [m]
+  std::optional<double> rate;  // ramp rate [m/s]; absent = a step
 };
 
 // One [[reference.pitch]] entry: from time t on the pitch command is pitch (pitch-loop controllers).
@@ -109,8 +109,8 @@ struct ReferenceConfig {
 };
 
 struct Scenario {
-  std::string name;         // defaults to the file's stem
-  std::string description;  // one line for `divesim scenarios`
+  std::string name;              // defaults to the file's stem
+  std::string description;       // one line for `divesim scenarios`
   std::filesystem::path source;  // the scenario file (for messages and provenance)
   double duration = 600.0;       // [s], a whole number of output periods
   std::uint64_t seed = 1;        // the one seed every random generator derives from
@@ -119,7 +119,7 @@ struct Scenario {
   PhysicsConfig physics;
   InitialState initial;
   ActuatorsConfig actuators;
-  std::vector<ScheduleEntry> schedule;  // open-loop commands, strictly increasing t
+  std::vector<ScheduleEntry> schedule;   // open-loop commands, strictly increasing t
   std::optional<ControlConfig> control;  // closed loop when present
   ReferenceConfig reference;             // what the closed loop tracks
   // [environment], [sensors] + [estimator], [uncertainty] (sim/disturbance_config.hpp).
@@ -130,7 +130,9 @@ struct Scenario {
   // Derived on load.
   std::int64_t control_ticks = 30000;  // duration * control_rate
   // One control tick [s] (a whole number of physics steps).
-  double control_period() const { return static_cast<double>(physics.physics_steps_per_control) * physics.step; }
+  double control_period() const {
+    return static_cast<double>(physics.physics_steps_per_control) * physics.step;
+  }
 };
 
 }  // namespace divesim::scenario

@@ -13,10 +13,12 @@ constexpr double kDefaultLagS = 0.1;
 
 control::FinLimits parse_fin(TableReader s) {
   control::FinLimits f;
-  f.angle_limit = common::deg_to_rad(s.number_or("limit_deg", kDefaultLimitDeg, Range::open_closed(0, 90), "deg"));
+  f.angle_limit =
+      common::deg_to_rad(s.number_or("limit_deg", kDefaultLimitDeg, Range::open_closed(0, 90), "deg"));
   // Up to 1e5 deg/s: a fin that is ideal within one physics step (validation against references
   // with ideal actuators).
-  f.rate_limit = common::deg_to_rad(s.number_or("rate_deg_s", kDefaultRateDegS, Range::open_closed(0, 1e5), "deg/s"));
+  f.rate_limit =
+      common::deg_to_rad(s.number_or("rate_deg_s", kDefaultRateDegS, Range::open_closed(0, 1e5), "deg/s"));
   f.lag = s.number_or("lag_s", kDefaultLagS, Range::closed(0, 10), "s");
   return f;
 }
@@ -38,14 +40,15 @@ ActuatorsConfig parse_actuators(TableReader s) {
   a.limits.thrust.min = thrust.number_or("min_N", 0.0, Range::closed(-10000, 10000), "N");
   a.limits.thrust.max = thrust.number_or("max_N", 200.0, Range::closed(-10000, 10000), "N");
   if (a.limits.thrust.min > a.limits.thrust.max) {
-    thrust.error("max_N", "expected max_N >= min_N = " + common::format_number(a.limits.thrust.min) + " N, got " +
-                              common::format_number(a.limits.thrust.max));
+    thrust.error("max_N", "expected max_N >= min_N = " + common::format_number(a.limits.thrust.min) +
+                              " N, got " + common::format_number(a.limits.thrust.max));
   }
   // Vehicles with a propeller (checked against the vehicle in scenario_file.cpp); max_rpm defaults to
   // the vehicle's own saturation there.
   TableReader propeller = s.section("propeller");
   a.propeller_written = propeller.present();
-  if (const auto max = propeller.optional_number("max_rpm", Range::open_closed(0, 1e5), "rpm")) a.limits.propeller.max_rpm = *max;
+  if (const auto max = propeller.optional_number("max_rpm", Range::open_closed(0, 1e5), "rpm"))
+    a.limits.propeller.max_rpm = *max;
   a.limits.propeller.time_constant = propeller.number_or("time_constant_s", 0.0, Range::closed(0, 100), "s");
   a.initial_rpm = propeller.optional_number("initial_rpm", Range::closed(-1e5, 1e5), "rpm");
   return a;

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "control/registry.hpp"
-#include "control/speed_hold.hpp"
 #include "common/number_format.hpp"
 #include "common/paths.hpp"
-#include "scenario/scenario_sections.hpp"
 #include "common/suggest.hpp"
+#include "control/registry.hpp"
+#include "control/speed_hold.hpp"
+#include "scenario/scenario_sections.hpp"
 
 namespace divesim::scenario::sections {
 namespace {
@@ -29,7 +29,9 @@ std::pair<TableReader, std::string> locate(TableReader table, const std::string&
   return {table, rest};
 }
 
-std::string unit_text(const std::string& unit) { return unit == "-" ? "" : unit; }
+std::string unit_text(const std::string& unit) {
+  return unit == "-" ? "" : unit;
+}
 
 // Reads every parameter the object declares from table; set() checks what the range cannot (whole
 // numbers, flags) and its message is reported at the key.
@@ -78,7 +80,8 @@ std::optional<ControlConfig> parse_control(TableReader section, const std::files
   const auto names = controller_names();
   if (std::find(names.begin(), names.end(), c.controller) == names.end()) {
     if (section.has("controller")) {
-      const std::string message = "unknown controller '" + c.controller + "'" + common::did_you_mean(c.controller, names);
+      const std::string message =
+          "unknown controller '" + c.controller + "'" + common::did_you_mean(c.controller, names);
       section.error("controller", message + " (`divesim controllers` lists them)");
     }
     return c;  // parameters cannot be checked against an unknown controller
@@ -107,44 +110,55 @@ void check_closed_loop(Scenario& s, TableReader root, const std::vector<TableRea
     const double ratio = s.physics.control_rate / c.rate;
     const double whole = std::round(ratio);
     if (whole < 1 || std::abs(ratio - whole) > 1e-9 * whole) {
-      control.error("rate_hz", "expected physics.control_rate_hz = " + common::format_number(s.physics.control_rate) +
-                                   " Hz divided by it to be a whole number, got " + common::format_number(c.rate) + " Hz");
+      control.error("rate_hz",
+                    "expected physics.control_rate_hz = " + common::format_number(s.physics.control_rate) +
+                        " Hz divided by it to be a whole number, got " + common::format_number(c.rate) +
+                        " Hz");
     } else {
       c.control_ticks_per_update = static_cast<std::int64_t>(whole);
     }
     for (const auto& p : s.reference.depth)
       if (p.t > s.duration)
-        reference.error("depth", "expected depth points within duration_s = " + common::format_number(s.duration) +
-                                     " s, got t_s = " + common::format_number(p.t));
+        reference.error("depth",
+                        "expected depth points within duration_s = " + common::format_number(s.duration) +
+                            " s, got t_s = " + common::format_number(p.t));
     for (const auto& p : s.reference.pitch)
       if (p.t > s.duration)
-        reference.error("pitch", "expected pitch points within duration_s = " + common::format_number(s.duration) +
-                                     " s, got t_s = " + common::format_number(p.t));
+        reference.error("pitch",
+                        "expected pitch points within duration_s = " + common::format_number(s.duration) +
+                            " s, got t_s = " + common::format_number(p.t));
   }
   // In closed loop the controller owns the stern plane and the speed hold the thrust.
   for (std::size_t i = 0; i < s.schedule.size() && i < schedule_readers.size(); ++i) {
     TableReader e = schedule_readers[i];
     if (s.schedule[i].stern)
-      e.error("stern_deg", "the controller commands the stern plane in a closed-loop scenario ([control]); "
-                           "only rudder_deg may be scheduled");
+      e.error("stern_deg",
+              "the controller commands the stern plane in a closed-loop scenario ([control]); "
+              "only rudder_deg may be scheduled");
     if (s.schedule[i].propeller_rpm)
-      e.error("propeller_rpm", "the speed hold commands the propeller in a closed-loop scenario; set "
-                               "reference.speed_m_s instead");
+      e.error("propeller_rpm",
+              "the speed hold commands the propeller in a closed-loop scenario; set "
+              "reference.speed_m_s instead");
     if (s.schedule[i].thrust)
-      e.error("thrust_N", "the speed hold commands the thrust in a closed-loop scenario; set reference.speed_m_s "
-                          "instead");
+      e.error("thrust_N",
+              "the speed hold commands the thrust in a closed-loop scenario; set reference.speed_m_s "
+              "instead");
     if (s.schedule[i].speed)
-      e.error("speed_m_s", "a closed-loop scenario holds reference.speed_m_s; only rudder_deg may be scheduled");
+      e.error("speed_m_s",
+              "a closed-loop scenario holds reference.speed_m_s; only rudder_deg may be scheduled");
   }
   for (const auto& d : control::registered_controllers()) {
     if (d.name != c.controller) continue;
     if (d.role == control::ControllerRole::DepthOuter)
-      control.error("controller", "\"" + d.name + "\" only turns depth into a pitch command; give it an inner loop, "
-                                  "e.g. \"fuzzy_mrac\" or \"fuzzy_pid\"");
+      control.error("controller", "\"" + d.name +
+                                      "\" only turns depth into a pitch command; give it an inner loop, "
+                                      "e.g. \"fuzzy_mrac\" or \"fuzzy_pid\"");
     if (d.role == control::ControllerRole::Depth && s.reference.depth.empty())
-      root.error("reference", "depth controller \"" + d.name + "\" needs at least one [[reference.depth]] entry");
+      root.error("reference",
+                 "depth controller \"" + d.name + "\" needs at least one [[reference.depth]] entry");
     if (d.role == control::ControllerRole::Pitch && s.reference.pitch.empty())
-      root.error("reference", "pitch controller \"" + d.name + "\" needs at least one [[reference.pitch]] entry");
+      root.error("reference",
+                 "pitch controller \"" + d.name + "\" needs at least one [[reference.pitch]] entry");
   }
 }
 

@@ -21,10 +21,10 @@ void check_disturbances(Scenario& s, TableReader root, bool timing_ok) {
     const double n = physics_rate / e.wave_update_rate;
     const double whole = std::round(n);
     if (whole < 1 || std::abs(n - whole) > 1e-9 * whole) {
-      root.section("environment").error("wave_update_rate_hz",
-                                        "expected an integer divisor of the physics rate 1/step_s = " +
-                                            common::format_number(physics_rate) + " Hz, got " + common::format_number(e.wave_update_rate) +
-                                            " Hz");
+      root.section("environment")
+          .error("wave_update_rate_hz", "expected an integer divisor of the physics rate 1/step_s = " +
+                                            common::format_number(physics_rate) + " Hz, got " +
+                                            common::format_number(e.wave_update_rate) + " Hz");
     } else {
       e.physics_steps_per_wave_update = static_cast<std::int64_t>(whole);
     }
@@ -39,13 +39,17 @@ void check_disturbances(Scenario& s, TableReader root, bool timing_ok) {
     const double depth_wc = s.sensors.estimator.depth_complementary.crossover;
     const double pitch_wc = s.sensors.estimator.pitch_complementary.crossover;
     if (depth_wc * dt > 0.2)
-      estimator.section("depth").error("crossover_rad_s", "expected crossover * control period <= 0.2 for a stable "
-                                                          "filter (control period " + common::format_number(dt) +
-                                                              " s: at most " + common::format_number(0.2 / dt) + " rad/s)");
+      estimator.section("depth").error("crossover_rad_s",
+                                       "expected crossover * control period <= 0.2 for a stable "
+                                       "filter (control period " +
+                                           common::format_number(dt) + " s: at most " +
+                                           common::format_number(0.2 / dt) + " rad/s)");
     if (pitch_wc * dt > 0.5)
-      estimator.section("pitch").error("crossover_rad_s", "expected crossover * control period <= 0.5 for a stable "
-                                                          "filter (control period " + common::format_number(dt) +
-                                                              " s: at most " + common::format_number(0.5 / dt) + " rad/s)");
+      estimator.section("pitch").error("crossover_rad_s",
+                                       "expected crossover * control period <= 0.5 for a stable "
+                                       "filter (control period " +
+                                           common::format_number(dt) + " s: at most " +
+                                           common::format_number(0.5 / dt) + " rad/s)");
   }
 }
 

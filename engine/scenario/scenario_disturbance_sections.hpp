@@ -8,9 +8,9 @@
 
 #include <string>
 
+#include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "scenario/disturbance_config.hpp"
-#include "common/number_format.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/toml_reader.hpp"
 #include "scenario/toml_writer.hpp"
@@ -19,8 +19,12 @@ namespace divesim::scenario::sections {
 
 // Keys written in degrees hold radians inside (degrees: whether this key is one of them); from_si
 // writes the exact degree text that reads back to the same radians.
-inline double to_si(double v, bool degrees) { return degrees ? common::deg_to_rad(v) : v; }
-inline std::string from_si(double v, bool degrees) { return degrees ? common::format_degrees_exact(v) : common::format_number(v); }
+inline double to_si(double v, bool degrees) {
+  return degrees ? common::deg_to_rad(v) : v;
+}
+inline std::string from_si(double v, bool degrees) {
+  return degrees ? common::format_degrees_exact(v) : common::format_number(v);
+}
 
 // [environment]: [environment.current] (speed, direction, vertical Gauss-Markov processes and
 // [[environment.current.profile]]), [[environment.waves.regular]], [environment.waves.irregular],
@@ -34,7 +38,8 @@ void write_sensors(const SensorsConfig& sensors, TomlWriter& out);
 
 // [uncertainty]: plant_linear_set and [[uncertainty.perturbation]]. Needs the parsed vehicle (the
 // other linear set is loaded from the same file; its errors go to diag).
-UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& vehicle, common::Diagnostics& diag);
+UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& vehicle,
+                                    common::Diagnostics& diag);
 void write_uncertainty(const UncertaintyConfig& uncertainty, TomlWriter& out);
 
 // Checks that need [physics] or the vehicle: wave and sensor rates against the physics and control

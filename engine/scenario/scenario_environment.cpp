@@ -42,18 +42,23 @@ struct ProcessSpelling {
   Range mean, sigma;
 };
 
-std::string key(std::string_view stem, std::string_view suffix) { return std::string(stem) + "_" + std::string(suffix); }
+std::string key(std::string_view stem, std::string_view suffix) {
+  return std::string(stem) + "_" + std::string(suffix);
+}
 
 // [environment.current.<process>]: mean, sigma, correlation_time_s, min, max, initial.
 world::GaussMarkovParams parse_process(TableReader t, world::GaussMarkovParams p, const ProcessSpelling& s) {
   const std::string unit = s.degrees ? "deg" : "m/s";
-  p.mean = to_si(t.number_or(key("mean", s.suffix), s.degrees ? common::rad_to_deg(p.mean) : p.mean, s.mean, unit), s.degrees);
+  p.mean =
+      to_si(t.number_or(key("mean", s.suffix), s.degrees ? common::rad_to_deg(p.mean) : p.mean, s.mean, unit),
+            s.degrees);
   p.sigma = to_si(t.number_or(key("sigma", s.suffix), 0.0, s.sigma, unit), s.degrees);
   const double tc = t.number_or("correlation_time_s", 1.0 / p.mu, Range::open_closed(0, 1e7), "s");
   p.mu = 1.0 / tc;
   if (const auto lo = t.optional_number(key("min", s.suffix), s.mean, unit)) p.lower = to_si(*lo, s.degrees);
   if (const auto hi = t.optional_number(key("max", s.suffix), s.mean, unit)) p.upper = to_si(*hi, s.degrees);
-  if (const auto x0 = t.optional_number(key("initial", s.suffix), s.mean, unit)) p.initial = to_si(*x0, s.degrees);
+  if (const auto x0 = t.optional_number(key("initial", s.suffix), s.mean, unit))
+    p.initial = to_si(*x0, s.degrees);
   if (!(p.lower <= p.upper)) {
     t.error(key("max", s.suffix), "expected max >= min");
   } else if (p.mean < p.lower || p.mean > p.upper) {
@@ -64,13 +69,14 @@ world::GaussMarkovParams parse_process(TableReader t, world::GaussMarkovParams p
   return p;
 }
 
-void write_process(const world::GaussMarkovParams& p, const world::GaussMarkovParams& defaults, const ProcessSpelling& s,
-                   const std::string& table, TomlWriter& out) {
+void write_process(const world::GaussMarkovParams& p, const world::GaussMarkovParams& defaults,
+                   const ProcessSpelling& s, const std::string& table, TomlWriter& out) {
   out.table(table);
   out.raw(key("mean", s.suffix), from_si(p.mean, s.degrees));
   out.raw(key("sigma", s.suffix), from_si(p.sigma, s.degrees));
   out.raw("correlation_time_s", format_reciprocal_exact(p.mu));
-  if (std::isfinite(p.lower) && p.lower != defaults.lower) out.raw(key("min", s.suffix), from_si(p.lower, s.degrees));
+  if (std::isfinite(p.lower) && p.lower != defaults.lower)
+    out.raw(key("min", s.suffix), from_si(p.lower, s.degrees));
   if (std::isfinite(p.upper)) out.raw(key("max", s.suffix), from_si(p.upper, s.degrees));
   if (!std::isnan(p.initial)) out.raw(key("initial", s.suffix), from_si(p.initial, s.degrees));
 }
@@ -90,10 +96,12 @@ std::optional<world::CurrentParams> parse_current(TableReader c) {
     world::CurrentProfilePoint q;
     q.depth = point.number("depth_m", Range::closed(0, 11000), "m");
     q.speed_factor = point.number_or("speed_factor", 1.0, Range::closed(0, 10), "");
-    q.direction_offset = common::deg_to_rad(point.number_or("direction_offset_deg", 0.0, Range::closed(-360, 360), "deg"));
+    q.direction_offset =
+        common::deg_to_rad(point.number_or("direction_offset_deg", 0.0, Range::closed(-360, 360), "deg"));
     if (!(q.depth > previous))
-      point.error("depth_m", "expected depths strictly increasing along the profile, got " + common::format_number(q.depth) +
-                                 " m after " + common::format_number(previous) + " m");
+      point.error("depth_m", "expected depths strictly increasing along the profile, got " +
+                                 common::format_number(q.depth) + " m after " +
+                                 common::format_number(previous) + " m");
     previous = q.depth;
     p.profile.push_back(q);
   }

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <limits>
 
+#include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "control/speed_hold.hpp"
 #include "model/component_buildup.hpp"
-#include "common/units.hpp"
 #include "model/linearization.hpp"
-#include "common/number_format.hpp"
 #include "scenario/scenario_disturbance_sections.hpp"
 #include "scenario/scenario_sections.hpp"
 #include "scenario/toml_reader.hpp"
@@ -21,15 +21,16 @@ constexpr double kMaxDuration = 1e6;  // [s], 11.6 days: far beyond any mission,
 
 // Checks that need values from more than one section; run only on sections that parsed cleanly,
 // so one mistake is not reported twice.
-void check_across_sections(Scenario& s, TableReader root, TableReader initial, bool timing_ok, bool initial_ok,
-                           const std::vector<TableReader>& schedule_readers) {
+void check_across_sections(Scenario& s, TableReader root, TableReader initial, bool timing_ok,
+                           bool initial_ok, const std::vector<TableReader>& schedule_readers) {
   const PhysicsConfig& p = s.physics;
   if (timing_ok) {
     const double samples = s.duration * p.output_rate;
     const double whole = std::round(samples);
     if (whole < 1 || std::abs(samples - whole) > 1e-9 * whole) {
       root.error("duration_s", "expected a whole number of output periods (1/output_rate_hz = " +
-                                   common::format_number(1.0 / p.output_rate) + " s), got " + common::format_number(s.duration) + " s");
+                                   common::format_number(1.0 / p.output_rate) + " s), got " +
+                                   common::format_number(s.duration) + " s");
     } else {
       s.control_ticks = static_cast<std::int64_t>(whole) * p.control_ticks_per_output;
     }
@@ -37,8 +38,9 @@ void check_across_sections(Scenario& s, TableReader root, TableReader initial, b
     for (std::size_t i = 0; i < s.schedule.size() && i < schedule_readers.size(); ++i) {
       ScheduleEntry& e = s.schedule[i];
       if (e.t > s.duration) {
-        TableReader(schedule_readers[i]).error("t_s", "expected a time within the run's duration_s = " +
-                                                          common::format_number(s.duration) + " s, got " + common::format_number(e.t));
+        TableReader(schedule_readers[i])
+            .error("t_s", "expected a time within the run's duration_s = " +
+                              common::format_number(s.duration) + " s, got " + common::format_number(e.t));
       }
       // A command takes effect at the first control tick at or after its time.
       e.control_tick = static_cast<std::int64_t>(std::ceil(e.t / period - 1e-9));
@@ -61,7 +63,8 @@ void check_vehicle_family(Scenario& s, TableReader root, const std::vector<Table
     // saturate earlier: then the vehicle's saturation.
     for (const char* fin : {"stern", "rudder"}) {
       auto& f = std::string_view(fin) == "stern" ? s.actuators.limits.stern : s.actuators.limits.rudder;
-      if (!actuators.section(fin).has("limit_deg")) f.angle_limit = std::min(f.angle_limit, v.buildup->max_fin_angle);
+      if (!actuators.section(fin).has("limit_deg"))
+        f.angle_limit = std::min(f.angle_limit, v.buildup->max_fin_angle);
     }
   }
   if (v.has_propeller()) {
@@ -70,23 +73,27 @@ void check_vehicle_family(Scenario& s, TableReader root, const std::vector<Table
     if (limits.max_rpm == 0.0) {
       limits.max_rpm = vehicle_max;
     } else if (limits.max_rpm > vehicle_max * (1 + 1e-12)) {
-      actuators.section("propeller").error("max_rpm", "expected at most the vehicle's propeller.max_rpm = " +
-                                                          common::format_number(vehicle_max) + " rpm (" +
-                                                          v.file.filename().string() + "), got " +
-                                                          common::format_number(limits.max_rpm));
+      actuators.section("propeller")
+          .error("max_rpm", "expected at most the vehicle's propeller.max_rpm = " +
+                                common::format_number(vehicle_max) + " rpm (" + v.file.filename().string() +
+                                "), got " + common::format_number(limits.max_rpm));
     }
     if (actuators.section("thrust").present()) {
-      actuators.section("thrust").table_error("table 'actuators.thrust': " + v.file.filename().string() +
-                                              " has a propeller commanded in rpm; set [actuators.propeller] instead");
+      actuators.section("thrust").table_error(
+          "table 'actuators.thrust': " + v.file.filename().string() +
+          " has a propeller commanded in rpm; set [actuators.propeller] instead");
     }
     for (std::size_t i = 0; i < s.schedule.size() && i < schedule_readers.size(); ++i) {
       if (s.schedule[i].thrust)
-        TableReader(schedule_readers[i]).error("thrust_N", "this vehicle's propeller is commanded in rpm (" +
-                                                               v.file.filename().string() + "); schedule propeller_rpm");
+        TableReader(schedule_readers[i])
+            .error("thrust_N", "this vehicle's propeller is commanded in rpm (" + v.file.filename().string() +
+                                   "); schedule propeller_rpm");
       if (s.schedule[i].speed)
-        TableReader(schedule_readers[i]).error("speed_m_s", "the open-loop speed hold sets a thrust, and this vehicle's "
-                                                            "propeller is commanded in rpm (" +
-                                                                v.file.filename().string() + "); schedule propeller_rpm");
+        TableReader(schedule_readers[i])
+            .error("speed_m_s",
+                   "the open-loop speed hold sets a thrust, and this vehicle's "
+                   "propeller is commanded in rpm (" +
+                       v.file.filename().string() + "); schedule propeller_rpm");
     }
     if (s.physics.plant == "thesis_tf") {
       root.section("physics").error("plant", "plant \"thesis_tf\" is INFANTE's printed transfer function; " +
@@ -94,14 +101,16 @@ void check_vehicle_family(Scenario& s, TableReader root, const std::vector<Table
     }
   } else {
     if (s.actuators.propeller_written) {
-      actuators.section("propeller").table_error("table 'actuators.propeller': the vehicle (" + v.file.filename().string() +
-                                                 ", model = \"" + v.model +
-                                                 "\") has no propeller in rpm; its thrust is set in [actuators.thrust]");
+      actuators.section("propeller")
+          .table_error("table 'actuators.propeller': the vehicle (" + v.file.filename().string() +
+                       ", model = \"" + v.model +
+                       "\") has no propeller in rpm; its thrust is set in [actuators.thrust]");
     }
     for (std::size_t i = 0; i < s.schedule.size() && i < schedule_readers.size(); ++i) {
       if (s.schedule[i].propeller_rpm)
-        TableReader(schedule_readers[i]).error("propeller_rpm", "the vehicle (" + v.file.filename().string() +
-                                                                    ") has no propeller in rpm; schedule thrust_N");
+        TableReader(schedule_readers[i])
+            .error("propeller_rpm", "the vehicle (" + v.file.filename().string() +
+                                        ") has no propeller in rpm; schedule thrust_N");
     }
   }
   if (s.control) {
@@ -116,19 +125,24 @@ void check_vehicle_family(Scenario& s, TableReader root, const std::vector<Table
     TableReader speed = root.section("control").section("speed_hold");
     for (const auto& [name, value] : s.control->speed_hold) {
       if (v.has_propeller() && !has(rpm_hold, name))
-        speed.error(name, "the vehicle's propeller is commanded in rpm (" + v.file.filename().string() +
-                              "); its speed hold takes K_p_rpm, K_i_rpm, integral_band, rpm_per_speed, rpm_min, rpm_max");
+        speed.error(
+            name,
+            "the vehicle's propeller is commanded in rpm (" + v.file.filename().string() +
+                "); its speed hold takes K_p_rpm, K_i_rpm, integral_band, rpm_per_speed, rpm_min, rpm_max");
       if (!v.has_propeller() && !has(thrust_hold, name))
-        speed.error(name, "only for vehicles with a propeller commanded in rpm; the vehicle (" + v.file.filename().string() +
-                              ") has a thrust speed hold: K_p, K_i, integral_band, X_uu, thrust_min, thrust_max");
+        speed.error(name,
+                    "only for vehicles with a propeller commanded in rpm; the vehicle (" +
+                        v.file.filename().string() +
+                        ") has a thrust speed hold: K_p, K_i, integral_band, X_uu, thrust_min, thrust_max");
     }
   }
   if (!v.coefficients()) {
     const auto& w = s.environment.params.waves;
     if (!w.regular.empty() || w.irregular) {
-      root.section("environment").error("waves", "waves are not supported for a model = \"" + v.model + "\" vehicle (" +
-                                                     v.file.filename().string() +
-                                                     "): the strip wave model takes a coefficient vehicle's added mass");
+      root.section("environment")
+          .error("waves", "waves are not supported for a model = \"" + v.model + "\" vehicle (" +
+                              v.file.filename().string() +
+                              "): the strip wave model takes a coefficient vehicle's added mass");
     }
   }
 }
@@ -170,15 +184,17 @@ void check_physical_limits(const Scenario& s, TableReader physics, TableReader a
   const double stall = s.vehicle.params.fins.stall_angle;
   // component_buildup: the fins saturate at fins.max_angle_deg in the model (the stand-in's stall angle).
   const char* stall_key = s.vehicle.coefficients() ? "fins.stall_angle_deg" : "fins.max_angle_deg";
-  const char* stall_why = s.vehicle.coefficients() ? " (lift collapses beyond it)" : " (the model saturates the fins there)";
+  const char* stall_why =
+      s.vehicle.coefficients() ? " (lift collapses beyond it)" : " (the model saturates the fins there)";
   const std::pair<const char*, double> fins[] = {{"stern", s.actuators.limits.stern.angle_limit},
                                                  {"rudder", s.actuators.limits.rudder.angle_limit}};
   for (const auto& [fin, limit] : fins) {
     if (limit > stall * (1 + 1e-12)) {
-      actuators.section(fin).error("limit_deg", std::string("expected at most the vehicle's ") +
-                                                    (s.vehicle.coefficients() ? "stall angle " : "fin saturation ") + stall_key + " = " +
-                                                    common::format_number(common::rad_to_deg(stall)) + " deg" + stall_why + ", got " +
-                                                    common::format_number(common::rad_to_deg(limit)) + " deg");
+      actuators.section(fin).error(
+          "limit_deg", std::string("expected at most the vehicle's ") +
+                           (s.vehicle.coefficients() ? "stall angle " : "fin saturation ") + stall_key +
+                           " = " + common::format_number(common::rad_to_deg(stall)) + " deg" + stall_why +
+                           ", got " + common::format_number(common::rad_to_deg(limit)) + " deg");
     }
   }
   double speed = std::abs(s.initial.state.nu[0]);
@@ -194,13 +210,15 @@ void check_physical_limits(const Scenario& s, TableReader physics, TableReader a
   if (std::isfinite(fastest) && fastest * s.physics.step > kMaxPoleStep) {
     physics.error("step_s", "expected at most " + common::format_number(kMaxPoleStep / fastest) + " s (" +
                                 common::format_number(kMaxPoleStep) + " / " + common::format_number(fastest) +
-                                (s.vehicle.coefficients() ? " 1/s, the fastest dive-plane pole at u = " : " 1/s, the fastest pole at u = ") +
-                                common::format_number(speed) +
-                                " m/s), got " + common::format_number(s.physics.step) + " s: too coarse to integrate");
+                                (s.vehicle.coefficients() ? " 1/s, the fastest dive-plane pole at u = "
+                                                          : " 1/s, the fastest pole at u = ") +
+                                common::format_number(speed) + " m/s), got " +
+                                common::format_number(s.physics.step) + " s: too coarse to integrate");
   }
 }
 
-Scenario parse_document(TomlDocument& doc, const std::filesystem::path& source, const std::filesystem::path& base_dir) {
+Scenario parse_document(TomlDocument& doc, const std::filesystem::path& source,
+                        const std::filesystem::path& base_dir) {
   common::Diagnostics& diag = doc.diagnostics();
   TableReader root = doc.root();
   Scenario s;
@@ -209,12 +227,14 @@ Scenario parse_document(TomlDocument& doc, const std::filesystem::path& source, 
   s.name = root.string_or("name", source.stem().string());
   s.description = root.string_or("description", "");
   s.duration = root.number_or("duration_s", s.duration, Range::open_closed(0, kMaxDuration), "s");
-  s.seed = static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  s.seed =
+      static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   // Both end up on one line: in summaries, `divesim scenarios` and the telemetry's metadata.
   if (s.name.empty() || s.name.find_first_of("\n\r") != std::string::npos) {
     root.error("name", "expected a non-empty name on one line");
   }
-  if (s.description.find_first_of("\n\r") != std::string::npos) root.error("description", "expected one line");
+  if (s.description.find_first_of("\n\r") != std::string::npos)
+    root.error("description", "expected one line");
   const bool root_ok = diag.count() == before_root;
 
   s.vehicle = sections::parse_vehicle(root.section("vehicle"), base_dir, diag);
@@ -257,10 +277,12 @@ Scenario parse_document(TomlDocument& doc, const std::filesystem::path& source, 
 
 Scenario load_scenario(const std::filesystem::path& path) {
   TomlDocument doc = TomlDocument::parse_file(path);
-  return parse_document(doc, path, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
+  return parse_document(doc, path,
+                        path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
 }
 
-Scenario parse_scenario(std::string_view text, const std::string& display_name, const std::filesystem::path& base_dir) {
+Scenario parse_scenario(std::string_view text, const std::string& display_name,
+                        const std::filesystem::path& base_dir) {
   TomlDocument doc = TomlDocument::parse_string(text, display_name);
   return parse_document(doc, display_name, base_dir);
 }

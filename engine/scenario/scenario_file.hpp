@@ -14,7 +14,8 @@ namespace divesim::scenario {
 Scenario load_scenario(const std::filesystem::path& path);
 
 // The same from text; display_name names it in messages, base_dir resolves the vehicle path.
-Scenario parse_scenario(std::string_view text, const std::string& display_name, const std::filesystem::path& base_dir);
+Scenario parse_scenario(std::string_view text, const std::string& display_name,
+                        const std::filesystem::path& base_dir);
 
 // Every value resolved (defaults written out, vehicle path absolute), in the file's keys and units,
 // with angles written so that they reload to the same radians: load_scenario of this text gives back

@@ -2,15 +2,15 @@
 #include <cmath>
 #include <vector>
 
-#include "physics/plant_factory.hpp"
 #include "common/number_format.hpp"
+#include "physics/plant_factory.hpp"
 #include "scenario/scenario_sections.hpp"
 
 namespace divesim::scenario::sections {
 namespace {
 
-// n = a / b as an exact whole number, or nullopt. Rates come from decimal text (1/0.005 = 200.00000000000003),
-// so "whole" allows a relative 1e-9.
+// n = a / b as an exact whole number, or nullopt. Rates come from decimal text (1/0.005 =
+// 200.00000000000003), so "whole" allows a relative 1e-9.
 std::optional<std::int64_t> whole_ratio(double a, double b) {
   const double n = a / b;
   const double r = std::round(n);
@@ -35,19 +35,22 @@ PhysicsConfig parse_physics(TableReader s) {
   if (n) {
     p.physics_steps_per_control = *n;
   } else {
-    s.error("control_rate_hz", "expected an integer divisor of the physics rate 1/step_s = " +
-                                   common::format_number(physics_rate) + " Hz, got " + common::format_number(p.control_rate) +
-                                   " Hz (" + common::format_number(physics_rate / p.control_rate) +
-                                   " physics steps per control tick)");
+    s.error(
+        "control_rate_hz",
+        "expected an integer divisor of the physics rate 1/step_s = " + common::format_number(physics_rate) +
+            " Hz, got " + common::format_number(p.control_rate) + " Hz (" +
+            common::format_number(physics_rate / p.control_rate) + " physics steps per control tick)");
   }
   // Only against a valid control rate: otherwise fixing that one mistake may fix this too.
   if (const auto m = whole_ratio(p.control_rate, p.output_rate); m) {
     p.control_ticks_per_output = *m;
   } else if (n) {
     const bool written = s.has("output_rate_hz");
-    s.error("output_rate_hz", "expected an integer divisor of control_rate_hz = " + common::format_number(p.control_rate) +
-                                  " Hz, got " + (written ? "" : "the default ") + common::format_number(p.output_rate) +
-                                  " Hz (" + common::format_number(p.control_rate / p.output_rate) + " control ticks per sample)");
+    s.error("output_rate_hz",
+            "expected an integer divisor of control_rate_hz = " + common::format_number(p.control_rate) +
+                " Hz, got " + (written ? "" : "the default ") + common::format_number(p.output_rate) +
+                " Hz (" + common::format_number(p.control_rate / p.output_rate) +
+                " control ticks per sample)");
   }
   return p;
 }

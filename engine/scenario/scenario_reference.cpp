@@ -16,8 +16,8 @@ ReferenceConfig parse_reference(TableReader section) {
     p.depth = e.number("depth_m", Range::closed(0, 11000), "m");
     p.rate = e.optional_number("rate_m_s", Range::open_closed(0, 10), "m/s");
     if (p.t <= previous)
-      e.error("t_s", "expected a time after the previous depth point's " + common::format_number(previous) + " s, got " +
-                         common::format_number(p.t));
+      e.error("t_s", "expected a time after the previous depth point's " + common::format_number(previous) +
+                         " s, got " + common::format_number(p.t));
     previous = p.t;
     r.depth.push_back(p);
   }
@@ -27,8 +27,8 @@ ReferenceConfig parse_reference(TableReader section) {
     p.t = e.number("t_s", Range::non_negative(), "s");
     p.pitch = common::deg_to_rad(e.number("pitch_deg", Range::closed(-90, 90), "deg"));
     if (p.t <= previous)
-      e.error("t_s", "expected a time after the previous pitch point's " + common::format_number(previous) + " s, got " +
-                         common::format_number(p.t));
+      e.error("t_s", "expected a time after the previous pitch point's " + common::format_number(previous) +
+                         " s, got " + common::format_number(p.t));
     previous = p.t;
     r.pitch.push_back(p);
   }

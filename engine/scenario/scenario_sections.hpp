@@ -17,7 +17,8 @@ namespace divesim::scenario::sections {
 
 // [vehicle]: file (relative to the scenario's directory, else to assets/) and overrides. Loads the
 // vehicle file; its errors are appended to diag.
-VehicleConfig parse_vehicle(TableReader section, const std::filesystem::path& scenario_dir, common::Diagnostics& diag);
+VehicleConfig parse_vehicle(TableReader section, const std::filesystem::path& scenario_dir,
+                            common::Diagnostics& diag);
 void write_vehicle(const VehicleConfig& vehicle, TomlWriter& out);
 
 // [physics]: plant, step and rates (the rates' divisibility is checked here).

@@ -26,33 +26,40 @@ ChannelSpelling spelling(world::Channel c) {
   using world::Channel;
   switch (c) {
     case Channel::X:
-    case Channel::Y: return {"m", "m", false, 1000};
-    case Channel::Depth: return {"m", "m", false, 100};
+    case Channel::Y:
+      return {"m", "m", false, 1000};
+    case Channel::Depth:
+      return {"m", "m", false, 100};
     case Channel::Roll:
     case Channel::Pitch:
-    case Channel::Yaw: return {"deg", "deg", true, 90};
+    case Channel::Yaw:
+      return {"deg", "deg", true, 90};
     case Channel::U:
     case Channel::V:
-    case Channel::W: return {"m_s", "m/s", false, 10};
+    case Channel::W:
+      return {"m_s", "m/s", false, 10};
     case Channel::P:
     case Channel::Q:
-    case Channel::R: return {"deg_s", "deg/s", true, 90};
-    default: return {"m_s2", "m/s^2", false, 100};  // accelerometers
+    case Channel::R:
+      return {"deg_s", "deg/s", true, 90};
+    default:
+      return {"m_s2", "m/s^2", false, 100};  // accelerometers
   }
 }
-
 
 world::ChannelParams parse_channel(TableReader t, const ChannelSpelling& s) {
   world::ChannelParams c;
   const std::string suffix(s.suffix);
   c.sigma = to_si(t.number_or("sigma_" + suffix, 0.0, Range::closed(0, s.sigma_max), s.unit), s.degrees);
-  c.bias = to_si(t.number_or("bias_" + suffix, 0.0, Range::closed(-s.sigma_max, s.sigma_max), s.unit), s.degrees);
+  c.bias =
+      to_si(t.number_or("bias_" + suffix, 0.0, Range::closed(-s.sigma_max, s.sigma_max), s.unit), s.degrees);
   c.rate_hz = t.number_or("rate_hz", 0.0, Range::closed(0, 1000), "Hz");
   return c;
 }
 
 // Degrees-based keys of the pitch filter: "<stem>_deg" or "<stem>_deg_s" in the file.
-double degrees_or(TableReader t, const std::string& key, double fallback_rad, const Range& range, std::string_view unit) {
+double degrees_or(TableReader t, const std::string& key, double fallback_rad, const Range& range,
+                  std::string_view unit) {
   // The default stays the exact radian value rather than making a round trip through degrees.
   const auto written = t.optional_number(key, range, unit);
   return written ? common::deg_to_rad(*written) : fallback_rad;
@@ -70,10 +77,13 @@ world::EstimatorParams parse_estimator(TableReader e) {
   auto& dk = p.depth_kalman;
   dk.depth_sigma = depth.number_or("depth_sigma_m", dk.depth_sigma, Range::open_closed(0, 100), "m");
   dk.accel_sigma = depth.number_or("accel_sigma_m_s2", dk.accel_sigma, Range::closed(0, 100), "m/s^2");
-  dk.accel_bias_walk = depth.number_or("accel_bias_walk_m_s2_sqrt_s", dk.accel_bias_walk, Range::closed(0, 10), "m/s^2/sqrt(s)");
+  dk.accel_bias_walk = depth.number_or("accel_bias_walk_m_s2_sqrt_s", dk.accel_bias_walk,
+                                       Range::closed(0, 10), "m/s^2/sqrt(s)");
   dk.accel_psd = depth.number_or("accel_psd_m2_s3", dk.accel_psd, Range::closed(0, 100), "m^2/s^3");
-  dk.initial_rate_sigma = depth.number_or("initial_rate_sigma_m_s", dk.initial_rate_sigma, Range::closed(0, 10), "m/s");
-  dk.initial_bias_sigma = depth.number_or("initial_bias_sigma_m_s2", dk.initial_bias_sigma, Range::closed(0, 10), "m/s^2");
+  dk.initial_rate_sigma =
+      depth.number_or("initial_rate_sigma_m_s", dk.initial_rate_sigma, Range::closed(0, 10), "m/s");
+  dk.initial_bias_sigma =
+      depth.number_or("initial_bias_sigma_m_s2", dk.initial_bias_sigma, Range::closed(0, 10), "m/s^2");
 
   TableReader pitch = e.section("pitch");
   auto& pc = p.pitch_complementary;
@@ -82,8 +92,10 @@ world::EstimatorParams parse_estimator(TableReader e) {
   auto& pk = p.pitch_kalman;
   pk.pitch_sigma = degrees_or(pitch, "pitch_sigma_deg", pk.pitch_sigma, Range::open_closed(0, 90), "deg");
   pk.gyro_sigma = degrees_or(pitch, "gyro_sigma_deg_s", pk.gyro_sigma, Range::closed(0, 90), "deg/s");
-  pk.gyro_bias_walk = degrees_or(pitch, "gyro_bias_walk_deg_s_sqrt_s", pk.gyro_bias_walk, Range::closed(0, 10), "deg/s/sqrt(s)");
-  pk.initial_bias_sigma = degrees_or(pitch, "initial_bias_sigma_deg_s", pk.initial_bias_sigma, Range::closed(0, 90), "deg/s");
+  pk.gyro_bias_walk = degrees_or(pitch, "gyro_bias_walk_deg_s_sqrt_s", pk.gyro_bias_walk,
+                                 Range::closed(0, 10), "deg/s/sqrt(s)");
+  pk.initial_bias_sigma =
+      degrees_or(pitch, "initial_bias_sigma_deg_s", pk.initial_bias_sigma, Range::closed(0, 90), "deg/s");
   return p;
 }
 
@@ -124,7 +136,8 @@ SensorsConfig parse_sensors(TableReader sensors, TableReader estimator) {
   if (estimator.present()) {
     c.estimator = parse_estimator(estimator);
     if (!sensors.present())
-      estimator.table_error("table 'estimator': an estimator filters sensor readings; add a [sensors] section");
+      estimator.table_error(
+          "table 'estimator': an estimator filters sensor readings; add a [sensors] section");
   }
   return c;
 }

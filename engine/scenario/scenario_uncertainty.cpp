@@ -16,8 +16,8 @@
 #include <string_view>
 
 #include "common/number_format.hpp"
-#include "scenario/scenario_disturbance_sections.hpp"
 #include "common/suggest.hpp"
+#include "scenario/scenario_disturbance_sections.hpp"
 #include "scenario/vehicle_file.hpp"
 
 namespace divesim::scenario::sections {
@@ -36,13 +36,15 @@ std::optional<world::Perturbation> parse_perturbation(TableReader t, const std::
   if (p.distribution == world::PerturbationDistribution::Normal)
     p.clip_sigmas = t.number_or("clip_sigmas", p.clip_sigmas, Range::open_closed(0, 10), "");
   if (percent.has_value() == amount.has_value()) {
-    t.table_error("table '" + t.path() + "': expected exactly one of percent (relative) and amount (absolute)");
+    t.table_error("table '" + t.path() +
+                  "': expected exactly one of percent (relative) and amount (absolute)");
     return std::nullopt;
   }
   p.mode = percent ? world::PerturbationMode::Relative : world::PerturbationMode::Absolute;
   p.amount = percent ? *percent : *amount;
   if (t.has("parameter") && std::find(names.begin(), names.end(), p.parameter) == names.end()) {
-    const std::string message = "unknown parameter '" + p.parameter + "'" + common::did_you_mean(p.parameter, names);
+    const std::string message =
+        "unknown parameter '" + p.parameter + "'" + common::did_you_mean(p.parameter, names);
     t.error("parameter", message + " (docs/environment.md §8 lists them)");
     return std::nullopt;
   }
@@ -51,14 +53,16 @@ std::optional<world::Perturbation> parse_perturbation(TableReader t, const std::
 
 }  // namespace
 
-UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& vehicle, common::Diagnostics& diag) {
+UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& vehicle,
+                                    common::Diagnostics& diag) {
   UncertaintyConfig u;
   u.plant_nominal = vehicle.params;
   if (!section.present()) return u;
   if (!vehicle.coefficients()) {
     // The perturbations name coefficient-table entries (hydro.*, mass, inertia, ...).
-    section.table_error("table '" + section.path() + "': model uncertainty is not supported for a model = \"" +
-                        vehicle.model + "\" vehicle (" + vehicle.file.filename().string() +
+    section.table_error("table '" + section.path() +
+                        "': model uncertainty is not supported for a model = \"" + vehicle.model +
+                        "\" vehicle (" + vehicle.file.filename().string() +
                         "); its parameters are those of a model = \"coefficients\" vehicle");
     return u;
   }
@@ -81,7 +85,8 @@ UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& ve
     // Z_qdot and M_wdot are one parameter (docs/model.md §1.3): naming both counts as a duplicate.
     const std::string id = p->parameter == "hydro.M_wdot" ? "hydro.Z_qdot" : p->parameter;
     if (!seen.insert(id).second) {
-      t.error("parameter", "\"" + p->parameter + "\" is perturbed twice (hydro.Z_qdot and hydro.M_wdot are one parameter)");
+      t.error("parameter", "\"" + p->parameter +
+                               "\" is perturbed twice (hydro.Z_qdot and hydro.M_wdot are one parameter)");
       continue;
     }
     try {  // what only the nominal value can tell: a relative perturbation of a zero does nothing

@@ -12,7 +12,8 @@ constexpr std::string_view kDefaultVehicle = "vehicles/infante.toml";
 
 }  // namespace
 
-VehicleConfig parse_vehicle(TableReader section, const std::filesystem::path& scenario_dir, common::Diagnostics& diag) {
+VehicleConfig parse_vehicle(TableReader section, const std::filesystem::path& scenario_dir,
+                            common::Diagnostics& diag) {
   VehicleConfig v;
   const std::string written = section.string_or("file", kDefaultVehicle);
   v.overrides.linear_set = section.optional_choice("linear_set", model::kLinearSets);
@@ -22,7 +23,8 @@ VehicleConfig parse_vehicle(TableReader section, const std::filesystem::path& sc
   std::string tried;
   // A bare name ("remus100") is a shipped vehicle: vehicles/<name>.toml.
   const bool bare = !written.empty() && written.find_first_of("/\\.") == std::string::npos;
-  const auto resolved = common::find_named_file(bare ? "vehicles/" + written + ".toml" : written, scenario_dir, tried);
+  const auto resolved =
+      common::find_named_file(bare ? "vehicles/" + written + ".toml" : written, scenario_dir, tried);
   if (!resolved) {
     section.error("file", "vehicle file \"" + written + "\" not found; looked in: " + tried);
     return v;
@@ -34,8 +36,8 @@ VehicleConfig parse_vehicle(TableReader section, const std::filesystem::path& sc
     v.model = d.model;
     v.buildup = std::move(d.buildup);
     if (v.buildup && v.overrides.linear_set) {
-      section.error("linear_set", "only a model = \"coefficients\" vehicle has linear sets; " + v.file.filename().string() +
-                                      " is model = \"" + v.model + "\"");
+      section.error("linear_set", "only a model = \"coefficients\" vehicle has linear sets; " +
+                                      v.file.filename().string() + " is model = \"" + v.model + "\"");
     }
   } catch (const common::InputError& e) {
     diag.append(e);

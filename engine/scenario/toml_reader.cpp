@@ -14,20 +14,30 @@ namespace {
 // -0.0 read as 0.0. A resolved copy writes numbers in their shortest form, and TOML reads "-0" as the
 // integer 0, so a kept sign would make the copy load differently (found by fuzz_scenario); no
 // quantity here means anything different at -0.
-double without_negative_zero(double v) { return v + 0.0; }
+double without_negative_zero(double v) {
+  return v + 0.0;
+}
 
 std::string describe_value(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::integer: return std::to_string(n.as_integer()->get());
-    case toml::node_type::floating_point: return common::format_number(n.as_floating_point()->get());
-    case toml::node_type::string: return "\"" + n.as_string()->get() + "\"";
-    case toml::node_type::boolean: return n.as_boolean()->get() ? "true" : "false";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
+    case toml::node_type::integer:
+      return std::to_string(n.as_integer()->get());
+    case toml::node_type::floating_point:
+      return common::format_number(n.as_floating_point()->get());
+    case toml::node_type::string:
+      return "\"" + n.as_string()->get() + "\"";
+    case toml::node_type::boolean:
+      return n.as_boolean()->get() ? "true" : "false";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
     case toml::node_type::date:
     case toml::node_type::time:
-    case toml::node_type::date_time: return "a date/time";
-    case toml::node_type::none: break;
+    case toml::node_type::date_time:
+      return "a date/time";
+    case toml::node_type::none:
+      break;
   }
   return "nothing";
 }
@@ -50,7 +60,9 @@ std::string quoted_list(std::span<const std::string_view> words) {
   return text;
 }
 
-std::uint32_t to_u32(toml::source_index v) { return static_cast<std::uint32_t>(v); }
+std::uint32_t to_u32(toml::source_index v) {
+  return static_cast<std::uint32_t>(v);
+}
 
 }  // namespace
 
@@ -67,8 +79,8 @@ bool Range::contains(double v) const {
 std::string Range::describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi) {
-    return std::string("in ") + (lo_open ? "(" : "[") + common::format_number(lo) + ", " + common::format_number(hi) +
-           (hi_open ? ")" : "]");
+    return std::string("in ") + (lo_open ? "(" : "[") + common::format_number(lo) + ", " +
+           common::format_number(hi) + (hi_open ? ")" : "]");
   }
   if (has_lo) return std::string(lo_open ? "> " : ">= ") + common::format_number(lo);
   if (has_hi) return std::string(hi_open ? "< " : "<= ") + common::format_number(hi);
@@ -82,7 +94,9 @@ TableReader::TableReader(TomlDocument* doc, const toml::table* table, std::strin
                          std::uint32_t column)
     : doc_(doc), table_(table), path_(std::move(path)), line_(line), column_(column) {}
 
-const std::string& TableReader::file() const { return doc_->file(); }
+const std::string& TableReader::file() const {
+  return doc_->file();
+}
 
 std::string TableReader::key_path(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
@@ -99,9 +113,13 @@ const toml::node* TableReader::find(std::string_view key) const {
   return table_ ? table_->get(key) : nullptr;
 }
 
-bool TableReader::has(std::string_view key) const { return find(key) != nullptr; }
+bool TableReader::has(std::string_view key) const {
+  return find(key) != nullptr;
+}
 
-std::size_t TableReader::size() const { return table_ ? table_->size() : 0; }
+std::size_t TableReader::size() const {
+  return table_ ? table_->size() : 0;
+}
 
 std::pair<std::uint32_t, std::uint32_t> TableReader::position(std::string_view key) const {
   if (table_) {
@@ -122,12 +140,16 @@ void TableReader::report_at(const toml::node& node, std::string_view key, const 
                             "key '" + key_path(key) + "': " + message);
 }
 
-void TableReader::error(std::string_view key, const std::string& message) { report(key, message); }
+void TableReader::error(std::string_view key, const std::string& message) {
+  report(key, message);
+}
 
-void TableReader::table_error(const std::string& message) { doc_->diagnostics().error(line_, column_, message); }
+void TableReader::table_error(const std::string& message) {
+  doc_->diagnostics().error(line_, column_, message);
+}
 
-std::optional<double> TableReader::read_number(const toml::node& node, std::string_view key, const Range& range,
-                                               std::string_view unit) const {
+std::optional<double> TableReader::read_number(const toml::node& node, std::string_view key,
+                                               const Range& range, std::string_view unit) const {
   double v = 0;
   if (const auto* i = node.as_integer()) {
     v = static_cast<double>(i->get());
@@ -138,8 +160,9 @@ std::optional<double> TableReader::read_number(const toml::node& node, std::stri
     return std::nullopt;
   }
   if (!std::isfinite(v)) {
-    report(key, "expected a finite number" + std::string(range.describe().empty() ? "" : " ") + range.describe() +
-                    (unit.empty() ? "" : " ") + std::string(unit) + ", got " + describe_value(node));
+    report(key, "expected a finite number" + std::string(range.describe().empty() ? "" : " ") +
+                    range.describe() + (unit.empty() ? "" : " ") + std::string(unit) + ", got " +
+                    describe_value(node));
     return std::nullopt;
   }
   if (!range.contains(v)) {
@@ -158,17 +181,20 @@ double TableReader::number(std::string_view key, const Range& range, std::string
   return read_number(*node, key, range, unit).value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
-double TableReader::number_or(std::string_view key, double fallback, const Range& range, std::string_view unit) {
+double TableReader::number_or(std::string_view key, double fallback, const Range& range,
+                              std::string_view unit) {
   return optional_number(key, range, unit).value_or(fallback);
 }
 
-std::optional<double> TableReader::optional_number(std::string_view key, const Range& range, std::string_view unit) {
+std::optional<double> TableReader::optional_number(std::string_view key, const Range& range,
+                                                   std::string_view unit) {
   const toml::node* node = find(key);
   if (!node) return std::nullopt;
   return read_number(*node, key, range, unit);
 }
 
-std::int64_t TableReader::integer_or(std::string_view key, std::int64_t fallback, std::int64_t min, std::int64_t max) {
+std::int64_t TableReader::integer_or(std::string_view key, std::int64_t fallback, std::int64_t min,
+                                     std::int64_t max) {
   const toml::node* node = find(key);
   if (!node) return fallback;
   std::string expected = "an integer";
@@ -207,7 +233,8 @@ std::string TableReader::string_or(std::string_view key, std::string_view fallba
   return optional_string(key).value_or(std::string(fallback));
 }
 
-std::optional<std::string> TableReader::optional_choice(std::string_view key, std::span<const std::string_view> allowed) {
+std::optional<std::string> TableReader::optional_choice(std::string_view key,
+                                                        std::span<const std::string_view> allowed) {
   const toml::node* node = find(key);
   if (!node) return std::nullopt;
   const auto* s = node->as_string();
@@ -258,7 +285,8 @@ model::Vec3 TableReader::vec3_or(std::string_view key, const model::Vec3& fallba
   const auto* array = node->as_array();
   if (!array || array->size() != 3) {
     report(key, "expected " + expected + ", got " +
-                    (array ? "an array of " + std::to_string(array->size()) + " elements" : describe_value(*node)));
+                    (array ? "an array of " + std::to_string(array->size()) + " elements"
+                           : describe_value(*node)));
     return fallback;
   }
   model::Vec3 v = fallback;
@@ -272,12 +300,14 @@ model::Vec3 TableReader::vec3_or(std::string_view key, const model::Vec3& fallba
     } else if (const auto* f = element.as_floating_point()) {
       x = without_negative_zero(f->get());
     } else {
-      report_at(element, element_key, "expected " + expect_number(range, unit) + ", got " + describe_value(element));
+      report_at(element, element_key,
+                "expected " + expect_number(range, unit) + ", got " + describe_value(element));
       ok = false;
       continue;
     }
     if (!range.contains(x)) {
-      report_at(element, element_key, "expected " + expect_number(range, unit) + ", got " + describe_value(element));
+      report_at(element, element_key,
+                "expected " + expect_number(range, unit) + ", got " + describe_value(element));
       ok = false;
       continue;
     }
@@ -346,7 +376,9 @@ TomlDocument TomlDocument::parse_file(const std::filesystem::path& path) {
   return parse_string(common::read_text_file(path), path.string());
 }
 
-TableReader TomlDocument::root() { return TableReader(this, root_.get(), "", 1, 1); }
+TableReader TomlDocument::root() {
+  return TableReader(this, root_.get(), "", 1, 1);
+}
 
 void TomlDocument::check_unknown(const toml::table& table, const std::string& path) {
   const auto found = known_.find(&table);

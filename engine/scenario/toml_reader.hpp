@@ -10,6 +10,8 @@
 //   doc.finish();                                          // unknown keys + everything collected
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -21,10 +23,8 @@
 #include <string_view>
 #include <vector>
 
-#include <toml++/toml.h>
-
-#include "model/types.hpp"
 #include "common/input_error.hpp"
+#include "model/types.hpp"
 
 namespace divesim::scenario {
 
@@ -56,11 +56,11 @@ class TomlDocument;
 class TableReader {
  public:
   bool present() const { return table_ != nullptr; }
-  const std::string& path() const { return path_; }       // dotted path, "" for the root
-  std::string key_path(std::string_view key) const;       // "physics.step_s"
+  const std::string& path() const { return path_; }  // dotted path, "" for the root
+  std::string key_path(std::string_view key) const;  // "physics.step_s"
   const std::string& file() const;
-  bool has(std::string_view key) const;                   // also declares the key as known
-  std::size_t size() const;                               // keys in the file's table (0 if absent)
+  bool has(std::string_view key) const;  // also declares the key as known
+  std::size_t size() const;              // keys in the file's table (0 if absent)
 
   // Numbers (TOML integers are accepted too). unit is printed after the expectation, e.g. "s".
   double number(std::string_view key, const Range& range, std::string_view unit);  // required
@@ -74,14 +74,16 @@ class TableReader {
   std::optional<std::string> optional_string(std::string_view key);
 
   // One of the allowed words; the fallback is used when the key is absent.
-  std::string choice_or(std::string_view key, std::span<const std::string_view> allowed, std::string_view fallback);
+  std::string choice_or(std::string_view key, std::span<const std::string_view> allowed,
+                        std::string_view fallback);
   std::optional<std::string> optional_choice(std::string_view key, std::span<const std::string_view> allowed);
 
   bool boolean_or(std::string_view key, bool fallback);
 
   // An array of exactly three numbers, each checked against range.
   model::Vec3 vec3(std::string_view key, const Range& range, std::string_view unit);  // required
-  model::Vec3 vec3_or(std::string_view key, const model::Vec3& fallback, const Range& range, std::string_view unit);
+  model::Vec3 vec3_or(std::string_view key, const model::Vec3& fallback, const Range& range,
+                      std::string_view unit);
 
   TableReader section(std::string_view key);  // optional sub-table (absent reader if missing)
   TableReader table(std::string_view key);    // required sub-table

@@ -32,9 +32,13 @@ void TomlWriter::comment(std::string_view text) {
   }
 }
 
-void TomlWriter::table(std::string_view name) { text_ += "\n[" + std::string(name) + "]\n"; }
+void TomlWriter::table(std::string_view name) {
+  text_ += "\n[" + std::string(name) + "]\n";
+}
 
-void TomlWriter::array_table(std::string_view name) { text_ += "\n[[" + std::string(name) + "]]\n"; }
+void TomlWriter::array_table(std::string_view name) {
+  text_ += "\n[[" + std::string(name) + "]]\n";
+}
 
 void TomlWriter::raw(std::string_view key, std::string_view toml_value) {
   text_ += std::string(key) + " = " + std::string(toml_value) + "\n";
@@ -46,15 +50,22 @@ void TomlWriter::number(std::string_view key, double value) {
   raw(key, common::format_number(value));
 }
 
-void TomlWriter::integer(std::string_view key, std::int64_t value) { raw(key, std::to_string(value)); }
+void TomlWriter::integer(std::string_view key, std::int64_t value) {
+  raw(key, std::to_string(value));
+}
 
-void TomlWriter::string(std::string_view key, std::string_view value) { raw(key, toml_quote(value)); }
+void TomlWriter::string(std::string_view key, std::string_view value) {
+  raw(key, toml_quote(value));
+}
 
-void TomlWriter::boolean(std::string_view key, bool value) { raw(key, value ? "true" : "false"); }
+void TomlWriter::boolean(std::string_view key, bool value) {
+  raw(key, value ? "true" : "false");
+}
 
 void TomlWriter::vec3(std::string_view key, const model::Vec3& value) {
   std::string text = "[";
-  text += common::format_number(value.x()) + ", " + common::format_number(value.y()) + ", " + common::format_number(value.z()) + "]";
+  text += common::format_number(value.x()) + ", " + common::format_number(value.y()) + ", " +
+          common::format_number(value.z()) + "]";
   raw(key, text);
 }
 

@@ -12,8 +12,8 @@ namespace divesim::scenario {
 
 class TomlWriter {
  public:
-  void comment(std::string_view text);  // "# text" (one line per '\n' in text)
-  void table(std::string_view name);    // "[name]", preceded by a blank line
+  void comment(std::string_view text);      // "# text" (one line per '\n' in text)
+  void table(std::string_view name);        // "[name]", preceded by a blank line
   void array_table(std::string_view name);  // "[[name]]"
   void number(std::string_view key, double value);
   void integer(std::string_view key, std::int64_t value);

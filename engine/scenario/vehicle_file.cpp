@@ -1,17 +1,16 @@
 #include "scenario/vehicle_file.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 #include <string_view>
 
-#include <Eigen/Eigenvalues>
-
 #include "common/input_error.hpp"
-#include "model/component_buildup.hpp"
+#include "common/number_format.hpp"
 #include "common/units.hpp"
+#include "model/component_buildup.hpp"
 #include "model/hydrodynamics.hpp"
 #include "model/remus100.hpp"
-#include "common/number_format.hpp"
 #include "scenario/toml_reader.hpp"
 
 namespace divesim::scenario {
@@ -83,36 +82,39 @@ void read_fins(TableReader t, model::VehicleParams& p) {
 }
 
 // Checks that need several keys at once. Each names the key a user would edit.
-void check_physics(model::VehicleParams& p, TableReader mass, TableReader hydrostatics, TableReader added_mass,
-                   const VehicleOverrides& overrides) {
+void check_physics(model::VehicleParams& p, TableReader mass, TableReader hydrostatics,
+                   TableReader added_mass, const VehicleOverrides& overrides) {
   const model::Vec3 I = p.inertia;
   if (I.x() + I.y() < I.z() || I.y() + I.z() < I.x() || I.z() + I.x() < I.y()) {
-    mass.error("inertia_kg_m2", "principal moments of inertia must satisfy the triangle inequality "
-                                "(I_x + I_y >= I_z and cyclic) for a real body, got [" +
-                                    common::format_number(I.x()) + ", " + common::format_number(I.y()) + ", " +
-                                    common::format_number(I.z()) + "]");
+    mass.error("inertia_kg_m2",
+               "principal moments of inertia must satisfy the triangle inequality "
+               "(I_x + I_y >= I_z and cyclic) for a real body, got [" +
+                   common::format_number(I.x()) + ", " + common::format_number(I.y()) + ", " +
+                   common::format_number(I.z()) + "]");
   }
   if (std::abs(p.delta_weight) >= p.weight()) {
-    hydrostatics.error("delta_weight_N",
-                       "W - B must be smaller in magnitude than the weight m g = " + common::format_number(p.weight()) +
-                           " N, got " + common::format_number(p.delta_weight) +
-                           (overrides.delta_weight ? " (set by the scenario)" : ""));
+    hydrostatics.error("delta_weight_N", "W - B must be smaller in magnitude than the weight m g = " +
+                                             common::format_number(p.weight()) + " N, got " +
+                                             common::format_number(p.delta_weight) +
+                                             (overrides.delta_weight ? " (set by the scenario)" : ""));
   }
   // The fluid can never make the body lighter than nothing: M_RB + M_A must be positive definite,
   // or the accelerations of the model are meaningless.
   const model::Hydrodynamics hydro(p);
-  const Eigen::SelfAdjointEigenSolver<model::Mat6> eig(0.5 * (hydro.mass_matrix() + hydro.mass_matrix().transpose()));
+  const Eigen::SelfAdjointEigenSolver<model::Mat6> eig(
+      0.5 * (hydro.mass_matrix() + hydro.mass_matrix().transpose()));
   const double smallest = eig.eigenvalues().minCoeff();
   if (!(smallest > 0)) {
     added_mass.table_error("table '" + added_mass.path() +
                            "': the mass matrix M_RB + M_A is not positive definite (smallest eigenvalue " +
-                           common::format_number(smallest) + "); check the signs of the added-mass derivatives");
+                           common::format_number(smallest) +
+                           "); check the signs of the added-mass derivatives");
   }
 }
 
 // The coefficient family (infante.toml): every key of model::VehicleParams.
-model::VehicleParams read_coefficients(TomlDocument& doc, TableReader vehicle, const std::filesystem::path& path,
-                                       const VehicleOverrides& overrides) {
+model::VehicleParams read_coefficients(TomlDocument& doc, TableReader vehicle,
+                                       const std::filesystem::path& path, const VehicleOverrides& overrides) {
   TableReader root = doc.root();
   model::VehicleParams p;
   p.source = path.string();
@@ -122,7 +124,8 @@ model::VehicleParams read_coefficients(TomlDocument& doc, TableReader vehicle, c
   p.linear_set = vehicle.choice_or("linear_set", model::kLinearSets, "B");
   if (overrides.linear_set) p.linear_set = *overrides.linear_set;
   const std::string form = vehicle.choice_or("coriolis_form", kCoriolisForms, "totals");
-  p.coriolis_form = form == "full_added_mass" ? model::CoriolisForm::FullAddedMass : model::CoriolisForm::Totals;
+  p.coriolis_form =
+      form == "full_added_mass" ? model::CoriolisForm::FullAddedMass : model::CoriolisForm::Totals;
 
   TableReader mass = root.table("mass");
   p.mass = mass.number("mass_kg", Range::positive(), "kg");
@@ -183,8 +186,10 @@ model::ControlSurfaceParams read_surface(TableReader t) {
 
 // The component build-up family (remus100.toml): a torpedo-shaped AUV by its geometry
 // (model/component_buildup_params.hpp). Fills `stand_in` with what it shares with the coefficient table.
-model::ComponentBuildupParams read_buildup(TomlDocument& doc, TableReader vehicle, const std::filesystem::path& path,
-                                           const VehicleOverrides& overrides, model::VehicleParams& stand_in) {
+model::ComponentBuildupParams read_buildup(TomlDocument& doc, TableReader vehicle,
+                                           const std::filesystem::path& path,
+                                           const VehicleOverrides& overrides,
+                                           model::VehicleParams& stand_in) {
   TableReader root = doc.root();
   model::ComponentBuildupParams p;
   p.name = vehicle.string("name");
@@ -213,10 +218,12 @@ model::ComponentBuildupParams read_buildup(TomlDocument& doc, TableReader vehicl
   const auto g = hydrostatics.optional_number("gravity_m_s2", Range::positive(), "m/s^2");
   const auto latitude = hydrostatics.optional_number("latitude_deg", Range::closed(-90, 90), "deg");
   if (g && latitude) {
-    hydrostatics.error("latitude_deg", "give either gravity_m_s2 or latitude_deg (WGS-84 normal gravity), not both");
+    hydrostatics.error("latitude_deg",
+                       "give either gravity_m_s2 or latitude_deg (WGS-84 normal gravity), not both");
   } else if (!g && !latitude && hydrostatics.present()) {
-    hydrostatics.table_error("table '" + hydrostatics.path() +
-                             "': expected gravity_m_s2 [m/s^2] or latitude_deg [deg] (WGS-84 normal gravity)");
+    hydrostatics.table_error(
+        "table '" + hydrostatics.path() +
+        "': expected gravity_m_s2 [m/s^2] or latitude_deg [deg] (WGS-84 normal gravity)");
   }
   p.gravity = g ? *g : model::wgs84_gravity(common::deg_to_rad(latitude.value_or(0.0)));
   p.delta_weight = hydrostatics.number("delta_weight_N", Range::any(), "N");
@@ -303,8 +310,9 @@ VehicleDescription load_vehicle_file(const std::filesystem::path& path, const Ve
 model::VehicleParams load_vehicle(const std::filesystem::path& path, const VehicleOverrides& overrides) {
   VehicleDescription d = load_vehicle_file(path, overrides);
   if (d.model != kCoefficientsFamily) {
-    throw common::InputError({common::location_prefix(path.string(), 0, 0) + "[vehicle] model = \"" + d.model +
-                              "\": expected a \"coefficients\" vehicle file here (a table of hydrodynamic derivatives)"});
+    throw common::InputError(
+        {common::location_prefix(path.string(), 0, 0) + "[vehicle] model = \"" + d.model +
+         "\": expected a \"coefficients\" vehicle file here (a table of hydrodynamic derivatives)"});
   }
   return std::move(d.params);
 }

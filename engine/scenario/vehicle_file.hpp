@@ -34,7 +34,8 @@ model::VehicleParams load_vehicle(const std::filesystem::path& path, const Vehic
 
 inline constexpr std::string_view kCoefficientsFamily = "coefficients";
 inline constexpr std::string_view kComponentBuildupFamily = "component_buildup";
-inline constexpr std::array<std::string_view, 2> kModelFamilies = {kCoefficientsFamily, kComponentBuildupFamily};
+inline constexpr std::array<std::string_view, 2> kModelFamilies = {kCoefficientsFamily,
+                                                                   kComponentBuildupFamily};
 
 // A vehicle file of either family.
 struct VehicleDescription {
@@ -48,6 +49,7 @@ struct VehicleDescription {
 };
 
 // Either family. The overrides apply to both (linear_set only to coefficients: refused otherwise).
-VehicleDescription load_vehicle_file(const std::filesystem::path& path, const VehicleOverrides& overrides = {});
+VehicleDescription load_vehicle_file(const std::filesystem::path& path,
+                                     const VehicleOverrides& overrides = {});
 
 }  // namespace divesim::scenario

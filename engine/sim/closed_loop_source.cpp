@@ -43,19 +43,17 @@ std::vector<scenario::ScheduleEntry> rudder_only(std::vector<scenario::ScheduleE
 
 std::map<std::string, double> nominal_model_parameters(const model::VehicleParams& v) {
   const auto& h = v.hydro;
-  return {{"M_uw", h.M_uw},
-          {"M_uq", h.M_uq},
-          {"M_qq", h.M_qq},
-          {"BG_B", v.r_G.z() * v.weight() - v.r_B.z() * v.buoyancy()},
-          {"M_ds", h.M_ds},
-          {"J_pitch", v.inertia.y() - h.M_qdot},
+  return {{"M_uw", h.M_uw}, {"M_uq", h.M_uq},
+          {"M_qq", h.M_qq}, {"BG_B", v.r_G.z() * v.weight() - v.r_B.z() * v.buoyancy()},
+          {"M_ds", h.M_ds}, {"J_pitch", v.inertia.y() - h.M_qdot},
           {"X_uu", h.X_uu}};
 }
 
 namespace {
 
 // Pitch moment and surge force of the build-up model in level flight: every wrench but restoring.
-model::Vec6 level_wrench(const model::ComponentBuildup& m, const model::Vec6& nu, const model::ActuatorState& act) {
+model::Vec6 level_wrench(const model::ComponentBuildup& m, const model::Vec6& nu,
+                         const model::ActuatorState& act) {
   const model::WrenchBreakdown w = m.wrenches(model::Vec6::Zero(), nu, act, model::Flow{});
   return w.total() - w.restoring;
 }
@@ -72,7 +70,9 @@ std::map<std::string, double> nominal_model_parameters(const model::ComponentBui
   const auto& p = m.params();
   u = std::max(std::abs(u), 0.1);  // the derivatives are per u; a vehicle at rest is linearised at 0.1 m/s
   const model::ActuatorState idle{};
-  const auto pitch = [&](const model::Vec6& nu, const model::ActuatorState& act) { return level_wrench(m, nu, act)(4); };
+  const auto pitch = [&](const model::Vec6& nu, const model::ActuatorState& act) {
+    return level_wrench(m, nu, act)(4);
+  };
   const double hw = 1e-4, hq = 1e-4, hd = 1e-4;
   model::Vec6 w1 = surge(u), w2 = surge(u), q1 = surge(u), q2 = surge(u);
   w1(2) += hw, w2(2) -= hw, q1(4) += hq, q2(4) -= hq;
@@ -86,7 +86,8 @@ std::map<std::string, double> nominal_model_parameters(const model::ComponentBui
   const double q_big = 0.2;
   model::Vec6 qb = surge(u);
   qb(4) = q_big;
-  const double M_qq = std::min(0.0, (pitch(qb, idle) - pitch(surge(u), idle) - dM_dq * q_big) / (q_big * q_big));
+  const double M_qq =
+      std::min(0.0, (pitch(qb, idle) - pitch(surge(u), idle) - dM_dq * q_big) / (q_big * q_big));
   const double weight = m.weight();
   const double X_hull = level_wrench(m, surge(u), idle)(0);
   return {{"M_uw", dM_dw / u},
@@ -114,7 +115,8 @@ double steady_rpm(const model::ComponentBuildup& m, double u) {
   return 0.5 * (lo + hi);
 }
 
-std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config, const model::VehicleParams& vehicle) {
+std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config,
+                                                    const model::VehicleParams& vehicle) {
   return controller_parameters(config, nominal_model_parameters(vehicle));
 }
 
@@ -122,8 +124,8 @@ std::map<std::string, double> controller_parameters(const scenario::ControlConfi
                                                     const std::map<std::string, double>& model) {
   std::map<std::string, double> params = config.params;
   if (!config.model_from_vehicle) return params;
-  const auto probe = control::create_controller(config.controller, {},
-                                                control::ControllerFiles{config.rule_base});
+  const auto probe =
+      control::create_controller(config.controller, {}, control::ControllerFiles{config.rule_base});
   for (const auto& info : probe->parameters()) {
     const auto it = model.find(last_part(info.name));
     if (it != model.end() && !params.contains(info.name)) params[info.name] = it->second;
@@ -141,10 +143,11 @@ ClosedLoopSource::ClosedLoopSource(const scenario::Scenario& scenario)
   if (scenario.vehicle.buildup) {
     const model::ComponentBuildup vehicle(*scenario.vehicle.buildup);
     const double u = scenario.reference.speed.value_or(scenario.initial.state.nu[0]);
-    controller_ = control::create_controller(c.controller, controller_parameters(c, nominal_model_parameters(vehicle, u)),
+    controller_ = control::create_controller(c.controller,
+                                             controller_parameters(c, nominal_model_parameters(vehicle, u)),
                                              control::ControllerFiles{c.rule_base});
     rpm_hold_.set("rpm_max", c.speed_hold.contains("rpm_max") ? c.speed_hold.at("rpm_max")
-                                                               : scenario.actuators.limits.propeller.max_rpm);
+                                                              : scenario.actuators.limits.propeller.max_rpm);
     if (c.model_from_vehicle && !c.speed_hold.contains("rpm_per_speed") && std::abs(u) > 0.0)
       rpm_hold_.set("rpm_per_speed", steady_rpm(vehicle, u) / std::abs(u));
     for (const auto& [name, value] : c.speed_hold)
@@ -159,9 +162,12 @@ ClosedLoopSource::ClosedLoopSource(const scenario::Scenario& scenario)
   // The thrust limits are the actuator's unless the scenario narrows them; max first, so that a
   // minimum above the default maximum is accepted.
   const auto& thrust = scenario.actuators.limits.thrust;
-  speed_hold_.set("thrust_max", c.speed_hold.contains("thrust_max") ? c.speed_hold.at("thrust_max") : thrust.max);
-  speed_hold_.set("thrust_min", c.speed_hold.contains("thrust_min") ? c.speed_hold.at("thrust_min") : thrust.min);
-  if (c.model_from_vehicle && !c.speed_hold.contains("X_uu")) speed_hold_.set("X_uu", scenario.vehicle.params.hydro.X_uu);
+  speed_hold_.set("thrust_max",
+                  c.speed_hold.contains("thrust_max") ? c.speed_hold.at("thrust_max") : thrust.max);
+  speed_hold_.set("thrust_min",
+                  c.speed_hold.contains("thrust_min") ? c.speed_hold.at("thrust_min") : thrust.min);
+  if (c.model_from_vehicle && !c.speed_hold.contains("X_uu"))
+    speed_hold_.set("X_uu", scenario.vehicle.params.hydro.X_uu);
   for (const auto& [name, value] : c.speed_hold)
     if (name != "thrust_min" && name != "thrust_max") speed_hold_.set(name, value);
   controller_signals_ = controller_->signals().size();
@@ -189,7 +195,8 @@ Command ClosedLoopSource::update(const ControlInput& in) {
       held_.actuators.thrust = speed_hold_.update(ref.u, m.u, dt);
     }
     held_.pitch_cmd = out.theta_cmd;
-    held_.depth_ref = role_ == control::ControllerRole::Pitch ? std::numeric_limits<double>::quiet_NaN() : ref.z;
+    held_.depth_ref =
+        role_ == control::ControllerRole::Pitch ? std::numeric_limits<double>::quiet_NaN() : ref.z;
     held_.speed_ref = ref.u;
   }
   held_.actuators.rudder = rudder_.at_tick(in.tick).actuators.rudder;

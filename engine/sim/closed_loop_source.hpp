@@ -35,7 +35,8 @@ double steady_rpm(const model::ComponentBuildup& vehicle, double u);
 // The parameters the controller of config is built with: the written ones, plus (with
 // model_from_vehicle) every nominal-model parameter it has that was not written. Cascade children
 // match by the last part of the name ("inner.BG_B").
-std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config, const model::VehicleParams& vehicle);
+std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config,
+                                                    const model::VehicleParams& vehicle);
 // The same from a nominal-model table (either family).
 std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config,
                                                     const std::map<std::string, double>& model);

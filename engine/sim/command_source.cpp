@@ -1,7 +1,7 @@
 #include "sim/command_source.hpp"
 
-#include "sim/closed_loop_source.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/closed_loop_source.hpp"
 #include "sim/schedule_source.hpp"
 
 namespace divesim::sim {

@@ -22,10 +22,10 @@ namespace divesim::sim {
 
 // What the source sees at a control tick.
 struct ControlInput {
-  std::int64_t tick = 0;  // control tick index
-  double t = 0;           // [s], exactly tick * control period
-  double dt = 0;          // control period [s]
-  model::RigidState state;            // the vehicle's true state
+  std::int64_t tick = 0;    // control tick index
+  double t = 0;             // [s], exactly tick * control period
+  double dt = 0;            // control period [s]
+  model::RigidState state;  // the vehicle's true state
   // What the controller is told instead of the true state: the scenario's sensors through its
   // estimator, or in a current the true state with velocities through the water
   // (sim/surroundings.hpp); nullptr: use `state`. Valid during update().

@@ -49,7 +49,8 @@ control::Reference ReferenceProfile::at(double t) const {
     }
   }
   ref.theta = initial_pitch_;
-  const auto p = std::find_if(pitch_.rbegin(), pitch_.rend(), [t](const scenario::PitchPoint& q) { return q.t <= t; });
+  const auto p =
+      std::find_if(pitch_.rbegin(), pitch_.rend(), [t](const scenario::PitchPoint& q) { return q.t <= t; });
   if (p != pitch_.rend()) ref.theta = p->pitch;
   return ref;
 }

@@ -21,10 +21,10 @@ class ReferenceProfile {
 
  private:
   struct Segment {
-    double t;      // start [s]
-    double from;   // value at t [m]
-    double to;     // target [m]
-    double rate;   // [m/s]; 0 = step
+    double t;     // start [s]
+    double from;  // value at t [m]
+    double to;    // target [m]
+    double rate;  // [m/s]; 0 = step
   };
   std::vector<Segment> depth_;
   std::vector<scenario::PitchPoint> pitch_;

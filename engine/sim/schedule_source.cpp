@@ -13,9 +13,12 @@ ScheduleSource::ScheduleSource(const scenario::Scenario& scenario) : ScheduleSou
   speed_hold_.set("X_uu", scenario.vehicle.params.hydro.X_uu);
 }
 
-ScheduleSource::ScheduleSource(std::vector<scenario::ScheduleEntry> schedule) : schedule_(std::move(schedule)) {
+ScheduleSource::ScheduleSource(std::vector<scenario::ScheduleEntry> schedule)
+    : schedule_(std::move(schedule)) {
   std::stable_sort(schedule_.begin(), schedule_.end(),
-                   [](const scenario::ScheduleEntry& a, const scenario::ScheduleEntry& b) { return a.control_tick < b.control_tick; });
+                   [](const scenario::ScheduleEntry& a, const scenario::ScheduleEntry& b) {
+                     return a.control_tick < b.control_tick;
+                   });
 }
 
 Command ScheduleSource::at_tick(std::int64_t tick) const {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "control/speed_hold.hpp"
-#include "sim/command_source.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/command_source.hpp"
 
 namespace divesim::sim {
 

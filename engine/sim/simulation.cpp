@@ -5,12 +5,12 @@
 #include <span>
 #include <stdexcept>
 
+#include "common/number_format.hpp"
 #include "model/buildup_forces.hpp"
 #include "model/component_buildup.hpp"
 #include "model/hydrodynamics.hpp"
 #include "physics/plant_diverged.hpp"
 #include "physics/plant_factory.hpp"
-#include "common/number_format.hpp"
 
 namespace divesim::sim {
 namespace {
@@ -21,8 +21,9 @@ physics::PlantOptions plant_options(const scenario::Scenario& s) {
   o.seabed = p.seabed;
   o.seabed_depth = p.seabed_depth;
   // The contact box of a torpedo-shaped hull: its length and diameter.
-  if (s.vehicle.buildup) o.hull_extents = model::Vec3(s.vehicle.buildup->length, s.vehicle.buildup->diameter,
-                                                      s.vehicle.buildup->diameter);
+  if (s.vehicle.buildup)
+    o.hull_extents =
+        model::Vec3(s.vehicle.buildup->length, s.vehicle.buildup->diameter, s.vehicle.buildup->diameter);
   return o;
 }
 
@@ -32,7 +33,9 @@ std::shared_ptr<const model::VehicleModel> make_vehicle_model(const scenario::Sc
   return std::make_shared<const model::Hydrodynamics>(plant);
 }
 
-bool finite(const model::RigidState& s) { return s.eta.allFinite() && s.nu.allFinite(); }
+bool finite(const model::RigidState& s) {
+  return s.eta.allFinite() && s.nu.allFinite();
+}
 
 // Far beyond anything INFANTE can do (top speed about 2.5 m/s; a scenario may start at up to 10 m/s
 // and 360 deg/s): a state past them is a numerical divergence, stopped before it grows into NaN.
@@ -45,8 +48,8 @@ constexpr const char* kLikelyCause =
 std::string out_of_bounds(const model::RigidState& s, const scenario::PhysicsConfig& p) {
   const double speed = s.nu.head<3>().norm(), rate = s.nu.tail<3>().norm();
   if (speed > kMaxSpeed) {
-    return "diverged: speed |(u, v, w)| = " + common::format_number(speed) + " m/s is beyond " + common::format_number(kMaxSpeed) +
-           " m/s; " + kLikelyCause;
+    return "diverged: speed |(u, v, w)| = " + common::format_number(speed) + " m/s is beyond " +
+           common::format_number(kMaxSpeed) + " m/s; " + kLikelyCause;
   }
   if (rate > kMaxRate) {
     return "diverged: angular rate |(p, q, r)| = " + common::format_number(rate) + " rad/s is beyond " +
@@ -55,13 +58,14 @@ std::string out_of_bounds(const model::RigidState& s, const scenario::PhysicsCon
   // The model is a fully submerged hull (no wave-making, no loss of buoyancy): above the surface it
   // would fly on, so the run stops where it surfaced.
   if (s.eta[2] < 0) {
-    return "surfaced: the centre of gravity rose above the water surface (z = " + common::format_number(s.eta[2]) +
-           " m); the model holds only for a submerged hull";
+    return "surfaced: the centre of gravity rose above the water surface (z = " +
+           common::format_number(s.eta[2]) + " m); the model holds only for a submerged hull";
   }
   // Only the Bullet plant has seabed contacts; the others would sink through the floor.
   if (p.seabed && p.plant != "bullet" && s.eta[2] >= p.seabed_depth) {
-    return "grounded: reached the seabed at z = " + common::format_number(s.eta[2]) + " m (physics.seabed_depth_m = " +
-           common::format_number(p.seabed_depth) + " m); the " + p.plant + " plant has no contact model (plant = \"bullet\" has)";
+    return "grounded: reached the seabed at z = " + common::format_number(s.eta[2]) +
+           " m (physics.seabed_depth_m = " + common::format_number(p.seabed_depth) + " m); the " + p.plant +
+           " plant has no contact model (plant = \"bullet\" has)";
   }
   return {};
 }
@@ -78,7 +82,8 @@ std::string describe(const model::Vec6& v) {
 
 }  // namespace
 
-Simulation::Simulation(const scenario::Scenario& scenario) : Simulation(scenario, make_command_source(scenario)) {}
+Simulation::Simulation(const scenario::Scenario& scenario)
+    : Simulation(scenario, make_command_source(scenario)) {}
 
 Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<CommandSource> source)
     : scenario_(scenario),
@@ -94,7 +99,9 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Comma
 
 Simulation::~Simulation() = default;
 
-double Simulation::time() const { return static_cast<double>(physics_tick_) * scenario_.physics.step; }
+double Simulation::time() const {
+  return static_cast<double>(physics_tick_) * scenario_.physics.step;
+}
 
 void Simulation::reset() {
   physics_tick_ = 0;
@@ -169,7 +176,9 @@ void Simulation::update_sample() {
   surroundings_->signal_values(std::span<double>(s.signals).subspan(own));
 }
 
-void Simulation::record() { telemetry_.samples.push_back(current_); }
+void Simulation::record() {
+  telemetry_.samples.push_back(current_);
+}
 
 void Simulation::fail(const std::string& why) {
   status_ = RunStatus::Failed;
@@ -186,21 +195,23 @@ bool Simulation::step_physics() {
   try {
     plant_->step(applied, flow, dt);
   } catch (const physics::PlantDiverged& e) {
-    fail("non-finite state at t = " + common::format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
-         "): " + e.what() + "; last finite eta = " + describe(state_.eta) + ", nu = " + describe(state_.nu) + "; " +
-         kLikelyCause);
+    fail("non-finite state at t = " + common::format_number(t_next) + " s (physics tick " +
+         std::to_string(physics_tick_ + 1) + "): " + e.what() + "; last finite eta = " +
+         describe(state_.eta) + ", nu = " + describe(state_.nu) + "; " + kLikelyCause);
     return false;
   }
   const model::RigidState next = plant_->state();
   if (!finite(next)) {
-    fail("non-finite state at t = " + common::format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
-         "): eta = " + describe(next.eta) + ", nu = " + describe(next.nu) + "; last finite eta = " + describe(state_.eta) +
+    fail("non-finite state at t = " + common::format_number(t_next) + " s (physics tick " +
+         std::to_string(physics_tick_ + 1) + "): eta = " + describe(next.eta) +
+         ", nu = " + describe(next.nu) + "; last finite eta = " + describe(state_.eta) +
          ", nu = " + describe(state_.nu) + "; " + kLikelyCause);
     return false;
   }
   if (const std::string why = out_of_bounds(next, scenario_.physics); !why.empty()) {
-    fail(why + " at t = " + common::format_number(t_next) + " s (physics tick " + std::to_string(physics_tick_ + 1) +
-         "): eta = " + describe(next.eta) + ", nu = " + describe(next.nu));
+    fail(why + " at t = " + common::format_number(t_next) + " s (physics tick " +
+         std::to_string(physics_tick_ + 1) + "): eta = " + describe(next.eta) +
+         ", nu = " + describe(next.nu));
     return false;
   }
   state_ = next;

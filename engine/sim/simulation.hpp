@@ -19,8 +19,8 @@
 #include "model/types.hpp"
 #include "model/vehicle_model.hpp"
 #include "physics/plant.hpp"
-#include "sim/command_source.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/command_source.hpp"
 #include "sim/surroundings.hpp"
 #include "telemetry/telemetry.hpp"
 
@@ -93,7 +93,7 @@ class Simulation {
   void issue_command();  // asks the source for the command at the current control tick
   void update_sample();  // current_ from the state, the command and the actuators now
   void record();
-  bool step_physics();   // one physics tick; false (and status_ = Failed) on a non-finite state
+  bool step_physics();  // one physics tick; false (and status_ = Failed) on a non-finite state
   void fail(const std::string& why);
 
   scenario::Scenario scenario_;

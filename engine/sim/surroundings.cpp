@@ -13,7 +13,8 @@ RunStreams::RunStreams(std::uint64_t seed) {
   sensors = world::derive_stream(root);
 }
 
-model::VehicleParams plant_parameters(const scenario::Scenario& s, std::vector<world::AppliedPerturbation>* applied) {
+model::VehicleParams plant_parameters(const scenario::Scenario& s,
+                                      std::vector<world::AppliedPerturbation>* applied) {
   if (applied) applied->clear();
   if (!s.uncertainty.present) return s.vehicle.params;
   RunStreams streams(s.seed);
@@ -22,15 +23,16 @@ model::VehicleParams plant_parameters(const scenario::Scenario& s, std::vector<w
 
 Surroundings::Surroundings(const scenario::Scenario& s, const model::VehicleParams& plant)
     : steps_per_wave_update_(s.environment.physics_steps_per_wave_update), step_(s.physics.step) {
-  if (steps_per_wave_update_ < 1) throw std::invalid_argument("Surroundings: physics_steps_per_wave_update must be >= 1");
+  if (steps_per_wave_update_ < 1)
+    throw std::invalid_argument("Surroundings: physics_steps_per_wave_update must be >= 1");
   RunStreams streams(s.seed);
   if (!s.environment.still_water())
     environment_ = std::make_unique<world::Environment>(s.environment.params, plant, streams.environment);
   if (s.sensors.sensors) {
     sensors_ = std::make_unique<world::SensorSuite>(*s.sensors.sensors, streams.sensors);
     estimator_ = std::make_unique<world::StateEstimator>(s.sensors.estimator);
-    for (const char* name : {"measured.z[m]", "measured.z_dot[m/s]", "measured.theta[rad]", "measured.q[rad/s]",
-                             "measured.u[m/s]"})
+    for (const char* name : {"measured.z[m]", "measured.z_dot[m/s]", "measured.theta[rad]",
+                             "measured.q[rad/s]", "measured.u[m/s]"})
       signal_names_.emplace_back(name);
   }
   if (environment_ && environment_->current()) {
@@ -75,9 +77,12 @@ model::Flow Surroundings::flow(std::int64_t physics_tick, double t, const model:
       waves_now_ = waves_start_;
     } else {
       const double a = static_cast<double>(k) / static_cast<double>(n);
-      waves_now_.wrench_body = waves_start_.wrench_body + a * (waves_end_.wrench_body - waves_start_.wrench_body);
-      waves_now_.velocity_ned = waves_start_.velocity_ned + a * (waves_end_.velocity_ned - waves_start_.velocity_ned);
-      waves_now_.rotation_body = waves_start_.rotation_body + a * (waves_end_.rotation_body - waves_start_.rotation_body);
+      waves_now_.wrench_body =
+          waves_start_.wrench_body + a * (waves_end_.wrench_body - waves_start_.wrench_body);
+      waves_now_.velocity_ned =
+          waves_start_.velocity_ned + a * (waves_end_.velocity_ned - waves_start_.velocity_ned);
+      waves_now_.rotation_body =
+          waves_start_.rotation_body + a * (waves_end_.rotation_body - waves_start_.rotation_body);
     }
     f = world::Environment::with_waves(f, waves_now_);
   }
@@ -86,16 +91,17 @@ model::Flow Surroundings::flow(std::int64_t physics_tick, double t, const model:
   return f;
 }
 
-const control::Measurement* Surroundings::measure(double t, const model::RigidState& state, const model::Vec6& nu_dot,
-                                                  double dt) {
+const control::Measurement* Surroundings::measure(double t, const model::RigidState& state,
+                                                  const model::Vec6& nu_dot, double dt) {
   const bool current = environment_ && environment_->current();
   if (!sensors_ && !current) return nullptr;  // the true state, as the command source builds it
   const model::Vec6& eta = state.eta;
   // Speed through the water (see env::TrueMotion): the current only, not the wave orbital motion,
   // which a speed log averages out.
-  const model::Vec3 current_body = current ? model::Vec3(model::rotation_zyx(eta(3), eta(4), eta(5)).transpose() *
-                                                         environment_->current_flow(eta).current_ned)
-                                           : model::Vec3::Zero();
+  const model::Vec3 current_body = current
+                                       ? model::Vec3(model::rotation_zyx(eta(3), eta(4), eta(5)).transpose() *
+                                                     environment_->current_flow(eta).current_ned)
+                                       : model::Vec3::Zero();
   if (sensors_) {
     const world::SensorReadings readings = sensors_->read(world::TrueMotion{t, state, nu_dot, current_body});
     measured_ = estimator_->update(readings, dt);
@@ -113,7 +119,8 @@ const control::Measurement* Surroundings::measure(double t, const model::RigidSt
 }
 
 void Surroundings::signal_values(std::span<double> out) const {
-  if (out.size() != signal_names_.size()) throw std::invalid_argument("Surroundings::signal_values: wrong span size");
+  if (out.size() != signal_names_.size())
+    throw std::invalid_argument("Surroundings::signal_values: wrong span size");
   std::size_t i = 0;
   if (sensors_) {
     out[i++] = measured_.z;

@@ -25,11 +25,11 @@
 #include "control/controller.hpp"
 #include "model/types.hpp"
 #include "model/vehicle_params.hpp"
+#include "scenario/scenario.hpp"
 #include "world/environment.hpp"
 #include "world/sensors.hpp"
 #include "world/state_estimator.hpp"
 #include "world/uncertainty.hpp"
-#include "scenario/scenario.hpp"
 
 namespace divesim::sim {
 
@@ -62,7 +62,8 @@ class Surroundings {
   // are through the water (env::TrueMotion::current_body), so in a current without [sensors] this is
   // the true state with u, v, w relative to the water. nullptr without sensors and current (the
   // command source then uses the true state). The pointer stays valid until the next call.
-  const control::Measurement* measure(double t, const model::RigidState& state, const model::Vec6& nu_dot, double dt);
+  const control::Measurement* measure(double t, const model::RigidState& state, const model::Vec6& nu_dot,
+                                      double dt);
 
   const world::Environment* environment() const { return environment_.get(); }  // nullptr in still water
   bool has_sensors() const { return sensors_ != nullptr; }

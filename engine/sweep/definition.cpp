@@ -13,8 +13,8 @@
 #include "scenario/scenario_disturbance_sections.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_sections.hpp"
-#include "sweep/run.hpp"
 #include "scenario/toml_reader.hpp"
+#include "sweep/run.hpp"
 
 namespace divesim::sweep {
 namespace {
@@ -26,13 +26,14 @@ bool valid_label(const std::string& s) {
   });
 }
 
-void check_label(scenario::TableReader t, std::string_view key, const std::string& label, std::set<std::string>& seen,
-                 std::string_view what) {
+void check_label(scenario::TableReader t, std::string_view key, const std::string& label,
+                 std::set<std::string>& seen, std::string_view what) {
   if (!valid_label(label)) {
-    t.error(key, "expected a " + std::string(what) + " name of letters, digits, '_' and '-' (at most 64), got \"" +
-                     label + "\"");
+    t.error(key, "expected a " + std::string(what) +
+                     " name of letters, digits, '_' and '-' (at most 64), got \"" + label + "\"");
   } else if (label.find("__") != std::string::npos) {
-    t.error(key, "expected no \"__\" in a " + std::string(what) + " name (it separates the parts of case names)");
+    t.error(key,
+            "expected no \"__\" in a " + std::string(what) + " name (it separates the parts of case names)");
   } else if (!seen.insert(label).second) {
     t.error(key, "the " + std::string(what) + " name \"" + label + "\" is used twice");
   }
@@ -40,8 +41,9 @@ void check_label(scenario::TableReader t, std::string_view key, const std::strin
 
 // Builds the case's scenario from the base and the axes, writes it and loads it back: the whole
 // scenario check runs on it, and what is kept is exactly what `divesim run` would load.
-SweepCase make_case(const SweepDefinition& def, const scenario::Scenario& base, const std::optional<scenario::UncertaintyConfig>& uncertainty,
-                    std::size_t c, std::size_t m, std::size_t d, const std::filesystem::path& base_dir) {
+SweepCase make_case(const SweepDefinition& def, const scenario::Scenario& base,
+                    const std::optional<scenario::UncertaintyConfig>& uncertainty, std::size_t c,
+                    std::size_t m, std::size_t d, const std::filesystem::path& base_dir) {
   const SweepController& controller = def.controllers[c];
   const SweepManoeuvre& manoeuvre = def.manoeuvres[m];
   const SweepDisturbance& disturbance = def.disturbances[d];
@@ -51,7 +53,8 @@ SweepCase make_case(const SweepDefinition& def, const scenario::Scenario& base, 
 
   scenario::Scenario s = base;
   s.name = out.id;
-  s.description = "sweep " + def.name + ": " + controller.label + ", " + manoeuvre.name + ", " + disturbance.name;
+  s.description =
+      "sweep " + def.name + ": " + controller.label + ", " + manoeuvre.name + ", " + disturbance.name;
   s.seed = sample_seed(def.seed, 0);
   s.control = controller.control;
   s.schedule.clear();
@@ -64,11 +67,13 @@ SweepCase make_case(const SweepDefinition& def, const scenario::Scenario& base, 
 
   out.scenario_toml = scenario::scenario_to_toml(s);
   try {
-    out.scenario = scenario::parse_scenario(out.scenario_toml, def.source.string() + " (case " + out.id + ")", base_dir);
+    out.scenario =
+        scenario::parse_scenario(out.scenario_toml, def.source.string() + " (case " + out.id + ")", base_dir);
   } catch (const common::InputError& e) {
-    std::vector<std::string> messages{def.source.string() + ": case " + out.id +
-                                      " does not make a valid scenario (line and column refer to the case's resolved "
-                                      "scenario text):"};
+    std::vector<std::string> messages{
+        def.source.string() + ": case " + out.id +
+        " does not make a valid scenario (line and column refer to the case's resolved "
+        "scenario text):"};
     messages.insert(messages.end(), e.messages().begin(), e.messages().end());
     throw common::InputError(messages, e.total() + 1);
   }
@@ -80,24 +85,31 @@ SweepCase make_case(const SweepDefinition& def, const scenario::Scenario& base, 
   return out;
 }
 
-SweepDefinition parse_document(scenario::TomlDocument& doc, const std::filesystem::path& source, const std::filesystem::path& dir) {
+SweepDefinition parse_document(scenario::TomlDocument& doc, const std::filesystem::path& source,
+                               const std::filesystem::path& dir) {
   common::Diagnostics& diag = doc.diagnostics();
   scenario::TableReader root = doc.root();
   SweepDefinition def;
   def.source = source;
   def.name = root.string_or("name", source.stem().string());
   def.description = root.string_or("description", "");
-  if (!valid_label(def.name)) root.error("name", "expected a name of letters, digits, '_' and '-' (at most 64)");
-  if (def.description.find_first_of("\n\r") != std::string::npos) root.error("description", "expected one line");
-  def.seed = static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  if (!valid_label(def.name))
+    root.error("name", "expected a name of letters, digits, '_' and '-' (at most 64)");
+  if (def.description.find_first_of("\n\r") != std::string::npos)
+    root.error("description", "expected one line");
+  def.seed =
+      static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   def.samples = root.integer_or("samples", 1, 1, 1000000);
   def.envelope_rate = root.number_or("envelope_rate_hz", 1.0, scenario::Range::open_closed(0, 100), "Hz");
   def.final_window = root.number_or("final_window_s", 30.0, scenario::Range::open_closed(0, 1e6), "s");
 
   scenario::TableReader failures = root.section("failures");
-  def.failures.max_pitch = common::deg_to_rad(failures.number_or("max_pitch_deg", 30.0, scenario::Range::open_closed(0, 90), "deg"));
-  def.failures.min_depth = failures.number_or("min_depth_m", def.failures.min_depth, scenario::Range::closed(0, 11000), "m");
-  def.failures.settle_band = failures.number_or("settle_band_m", def.failures.settle_band, scenario::Range::positive(), "m");
+  def.failures.max_pitch = common::deg_to_rad(
+      failures.number_or("max_pitch_deg", 30.0, scenario::Range::open_closed(0, 90), "deg"));
+  def.failures.min_depth =
+      failures.number_or("min_depth_m", def.failures.min_depth, scenario::Range::closed(0, 11000), "m");
+  def.failures.settle_band =
+      failures.number_or("settle_band_m", def.failures.settle_band, scenario::Range::positive(), "m");
 
   // The base scenario: vehicle, physics, actuators, duration; its own errors are its file's.
   const std::string written = root.string("scenario");
@@ -124,11 +136,13 @@ SweepDefinition parse_document(scenario::TomlDocument& doc, const std::filesyste
     SweepManoeuvre m;
     m.name = t.string("name");
     check_label(t, "name", m.name, manoeuvres, "manoeuvre");
-    if (scenario::TableReader initial = t.section("initial"); initial.present()) m.initial = scenario::sections::parse_initial(initial);
+    if (scenario::TableReader initial = t.section("initial"); initial.present())
+      m.initial = scenario::sections::parse_initial(initial);
     m.reference = scenario::sections::parse_reference(t.table("reference"));
     if (m.reference.depth.empty() && t.section("reference").present())
-      t.section("reference").table_error("table '" + t.path() + ".reference': expected at least one [[" + t.path() +
-                                         ".reference.depth]] entry (sweeps compare depth manoeuvres)");
+      t.section("reference")
+          .table_error("table '" + t.path() + ".reference': expected at least one [[" + t.path() +
+                       ".reference.depth]] entry (sweeps compare depth manoeuvres)");
     m.duration = t.optional_number("duration_s", scenario::Range::open_closed(0, 1e6), "s");
     def.manoeuvres.push_back(std::move(m));
   }
@@ -137,9 +151,11 @@ SweepDefinition parse_document(scenario::TomlDocument& doc, const std::filesyste
     SweepDisturbance d;
     d.name = t.string("name");
     check_label(t, "name", d.name, disturbances, "disturbance");
-    if (scenario::TableReader e = t.section("environment"); e.present()) d.environment = scenario::sections::parse_environment(e);
+    if (scenario::TableReader e = t.section("environment"); e.present())
+      d.environment = scenario::sections::parse_environment(e);
     scenario::TableReader sensors = t.section("sensors"), estimator = t.section("estimator");
-    if (sensors.present() || estimator.present()) d.sensors = scenario::sections::parse_sensors(sensors, estimator);
+    if (sensors.present() || estimator.present())
+      d.sensors = scenario::sections::parse_sensors(sensors, estimator);
     def.disturbances.push_back(std::move(d));
   }
   if (def.controllers.empty()) root.error("controller", "expected at least one [[controller]] entry");
@@ -153,7 +169,8 @@ SweepDefinition parse_document(scenario::TomlDocument& doc, const std::filesyste
     c.baseline = t.string("baseline");
     c.metric = t.choice_or("metric", metrics, c.metric);
     for (const auto& [key, label] : {std::pair{"better", c.better}, std::pair{"baseline", c.baseline}})
-      if (t.has(key) && !labels.contains(label)) t.error(key, "expected one of the [[controller]] labels, got \"" + label + "\"");
+      if (t.has(key) && !labels.contains(label))
+        t.error(key, "expected one of the [[controller]] labels, got \"" + label + "\"");
     if (c.better == c.baseline) t.error("baseline", "expected two different controllers");
     def.comparisons.push_back(c);
   }
@@ -196,10 +213,12 @@ std::uint64_t sample_seed(std::uint64_t sweep_seed, std::int64_t sample) {
 
 SweepDefinition load_sweep(const std::filesystem::path& path) {
   scenario::TomlDocument doc = scenario::TomlDocument::parse_file(path);
-  return parse_document(doc, path, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
+  return parse_document(doc, path,
+                        path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
 }
 
-SweepDefinition parse_sweep(std::string_view text, const std::string& display_name, const std::filesystem::path& base_dir) {
+SweepDefinition parse_sweep(std::string_view text, const std::string& display_name,
+                            const std::filesystem::path& base_dir) {
   scenario::TomlDocument doc = scenario::TomlDocument::parse_string(text, display_name);
   return parse_document(doc, display_name, base_dir);
 }

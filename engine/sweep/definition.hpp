@@ -24,12 +24,12 @@ namespace divesim::sweep {
 // When a run counts as failed, and how (a run may fail in several ways at once).
 struct FailureLimits {
   double max_pitch = common::deg_to_rad(30.0);  // |theta| beyond: "pitch_limit" [rad]
-  double min_depth = 0.5;    // shallower than this: "broached" [m]
-  double settle_band = 0.5;  // |steady-state depth error| beyond: "not_settled" [m]
+  double min_depth = 0.5;                       // shallower than this: "broached" [m]
+  double settle_band = 0.5;                     // |steady-state depth error| beyond: "not_settled" [m]
 };
 
 struct SweepController {
-  std::string label;      // unique; defaults to the controller's registry name
+  std::string label;                // unique; defaults to the controller's registry name
   scenario::ControlConfig control;  // the entry read as a [control] section
 };
 
@@ -37,36 +37,36 @@ struct SweepManoeuvre {
   std::string name;
   std::optional<scenario::InitialState> initial;  // absent: the base scenario's
   scenario::ReferenceConfig reference;            // at least one [[reference.depth]]
-  std::optional<double> duration;       // [s]; absent: the base scenario's
+  std::optional<double> duration;                 // [s]; absent: the base scenario's
 };
 
 struct SweepDisturbance {
   std::string name;
   std::optional<scenario::EnvironmentConfig> environment;  // absent: the base scenario's
-  std::optional<scenario::SensorsConfig> sensors;          // [sensors] + [estimator]; absent: the base scenario's
+  std::optional<scenario::SensorsConfig> sensors;  // [sensors] + [estimator]; absent: the base scenario's
 };
 
 // A paired comparison the summary reports: on every sample (same plant, same sea) of every
 // manoeuvre x disturbance, does `better` have the lower `metric` than `baseline`?
 struct SweepComparison {
-  std::string better, baseline;      // controller labels
-  std::string metric = "iae_m_s";    // a run metric (sweep_run.hpp), lower is better
+  std::string better, baseline;    // controller labels
+  std::string metric = "iae_m_s";  // a run metric (sweep_run.hpp), lower is better
 };
 
 struct SweepCase {
   std::size_t controller = 0, manoeuvre = 0, disturbance = 0;
-  std::string id;         // "<controller>__<manoeuvre>__<disturbance>"
-  scenario::Scenario scenario;      // complete and checked; its seed is replaced per run
-  std::string scenario_toml;  // its resolved text (the seed of sample 0)
+  std::string id;               // "<controller>__<manoeuvre>__<disturbance>"
+  scenario::Scenario scenario;  // complete and checked; its seed is replaced per run
+  std::string scenario_toml;    // its resolved text (the seed of sample 0)
 };
 
 struct SweepDefinition {
   std::string name, description;
   std::filesystem::path source;
   std::uint64_t seed = 1;
-  std::int64_t samples = 1;      // runs per case
-  double envelope_rate = 1.0;    // time grid of the depth and pitch bands [Hz]
-  double final_window = 30.0;    // steady-state error: mean over this trailing span [s]
+  std::int64_t samples = 1;    // runs per case
+  double envelope_rate = 1.0;  // time grid of the depth and pitch bands [Hz]
+  double final_window = 30.0;  // steady-state error: mean over this trailing span [s]
   FailureLimits failures;
   std::vector<SweepController> controllers;
   std::vector<SweepManoeuvre> manoeuvres;

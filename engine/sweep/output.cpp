@@ -9,10 +9,10 @@
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 #include "common/text_file.hpp"
-#include "sweep/records.hpp"
-#include "sweep/summary.hpp"
 #include "scenario/toml_reader.hpp"
 #include "scenario/toml_writer.hpp"
+#include "sweep/records.hpp"
+#include "sweep/summary.hpp"
 
 namespace divesim::sweep {
 namespace {
@@ -26,7 +26,8 @@ void write_definition(const std::filesystem::path& dir, const SweepFiles& files)
     common::write_atomically(dir / "cases" / (files.case_ids[i] + ".toml"), files.case_texts[i]);
 }
 
-void write_records(const std::filesystem::path& dir, const SweepPlan& plan, std::span<const RunRecord> records) {
+void write_records(const std::filesystem::path& dir, const SweepPlan& plan,
+                   std::span<const RunRecord> records) {
   common::write_atomically(dir / "runs.csv", runs_csv(plan, records));
   common::write_atomically(dir / "traces.csv", traces_csv(plan, records));
 }
@@ -52,7 +53,8 @@ ShardOnDisk read_shard_definition(const std::filesystem::path& dir) {
     refuse(dir, "not a sweep shard (no shard.toml; `divesim sweep --shard K/N -o DIR` writes one)");
   scenario::TomlDocument doc = scenario::TomlDocument::parse_file(marker);
   scenario::TableReader root = doc.root();
-  if (root.string("format") != kShardMagic) root.error("format", "expected \"" + std::string(kShardMagic) + "\"");
+  if (root.string("format") != kShardMagic)
+    root.error("format", "expected \"" + std::string(kShardMagic) + "\"");
   s.shard.index = root.integer_or("shard", 0, 1, 1000000);
   s.shard.count = root.integer_or("shards", 0, 1, 1000000);
   if (!root.has("shard") || !root.has("shards")) root.table_error("expected the keys shard and shards");
@@ -79,9 +81,10 @@ ShardSpec parse_shard(std::string_view text) {
     const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
     return r.ec == std::errc{} && r.ptr == t.data() + t.size() && !t.empty();
   };
-  if (slash == std::string_view::npos || !parse(text.substr(0, slash), s.index) || !parse(text.substr(slash + 1), s.count) ||
-      s.count < 1 || s.index < 1 || s.index > s.count)
-    throw std::invalid_argument("expected a shard K/N with 1 <= K <= N (e.g. 3/16), got \"" + std::string(text) + "\"");
+  if (slash == std::string_view::npos || !parse(text.substr(0, slash), s.index) ||
+      !parse(text.substr(slash + 1), s.count) || s.count < 1 || s.index < 1 || s.index > s.count)
+    throw std::invalid_argument("expected a shard K/N with 1 <= K <= N (e.g. 3/16), got \"" +
+                                std::string(text) + "\"");
   return s;
 }
 
@@ -101,7 +104,8 @@ SweepFiles sweep_files(const SweepDefinition& def) {
   return f;
 }
 
-void write_sweep_result(const std::filesystem::path& dir, const SweepFiles& files, std::span<const RunRecord> records) {
+void write_sweep_result(const std::filesystem::path& dir, const SweepFiles& files,
+                        std::span<const RunRecord> records) {
   const SweepSummary summary = summarize_sweep(files.plan, records);  // checks completeness first
   write_definition(dir, files);
   write_records(dir, files.plan, records);
@@ -114,9 +118,10 @@ void write_sweep_shard(const std::filesystem::path& dir, const SweepFiles& files
                        std::span<const RunRecord> records) {
   const std::vector<std::int64_t> expected = shard_indices(files.plan.run_count(), shard);
   if (records.size() != expected.size() ||
-      !std::equal(records.begin(), records.end(), expected.begin(), [](const RunRecord& r, std::int64_t i) { return r.index == i; }))
-    throw std::invalid_argument("write_sweep_shard: the records are not the runs of shard " + std::to_string(shard.index) +
-                                "/" + std::to_string(shard.count));
+      !std::equal(records.begin(), records.end(), expected.begin(),
+                  [](const RunRecord& r, std::int64_t i) { return r.index == i; }))
+    throw std::invalid_argument("write_sweep_shard: the records are not the runs of shard " +
+                                std::to_string(shard.index) + "/" + std::to_string(shard.count));
   write_definition(dir, files);
   write_records(dir, files.plan, records);
   scenario::TomlWriter out;
@@ -138,18 +143,21 @@ MergedSweep read_shards(const std::vector<std::filesystem::path>& dirs) {
     if (s.plan_text != first.plan_text)
       refuse(s.dir, "plan.toml differs from " + first.dir.string() + "'s: the shards are not of one sweep");
     if (s.files.case_texts != first.files.case_texts)
-      refuse(s.dir, "its cases/ differ from " + first.dir.string() + "'s (another sweep, or another vehicle file path)");
+      refuse(s.dir, "its cases/ differ from " + first.dir.string() +
+                        "'s (another sweep, or another vehicle file path)");
     if (s.shard.count != first.shard.count)
-      refuse(s.dir, "is a shard of " + std::to_string(s.shard.count) + ", " + first.dir.string() + " one of " +
-                        std::to_string(first.shard.count));
+      refuse(s.dir, "is a shard of " + std::to_string(s.shard.count) + ", " + first.dir.string() +
+                        " one of " + std::to_string(first.shard.count));
     if (!seen.insert(s.shard.index).second)
-      refuse(s.dir, "shard " + std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count) + " is given twice");
+      refuse(s.dir, "shard " + std::to_string(s.shard.index) + "/" + std::to_string(s.shard.count) +
+                        " is given twice");
   }
   if (static_cast<std::int64_t>(seen.size()) != first.shard.count) {
     std::string missing;
     for (std::int64_t k = 1; k <= first.shard.count; ++k)
       if (!seen.contains(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
-    throw common::InputError({"divesim sweep merge: shards missing: " + missing + " (of " + std::to_string(first.shard.count) + ")"});
+    throw common::InputError({"divesim sweep merge: shards missing: " + missing + " (of " +
+                              std::to_string(first.shard.count) + ")"});
   }
 
   MergedSweep merged;
@@ -159,9 +167,10 @@ MergedSweep read_shards(const std::vector<std::filesystem::path>& dirs) {
     std::vector<RunRecord> records = read_records(plan, s.dir / "runs.csv", s.dir / "traces.csv");
     std::vector<std::int64_t> indices;
     for (const RunRecord& r : records) indices.push_back(r.index);
-    if (indices != shard_indices(plan.run_count(), s.shard) || static_cast<std::int64_t>(indices.size()) != s.runs)
-      refuse(s.dir, "runs.csv does not hold exactly the runs of shard " + std::to_string(s.shard.index) + "/" +
-                        std::to_string(s.shard.count) + " (an interrupted or edited shard?)");
+    if (indices != shard_indices(plan.run_count(), s.shard) ||
+        static_cast<std::int64_t>(indices.size()) != s.runs)
+      refuse(s.dir, "runs.csv does not hold exactly the runs of shard " + std::to_string(s.shard.index) +
+                        "/" + std::to_string(s.shard.count) + " (an interrupted or edited shard?)");
     for (RunRecord& r : records) merged.records.push_back(std::move(r));
   }
   std::sort(merged.records.begin(), merged.records.end(),

@@ -42,7 +42,8 @@ struct SweepFiles {
 SweepFiles sweep_files(const SweepDefinition& def);
 
 // records: all runs in index order. Throws OutputError on I/O failure.
-void write_sweep_result(const std::filesystem::path& dir, const SweepFiles& files, std::span<const RunRecord> records);
+void write_sweep_result(const std::filesystem::path& dir, const SweepFiles& files,
+                        std::span<const RunRecord> records);
 // records: exactly the runs of `shard`, in index order.
 void write_sweep_shard(const std::filesystem::path& dir, const SweepFiles& files, const ShardSpec& shard,
                        std::span<const RunRecord> records);

@@ -6,9 +6,9 @@
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "scenario/scenario_sections.hpp"
-#include "sweep/run.hpp"
 #include "scenario/toml_reader.hpp"
 #include "scenario/toml_writer.hpp"
+#include "sweep/run.hpp"
 
 namespace divesim::sweep {
 
@@ -19,9 +19,15 @@ std::vector<double> envelope_grid(double duration, double rate) {
   return t;
 }
 
-std::size_t SweepPlan::disturbance_of(std::size_t c) const { return c % disturbances.size(); }
-std::size_t SweepPlan::manoeuvre_of(std::size_t c) const { return (c / disturbances.size()) % manoeuvres.size(); }
-std::size_t SweepPlan::controller_of(std::size_t c) const { return c / (disturbances.size() * manoeuvres.size()); }
+std::size_t SweepPlan::disturbance_of(std::size_t c) const {
+  return c % disturbances.size();
+}
+std::size_t SweepPlan::manoeuvre_of(std::size_t c) const {
+  return (c / disturbances.size()) % manoeuvres.size();
+}
+std::size_t SweepPlan::controller_of(std::size_t c) const {
+  return c / (disturbances.size() * manoeuvres.size());
+}
 
 std::string SweepPlan::case_id(std::size_t c) const {
   return controllers.at(controller_of(c)) + "__" + manoeuvres.at(manoeuvre_of(c)) + "__" +
@@ -44,7 +50,8 @@ SweepPlan plan_of(const SweepDefinition& def) {
   for (const auto& c : def.controllers) p.controllers.push_back(c.label);
   for (std::size_t m = 0; m < def.manoeuvres.size(); ++m) {
     p.manoeuvres.push_back(def.manoeuvres[m].name);
-    const scenario::Scenario& s = def.cases.at(m * def.disturbances.size()).scenario;  // controller 0's case of it
+    const scenario::Scenario& s =
+        def.cases.at(m * def.disturbances.size()).scenario;  // controller 0's case of it
     p.start_depths.push_back(s.initial.state.eta[2]);
     p.depth_points.push_back(s.reference.depth);
   }
@@ -57,7 +64,8 @@ SweepPlan plan_of(const SweepDefinition& def) {
 
 std::string plan_toml(const SweepPlan& p) {
   scenario::TomlWriter out;
-  out.comment("divesim sweep plan 1: what the results of this sweep are a sample of (written by divesim sweep;");
+  out.comment(
+      "divesim sweep plan 1: what the results of this sweep are a sample of (written by divesim sweep;");
   out.comment("`divesim sweep merge` reads it). Run i is sample i % samples of case i / samples.");
   out.string("name", p.name);
   out.string("description", p.description);
@@ -108,37 +116,47 @@ SweepPlan parse_document(scenario::TomlDocument& doc) {
   SweepPlan p;
   p.name = root.string("name");
   p.description = root.string_or("description", "");
-  p.seed = static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  p.seed =
+      static_cast<std::uint64_t>(root.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   p.samples = root.integer_or("samples", 1, 1, 1000000);
   p.envelope_rate = root.number("envelope_rate_hz", scenario::Range::open_closed(0, 100), "Hz");
   p.final_window = root.number("final_window_s", scenario::Range::positive(), "s");
   scenario::TableReader f = root.table("failures");
-  p.failures.max_pitch = common::deg_to_rad(f.number("max_pitch_deg", scenario::Range::open_closed(0, 90), "deg"));
+  p.failures.max_pitch =
+      common::deg_to_rad(f.number("max_pitch_deg", scenario::Range::open_closed(0, 90), "deg"));
   p.failures.min_depth = f.number("min_depth_m", scenario::Range::non_negative(), "m");
   p.failures.settle_band = f.number("settle_band_m", scenario::Range::positive(), "m");
-  for (scenario::TableReader t : root.array_of_tables("controller")) p.controllers.push_back(t.string("label"));
+  for (scenario::TableReader t : root.array_of_tables("controller"))
+    p.controllers.push_back(t.string("label"));
   for (scenario::TableReader t : root.array_of_tables("manoeuvre")) {
     p.manoeuvres.push_back(t.string("name"));
     p.start_depths.push_back(t.number("start_depth_m", scenario::Range::non_negative(), "m"));
     std::vector<scenario::DepthPoint> points;
     for (scenario::TableReader d : t.array_of_tables("depth"))
-      points.push_back({d.number("t_s", scenario::Range::non_negative(), "s"), d.number("depth_m", scenario::Range::non_negative(), "m"),
+      points.push_back({d.number("t_s", scenario::Range::non_negative(), "s"),
+                        d.number("depth_m", scenario::Range::non_negative(), "m"),
                         d.optional_number("rate_m_s", scenario::Range::positive(), "m/s")});
     p.depth_points.push_back(std::move(points));
   }
-  for (scenario::TableReader t : root.array_of_tables("disturbance")) p.disturbances.push_back(t.string("name"));
-  for (scenario::TableReader t : root.array_of_tables("perturbed")) p.perturbed.push_back(t.string("parameter"));
+  for (scenario::TableReader t : root.array_of_tables("disturbance"))
+    p.disturbances.push_back(t.string("name"));
+  for (scenario::TableReader t : root.array_of_tables("perturbed"))
+    p.perturbed.push_back(t.string("parameter"));
   const auto& metrics = run_metric_names();
   for (scenario::TableReader t : root.array_of_tables("comparison"))
-    p.comparisons.push_back({t.string("better"), t.string("baseline"), t.choice_or("metric", metrics, "iae_m_s")});
+    p.comparisons.push_back(
+        {t.string("better"), t.string("baseline"), t.choice_or("metric", metrics, "iae_m_s")});
   const std::vector<scenario::TableReader> cases = root.array_of_tables("case");
-  if (p.controllers.empty() || p.manoeuvres.empty() || p.disturbances.empty() || cases.size() != p.case_count()) {
-    root.table_error("expected at least one controller, manoeuvre and disturbance, and one [[case]] per combination");
+  if (p.controllers.empty() || p.manoeuvres.empty() || p.disturbances.empty() ||
+      cases.size() != p.case_count()) {
+    root.table_error(
+        "expected at least one controller, manoeuvre and disturbance, and one [[case]] per combination");
   } else {
     for (std::size_t i = 0; i < cases.size(); ++i) {
       scenario::TableReader c = cases[i];
       const std::string id = c.string("id");
-      if (id != p.case_id(i)) c.error("id", "expected \"" + p.case_id(i) + "\" (case order), got \"" + id + "\"");
+      if (id != p.case_id(i))
+        c.error("id", "expected \"" + p.case_id(i) + "\" (case order), got \"" + id + "\"");
       p.case_durations.push_back(c.number("duration_s", scenario::Range::positive(), "s"));
     }
   }

@@ -23,9 +23,9 @@ struct SweepPlan {
   std::vector<std::string> controllers, manoeuvres, disturbances;  // labels, in case order
   // Per manoeuvre, the depth reference it tracks (for the envelope figures): its start depth and
   // [[reference.depth]] points.
-  std::vector<double> start_depths;                   // [m]
+  std::vector<double> start_depths;  // [m]
   std::vector<std::vector<scenario::DepthPoint>> depth_points;
-  std::vector<std::string> perturbed;                              // plant parameters drawn
+  std::vector<std::string> perturbed;  // plant parameters drawn
   std::vector<SweepComparison> comparisons;
   std::vector<double> case_durations;  // [s], per case index
 

@@ -11,7 +11,6 @@
 namespace divesim::sweep {
 namespace {
 
-
 constexpr std::string_view kRunsMagic = "# divesim sweep runs 1";
 constexpr std::string_view kTracesMagic = "# divesim sweep traces 1";
 
@@ -38,8 +37,8 @@ std::string traces_header(const SweepPlan& plan) {
   return h;
 }
 
-void append_trace(std::string& out, std::int64_t index, std::string_view quantity, const std::vector<double>& v,
-                  std::size_t width) {
+void append_trace(std::string& out, std::int64_t index, std::string_view quantity,
+                  const std::vector<double>& v, std::size_t width) {
   out += std::to_string(index);
   out += ',';
   out += quantity;
@@ -155,7 +154,8 @@ std::vector<RunRecord> read_records(const SweepPlan& plan, const std::filesystem
     const Line& line = runs.lines()[i];
     const auto f = split(line.text, ',');
     if (f.size() != columns)
-      runs.fail(line.number, "expected " + std::to_string(columns) + " fields, got " + std::to_string(f.size()));
+      runs.fail(line.number,
+                "expected " + std::to_string(columns) + " fields, got " + std::to_string(f.size()));
     RunRecord r;
     if (!parse_integer(f[0], r.index) || r.index < 0 || r.index >= plan.run_count())
       runs.fail(line.number, "expected a run index in [0, " + std::to_string(plan.run_count()) + ")");
@@ -166,10 +166,11 @@ std::vector<RunRecord> read_records(const SweepPlan& plan, const std::filesystem
                              find_index(plan.disturbances, f[3]) == plan.disturbance_of(r.case_index);
     std::int64_t sample = -1;
     if (!names_match || !parse_integer(f[4], sample) || sample != r.sample)
-      runs.fail(line.number, "run " + std::to_string(r.index) + " should be sample " + std::to_string(r.sample) +
-                                 " of case " + plan.case_id(r.case_index));
+      runs.fail(line.number, "run " + std::to_string(r.index) + " should be sample " +
+                                 std::to_string(r.sample) + " of case " + plan.case_id(r.case_index));
     if (!parse_integer(f[5], r.seed) || r.seed != sample_seed(plan.seed, r.sample))
-      runs.fail(line.number, "run " + std::to_string(r.index) + ": the seed is not the plan's seed for its sample");
+      runs.fail(line.number,
+                "run " + std::to_string(r.index) + ": the seed is not the plan's seed for its sample");
     if (f[6] != "true" && f[6] != "false") runs.fail(line.number, "expected complete = true or false");
     r.complete = f[6] == "true";
     if (!f[7].empty()) {
@@ -182,7 +183,9 @@ std::vector<RunRecord> read_records(const SweepPlan& plan, const std::filesystem
     }
     for (std::size_t k = 8; k < f.size(); ++k) {
       const auto v = common::parse_number(f[k]);
-      if (!v) runs.fail(line.number, "expected a number in field " + std::to_string(k + 1) + ", got \"" + std::string(f[k]) + "\"");
+      if (!v)
+        runs.fail(line.number, "expected a number in field " + std::to_string(k + 1) + ", got \"" +
+                                   std::string(f[k]) + "\"");
       (k < 8 + metrics ? r.metrics : r.plant).push_back(*v);
     }
     if (!by_index.emplace(r.index, records.size()).second)
@@ -203,11 +206,13 @@ std::vector<RunRecord> read_records(const SweepPlan& plan, const std::filesystem
     if (f.size() != width + 2 || !parse_integer(f[0], index))
       traces.fail(line.number, "expected a run index, a quantity and " + std::to_string(width) + " values");
     const auto it = by_index.find(index);
-    if (it == by_index.end()) traces.fail(line.number, "run " + std::to_string(index) + " is not in " + runs_path.string());
+    if (it == by_index.end())
+      traces.fail(line.number, "run " + std::to_string(index) + " is not in " + runs_path.string());
     RunRecord& r = records[it->second];
     const int bit = f[1] == "depth_m" ? 1 : f[1] == "pitch_rad" ? 2 : 0;
     if (bit == 0) traces.fail(line.number, "expected the quantity depth_m or pitch_rad");
-    if (seen[it->second] & bit) traces.fail(line.number, "a second " + std::string(f[1]) + " row of run " + std::to_string(index));
+    if (seen[it->second] & bit)
+      traces.fail(line.number, "a second " + std::string(f[1]) + " row of run " + std::to_string(index));
     seen[it->second] |= bit;
     std::vector<double>& v = bit == 1 ? r.depth : r.pitch;
     const std::size_t points = plan.envelope_times(r.case_index).size();

@@ -8,11 +8,11 @@
 #include <stdexcept>
 #include <thread>
 
-#include "telemetry/metrics.hpp"
 #include "common/number_format.hpp"
 #include "sim/simulation.hpp"
 #include "sim/surroundings.hpp"
 #include "sweep/plan.hpp"
+#include "telemetry/metrics.hpp"
 
 namespace divesim::sweep {
 namespace {
@@ -25,10 +25,10 @@ std::int64_t samples_per_envelope_point(const SweepDefinition& def, const scenar
 
 const std::vector<std::string_view>& run_metric_names() {
   static const std::vector<std::string_view> names = {
-      "t90_s",          "settling_5_s",        "settling_2_s",        "overshoot_pct",
-      "steady_error_m", "abs_steady_error_m",  "iae_m_s",             "rms_error_m",
-      "max_error_m",    "pitch_excursion_rad",
-      "stern_travel_rad", "stern_saturated_fraction", "min_depth_m"};
+      "t90_s",          "settling_5_s",        "settling_2_s",     "overshoot_pct",
+      "steady_error_m", "abs_steady_error_m",  "iae_m_s",          "rms_error_m",
+      "max_error_m",    "pitch_excursion_rad", "stern_travel_rad", "stern_saturated_fraction",
+      "min_depth_m"};
   return names;
 }
 
@@ -45,7 +45,8 @@ scenario::Scenario run_scenario(const SweepDefinition& def, std::int64_t index) 
   return s;
 }
 
-RunRecord reduce_run(const SweepDefinition& def, std::int64_t index, const telemetry::Telemetry& telemetry, std::vector<double> plant) {
+RunRecord reduce_run(const SweepDefinition& def, std::int64_t index, const telemetry::Telemetry& telemetry,
+                     std::vector<double> plant) {
   RunRecord r;
   r.index = index;
   r.case_index = static_cast<std::size_t>(index / def.samples);
@@ -55,16 +56,28 @@ RunRecord reduce_run(const SweepDefinition& def, std::int64_t index, const telem
   r.plant = std::move(plant);
   const scenario::Scenario& s = def.cases[r.case_index].scenario;
 
-  const telemetry::RunMetrics m = telemetry::compute_metrics(telemetry, s.actuators.limits.stern.angle_limit, def.final_window);
+  const telemetry::RunMetrics m =
+      telemetry::compute_metrics(telemetry, s.actuators.limits.stern.angle_limit, def.final_window);
   const telemetry::StepResponse d = m.depth.value_or(telemetry::StepResponse{});
   double min_depth = std::numeric_limits<double>::infinity();
   for (const telemetry::Sample& x : telemetry.samples) min_depth = std::min(min_depth, x.z);
   const double abs_error = std::abs(d.steady_state_error);
-  r.metrics = {d.rise_time, d.settling_time_5, d.settling_time_2, d.overshoot, d.steady_state_error, abs_error, d.iae,
-               d.rms_error, d.max_error, m.pitch_excursion, m.stern_travel, m.stern_saturated_fraction, min_depth};
+  r.metrics = {d.rise_time,
+               d.settling_time_5,
+               d.settling_time_2,
+               d.overshoot,
+               d.steady_state_error,
+               abs_error,
+               d.iae,
+               d.rms_error,
+               d.max_error,
+               m.pitch_excursion,
+               m.stern_travel,
+               m.stern_saturated_fraction,
+               min_depth};
 
   const FailureLimits& f = def.failures;
-  const bool failed[] = {!telemetry.complete, min_depth < f.min_depth, m.pitch_excursion > f.max_pitch,
+  const bool failed[] = {!telemetry.complete, min_depth<f.min_depth, m.pitch_excursion> f.max_pitch,
                          !(abs_error <= f.settle_band)};
   for (std::size_t k = 0; k < failure_kind_names().size(); ++k)
     if (failed[k]) r.failures.emplace_back(failure_kind_names()[k]);
@@ -95,7 +108,8 @@ RunRecord run_one(const SweepDefinition& def, std::int64_t index, telemetry::Tel
   return r;
 }
 
-std::vector<RunRecord> run_sweep(const SweepDefinition& def, std::span<const std::int64_t> indices, unsigned threads,
+std::vector<RunRecord> run_sweep(const SweepDefinition& def, std::span<const std::int64_t> indices,
+                                 unsigned threads,
                                  const std::function<void(std::size_t, std::size_t)>& progress,
                                  const std::function<bool()>& should_stop) {
   std::vector<RunRecord> records(indices.size());
@@ -128,7 +142,8 @@ std::vector<RunRecord> run_sweep(const SweepDefinition& def, std::span<const std
       if (progress) progress(done, indices.size());
     }
   };
-  const unsigned n = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(indices.size(), 1))));
+  const unsigned n = std::max(
+      1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(indices.size(), 1))));
   std::vector<std::thread> pool;
   for (unsigned k = 1; k < n; ++k) pool.emplace_back(worker);
   worker();

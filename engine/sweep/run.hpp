@@ -45,11 +45,11 @@ struct RunRecord {
   std::size_t case_index = 0;
   std::int64_t sample = 0;
   std::uint64_t seed = 0;
-  bool complete = true;                // the simulation reached its duration
-  std::vector<std::string> failures;   // kinds met, in failure_kind_names() order; empty: a good run
-  std::vector<double> metrics;         // run_metric_names() order
-  std::vector<double> plant;           // drawn values of SweepDefinition::perturbed, in order
-  std::vector<double> depth, pitch;    // on the envelope grid [m], [rad]; NaN after an early stop
+  bool complete = true;               // the simulation reached its duration
+  std::vector<std::string> failures;  // kinds met, in failure_kind_names() order; empty: a good run
+  std::vector<double> metrics;        // run_metric_names() order
+  std::vector<double> plant;          // drawn values of SweepDefinition::perturbed, in order
+  std::vector<double> depth, pitch;   // on the envelope grid [m], [rad]; NaN after an early stop
 };
 
 // The scenario of run `index` (the case's, with the run's seed).
@@ -73,7 +73,8 @@ class SweepInterrupted : public std::runtime_error {
 // `indices`. progress(done, total) is called from the worker threads after each run, serialised;
 // should_stop() before each run. Throws the first exception a run threw, after the other threads
 // have stopped.
-std::vector<RunRecord> run_sweep(const SweepDefinition& def, std::span<const std::int64_t> indices, unsigned threads,
+std::vector<RunRecord> run_sweep(const SweepDefinition& def, std::span<const std::int64_t> indices,
+                                 unsigned threads,
                                  const std::function<void(std::size_t, std::size_t)>& progress = {},
                                  const std::function<bool()>& should_stop = {});
 

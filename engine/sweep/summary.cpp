@@ -71,9 +71,8 @@ ComparisonSummary compare(const SweepPlan& plan, std::span<const RunRecord> reco
       const std::size_t local = m * plan.disturbances.size() + d;
       for (std::int64_t sample = 0; sample < plan.samples; ++sample) {
         const auto run = [&](std::size_t controller) -> const RunRecord& {
-          return records[static_cast<std::size_t>(static_cast<std::int64_t>(controller * per_controller + local) *
-                                                      plan.samples +
-                                                  sample)];
+          return records[static_cast<std::size_t>(
+              static_cast<std::int64_t>(controller * per_controller + local) * plan.samples + sample)];
         };
         const double a = run(better).metrics[k], b = run(baseline).metrics[k];
         ++s.pairs;
@@ -81,9 +80,12 @@ ComparisonSummary compare(const SweepPlan& plan, std::span<const RunRecord> reco
           differences.push_back(a - b);
           better_values.push_back(a);
           baseline_values.push_back(b);
-          if (a < b) ++s.wins;
-          else if (a > b) ++s.losses;
-          else ++s.ties;
+          if (a < b)
+            ++s.wins;
+          else if (a > b)
+            ++s.losses;
+          else
+            ++s.ties;
         } else if (std::isfinite(a)) {
           ++s.wins;  // the baseline never reached it
         } else if (std::isfinite(b)) {
@@ -102,8 +104,9 @@ ComparisonSummary compare(const SweepPlan& plan, std::span<const RunRecord> reco
 
 void write_stats_json(std::ostringstream& o, const MetricStats& s) {
   o << "{\"n\": " << s.n << ", \"missing\": " << s.missing << ", \"mean\": " << json_number(s.mean)
-    << ", \"std\": " << json_number(s.std) << ", \"min\": " << json_number(s.min) << ", \"p05\": " << json_number(s.p05)
-    << ", \"p25\": " << json_number(s.p25) << ", \"p50\": " << json_number(s.p50) << ", \"p75\": " << json_number(s.p75)
+    << ", \"std\": " << json_number(s.std) << ", \"min\": " << json_number(s.min)
+    << ", \"p05\": " << json_number(s.p05) << ", \"p25\": " << json_number(s.p25)
+    << ", \"p50\": " << json_number(s.p50) << ", \"p75\": " << json_number(s.p75)
     << ", \"p95\": " << json_number(s.p95) << ", \"max\": " << json_number(s.max) << "}";
 }
 
@@ -147,8 +150,8 @@ Band band_of(const std::vector<const std::vector<double>*>& series, std::size_t 
 
 void check_complete(const SweepPlan& plan, std::span<const RunRecord> records) {
   if (static_cast<std::int64_t>(records.size()) != plan.run_count())
-    throw std::invalid_argument("sweep summary: expected " + std::to_string(plan.run_count()) + " runs, got " +
-                                std::to_string(records.size()));
+    throw std::invalid_argument("sweep summary: expected " + std::to_string(plan.run_count()) +
+                                " runs, got " + std::to_string(records.size()));
   for (std::size_t i = 0; i < records.size(); ++i)
     if (records[i].index != static_cast<std::int64_t>(i))
       throw std::invalid_argument("sweep summary: the records are not all runs in index order");
@@ -166,7 +169,8 @@ double percentile(const std::vector<double>& sorted, double q) {
 
 MetricStats metric_stats(std::vector<double> values) {
   MetricStats s;
-  const auto finite_end = std::partition(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+  const auto finite_end =
+      std::partition(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
   s.missing = static_cast<std::size_t>(values.end() - finite_end);
   values.erase(finite_end, values.end());
   s.n = values.size();
@@ -198,18 +202,21 @@ SweepSummary summarize_sweep(const SweepPlan& plan, std::span<const RunRecord> r
   const std::size_t per_controller = plan.manoeuvres.size() * plan.disturbances.size();
   for (std::size_t c = 0; c < plan.controllers.size(); ++c) {
     std::vector<std::size_t> members;
-    for (std::size_t i = c * per_controller * samples; i < (c + 1) * per_controller * samples; ++i) members.push_back(i);
+    for (std::size_t i = c * per_controller * samples; i < (c + 1) * per_controller * samples; ++i)
+      members.push_back(i);
     out.controllers.push_back(summarize_group(plan.controllers[c], "*", "*", records, members));
   }
   for (std::size_t k = 0; k < plan.case_count(); ++k) {
     std::vector<std::size_t> members;
     for (std::size_t i = k * samples; i < (k + 1) * samples; ++i) members.push_back(i);
-    out.cases.push_back(summarize_group(plan.controllers[plan.controller_of(k)], plan.manoeuvres[plan.manoeuvre_of(k)],
+    out.cases.push_back(summarize_group(plan.controllers[plan.controller_of(k)],
+                                        plan.manoeuvres[plan.manoeuvre_of(k)],
                                         plan.disturbances[plan.disturbance_of(k)], records, members));
   }
   for (const SweepComparison& c : plan.comparisons) {
     for (std::size_t m = 0; m < plan.manoeuvres.size(); ++m)
-      for (std::size_t d = 0; d < plan.disturbances.size(); ++d) out.comparisons.push_back(compare(plan, records, c, m, d));
+      for (std::size_t d = 0; d < plan.disturbances.size(); ++d)
+        out.comparisons.push_back(compare(plan, records, c, m, d));
     out.comparisons.push_back(compare(plan, records, c, SIZE_MAX, SIZE_MAX));
   }
   return out;
@@ -239,10 +246,12 @@ Envelope case_envelope(const SweepPlan& plan, std::span<const RunRecord> records
 
 std::string summary_json(const SweepPlan& plan, const SweepSummary& s) {
   std::ostringstream o;
-  o << "{\n  \"sweep\": " << json_string(plan.name) << ",\n  \"description\": " << json_string(plan.description)
-    << ",\n  \"seed\": " << plan.seed << ",\n  \"samples\": " << plan.samples << ",\n  \"runs\": " << plan.run_count()
-    << ",\n  \"final_window_s\": " << json_number(plan.final_window) << ",\n  \"failure_limits\": {\"max_pitch_rad\": "
-    << json_number(plan.failures.max_pitch) << ", \"min_depth_m\": " << json_number(plan.failures.min_depth)
+  o << "{\n  \"sweep\": " << json_string(plan.name)
+    << ",\n  \"description\": " << json_string(plan.description) << ",\n  \"seed\": " << plan.seed
+    << ",\n  \"samples\": " << plan.samples << ",\n  \"runs\": " << plan.run_count()
+    << ",\n  \"final_window_s\": " << json_number(plan.final_window)
+    << ",\n  \"failure_limits\": {\"max_pitch_rad\": " << json_number(plan.failures.max_pitch)
+    << ", \"min_depth_m\": " << json_number(plan.failures.min_depth)
     << ", \"settle_band_m\": " << json_number(plan.failures.settle_band) << "},\n  \"controllers\": [\n";
   for (std::size_t i = 0; i < s.controllers.size(); ++i) {
     write_group_json(o, s.controllers[i], false);
@@ -260,8 +269,8 @@ std::string summary_json(const SweepPlan& plan, const SweepSummary& s) {
       << ", \"metric\": " << json_string(c.metric) << ", \"manoeuvre\": " << json_string(c.manoeuvre)
       << ", \"disturbance\": " << json_string(c.disturbance) << ",\n     \"pairs\": " << c.pairs
       << ", \"wins\": " << c.wins << ", \"losses\": " << c.losses << ", \"ties\": " << c.ties
-      << ", \"better_median\": " << json_number(c.better_median) << ", \"baseline_median\": "
-      << json_number(c.baseline_median) << ",\n     \"difference\": ";
+      << ", \"better_median\": " << json_number(c.better_median)
+      << ", \"baseline_median\": " << json_number(c.baseline_median) << ",\n     \"difference\": ";
     write_stats_json(o, c.difference);
     o << "}" << (i + 1 < s.comparisons.size() ? ",\n" : "\n");
   }
@@ -286,7 +295,8 @@ std::string summary_csv(const SweepSummary& s) {
       for (std::size_t f : g.failures) common::append_csv_field(out, std::to_string(f));
       for (const MetricStats& m : g.metrics) {
         common::append_csv_field(out, std::to_string(m.n) + "," + std::to_string(m.missing));
-        for (double v : {m.mean, m.std, m.min, m.p05, m.p25, m.p50, m.p75, m.p95, m.max}) common::append_csv_field(out, common::format_number(v));
+        for (double v : {m.mean, m.std, m.min, m.p05, m.p25, m.p50, m.p75, m.p95, m.max})
+          common::append_csv_field(out, common::format_number(v));
       }
       out += '\n';
     }
@@ -299,17 +309,20 @@ std::string envelopes_csv(const SweepPlan& plan, std::span<const RunRecord> reco
   std::string out = "controller,manoeuvre,disturbance,t_s,depth_ref_m";
   for (const char* q : {"depth", "pitch"})
     for (const char* stat : {"min", "p05", "p50", "p95", "max"})
-      common::append_csv_field(out, std::string(q) + "_" + stat + (std::string(q) == "depth" ? "_m" : "_rad"));
+      common::append_csv_field(out,
+                               std::string(q) + "_" + stat + (std::string(q) == "depth" ? "_m" : "_rad"));
   out += '\n';
   for (std::size_t k = 0; k < plan.case_count(); ++k) {
     const auto first = static_cast<std::size_t>(static_cast<std::int64_t>(k) * plan.samples);
     const Envelope e = case_envelope(plan, records.subspan(first, static_cast<std::size_t>(plan.samples)), k);
-    const std::string prefix = plan.controllers[plan.controller_of(k)] + "," + plan.manoeuvres[plan.manoeuvre_of(k)] +
-                               "," + plan.disturbances[plan.disturbance_of(k)] + ",";
+    const std::string prefix = plan.controllers[plan.controller_of(k)] + "," +
+                               plan.manoeuvres[plan.manoeuvre_of(k)] + "," +
+                               plan.disturbances[plan.disturbance_of(k)] + ",";
     for (std::size_t i = 0; i < e.t.size(); ++i) {
       out += prefix + common::format_number(e.t[i]) + "," + common::format_number(e.reference[i]);
       for (const Band* b : {&e.depth, &e.pitch})
-        for (const auto* v : {&b->min, &b->p05, &b->p50, &b->p95, &b->max}) common::append_csv_field(out, common::format_number((*v)[i]));
+        for (const auto* v : {&b->min, &b->p05, &b->p50, &b->p95, &b->max})
+          common::append_csv_field(out, common::format_number((*v)[i]));
       out += '\n';
     }
   }

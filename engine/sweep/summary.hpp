@@ -18,8 +18,8 @@
 namespace divesim::sweep {
 
 struct MetricStats {
-  std::size_t n = 0;        // finite values
-  std::size_t missing = 0;  // NaN values
+  std::size_t n = 0;                                                                        // finite values
+  std::size_t missing = 0;                                                                  // NaN values
   double mean = 0, std = 0, min = 0, p05 = 0, p25 = 0, p50 = 0, p75 = 0, p95 = 0, max = 0;  // NaN when n = 0
 };
 
@@ -44,8 +44,8 @@ struct ComparisonSummary {
 };
 
 struct SweepSummary {
-  std::vector<GroupSummary> controllers;  // per controller, all its runs
-  std::vector<GroupSummary> cases;        // per case, in case order
+  std::vector<GroupSummary> controllers;       // per controller, all its runs
+  std::vector<GroupSummary> cases;             // per case, in case order
   std::vector<ComparisonSummary> comparisons;  // per comparison: each manoeuvre x disturbance, then pooled
 };
 

@@ -29,7 +29,8 @@ double settling_time(std::span<const double> t, std::span<const double> y, std::
 
 }  // namespace
 
-double integral_absolute_error(std::span<const double> t, std::span<const double> y, std::span<const double> r) {
+double integral_absolute_error(std::span<const double> t, std::span<const double> y,
+                               std::span<const double> r) {
   check_series(t, y, r);
   double sum = 0.0;
   for (std::size_t k = 1; k < t.size(); ++k)
@@ -43,7 +44,8 @@ double actuator_travel(std::span<const double> angle) {
   return sum;
 }
 
-double time_at_limit(std::span<const double> t, std::span<const double> angle, double limit, double tolerance) {
+double time_at_limit(std::span<const double> t, std::span<const double> angle, double limit,
+                     double tolerance) {
   if (t.size() != angle.size()) throw std::invalid_argument("time_at_limit: t and angle differ in length");
   double sum = 0.0;
   for (std::size_t k = 0; k + 1 < t.size(); ++k)

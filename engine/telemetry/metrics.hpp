@@ -21,17 +21,17 @@ inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 // NaN for a figure the run never reached. The error figures (IAE, RMS, max) cover the whole run,
 // so they also judge how a profile of several steps and ramps was tracked.
 struct StepResponse {
-  double step_time = kNoValue;      // when the step started [s]
-  double initial = kNoValue;        // y at step_time
-  double target = kNoValue;         // final reference
-  double rise_time = kNoValue;      // t90: from step_time until y first covers 90 % of the step [s]
-  double settling_time_5 = kNoValue;  // from step_time until y stays within 5 % of the step [s]
-  double settling_time_2 = kNoValue;  // ... within 2 % [s]
-  double overshoot = kNoValue;      // largest excursion past the target, % of the step (>= 0)
+  double step_time = kNoValue;           // when the step started [s]
+  double initial = kNoValue;             // y at step_time
+  double target = kNoValue;              // final reference
+  double rise_time = kNoValue;           // t90: from step_time until y first covers 90 % of the step [s]
+  double settling_time_5 = kNoValue;     // from step_time until y stays within 5 % of the step [s]
+  double settling_time_2 = kNoValue;     // ... within 2 % [s]
+  double overshoot = kNoValue;           // largest excursion past the target, % of the step (>= 0)
   double steady_state_error = kNoValue;  // target - mean y over the final window (signed)
-  double iae = kNoValue;            // integral of |r - y| dt over the whole series
-  double rms_error = kNoValue;      // sqrt(integral of (r - y)^2 dt / duration)
-  double max_error = kNoValue;      // max |r - y| over the whole series
+  double iae = kNoValue;                 // integral of |r - y| dt over the whole series
+  double rms_error = kNoValue;           // sqrt(integral of (r - y)^2 dt / duration)
+  double max_error = kNoValue;           // max |r - y| over the whole series
 };
 
 // t, y, r of equal length >= 2, t strictly increasing. final_window: the trailing time span over
@@ -41,7 +41,8 @@ StepResponse step_response(std::span<const double> t, std::span<const double> y,
                            double final_window = 30.0);
 
 // Integral of |r - y| dt (trapezoidal).
-double integral_absolute_error(std::span<const double> t, std::span<const double> y, std::span<const double> r);
+double integral_absolute_error(std::span<const double> t, std::span<const double> y,
+                               std::span<const double> r);
 // Sum of |delta_k - delta_{k-1}| [rad]: how far the stern plane travelled (wear, energy).
 double actuator_travel(std::span<const double> angle);
 // Time with |angle| within tolerance of limit [s], each sample counting for the interval to the next.

@@ -24,7 +24,8 @@ RunSummary summarize(const Telemetry& telemetry) {
   }
   // The sample nearest to 75 % of the run, then the secant to the end.
   const double t_from = s.front().t + 0.75 * (r.t_end - s.front().t);
-  const auto from = std::lower_bound(s.begin(), s.end(), t_from, [](const Sample& x, double t) { return x.t < t; });
+  const auto from =
+      std::lower_bound(s.begin(), s.end(), t_from, [](const Sample& x, double t) { return x.t < t; });
   if (from != s.end() && from->t < r.t_end) r.late_depth_rate = (s.back().z - from->z) / (r.t_end - from->t);
   return r;
 }

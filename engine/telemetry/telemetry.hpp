@@ -10,32 +10,32 @@
 namespace divesim::telemetry {
 
 struct Sample {
-  double t = 0;                                   // [s]
-  double x = 0, y = 0, z = 0;                     // NED position [m]
-  double roll = 0, pitch = 0, yaw = 0;            // [rad]
+  double t = 0;                                     // [s]
+  double x = 0, y = 0, z = 0;                       // NED position [m]
+  double roll = 0, pitch = 0, yaw = 0;              // [rad]
   double u = 0, v = 0, w = 0, p = 0, q = 0, r = 0;  // body velocity [m/s, rad/s]
-  double stern_cmd = 0, stern = 0;                // commanded / applied stern plane [rad]
-  double rudder_cmd = 0, rudder = 0;              // commanded / applied rudder [rad]
-  double thrust_cmd = 0, thrust = 0;              // [N]
-  double depth_ref = 0;                           // depth reference [m] (NaN when open loop)
-  double pitch_cmd = 0;                           // pitch command to the inner loop [rad] (NaN if none)
-  double speed_ref = 0;                           // surge-speed reference [m/s] (NaN if none)
+  double stern_cmd = 0, stern = 0;                  // commanded / applied stern plane [rad]
+  double rudder_cmd = 0, rudder = 0;                // commanded / applied rudder [rad]
+  double thrust_cmd = 0, thrust = 0;                // [N]
+  double depth_ref = 0;                             // depth reference [m] (NaN when open loop)
+  double pitch_cmd = 0;                             // pitch command to the inner loop [rad] (NaN if none)
+  double speed_ref = 0;                             // surge-speed reference [m/s] (NaN if none)
   // Vehicles with a propeller commanded in rpm (Telemetry::propeller): commanded and applied shaft
   // speed [rpm]. thrust_cmd / thrust then hold the thrust the hull feels, (1 - t) T, at the commanded
   // and the applied rpm and the speed of the sample.
   double propeller_rpm_cmd = 0, propeller_rpm = 0;
-  std::vector<double> signals;                    // controller internals, names in Telemetry
+  std::vector<double> signals;  // controller internals, names in Telemetry
 };
 
 struct Telemetry {
-  std::string scenario;                    // scenario name
-  std::string controller;                  // controller name ("open_loop" when none)
-  std::map<std::string, double> gains;     // the controller's parameters as run
-  std::vector<std::string> signal_names;   // with units, e.g. "vartheta1[-]"
-  bool propeller = false;                  // the propeller columns are recorded (vehicles driven in rpm)
+  std::string scenario;                   // scenario name
+  std::string controller;                 // controller name ("open_loop" when none)
+  std::map<std::string, double> gains;    // the controller's parameters as run
+  std::vector<std::string> signal_names;  // with units, e.g. "vartheta1[-]"
+  bool propeller = false;                 // the propeller columns are recorded (vehicles driven in rpm)
   std::vector<Sample> samples;
-  bool complete = true;                    // false when the run stopped early (NaN, divergence, signal)
-  std::string stop_reason;                 // why it stopped early
+  bool complete = true;     // false when the run stopped early (NaN, divergence, signal)
+  std::string stop_reason;  // why it stopped early
 };
 
 }  // namespace divesim::telemetry

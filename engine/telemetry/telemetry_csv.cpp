@@ -87,7 +87,9 @@ std::vector<std::string_view> split(std::string_view line, char sep) {
   return out;
 }
 
-std::uint32_t u32(std::size_t v) { return static_cast<std::uint32_t>(v); }
+std::uint32_t u32(std::size_t v) {
+  return static_cast<std::uint32_t>(v);
+}
 
 }  // namespace
 
@@ -115,7 +117,8 @@ void write_telemetry_csv(const Telemetry& t, std::ostream& out) {
   require(writable_text(t.stop_reason), "stop reason");
   const auto& fixed = telemetry_fixed_columns();
   for (const auto& name : t.signal_names) {
-    require(writable_name(name) && std::find(fixed.begin(), fixed.end(), name) == fixed.end() && !is_column_name(name),
+    require(writable_name(name) && std::find(fixed.begin(), fixed.end(), name) == fixed.end() &&
+                !is_column_name(name),
             "signal name '" + name + "'");
   }
   std::string text;
@@ -206,7 +209,8 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
     const std::string value(meta.substr(colon + 2));
     // Only what write_telemetry_csv can write back unchanged is accepted (found by fuzz_telemetry).
     if (value.find('\r') != std::string::npos) {
-      diag.error(line_no, u32(colon + 4), "metadata '" + key + "': expected a value on one line, got a carriage return in it");
+      diag.error(line_no, u32(colon + 4),
+                 "metadata '" + key + "': expected a value on one line, got a carriage return in it");
       continue;
     }
     if (key == "scenario") {
@@ -215,23 +219,29 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
       t.controller = value;
     } else if (key.rfind("gain ", 0) == 0) {
       const auto v = common::parse_number(value);
-      if (!v) diag.error(line_no, u32(colon + 4), "metadata '" + key + "': expected a number, got '" + value + "'");
+      if (!v)
+        diag.error(line_no, u32(colon + 4), "metadata '" + key + "': expected a number, got '" + value + "'");
       const std::string name = key.substr(5);
       if (!writable_name(name) || name.find(':') != std::string::npos) {
-        diag.error(line_no, 3, "metadata '" + key + "': expected a gain name without ',', '\"', ':' or line breaks, "
-                               "not starting with '#' or a space");
+        diag.error(line_no, 3,
+                   "metadata '" + key +
+                       "': expected a gain name without ',', '\"', ':' or line breaks, "
+                       "not starting with '#' or a space");
       }
       t.gains[name] = v.value_or(0.0);
     } else if (key == "complete") {
       if (value != "true" && value != "false") {
-        diag.error(line_no, u32(colon + 4), "metadata 'complete': expected true or false, got '" + value + "'");
+        diag.error(line_no, u32(colon + 4),
+                   "metadata 'complete': expected true or false, got '" + value + "'");
       }
       t.complete = value == "true";
       saw_complete = true;
     } else if (key == "stop_reason") {
       t.stop_reason = value;
     } else {
-      diag.error(line_no, 3, "unknown metadata key '" + key + "'; expected scenario, controller, gain <name>, complete or stop_reason");
+      diag.error(line_no, 3,
+                 "unknown metadata key '" + key +
+                     "'; expected scenario, controller, gain <name>, complete or stop_reason");
     }
   }
   if (!saw_complete) diag.error(u32(i + 1), 1, "metadata 'complete' is missing");
@@ -250,30 +260,35 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
   for (std::size_t c = 0; c < header.size(); ++c) {
     if (c >= kFixed && c < known) {
       if (header[c] != kPropellerColumns[c - kFixed].name) {
-        diag.error(header_line, u32(column_pos), "header column " + std::to_string(c + 1) + ": expected '" +
-                                                     kPropellerColumns[c - kFixed].name + "' after '" +
-                                                     kPropellerColumns[0].name + "', got '" + std::string(header[c]) + "'");
+        diag.error(header_line, u32(column_pos),
+                   "header column " + std::to_string(c + 1) + ": expected '" +
+                       kPropellerColumns[c - kFixed].name + "' after '" + kPropellerColumns[0].name +
+                       "', got '" + std::string(header[c]) + "'");
       }
     } else if (c < kFixed) {
       if (header[c] != kColumns[c].name) {
-        diag.error(header_line, u32(column_pos), "header column " + std::to_string(c + 1) + ": expected '" +
-                                                     kColumns[c].name + "', got '" + std::string(header[c]) + "'");
+        diag.error(header_line, u32(column_pos),
+                   "header column " + std::to_string(c + 1) + ": expected '" + kColumns[c].name + "', got '" +
+                       std::string(header[c]) + "'");
       }
     } else if (!writable_name(header[c])) {
-      diag.error(header_line, u32(column_pos), "header column " + std::to_string(c + 1) + ": expected a signal name, got '" +
-                                                   std::string(header[c]) + "'");
+      diag.error(header_line, u32(column_pos),
+                 "header column " + std::to_string(c + 1) + ": expected a signal name, got '" +
+                     std::string(header[c]) + "'");
     } else if (is_column_name(header[c])) {
       // Found by fuzz_telemetry: the writer refuses such a signal, so the reader must too.
-      diag.error(header_line, u32(column_pos), "header column " + std::to_string(c + 1) + ": '" + std::string(header[c]) +
-                                                   "' is one of the fixed columns; a signal needs a name of its own");
+      diag.error(header_line, u32(column_pos),
+                 "header column " + std::to_string(c + 1) + ": '" + std::string(header[c]) +
+                     "' is one of the fixed columns; a signal needs a name of its own");
     } else {
       t.signal_names.emplace_back(header[c]);
     }
     column_pos += header[c].size() + 1;
   }
   if (header.size() < kFixed) {
-    diag.error(header_line, u32(lines[i].size() + 1), "header: expected at least the " + std::to_string(kFixed) +
-                                                          " fixed columns, got " + std::to_string(header.size()));
+    diag.error(header_line, u32(lines[i].size() + 1),
+               "header: expected at least the " + std::to_string(kFixed) + " fixed columns, got " +
+                   std::to_string(header.size()));
   }
   diag.throw_if_any();  // rows cannot be read against a wrong header
 
@@ -283,8 +298,9 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
     const std::uint32_t line_no = u32(i + 1);
     const std::vector<std::string_view> fields = split(lines[i], ',');
     if (fields.size() != width) {
-      diag.error(line_no, 1, "expected " + std::to_string(width) + " fields as in the header, got " +
-                                 std::to_string(fields.size()));
+      diag.error(line_no, 1,
+                 "expected " + std::to_string(width) + " fields as in the header, got " +
+                     std::to_string(fields.size()));
       continue;
     }
     Sample s;
@@ -295,8 +311,9 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
       const auto v = common::parse_number(fields[c]);
       if (c == 0) time_read = v.has_value();
       if (!v) {
-        diag.error(line_no, u32(pos), "column '" + std::string(header[c]) + "': expected a number, got '" +
-                                          std::string(fields[c]) + "'");
+        diag.error(line_no, u32(pos),
+                   "column '" + std::string(header[c]) + "': expected a number, got '" +
+                       std::string(fields[c]) + "'");
       } else if (c < kFixed) {
         s.*(kColumns[c].member) = *v;
       } else if (c < known) {
@@ -307,8 +324,9 @@ Telemetry parse_telemetry_csv(std::string_view text, const std::string& display_
       pos += fields[c].size() + 1;
     }
     if (time_read && !(std::isfinite(s.t) && s.t > previous_t)) {
-      diag.error(line_no, 1, "column 't_s': expected a finite time after the previous row's " +
-                                 common::format_number(previous_t) + " s, got " + common::format_number(s.t));
+      diag.error(line_no, 1,
+                 "column 't_s': expected a finite time after the previous row's " +
+                     common::format_number(previous_t) + " s, got " + common::format_number(s.t));
     }
     previous_t = s.t;
     t.samples.push_back(std::move(s));

@@ -21,7 +21,10 @@ struct CurrentProfilePoint {
 
 struct CurrentParams {
   // V_c [m/s]; saturated at 0 from below unless told otherwise.
-  GaussMarkovParams speed{.mean = 0.0, .sigma = 0.0, .mu = 0.02, .lower = 0.0,
+  GaussMarkovParams speed{.mean = 0.0,
+                          .sigma = 0.0,
+                          .mu = 0.02,
+                          .lower = 0.0,
                           .upper = std::numeric_limits<double>::infinity(),
                           .initial = std::numeric_limits<double>::quiet_NaN()};
   GaussMarkovParams direction;  // beta_c [rad]

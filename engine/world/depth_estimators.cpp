@@ -17,12 +17,15 @@ DepthComplementaryFilter::DepthComplementaryFilter(const DepthComplementaryParam
     throw std::invalid_argument("depth complementary filter: crossover must be > 0 rad/s");
 }
 
-void DepthComplementaryFilter::reset() { initialised_ = false; }
+void DepthComplementaryFilter::reset() {
+  initialised_ = false;
+}
 
 DepthEstimate DepthComplementaryFilter::update(double z_m, double a_z, double dt) {
   check_depth_dt(dt);
   if (p_.crossover * dt > 0.2)
-    throw std::invalid_argument("depth complementary filter: crossover * dt must be <= 0.2 for a stable update");
+    throw std::invalid_argument(
+        "depth complementary filter: crossover * dt must be <= 0.2 for a stable update");
   if (!initialised_) {
     z_ = z_m;
     z_dot_ = 0.0;
@@ -45,15 +48,19 @@ DepthEstimate DepthComplementaryFilter::update(double z_m, double a_z, double dt
   return {z_, z_dot_, bias_};
 }
 
-DepthKalmanFilter::DepthKalmanFilter(const DepthKalmanParams& p, bool use_accel) : p_(p), use_accel_(use_accel) {
-  const double vals[] = {p_.depth_sigma, p_.accel_sigma, p_.accel_bias_walk, p_.accel_psd, p_.initial_rate_sigma,
-                         p_.initial_bias_sigma};
+DepthKalmanFilter::DepthKalmanFilter(const DepthKalmanParams& p, bool use_accel)
+    : p_(p), use_accel_(use_accel) {
+  const double vals[] = {p_.depth_sigma, p_.accel_sigma,        p_.accel_bias_walk,
+                         p_.accel_psd,   p_.initial_rate_sigma, p_.initial_bias_sigma};
   for (double v : vals)
-    if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument("depth Kalman filter: noise parameters must be >= 0");
+    if (!(v >= 0.0) || !std::isfinite(v))
+      throw std::invalid_argument("depth Kalman filter: noise parameters must be >= 0");
   if (!(p_.depth_sigma > 0.0)) throw std::invalid_argument("depth Kalman filter: depth_sigma must be > 0 m");
 }
 
-void DepthKalmanFilter::reset() { initialised_ = false; }
+void DepthKalmanFilter::reset() {
+  initialised_ = false;
+}
 
 DepthEstimate DepthKalmanFilter::update(double z_m, bool fresh, double a_z, double dt) {
   check_depth_dt(dt);

@@ -23,14 +23,14 @@
 namespace divesim::world {
 
 struct DepthEstimate {
-  double z = 0.0;      // [m]
-  double z_dot = 0.0;  // [m/s]
+  double z = 0.0;           // [m]
+  double z_dot = 0.0;       // [m/s]
   double accel_bias = 0.0;  // estimated a_z bias [m/s^2] (with the accelerometer only)
 };
 
 struct DepthComplementaryParams {
-  double crossover = 0.3;          // w_c [rad/s]
-  bool estimate_accel_bias = true; // third-order form (only with the accelerometer)
+  double crossover = 0.3;           // w_c [rad/s]
+  bool estimate_accel_bias = true;  // third-order form (only with the accelerometer)
 };
 
 class DepthComplementaryFilter {
@@ -49,14 +49,14 @@ class DepthComplementaryFilter {
 };
 
 struct DepthKalmanParams {
-  double depth_sigma = 0.05;       // depth sensor noise [m]
-  double accel_sigma = 0.01;       // accelerometer noise per sample [m/s^2] (with a_z)
-  double accel_bias_walk = 1e-4;   // bias random walk [m/s^2 / sqrt(s)] (with a_z)
+  double depth_sigma = 0.05;      // depth sensor noise [m]
+  double accel_sigma = 0.01;      // accelerometer noise per sample [m/s^2] (with a_z)
+  double accel_bias_walk = 1e-4;  // bias random walk [m/s^2 / sqrt(s)] (with a_z)
   // White vertical acceleration density q [m^2/s^3] (without a_z): how fast the descent rate may change.
   // 1e-6 suits INFANTE, whose fin-limited z_dot (<= 0.05 m/s at 0.5 m/s) changes over tens of seconds.
   double accel_psd = 1e-6;
-  double initial_rate_sigma = 0.2; // prior on zdot [m/s]
-  double initial_bias_sigma = 0.05;// prior on b_a [m/s^2]
+  double initial_rate_sigma = 0.2;   // prior on zdot [m/s]
+  double initial_bias_sigma = 0.05;  // prior on b_a [m/s^2]
 };
 
 class DepthKalmanFilter {

@@ -70,6 +70,8 @@ model::Flow Environment::flow(const model::Vec6& eta, double t) const {
   return waves_.empty() ? f : with_waves(f, wave_loads(eta, t));
 }
 
-double Environment::surface_elevation(double x, double y, double t) const { return waves_.elevation(x, y, t); }
+double Environment::surface_elevation(double x, double y, double t) const {
+  return waves_.elevation(x, y, t);
+}
 
 }  // namespace divesim::world

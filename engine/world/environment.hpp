@@ -25,7 +25,7 @@ struct RegularWaveParams {
 };
 
 struct WaveParams {
-  std::vector<RegularWaveParams> regular;   // any number of regular components
+  std::vector<RegularWaveParams> regular;       // any number of regular components
   std::optional<IrregularSeaParams> irregular;  // plus one spectrum-based sea
 };
 
@@ -54,7 +54,8 @@ class Environment {
   // Current at the CG depth plus the strip-model wave loads and orbital motion.
   model::Flow flow(const model::Vec6& eta, double t) const;
   // The two parts of flow() on their own, for a loop that evaluates the (costly) wave loads less
-  // often than the current and holds them in between: flow() == with_waves(current_flow(eta), wave_loads(eta, t)).
+  // often than the current and holds them in between: flow() == with_waves(current_flow(eta), wave_loads(eta,
+  // t)).
   model::Flow current_flow(const model::Vec6& eta) const;  // the current at the CG depth only
   WaveLoads wave_loads(const model::Vec6& eta, double t) const;
   static model::Flow with_waves(model::Flow current, const WaveLoads& loads);

@@ -22,8 +22,7 @@ void validate(const GaussMarkovParams& p, std::string_view what) {
   if (p.sigma > 0.0 && !(p.mu > 0.0 && std::isfinite(p.mu)))
     throw std::invalid_argument(name + ": mu (1/correlation time) must be > 0 when sigma > 0, got " +
                                 std::to_string(p.mu));
-  if (!(p.lower <= p.upper))
-    throw std::invalid_argument(name + ": lower bound must not exceed upper bound");
+  if (!(p.lower <= p.upper)) throw std::invalid_argument(name + ": lower bound must not exceed upper bound");
   if (!std::isnan(p.initial) && !std::isfinite(p.initial))
     throw std::invalid_argument(name + ": initial must be finite (or NaN for the mean)");
 }
@@ -34,7 +33,9 @@ GaussMarkov::GaussMarkov(const GaussMarkovParams& params, Rng noise)
   x_ = start_value(params_);
 }
 
-double GaussMarkov::drift() const { return -params_.mu * (x_ - params_.mean); }
+double GaussMarkov::drift() const {
+  return -params_.mu * (x_ - params_.mean);
+}
 
 void GaussMarkov::step(double h) {
   if (!(h >= 0.0)) throw std::invalid_argument("GaussMarkov::step: h must be >= 0");

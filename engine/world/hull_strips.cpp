@@ -20,16 +20,19 @@ void check_hull(double length, double volume, std::size_t stations) {
 }  // namespace
 
 HullStations uniform_hull(double length, double volume, int stations, double x_center) {
-  if (stations < 2) throw std::invalid_argument("hull: stations must be in [2, 1000], got " + std::to_string(stations));
+  if (stations < 2)
+    throw std::invalid_argument("hull: stations must be in [2, 1000], got " + std::to_string(stations));
   return shaped_hull(length, volume, std::vector<double>(static_cast<std::size_t>(stations), 1.0), x_center);
 }
 
-HullStations shaped_hull(double length, double volume, const std::vector<double>& relative_area, double x_center) {
+HullStations shaped_hull(double length, double volume, const std::vector<double>& relative_area,
+                         double x_center) {
   const std::size_t n = relative_area.size();
   check_hull(length, volume, n);
   double sum = 0.0;
   for (double r : relative_area) {
-    if (!(r >= 0.0) || !std::isfinite(r)) throw std::invalid_argument("hull: relative areas must be finite and >= 0");
+    if (!(r >= 0.0) || !std::isfinite(r))
+      throw std::invalid_argument("hull: relative areas must be finite and >= 0");
     sum += r;
   }
   if (!(sum > 0.0)) throw std::invalid_argument("hull: relative areas must not all be 0");

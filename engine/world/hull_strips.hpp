@@ -51,14 +51,14 @@ HullStations shaped_hull(double length, double volume, const std::vector<double>
                          double x_center = 0.0);
 
 struct StripCoefficients {
-  double water_density = 1030.0;  // rho [kg/m^3]
+  double water_density = 1030.0;                    // rho [kg/m^3]
   double X_udot = 0.0, Y_vdot = 0.0, Z_wdot = 0.0;  // added-mass derivatives of the whole hull [kg] (<= 0)
 };
 
 struct WaveLoads {
-  model::Vec6 wrench_body = model::Vec6::Zero();     // [X Y Z K M N] [N, N m]
-  model::Vec3 velocity_ned = model::Vec3::Zero();    // fitted orbital velocity at the CG [m/s]
-  model::Vec3 rotation_body = model::Vec3::Zero();   // (0, q_w, r_w) [rad/s]
+  model::Vec6 wrench_body = model::Vec6::Zero();    // [X Y Z K M N] [N, N m]
+  model::Vec3 velocity_ned = model::Vec3::Zero();   // fitted orbital velocity at the CG [m/s]
+  model::Vec3 rotation_body = model::Vec3::Zero();  // (0, q_w, r_w) [rad/s]
   int wet_stations = 0;
 };
 

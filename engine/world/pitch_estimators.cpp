@@ -16,12 +16,15 @@ PitchComplementaryFilter::PitchComplementaryFilter(const PitchComplementaryParam
     throw std::invalid_argument("pitch complementary filter: crossover must be > 0 rad/s");
 }
 
-void PitchComplementaryFilter::reset() { initialised_ = false; }
+void PitchComplementaryFilter::reset() {
+  initialised_ = false;
+}
 
 PitchEstimate PitchComplementaryFilter::update(double theta_m, double theta_dot_g, double dt) {
   check_pitch_dt(dt);
   if (p_.crossover * dt > 0.5)
-    throw std::invalid_argument("pitch complementary filter: crossover * dt must be <= 0.5 for a stable update");
+    throw std::invalid_argument(
+        "pitch complementary filter: crossover * dt must be <= 0.5 for a stable update");
   if (!initialised_) {
     theta_ = theta_m;
     bias_ = 0.0;
@@ -42,11 +45,15 @@ PitchEstimate PitchComplementaryFilter::update(double theta_m, double theta_dot_
 PitchKalmanFilter::PitchKalmanFilter(const PitchKalmanParams& p) : p_(p) {
   const double vals[] = {p_.pitch_sigma, p_.gyro_sigma, p_.gyro_bias_walk, p_.initial_bias_sigma};
   for (double v : vals)
-    if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument("pitch Kalman filter: noise parameters must be >= 0");
-  if (!(p_.pitch_sigma > 0.0)) throw std::invalid_argument("pitch Kalman filter: pitch_sigma must be > 0 rad");
+    if (!(v >= 0.0) || !std::isfinite(v))
+      throw std::invalid_argument("pitch Kalman filter: noise parameters must be >= 0");
+  if (!(p_.pitch_sigma > 0.0))
+    throw std::invalid_argument("pitch Kalman filter: pitch_sigma must be > 0 rad");
 }
 
-void PitchKalmanFilter::reset() { initialised_ = false; }
+void PitchKalmanFilter::reset() {
+  initialised_ = false;
+}
 
 PitchEstimate PitchKalmanFilter::update(double theta_m, bool fresh, double theta_dot_g, double dt) {
   check_pitch_dt(dt);

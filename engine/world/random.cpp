@@ -13,7 +13,9 @@ double uniform01(Rng& rng) {
   return (static_cast<double>(bits) + 0.5) * 0x1.0p-53;
 }
 
-double uniform_symmetric(Rng& rng) { return 2.0 * uniform01(rng) - 1.0; }
+double uniform_symmetric(Rng& rng) {
+  return 2.0 * uniform01(rng) - 1.0;
+}
 
 double standard_normal(Rng& rng) {
   const double u1 = uniform01(rng);

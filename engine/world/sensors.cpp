@@ -39,9 +39,11 @@ void validate(const SensorParams& p) {
   for (std::size_t i = 0; i < kChannelCount; ++i) {
     const ChannelParams& c = p.channels[i];
     const std::string where = "sensor " + std::string(kNames[i]);
-    if (!(c.sigma >= 0.0) || !std::isfinite(c.sigma)) throw std::invalid_argument(where + ": sigma must be finite and >= 0");
+    if (!(c.sigma >= 0.0) || !std::isfinite(c.sigma))
+      throw std::invalid_argument(where + ": sigma must be finite and >= 0");
     if (!std::isfinite(c.bias)) throw std::invalid_argument(where + ": bias must be finite");
-    if (!(c.rate_hz >= 0.0) || !std::isfinite(c.rate_hz)) throw std::invalid_argument(where + ": rate_hz must be finite and >= 0");
+    if (!(c.rate_hz >= 0.0) || !std::isfinite(c.rate_hz))
+      throw std::invalid_argument(where + ": rate_hz must be finite and >= 0");
   }
   if (!(p.gravity > 0.0)) throw std::invalid_argument("sensors: gravity must be > 0");
 }
@@ -76,10 +78,12 @@ std::array<double, kChannelCount> true_channel_values(const TrueMotion& truth, d
   const model::Mat3 r = model::rotation_zyx(eta(3), eta(4), eta(5));
   const model::Vec3 v = nu.head<3>();
   const model::Vec3 omega = nu.tail<3>();
-  const model::Vec3 f = truth.nu_dot.head<3>() + omega.cross(v) - r.transpose() * model::Vec3(0.0, 0.0, gravity);
+  const model::Vec3 f =
+      truth.nu_dot.head<3>() + omega.cross(v) - r.transpose() * model::Vec3(0.0, 0.0, gravity);
   const model::Vec3 through_water = v - truth.current_body;
-  return {eta(0), eta(1), eta(2), eta(3), eta(4), eta(5), through_water.x(), through_water.y(), through_water.z(),
-          nu(3), nu(4), nu(5), f.x(), f.y(), f.z()};
+  return {
+      eta(0), eta(1), eta(2), eta(3), eta(4), eta(5), through_water.x(), through_water.y(), through_water.z(),
+      nu(3),  nu(4),  nu(5),  f.x(),  f.y(),  f.z()};
 }
 
 SensorSuite::SensorSuite(const SensorParams& params, Rng& rng) : params_(params) {
@@ -114,7 +118,8 @@ SensorReadings SensorSuite::read(const TrueMotion& truth) {
       const bool outside = value > std::numbers::pi || value <= -std::numbers::pi;
       s.held = is_wrapped_angle(i) && outside ? model::wrap_angle(value) : value;
       s.sampled = true;
-      if (c.rate_hz > 0.0) s.next_sample_t = (std::floor((truth.t + kTimeSlack) * c.rate_hz) + 1.0) / c.rate_hz;
+      if (c.rate_hz > 0.0)
+        s.next_sample_t = (std::floor((truth.t + kTimeSlack) * c.rate_hz) + 1.0) / c.rate_hz;
     }
     out.value[i] = s.held;
     out.fresh[i] = due;

@@ -18,17 +18,27 @@
 namespace divesim::world {
 
 enum class Channel : std::size_t {
-  X, Y, Depth,            // NED position [m] (x, y: USBL/LBL fix; depth: pressure sensor)
-  Roll, Pitch, Yaw,       // attitude [rad] (AHRS)
-  U, V, W,                // body velocity [m/s] (DVL)
-  P, Q, R,                // body rates [rad/s] (gyros)
-  AccelX, AccelY, AccelZ, // specific force, body frame [m/s^2]
+  X,
+  Y,
+  Depth,  // NED position [m] (x, y: USBL/LBL fix; depth: pressure sensor)
+  Roll,
+  Pitch,
+  Yaw,  // attitude [rad] (AHRS)
+  U,
+  V,
+  W,  // body velocity [m/s] (DVL)
+  P,
+  Q,
+  R,  // body rates [rad/s] (gyros)
+  AccelX,
+  AccelY,
+  AccelZ,  // specific force, body frame [m/s^2]
   Count
 };
 inline constexpr std::size_t kChannelCount = static_cast<std::size_t>(Channel::Count);
 
-std::string_view channel_name(Channel c);           // "x", "depth", "pitch", "accel_z", ...
-Channel channel_from_name(std::string_view name);   // throws std::invalid_argument listing the names
+std::string_view channel_name(Channel c);          // "x", "depth", "pitch", "accel_z", ...
+Channel channel_from_name(std::string_view name);  // throws std::invalid_argument listing the names
 
 struct ChannelParams {
   double sigma = 0.0;    // white-noise standard deviation [channel unit]

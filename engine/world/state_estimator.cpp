@@ -16,9 +16,12 @@ EstimatorKind estimator_kind_from_name(std::string_view name) {
 
 std::string_view estimator_kind_name(EstimatorKind kind) {
   switch (kind) {
-    case EstimatorKind::Raw: return "raw";
-    case EstimatorKind::Complementary: return "complementary";
-    case EstimatorKind::Kalman: return "kalman";
+    case EstimatorKind::Raw:
+      return "raw";
+    case EstimatorKind::Complementary:
+      return "complementary";
+    case EstimatorKind::Kalman:
+      return "kalman";
   }
   return "?";
 }
@@ -51,8 +54,9 @@ control::Measurement StateEstimator::update(const SensorReadings& r, double dt) 
   control::Measurement m = r.measurement();
   if (params_.kind == EstimatorKind::Raw) return m;
 
-  const double a_z =
-      params_.use_accelerometer ? vertical_acceleration(r.specific_force(), m.phi, m.theta, params_.gravity) : 0.0;
+  const double a_z = params_.use_accelerometer
+                         ? vertical_acceleration(r.specific_force(), m.phi, m.theta, params_.gravity)
+                         : 0.0;
   const double theta_dot_g = m.q * std::cos(m.phi) - m.r * std::sin(m.phi);
   if (params_.kind == EstimatorKind::Complementary) {
     depth_ = depth_cf_.update(m.z, a_z, dt);

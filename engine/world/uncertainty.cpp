@@ -20,7 +20,10 @@ struct Entry {
   bool must_be_positive = false;
 };
 
-#define DIVESIM_HYDRO(field) Entry{"hydro." #field, [](VehicleParams& v) -> double& { return v.hydro.field; }, false}
+#define DIVESIM_HYDRO(field)                                                          \
+  Entry {                                                                             \
+    "hydro." #field, [](VehicleParams& v) -> double& { return v.hydro.field; }, false \
+  }
 
 const std::vector<Entry>& table() {
   static const std::vector<Entry> t = {
@@ -38,16 +41,46 @@ const std::vector<Entry>& table() {
       {"length", [](VehicleParams& v) -> double& { return v.length; }, true},
       {"water_density", [](VehicleParams& v) -> double& { return v.water_density; }, true},
       {"fins.stall_angle", [](VehicleParams& v) -> double& { return v.fins.stall_angle; }, true},
-      DIVESIM_HYDRO(X_udot), DIVESIM_HYDRO(Y_vdot), DIVESIM_HYDRO(Y_rdot), DIVESIM_HYDRO(Z_wdot),
-      DIVESIM_HYDRO(Z_qdot), DIVESIM_HYDRO(K_pdot), DIVESIM_HYDRO(M_wdot), DIVESIM_HYDRO(M_qdot),
-      DIVESIM_HYDRO(N_vdot), DIVESIM_HYDRO(N_rdot), DIVESIM_HYDRO(X_uu),   DIVESIM_HYDRO(X_ww),
-      DIVESIM_HYDRO(X_vv),   DIVESIM_HYDRO(X_qq),   DIVESIM_HYDRO(X_rr),   DIVESIM_HYDRO(X_wq),
-      DIVESIM_HYDRO(Y_uv),   DIVESIM_HYDRO(Y_ur),   DIVESIM_HYDRO(Y_vv),   DIVESIM_HYDRO(Y_rr),
-      DIVESIM_HYDRO(N_uv),   DIVESIM_HYDRO(N_ur),   DIVESIM_HYDRO(N_vv),   DIVESIM_HYDRO(N_rr),
-      DIVESIM_HYDRO(Z_uw),   DIVESIM_HYDRO(Z_uq),   DIVESIM_HYDRO(Z_ww),   DIVESIM_HYDRO(M_uw),
-      DIVESIM_HYDRO(M_uq),   DIVESIM_HYDRO(M_qq),   DIVESIM_HYDRO(K_p),    DIVESIM_HYDRO(K_pp),
-      DIVESIM_HYDRO(Z_ds),   DIVESIM_HYDRO(M_ds),   DIVESIM_HYDRO(Y_dr),   DIVESIM_HYDRO(N_dr),
-      DIVESIM_HYDRO(X_dsds), DIVESIM_HYDRO(X_drdr), DIVESIM_HYDRO(X_wds),  DIVESIM_HYDRO(X_qds),
+      DIVESIM_HYDRO(X_udot),
+      DIVESIM_HYDRO(Y_vdot),
+      DIVESIM_HYDRO(Y_rdot),
+      DIVESIM_HYDRO(Z_wdot),
+      DIVESIM_HYDRO(Z_qdot),
+      DIVESIM_HYDRO(K_pdot),
+      DIVESIM_HYDRO(M_wdot),
+      DIVESIM_HYDRO(M_qdot),
+      DIVESIM_HYDRO(N_vdot),
+      DIVESIM_HYDRO(N_rdot),
+      DIVESIM_HYDRO(X_uu),
+      DIVESIM_HYDRO(X_ww),
+      DIVESIM_HYDRO(X_vv),
+      DIVESIM_HYDRO(X_qq),
+      DIVESIM_HYDRO(X_rr),
+      DIVESIM_HYDRO(X_wq),
+      DIVESIM_HYDRO(Y_uv),
+      DIVESIM_HYDRO(Y_ur),
+      DIVESIM_HYDRO(Y_vv),
+      DIVESIM_HYDRO(Y_rr),
+      DIVESIM_HYDRO(N_uv),
+      DIVESIM_HYDRO(N_ur),
+      DIVESIM_HYDRO(N_vv),
+      DIVESIM_HYDRO(N_rr),
+      DIVESIM_HYDRO(Z_uw),
+      DIVESIM_HYDRO(Z_uq),
+      DIVESIM_HYDRO(Z_ww),
+      DIVESIM_HYDRO(M_uw),
+      DIVESIM_HYDRO(M_uq),
+      DIVESIM_HYDRO(M_qq),
+      DIVESIM_HYDRO(K_p),
+      DIVESIM_HYDRO(K_pp),
+      DIVESIM_HYDRO(Z_ds),
+      DIVESIM_HYDRO(M_ds),
+      DIVESIM_HYDRO(Y_dr),
+      DIVESIM_HYDRO(N_dr),
+      DIVESIM_HYDRO(X_dsds),
+      DIVESIM_HYDRO(X_drdr),
+      DIVESIM_HYDRO(X_wds),
+      DIVESIM_HYDRO(X_qds),
   };
   return t;
 }
@@ -88,11 +121,13 @@ void validate(const UncertaintySpec& spec, const model::VehicleParams& nominal) 
     // Z_qdot and M_wdot are one parameter (see the header).
     const std::string key = (p.parameter == kMw) ? std::string(kZq) : p.parameter;
     if (!seen.insert(key).second)
-      throw std::invalid_argument("uncertainty: \"" + p.parameter + "\" is perturbed twice" +
-                                  (key == kZq ? " (Z_qdot and M_wdot are kept equal, perturb one of them)" : ""));
+      throw std::invalid_argument(
+          "uncertainty: \"" + p.parameter + "\" is perturbed twice" +
+          (key == kZq ? " (Z_qdot and M_wdot are kept equal, perturb one of them)" : ""));
     if (!(p.amount >= 0.0) || !std::isfinite(p.amount))
       throw std::invalid_argument("uncertainty: \"" + p.parameter + "\": amount must be finite and >= 0");
-    if (p.distribution == PerturbationDistribution::Normal && !(p.clip_sigmas >= 0.1 && p.clip_sigmas <= 10.0))
+    if (p.distribution == PerturbationDistribution::Normal &&
+        !(p.clip_sigmas >= 0.1 && p.clip_sigmas <= 10.0))
       throw std::invalid_argument("uncertainty: \"" + p.parameter + "\": clip_sigmas must be in [0.1, 10]");
     VehicleParams copy = nominal;
     if (p.mode == PerturbationMode::Relative && e.ref(copy) == 0.0)

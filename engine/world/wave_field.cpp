@@ -8,11 +8,11 @@
 
 namespace divesim::world {
 
-
 WaveComponent regular_wave(double amplitude, double period, double direction, double phase, double gravity) {
   if (!(amplitude >= 0.0) || !std::isfinite(amplitude))
     throw std::invalid_argument("regular wave: amplitude must be finite and >= 0 m");
-  if (!(period > 0.0) || !std::isfinite(period)) throw std::invalid_argument("regular wave: period must be > 0 s");
+  if (!(period > 0.0) || !std::isfinite(period))
+    throw std::invalid_argument("regular wave: period must be > 0 s");
   if (!(gravity > 0.0)) throw std::invalid_argument("regular wave: gravity must be > 0");
   const double omega = 2.0 * std::numbers::pi / period;
   return {amplitude, omega, omega * omega / gravity, direction, phase};
@@ -39,14 +39,16 @@ std::vector<WaveComponent> sample_components(const WaveSpectrum& spectrum, const
   for (int i = 0; i < p.components; ++i) {
     const double omega = lo + (i + uniform01(rng)) * dw;
     const double phase = 2.0 * std::numbers::pi * uniform01(rng);
-    out.push_back({std::sqrt(2.0 * spectrum.density(omega) * dw), omega, omega * omega / gravity, p.direction, phase});
+    out.push_back(
+        {std::sqrt(2.0 * spectrum.density(omega) * dw), omega, omega * omega / gravity, p.direction, phase});
   }
   return out;
 }
 
 WaveField::WaveField(std::vector<WaveComponent> components) : components_(std::move(components)) {
   directions_.reserve(components_.size());
-  for (const WaveComponent& c : components_) directions_.push_back({std::cos(c.direction), std::sin(c.direction)});
+  for (const WaveComponent& c : components_)
+    directions_.push_back({std::cos(c.direction), std::sin(c.direction)});
 }
 
 double WaveField::elevation(double x, double y, double t) const {
@@ -67,8 +69,8 @@ WaterMotion WaveField::motion(const model::Vec3& p, double t) const {
     const double cb = directions_[i].c, sb = directions_[i].s;
     const double chi = c.wavenumber * (p.x() * cb + p.y() * sb) - c.omega * t + c.phase;
     const double decay = std::exp(-c.wavenumber * depth);
-    const double v = c.amplitude * c.omega * decay;   // velocity amplitude
-    const double acc = v * c.omega;                   // acceleration amplitude
+    const double v = c.amplitude * c.omega * decay;  // velocity amplitude
+    const double acc = v * c.omega;                  // acceleration amplitude
     const double cc = std::cos(chi), sc = std::sin(chi);
     m.velocity_ned += model::Vec3(v * cc * cb, v * cc * sb, -v * sc);
     m.acceleration_ned += model::Vec3(acc * sc * cb, acc * sc * sb, acc * cc);

@@ -21,11 +21,11 @@ namespace divesim::world {
 inline constexpr double kStandardGravity = 9.80665;  // [m/s^2]
 
 struct WaveComponent {
-  double amplitude = 0.0;  // a [m]
-  double omega = 0.0;      // w [rad/s]
-  double wavenumber = 0.0; // k = w^2 / g [rad/m]
-  double direction = 0.0;  // beta [rad]
-  double phase = 0.0;      // [rad]
+  double amplitude = 0.0;   // a [m]
+  double omega = 0.0;       // w [rad/s]
+  double wavenumber = 0.0;  // k = w^2 / g [rad/m]
+  double direction = 0.0;   // beta [rad]
+  double phase = 0.0;       // [rad]
 };
 
 // One regular wave of amplitude a [m] and period T [s].
@@ -34,8 +34,8 @@ WaveComponent regular_wave(double amplitude, double period, double direction, do
 
 struct IrregularSeaParams {
   SpectrumParams spectrum;
-  double direction = 0.0;      // beta of the long-crested sea [rad]
-  int components = 100;        // number of frequencies
+  double direction = 0.0;         // beta of the long-crested sea [rad]
+  int components = 100;           // number of frequencies
   double omega_min_factor = 0.5;  // band [factor * w_p]; PM holds < 1e-8 of m0 below 0.5 w_p
   double omega_max_factor = 4.0;  // and 0.5 % above 4 w_p (the hull filters those waves anyway)
 };
@@ -63,14 +63,16 @@ class WaveField {
   bool empty() const { return components_.empty(); }
 
   double elevation(double x, double y, double t) const;  // zeta [m], positive up
-  // Orbital motion at a point below the surface, and the elevation above it. Above the mean level (z < 0, under a crest) the
-  // attenuation is held at its z = 0 value (constant extrapolation) instead of growing as e^{-kz}.
+  // Orbital motion at a point below the surface, and the elevation above it. Above the mean level (z < 0,
+  // under a crest) the attenuation is held at its z = 0 value (constant extrapolation) instead of growing as
+  // e^{-kz}.
   WaterMotion motion(const model::Vec3& p_ned, double t) const;
   // The same at out.size() equally spaced points p0 + j * step (the stations of a hull), several
   // times cheaper: along a line each component's phase and attenuation are geometric sequences, so
   // one sin/cos pair and one exp per component serve every point (a complex rotation per point
   // instead). Agrees with motion() to rounding (~1e-15 relative over 10 points).
-  void motion_along(const model::Vec3& p0, const model::Vec3& step, double t, std::span<WaterMotion> out) const;
+  void motion_along(const model::Vec3& p0, const model::Vec3& step, double t,
+                    std::span<WaterMotion> out) const;
   // Elevation variance sum a_i^2 / 2 [m^2] (= m0 of the sampled sea).
   double variance() const;
 

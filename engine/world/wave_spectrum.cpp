@@ -22,7 +22,8 @@ void validate(const SpectrumParams& p) {
     throw std::invalid_argument("wave spectrum: peak_period must be > 0 s");
   if (p.kind == SpectrumKind::Jonswap) {
     if (!(p.gamma >= 1.0 && p.gamma <= 10.0))
-      throw std::invalid_argument("wave spectrum: JONSWAP gamma must be in [1, 10], got " + std::to_string(p.gamma));
+      throw std::invalid_argument("wave spectrum: JONSWAP gamma must be in [1, 10], got " +
+                                  std::to_string(p.gamma));
     if (!(p.sigma_low > 0.0 && p.sigma_high > 0.0))
       throw std::invalid_argument("wave spectrum: JONSWAP sigma_low and sigma_high must be > 0");
   }
@@ -71,7 +72,8 @@ double WaveSpectrum::zeroth_moment() const {
 }
 
 double integrate(const WaveSpectrum& s, double lo, double hi, int intervals) {
-  if (intervals < 2 || intervals % 2 != 0) throw std::invalid_argument("integrate: intervals must be even and >= 2");
+  if (intervals < 2 || intervals % 2 != 0)
+    throw std::invalid_argument("integrate: intervals must be even and >= 2");
   if (!(hi > lo)) throw std::invalid_argument("integrate: need hi > lo");
   const double h = (hi - lo) / intervals;
   double sum = s.density(lo) + s.density(hi);

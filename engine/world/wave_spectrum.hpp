@@ -24,7 +24,7 @@ struct SpectrumParams {
   double sigma_high = 0.09;         // JONSWAP peak width above w_p [-]
 };
 
-void validate(const SpectrumParams& p);  // throws std::invalid_argument
+void validate(const SpectrumParams& p);                       // throws std::invalid_argument
 SpectrumKind spectrum_kind_from_name(std::string_view name);  // "pierson_moskowitz" | "jonswap"
 
 class WaveSpectrum {
@@ -32,9 +32,9 @@ class WaveSpectrum {
   explicit WaveSpectrum(const SpectrumParams& params);
 
   const SpectrumParams& params() const { return params_; }
-  double peak_frequency() const { return omega_p_; }  // w_p [rad/s]
-  double density(double omega) const;                // S(w) [m^2 s/rad]; 0 for w <= 0
-  double zeroth_moment() const;                      // m0 = H_s^2 / 16 [m^2]
+  double peak_frequency() const { return omega_p_; }         // w_p [rad/s]
+  double density(double omega) const;                        // S(w) [m^2 s/rad]; 0 for w <= 0
+  double zeroth_moment() const;                              // m0 = H_s^2 / 16 [m^2]
   double jonswap_normalisation() const { return c_gamma_; }  // C(gamma); 1 for PM
 
  private:

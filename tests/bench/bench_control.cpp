@@ -8,9 +8,9 @@
 #include <cmath>
 #include <vector>
 
+#include "common/paths.hpp"
 #include "control/fuzzy_depth.hpp"
 #include "control/registry.hpp"
-#include "common/paths.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 
@@ -80,6 +80,8 @@ void BM_ClosedLoop600s(benchmark::State& state, const char* controller) {
 }
 BENCHMARK_CAPTURE(BM_ClosedLoop600s, fuzzy_mrac, "fuzzy_mrac")->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_ClosedLoop600s, pid, "pid")->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_ClosedLoop600s, backstepping, "backstepping")->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_ClosedLoop600s, backstepping, "backstepping")
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace

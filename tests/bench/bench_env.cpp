@@ -4,8 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include "model/kinematics.hpp"
-#include "world/environment.hpp"
 #include "support/infante.hpp"
+#include "world/environment.hpp"
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include "physics/bullet_plant.hpp"
 #include "physics/hull_world.hpp"
 #include "physics/rk4_plant.hpp"
-#include "telemetry/telemetry.hpp"
 #include "support/infante.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace {
 
@@ -131,7 +131,8 @@ void run_600s(benchmark::State& state, PlantT& plant, bool with_telemetry) {
     benchmark::DoNotOptimize(plant.state());
     benchmark::DoNotOptimize(samples.data());
   }
-  state.counters["ticks/s"] = benchmark::Counter(static_cast<double>(kTicks600s), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["ticks/s"] =
+      benchmark::Counter(static_cast<double>(kTicks600s), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_Run600sBullet(benchmark::State& state) {

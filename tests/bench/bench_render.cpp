@@ -78,8 +78,10 @@ void render_frames(benchmark::State& state, const render::FrameSettings& setting
     benchmark::DoNotOptimize(rgbx.data());
     t = t + 1.0 / 30.0 > t0 + 60.0 ? t0 : t + 1.0 / 30.0;
   }
-  state.counters["cpu_ms_per_frame"] = (process_cpu_ms() - cpu_start) / static_cast<double>(state.iterations());
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_ms_per_frame"] =
+      (process_cpu_ms() - cpu_start) / static_cast<double>(state.iterations());
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_RenderFrame720p(benchmark::State& state) {
@@ -90,7 +92,12 @@ void BM_RenderFrame720p(benchmark::State& state) {
   render_frames(state, settings);
   state.SetLabel(settings.msaa > 1 ? "4x MSAA" : "no MSAA");
 }
-BENCHMARK(BM_RenderFrame720p)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);
+BENCHMARK(BM_RenderFrame720p)
+    ->Arg(0)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(kFrames);
 
 // The same frames 150-210 s into a 300 s dive, where the strip charts' time axis scrolls.
 void BM_RenderFrameScrollingCharts720p(benchmark::State& state) {
@@ -118,14 +125,29 @@ void BM_FrameWithout720p(benchmark::State& state) {
     auto& scene = RenderHooks::scene_variant(renderer);
     auto& hud = RenderHooks::hud_variant(renderer);
     switch (part) {
-      case 1: hud.panels = false; break;
-      case 2: hud.charts = false; break;
-      case 3: scene.reference = false; break;
-      case 4: scene.trail = false; break;
-      case 5: scene.ruler = false; break;
-      case 6: scene.vehicle = false; break;
-      case 7: hud.cache_fixed_layer = false; break;
-      default: break;
+      case 1:
+        hud.panels = false;
+        break;
+      case 2:
+        hud.charts = false;
+        break;
+      case 3:
+        scene.reference = false;
+        break;
+      case 4:
+        scene.trail = false;
+        break;
+      case 5:
+        scene.ruler = false;
+        break;
+      case 6:
+        scene.vehicle = false;
+        break;
+      case 7:
+        hud.cache_fixed_layer = false;
+        break;
+      default:
+        break;
     }
   };
   render_frames(state, settings, dive(), 0.0, leave_out);
@@ -156,7 +178,8 @@ void BM_Read720p(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(pixels.data());
   }
-  state.counters["cpu_ms_per_frame"] = (process_cpu_ms() - cpu_start) / static_cast<double>(state.iterations());
+  state.counters["cpu_ms_per_frame"] =
+      (process_cpu_ms() - cpu_start) / static_cast<double>(state.iterations());
   state.SetLabel(state.range(0) == 0 ? "RGB" : "RGBX");
 }
 BENCHMARK(BM_Read720p)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kFrames);

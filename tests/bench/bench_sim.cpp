@@ -12,7 +12,8 @@ namespace {
 using divesim::scenario::Scenario;
 
 Scenario scenario_with_plant(const char* plant) {
-  Scenario s = divesim::scenario::load_scenario(divesim::common::data_path("assets/scenarios/stern_plus40.toml"));
+  Scenario s =
+      divesim::scenario::load_scenario(divesim::common::data_path("assets/scenarios/stern_plus40.toml"));
   s.physics.plant = plant;
   return s;
 }
@@ -27,14 +28,19 @@ void run_600s(benchmark::State& state, const char* plant) {
     benchmark::DoNotOptimize(sim.telemetry().samples.back().z);
   }
   state.counters["samples"] = static_cast<double>(sim.telemetry().samples.size());
-  state.counters["physics_steps"] = static_cast<double>(sim.control_tick() * scenario.physics.physics_steps_per_control);
+  state.counters["physics_steps"] =
+      static_cast<double>(sim.control_tick() * scenario.physics.physics_steps_per_control);
   // Simulated seconds per wall second.
-  state.counters["x_real_time"] =
-      benchmark::Counter(scenario.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] = benchmark::Counter(
+      scenario.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_Simulation600sBullet(benchmark::State& state) { run_600s(state, "bullet"); }
-void BM_Simulation600sRk4(benchmark::State& state) { run_600s(state, "rk4"); }
+void BM_Simulation600sBullet(benchmark::State& state) {
+  run_600s(state, "bullet");
+}
+void BM_Simulation600sRk4(benchmark::State& state) {
+  run_600s(state, "rk4");
+}
 
 BENCHMARK(BM_Simulation600sBullet)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Simulation600sRk4)->Unit(benchmark::kMillisecond)->MinTime(2.0);

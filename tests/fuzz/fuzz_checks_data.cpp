@@ -1,6 +1,4 @@
 // The checks of the readers in divesim_sim_data (vehicle file, telemetry CSV): no physics linked.
-#include "fuzz/fuzz_checks.hpp"
-
 #include <unistd.h>
 
 #include <Eigen/Eigenvalues>
@@ -9,18 +7,19 @@
 #include <sstream>
 #include <string>
 
-#include "model/hydrodynamics.hpp"
 #include "common/input_error.hpp"
-#include "telemetry/telemetry_csv.hpp"
+#include "fuzz/fuzz_checks.hpp"
+#include "model/hydrodynamics.hpp"
 #include "scenario/vehicle_file.hpp"
+#include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::fuzz {
 namespace {
 
 // One file per process, reused by every input (load_vehicle reads from a path).
 const std::filesystem::path& vehicle_scratch() {
-  static const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("divesim-fuzz-vehicle-" + std::to_string(::getpid()) + ".toml");
+  static const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                            ("divesim-fuzz-vehicle-" + std::to_string(::getpid()) + ".toml");
   return path;
 }
 
@@ -47,7 +46,8 @@ void check_vehicle_with(std::string_view text, const LoadVehicle& load) {
   const model::Mat6 M = hydro.mass_matrix();
   if (!M.allFinite()) throw Finding{"an accepted vehicle has a non-finite mass matrix"};
   const Eigen::SelfAdjointEigenSolver<model::Mat6> eig(0.5 * (M + M.transpose()));
-  if (!(eig.eigenvalues().minCoeff() > 0)) throw Finding{"an accepted vehicle's mass matrix is not positive definite"};
+  if (!(eig.eigenvalues().minCoeff() > 0))
+    throw Finding{"an accepted vehicle's mass matrix is not positive definite"};
 }
 
 std::string rewrite_telemetry(std::string_view text) {
@@ -56,7 +56,9 @@ std::string rewrite_telemetry(std::string_view text) {
   return out.str();
 }
 
-void check_telemetry(std::string_view text) { check_telemetry_with(text, rewrite_telemetry); }
+void check_telemetry(std::string_view text) {
+  check_telemetry_with(text, rewrite_telemetry);
+}
 
 void check_telemetry_with(std::string_view text, const RewriteTelemetry& rewrite) {
   // What was read can be written (the reader accepts nothing the writer cannot express) and reads

@@ -2,9 +2,9 @@
 #include <filesystem>
 #include <string>
 
-#include "fuzz/fuzz_checks.hpp"
 #include "common/input_error.hpp"
 #include "common/paths.hpp"
+#include "fuzz/fuzz_checks.hpp"
 #include "scenario/scenario_file.hpp"
 
 namespace divesim::fuzz {
@@ -22,7 +22,9 @@ std::string resolve_scenario(std::string_view text) {
   return scenario::scenario_to_toml(scenario::parse_scenario(text, "fuzz.toml", scenario_dir()));
 }
 
-void check_scenario(std::string_view text) { check_scenario_with(text, resolve_scenario); }
+void check_scenario(std::string_view text) {
+  check_scenario_with(text, resolve_scenario);
+}
 
 void check_scenario_with(std::string_view text, const ResolveScenario& resolve) {
   std::string resolved;

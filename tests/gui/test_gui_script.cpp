@@ -1,11 +1,11 @@
 // The --script format: what parses, what is refused (with file:line), and when actions fall due.
 #include <gtest/gtest.h>
 
+#include "common/input_error.hpp"
 #include "control/registry.hpp"
 #include "gui/gui_script.hpp"
 #include "gui/parameter_panel.hpp"
 #include "gui/run_pace.hpp"
-#include "common/input_error.hpp"
 
 namespace divesim::gui {
 namespace {
@@ -34,11 +34,11 @@ TEST(GuiScript, ParsesActionsWithTimesArgumentsAndComments) {
 TEST(GuiScript, RefusesBadLinesNamingEachOne) {
   try {
     parse_script(
-        "at 1 set inner.gamma\n"     // missing value
-        "at x quit\n"                // bad time
-        "at 2 fly away\n"            // unknown verb
-        "at 0.5 pause\n"             // goes back in time
-        "at 3 speed warp\n"          // bad argument
+        "at 1 set inner.gamma\n"  // missing value
+        "at x quit\n"             // bad time
+        "at 2 fly away\n"         // unknown verb
+        "at 0.5 pause\n"          // goes back in time
+        "at 3 speed warp\n"       // bad argument
         "at 4 set inner.gamma fast\n",
         "bad.script", ".");
     FAIL() << "expected InputError";
@@ -75,7 +75,8 @@ TEST(RunPace, ParsesSpeedsAndCapsAFrameStall) {
   EXPECT_THROW(RunPace::parse("fast"), std::invalid_argument);
   EXPECT_THROW(RunPace::parse("4x"), std::invalid_argument);
   EXPECT_DOUBLE_EQ(RunPace::parse("10").sim_seconds_for(0.02), 0.2);
-  EXPECT_DOUBLE_EQ(RunPace::parse("realtime").sim_seconds_for(5.0), 0.1) << "a stall is not caught up at once";
+  EXPECT_DOUBLE_EQ(RunPace::parse("realtime").sim_seconds_for(5.0), 0.1)
+      << "a stall is not caught up at once";
   EXPECT_EQ(RunPace::parse("5").label(), "5x real time");
 }
 

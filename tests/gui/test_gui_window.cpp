@@ -40,7 +40,9 @@ Image load_png(const fs::path& file) {
   int w = 0, h = 0, n = 0;
   unsigned char* data = stbi_load(file.c_str(), &w, &h, &n, 3);
   if (data == nullptr) throw std::runtime_error("cannot read " + file.string());
-  Image image{w, h, std::vector<std::uint8_t>(data, data + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3)};
+  Image image{
+      w, h,
+      std::vector<std::uint8_t>(data, data + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3)};
   stbi_image_free(data);
   return image;
 }
@@ -76,8 +78,8 @@ class GuiWindow : public ::testing::Test {
   int gui(const std::string& script_text, const std::string& extra = "") {
     std::ofstream(dir_ / "session.script") << script_text;
     return run(std::string(DIVESIM_EXE) + " gui fuzzy_mrac_10m --speed max --script " +
-               (dir_ / "session.script").string() + " " + extra + " > " + (dir_ / "stdout.txt").string() + " 2> " +
-               (dir_ / "stderr.txt").string());
+               (dir_ / "session.script").string() + " " + extra + " > " + (dir_ / "stdout.txt").string() +
+               " 2> " + (dir_ / "stderr.txt").string());
   }
   fs::path dir_;
 };
@@ -163,7 +165,8 @@ TEST_F(GuiWindow, AFlagParameterIsACheckboxThatAClickTurnsOff) {
       << read_text(dir_ / "stderr.txt");
   const std::string toml = read_text(dir_ / "tuned.toml");
   EXPECT_NE(toml.find("inner.freeze_when_saturated = 0\n"), std::string::npos) << toml;
-  EXPECT_EQ(toml.find("inner.schedule_theta_max = 0"), std::string::npos) << "the checkbox below is left alone";
+  EXPECT_EQ(toml.find("inner.schedule_theta_max = 0"), std::string::npos)
+      << "the checkbox below is left alone";
 }
 
 TEST_F(GuiWindow, TheOutcomeOfAnActionShowsUnderTheRunControls) {
@@ -176,9 +179,12 @@ TEST_F(GuiWindow, TheOutcomeOfAnActionShowsUnderTheRunControls) {
             0)
       << read_text(dir_ / "stderr.txt");
   const Region under_run_controls{900, 92, 1280, 125};
-  const auto message = [](const std::uint8_t* p) { return p[0] > 100 && p[0] < 190 && p[1] > 190 && p[2] > 230; };
+  const auto message = [](const std::uint8_t* p) {
+    return p[0] > 100 && p[0] < 190 && p[1] > 190 && p[2] > 230;
+  };
   EXPECT_EQ(count(load_png(dir_ / "before.png"), under_run_controls, message), 0U) << "nothing done yet";
-  EXPECT_GT(count(load_png(dir_ / "after.png"), under_run_controls, message), 60U) << "'recorded 21 samples to ...'";
+  EXPECT_GT(count(load_png(dir_ / "after.png"), under_run_controls, message), 60U)
+      << "'recorded 21 samples to ...'";
 }
 
 TEST_F(GuiWindow, VideoRendersTheSessionSoFar) {

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <numbers>
 
-#include "gui/live_session.hpp"
-#include "gui/session_scene.hpp"
 #include "common/input_error.hpp"
 #include "common/paths.hpp"
+#include "gui/live_session.hpp"
+#include "gui/session_scene.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 
@@ -169,8 +169,10 @@ TEST(LiveSession, DisturbanceSwitchesRestartWithoutThemAndBackExactly) {
     LiveSession s(shipped(c.scenario));
     ASSERT_TRUE(c.environment ? s.has_environment() : s.has_sensors());
     const double with = stern_cmd_at(s, 20.0);
-    if (c.environment) s.set_environment(false);
-    else s.set_sensors(false);
+    if (c.environment)
+      s.set_environment(false);
+    else
+      s.set_sensors(false);
     EXPECT_EQ(s.time(), 0.0) << "switching restarts the run";
     EXPECT_FALSE(c.environment ? s.environment_on() : s.sensors_on());
     EXPECT_TRUE(c.environment ? s.has_environment() : s.has_sensors()) << "the switch stays offered";
@@ -178,8 +180,10 @@ TEST(LiveSession, DisturbanceSwitchesRestartWithoutThemAndBackExactly) {
     EXPECT_EQ(toml.find(c.environment ? "[environment.waves" : "[sensors."), std::string::npos) << toml;
     const double without = stern_cmd_at(s, 20.0);
     EXPECT_NE(without, with);
-    if (c.environment) s.set_environment(true);
-    else s.set_sensors(true);
+    if (c.environment)
+      s.set_environment(true);
+    else
+      s.set_sensors(true);
     EXPECT_EQ(stern_cmd_at(s, 20.0), with);
   }
 }

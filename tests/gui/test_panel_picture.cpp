@@ -34,8 +34,8 @@ std::string difference(const std::vector<std::uint8_t>& a, const std::vector<std
     x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
   }
   if (n == 0) return "";
-  return std::to_string(n) + " pixels differ in x " + std::to_string(x0) + ".." + std::to_string(x1) + ", y " +
-         std::to_string(y0) + ".." + std::to_string(y1);
+  return std::to_string(n) + " pixels differ in x " + std::to_string(x0) + ".." + std::to_string(x1) +
+         ", y " + std::to_string(y0) + ".." + std::to_string(y1);
 }
 
 class PanelPictureTest : public SuiteGlTest {

@@ -36,10 +36,12 @@ TEST_F(ChartPicture, RedrawsOnlyWhenWhatItShowsChanges) {
   StripChartView view;
   EXPECT_EQ(view.picture(), nullptr);
   EXPECT_TRUE(view.update(live, 1, options, kChartsWidth, kChartsHeight, 0.0));
-  EXPECT_FALSE(view.update(live, 1, options, kChartsWidth, kChartsHeight, 1.0)) << "same samples, same run: the picture stands";
+  EXPECT_FALSE(view.update(live, 1, options, kChartsWidth, kChartsHeight, 1.0))
+      << "same samples, same run: the picture stands";
   live.samples.push_back(dive.samples[300]);
   EXPECT_TRUE(view.update(live, 1, options, kChartsWidth, kChartsHeight, 2.0)) << "a new sample";
-  EXPECT_TRUE(view.update(live, 2, options, kChartsWidth, kChartsHeight, 2.0)) << "a new run, even with as many samples";
+  EXPECT_TRUE(view.update(live, 2, options, kChartsWidth, kChartsHeight, 2.0))
+      << "a new run, even with as many samples";
   options.signals = {0, 1};
   EXPECT_TRUE(view.update(live, 2, options, kChartsWidth, kChartsHeight, 2.0)) << "another signal picked";
   EXPECT_TRUE(view.update(live, 2, options, kChartsWidth, kChartsHeight - 20, 2.0)) << "resized";
@@ -55,9 +57,12 @@ TEST_F(ChartPicture, NewSamplesAloneRedrawAtMostFifteenTimesAWallSecond) {
   EXPECT_TRUE(view.update(first_samples(dive, 100), 1, options, kChartsWidth, kChartsHeight, 10.0));
   EXPECT_FALSE(view.update(first_samples(dive, 110), 1, options, kChartsWidth, kChartsHeight, 10.03));
   EXPECT_FALSE(view.update(first_samples(dive, 120), 1, options, kChartsWidth, kChartsHeight, 10.06));
-  EXPECT_TRUE(view.update(first_samples(dive, 120), 1, options, kChartsWidth, kChartsHeight, 10.07)) << "then the latest show";
-  EXPECT_TRUE(view.update(first_samples(dive, 130), 1, options, kChartsWidth, kChartsHeight, 10.071, true)) << "for a screenshot";
-  EXPECT_TRUE(view.update(first_samples(dive, 1), 2, options, kChartsWidth, kChartsHeight, 10.08)) << "a new run at once";
+  EXPECT_TRUE(view.update(first_samples(dive, 120), 1, options, kChartsWidth, kChartsHeight, 10.07))
+      << "then the latest show";
+  EXPECT_TRUE(view.update(first_samples(dive, 130), 1, options, kChartsWidth, kChartsHeight, 10.071, true))
+      << "for a screenshot";
+  EXPECT_TRUE(view.update(first_samples(dive, 1), 2, options, kChartsWidth, kChartsHeight, 10.08))
+      << "a new run at once";
 }
 
 TEST_F(ChartPicture, TheReusedPictureIsTheCurrentOne) {

@@ -1,9 +1,8 @@
 // The divesim executable under the conditions a real run meets: SIGINT/SIGTERM in the middle
 // (outputs so far written, marked incomplete, exit 130), a file system that refuses the writes
 // (an error, no partial final file, no temporaries left), bad command lines (exit 2, nothing written).
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -86,11 +85,12 @@ std::vector<std::string> leftovers(const fs::path& dir) {
 // A run long enough (a simulated day on the RK4 plant) that the signal always comes in the middle.
 std::string long_scenario(const testing::TempDir& dir) {
   const auto path = dir / "long.toml";
-  testing::write_file(path, "name = \"long\"\nduration_s = 86400\n[vehicle]\nfile = \"" +
-                                (testing::assets_dir() / "vehicles/infante.toml").string() +
-                                "\"\ngravity_m_s2 = 9.80\n[physics]\nplant = \"rk4\"\nstep_s = 0.01\n"
-                                "control_rate_hz = 10\noutput_rate_hz = 1\n[initial]\nposition_m = [0, 0, 50]\n"
-                                "velocity_m_s = [0.5, 0, 0]\n[[schedule]]\nt_s = 0\nthrust_N = 8.85\n");
+  testing::write_file(path,
+                      "name = \"long\"\nduration_s = 86400\n[vehicle]\nfile = \"" +
+                          (testing::assets_dir() / "vehicles/infante.toml").string() +
+                          "\"\ngravity_m_s2 = 9.80\n[physics]\nplant = \"rk4\"\nstep_s = 0.01\n"
+                          "control_rate_hz = 10\noutput_rate_hz = 1\n[initial]\nposition_m = [0, 0, 50]\n"
+                          "velocity_m_s = [0.5, 0, 0]\n[[schedule]]\nt_s = 0\nthrust_N = 8.85\n");
   return path.string();
 }
 
@@ -98,7 +98,8 @@ void expect_interrupted_cleanly(int sig, const std::string& name) {
   testing::TempDir dir;
   const fs::path out = dir / "out";
   const Child child = start(dir, {"run", long_scenario(dir), "-o", out.string(), "-q"});
-  for (int i = 0; i < 2000 && !catches(child.pid, sig); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  for (int i = 0; i < 2000 && !catches(child.pid, sig); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_TRUE(catches(child.pid, sig)) << "divesim never installed its " << name << " handler";
   ::kill(child.pid, sig);
   EXPECT_EQ(wait_status(child), 130) << testing::read_file(dir / "stderr");
@@ -115,8 +116,12 @@ void expect_interrupted_cleanly(int sig, const std::string& name) {
   EXPECT_TRUE(leftovers(out).empty());
 }
 
-TEST(CliOutputs, SigintEndsTheRunWithCompleteFilesAndExit130) { expect_interrupted_cleanly(SIGINT, "SIGINT"); }
-TEST(CliOutputs, SigtermEndsTheRunWithCompleteFilesAndExit130) { expect_interrupted_cleanly(SIGTERM, "SIGTERM"); }
+TEST(CliOutputs, SigintEndsTheRunWithCompleteFilesAndExit130) {
+  expect_interrupted_cleanly(SIGINT, "SIGINT");
+}
+TEST(CliOutputs, SigtermEndsTheRunWithCompleteFilesAndExit130) {
+  expect_interrupted_cleanly(SIGTERM, "SIGTERM");
+}
 
 TEST(CliOutputs, AFullDiskIsAnErrorAndLeavesNoPartialFile) {
   testing::TempDir dir;
@@ -134,22 +139,24 @@ TEST(CliOutputs, AFullDiskIsAnErrorAndLeavesNoPartialFile) {
 
 TEST(CliOutputs, WithoutAnOutputDirectoryARunGoesToOutSlashTheScenarioName) {
   testing::TempDir dir;
-  testing::write_file(dir / "my run.toml", "name = \"a/b..c\"\nduration_s = 1\n[initial]\nposition_m = [0, 0, 20]\n"
-                                           "velocity_m_s = [0.5, 0, 0]\n[[schedule]]\nt_s = 0\nthrust_N = 8.85\n");
+  testing::write_file(dir / "my run.toml",
+                      "name = \"a/b..c\"\nduration_s = 1\n[initial]\nposition_m = [0, 0, 20]\n"
+                      "velocity_m_s = [0.5, 0, 0]\n[[schedule]]\nt_s = 0\nthrust_N = 8.85\n");
   EXPECT_EQ(wait_status(start(dir, {"run", "neutral_hold", "-q"})), 0) << testing::read_file(dir / "stderr");
   EXPECT_TRUE(fs::exists(dir / "out" / "neutral_hold" / "metrics.json"));
   // A name that is not a plain file name still gives one folder under out/.
-  EXPECT_EQ(wait_status(start(dir, {"run", (dir / "my run.toml").string(), "-q"})), 0) << testing::read_file(dir / "stderr");
+  EXPECT_EQ(wait_status(start(dir, {"run", (dir / "my run.toml").string(), "-q"})), 0)
+      << testing::read_file(dir / "stderr");
   EXPECT_TRUE(fs::exists(dir / "out" / "a_b..c" / "telemetry.csv"));
 }
 
 TEST(CliOutputs, BadCommandLinesExitTwoAndWriteNothing) {
   const std::vector<std::vector<std::string>> lines = {
-      {"run"},                                         // no scenario
-      {"run", "neutral_hold", "-o"},                   // option without its value
-      {"run", "neutral_hold", "-o", "OUT", "--bogus"}, // unknown option
-      {"runn", "neutral_hold", "-o", "OUT"},           // unknown command
-      {"run", "no_such_scenario", "-o", "OUT"},        // neither a file nor a shipped name
+      {"run"},                                          // no scenario
+      {"run", "neutral_hold", "-o"},                    // option without its value
+      {"run", "neutral_hold", "-o", "OUT", "--bogus"},  // unknown option
+      {"runn", "neutral_hold", "-o", "OUT"},            // unknown command
+      {"run", "no_such_scenario", "-o", "OUT"},         // neither a file nor a shipped name
   };
   for (const auto& line : lines) {
     testing::TempDir dir;

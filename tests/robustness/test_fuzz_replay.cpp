@@ -61,7 +61,9 @@ TEST(FuzzReplay, VehicleSeedsAndCrashes) {
   replay(inputs_for("vehicle", testing::assets_dir() / "vehicles"), fuzz::check_vehicle);
 }
 
-TEST(FuzzReplay, TelemetrySeedsAndCrashes) { replay(inputs_for("telemetry", {}), fuzz::check_telemetry); }
+TEST(FuzzReplay, TelemetrySeedsAndCrashes) {
+  replay(inputs_for("telemetry", {}), fuzz::check_telemetry);
+}
 
 // What a check found in text: empty when it passed, else the Finding's text.
 template <typename Check>
@@ -95,7 +97,9 @@ TEST(FuzzReplay, ChecksPassValidAndRefusedInputs) {
 TEST(FuzzReplay, ChecksFindReadersThatMisbehave) {
   const std::string scenario = testing::read_file(testing::shipped_scenario("default"));
   // A writer whose resolved copy the reader refuses (a key it does not know) ...
-  const auto unreadable = [](std::string_view text) { return fuzz::resolve_scenario(text) + "\nunknown_key = 1\n"; };
+  const auto unreadable = [](std::string_view text) {
+    return fuzz::resolve_scenario(text) + "\nunknown_key = 1\n";
+  };
   EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_scenario_with(t, unreadable); }, scenario),
             "an accepted scenario's resolved copy is refused");
   // ... and one whose copy drifts: it prefixes the name at every write.

@@ -18,14 +18,14 @@ namespace {
 using sim::RunStatus;
 
 // INFANTE at 0.5 m/s and start depth z0, W - B = delta_weight_N (negative: light), open loop.
-scenario::Scenario scenario(double z0, double delta_weight, const std::string& plant, const std::string& physics_extra = "",
-                       double duration_s = 60.0) {
-  const std::string text = "name = \"guard\"\nduration_s = " + common::format_number(duration_s) +
-                           "\n[vehicle]\ngravity_m_s2 = 9.80\ndelta_weight_N = " + common::format_number(delta_weight) +
-                           "\n[physics]\nplant = \"" + plant +
-                           "\"\nstep_s = 0.005\ncontrol_rate_hz = 50\noutput_rate_hz = 10\n" + physics_extra +
-                           "[initial]\nposition_m = [0, 0, " + common::format_number(z0) +
-                           "]\nvelocity_m_s = [0.5, 0, 0]\n[[schedule]]\nt_s = 0\nthrust_N = 8.85\n";
+scenario::Scenario scenario(double z0, double delta_weight, const std::string& plant,
+                            const std::string& physics_extra = "", double duration_s = 60.0) {
+  const std::string text =
+      "name = \"guard\"\nduration_s = " + common::format_number(duration_s) +
+      "\n[vehicle]\ngravity_m_s2 = 9.80\ndelta_weight_N = " + common::format_number(delta_weight) +
+      "\n[physics]\nplant = \"" + plant + "\"\nstep_s = 0.005\ncontrol_rate_hz = 50\noutput_rate_hz = 10\n" +
+      physics_extra + "[initial]\nposition_m = [0, 0, " + common::format_number(z0) +
+      "]\nvelocity_m_s = [0.5, 0, 0]\n[[schedule]]\nt_s = 0\nthrust_N = 8.85\n";
   return scenario::parse_scenario(text, "guard.toml", testing::assets_dir());
 }
 

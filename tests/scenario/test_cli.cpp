@@ -5,8 +5,8 @@
 #include <cstdlib>
 
 #include "scenario/scenario_file.hpp"
-#include "telemetry/telemetry_csv.hpp"
 #include "support/cli_run.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim {
@@ -25,7 +25,8 @@ TEST(Cli, BadScenarioExitsTwoWithTheMessageAndWritesNothing) {
   const auto out = dir / "out";
   const Result r = divesim(dir, {"run", (dir / "x.toml").string(), "-o", out.string()});
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find((dir / "x.toml").string() + ":2:1: key 'duraton_s': unknown key; did you mean 'duration_s'?"),
+  EXPECT_NE(r.err.find((dir / "x.toml").string() +
+                       ":2:1: key 'duraton_s': unknown key; did you mean 'duration_s'?"),
             std::string::npos)
       << r.err;
   EXPECT_EQ(r.out, "");
@@ -38,7 +39,8 @@ TEST(Cli, BadScenarioLeavesAnExistingOutputDirectoryAlone) {
   std::filesystem::create_directories(dir / "out");
   const Result r = divesim(dir, {"run", (dir / "x.toml").string(), "-o", (dir / "out").string()});
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("key 'physics.control_rate_hz': expected an integer divisor"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("key 'physics.control_rate_hz': expected an integer divisor"), std::string::npos)
+      << r.err;
   EXPECT_TRUE(std::filesystem::is_empty(dir / "out"));
 }
 
@@ -55,16 +57,19 @@ TEST(Cli, MisspeltScenarioNameSaysSoAndSuggestsTheShippedOne) {
   const Result typo = divesim(dir, {"run", "defualt", "-o", (dir / "out").string()});
   EXPECT_EQ(typo.status, 2);
   EXPECT_EQ(typo.err,
-            "unknown scenario 'defualt': no such file and no shipped scenario of that name; did you mean 'default'?\n");
+            "unknown scenario 'defualt': no such file and no shipped scenario of that name; did you mean "
+            "'default'?\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
   const Result with_extension = divesim(dir, {"run", "neutral_hodl.toml", "-o", (dir / "out").string()});
   EXPECT_EQ(with_extension.status, 2);
-  EXPECT_EQ(with_extension.err,
-            "unknown scenario 'neutral_hodl.toml': no such file and no shipped scenario of that name; did you mean "
-            "'neutral_hold'?\n");
+  EXPECT_EQ(
+      with_extension.err,
+      "unknown scenario 'neutral_hodl.toml': no such file and no shipped scenario of that name; did you mean "
+      "'neutral_hold'?\n");
   const Result nothing_close = divesim(dir, {"run", "zzzz", "-o", (dir / "out").string()});
   EXPECT_EQ(nothing_close.status, 2);
-  EXPECT_EQ(nothing_close.err, "unknown scenario 'zzzz': no such file and no shipped scenario of that name\n");
+  EXPECT_EQ(nothing_close.err,
+            "unknown scenario 'zzzz': no such file and no shipped scenario of that name\n");
   // A shipped name given with its extension still runs it.
   EXPECT_EQ(divesim(dir, {"run", "neutral_hold.toml", "-o", (dir / "ok").string(), "-q"}).status, 0);
 }
@@ -82,7 +87,9 @@ TEST(Cli, ShippedScenarioRunsAndSummarises) {
   testing::TempDir dir;
   const Result r = divesim(dir, {"run", "neutral_hold", "-o", (dir / "out").string()});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("simulated  600 s of 600 s: 30000 control ticks, 120000 physics steps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("simulated  600 s of 600 s: 30000 control ticks, 120000 physics steps"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("depth      20.000 -> 20.000 m"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("speed      final u 0.500 m/s"), std::string::npos) << r.out;
   const telemetry::Telemetry t = telemetry::read_telemetry_csv(dir / "out" / "telemetry.csv");
@@ -103,7 +110,8 @@ TEST(Cli, RerunsAreByteIdenticalAndTheResolvedCopyReproducesTheRun) {
   const std::string a = testing::read_file(dir / "a" / "telemetry.csv");
   EXPECT_GT(a.size(), 100000u);
   EXPECT_EQ(testing::read_file(dir / "b" / "telemetry.csv"), a);
-  ASSERT_EQ(divesim(dir, {"run", (dir / "a" / "scenario.toml").string(), "-o", (dir / "c").string()}).status, 0);
+  ASSERT_EQ(divesim(dir, {"run", (dir / "a" / "scenario.toml").string(), "-o", (dir / "c").string()}).status,
+            0);
   EXPECT_EQ(testing::read_file(dir / "c" / "telemetry.csv"), a);
 }
 
@@ -112,13 +120,13 @@ TEST(Cli, RerunsAreByteIdenticalAndTheResolvedCopyReproducesTheRun) {
 TEST(Cli, EveryCommandThatSimulatesWritesTheSameRunFiles) {
   testing::TempDir dir;
   ASSERT_EQ(divesim(dir, {"run", "backstepping_3m", "-o", (dir / "run").string(), "-q"}).status, 0);
-  const Result compared = divesim(dir, {"compare", "backstepping_3m", "--controllers", "backstepping", "-o",
-                                        (dir / "compare").string()});
+  const Result compared = divesim(
+      dir, {"compare", "backstepping_3m", "--controllers", "backstepping", "-o", (dir / "compare").string()});
   ASSERT_EQ(compared.status, 0) << compared.err;
   std::vector<std::filesystem::path> dirs = {dir / "compare" / "backstepping"};
 #ifdef DIVESIM_TEST_RENDER
-  const Result rendered = divesim(dir, {"render", "backstepping_3m", "-o", (dir / "render").string(), "--t1", "0.5",
-                                        "--size", "128x72", "--no-plots", "-q"});
+  const Result rendered = divesim(dir, {"render", "backstepping_3m", "-o", (dir / "render").string(), "--t1",
+                                        "0.5", "--size", "128x72", "--no-plots", "-q"});
   ASSERT_EQ(rendered.status, 0) << rendered.err;
   dirs.push_back(dir / "render");
 #endif
@@ -150,8 +158,8 @@ TEST(Cli, VersionHelpAndUsageErrors) {
   const Result help = divesim(dir, {"run", "--help"});
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("default: out/<scenario name>"), std::string::npos) << help.out;
-  EXPECT_EQ(divesim(dir, {}).status, 2);                               // a command is required
-  EXPECT_EQ(divesim(dir, {"fly"}).status, 2);                          // no such command
+  EXPECT_EQ(divesim(dir, {}).status, 2);       // a command is required
+  EXPECT_EQ(divesim(dir, {"fly"}).status, 2);  // no such command
   const Result extra = divesim(dir, {"run", "neutral_hold", "-o", (dir / "o").string(), "--bogus"});
   EXPECT_EQ(extra.status, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "o"));

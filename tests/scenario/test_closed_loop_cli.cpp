@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "telemetry/telemetry_csv.hpp"
 #include "support/cli_run.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim {
@@ -53,7 +53,8 @@ TEST(ClosedLoopCli, RunWritesMetricsJson) {
   const telemetry::Telemetry t = telemetry::read_telemetry_csv(dir / "out" / "telemetry.csv");
   EXPECT_EQ(t.controller, "backstepping");
   EXPECT_NE(std::find(t.signal_names.begin(), t.signal_names.end(), "V[-]"), t.signal_names.end());
-  EXPECT_NE(std::find(t.signal_names.begin(), t.signal_names.end(), "speed_hold.thrust_cmd[N]"), t.signal_names.end());
+  EXPECT_NE(std::find(t.signal_names.begin(), t.signal_names.end(), "speed_hold.thrust_cmd[N]"),
+            t.signal_names.end());
   EXPECT_EQ(t.gains.at("k_z"), 0.05);
   EXPECT_EQ(t.samples.size(), 6001u);
   EXPECT_TRUE(std::isfinite(t.samples.back().depth_ref));
@@ -65,15 +66,16 @@ TEST(ClosedLoopCli, RunWritesMetricsJson) {
 
 TEST(ClosedLoopCli, CompareRunsEachControllerAndPrintsATable) {
   testing::TempDir dir;
-  const Result r = divesim(dir, {"compare", "backstepping_3m", "--controllers", "backstepping,pid,fuzzy_pid", "-o",
-                                 (dir / "cmp").string()});
+  const Result r = divesim(dir, {"compare", "backstepping_3m", "--controllers", "backstepping,pid,fuzzy_pid",
+                                 "-o", (dir / "cmp").string()});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("controller"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("t90 s"), std::string::npos) << r.out;
   for (const char* name : {"backstepping", "pid", "fuzzy_pid"}) {
     EXPECT_NE(r.out.find(std::string("\n") + name + " "), std::string::npos) << name << "\n" << r.out;
     EXPECT_TRUE(std::filesystem::exists(dir / "cmp" / name / "telemetry.csv")) << name;
-    EXPECT_NE(testing::read_file(dir / "cmp" / name / "metrics.json").find(std::string("\"controller\": \"") + name),
+    EXPECT_NE(testing::read_file(dir / "cmp" / name / "metrics.json")
+                  .find(std::string("\"controller\": \"") + name),
               std::string::npos);
   }
 }
@@ -82,10 +84,11 @@ TEST(ClosedLoopCli, CompareCarriesTheNominalModelButNotTheTuning) {
   // backstepping_mismatch tells its controller a wrong M_uw; the fixed-model backstepping is told
   // the same and keeps the offset the adaptive one removes.
   testing::TempDir dir;
-  const Result r = divesim(dir, {"compare", "backstepping_mismatch", "--controllers", "backstepping,backstepping_adaptive",
-                                 "-o", (dir / "cmp").string()});
+  const Result r = divesim(dir, {"compare", "backstepping_mismatch", "--controllers",
+                                 "backstepping,backstepping_adaptive", "-o", (dir / "cmp").string()});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(testing::read_file(dir / "cmp" / "backstepping" / "scenario.toml").find("M_uw = 5785.5"), std::string::npos);
+  EXPECT_NE(testing::read_file(dir / "cmp" / "backstepping" / "scenario.toml").find("M_uw = 5785.5"),
+            std::string::npos);
   const auto final_depth = [&](const char* name) {
     return json_number(testing::read_file(dir / "cmp" / name / "metrics.json"), "final_depth_m");
   };
@@ -95,14 +98,17 @@ TEST(ClosedLoopCli, CompareCarriesTheNominalModelButNotTheTuning) {
 
 TEST(ClosedLoopCli, CompareRefusesBadNamesAndOpenLoopScenariosBeforeRunning) {
   testing::TempDir dir;
-  const Result typo = divesim(dir, {"compare", "backstepping_3m", "--controllers", "pid,backsteping", "-o", (dir / "a").string()});
+  const Result typo = divesim(
+      dir, {"compare", "backstepping_3m", "--controllers", "pid,backsteping", "-o", (dir / "a").string()});
   EXPECT_EQ(typo.status, 2);
   EXPECT_NE(typo.err.find("did you mean 'backstepping'"), std::string::npos) << typo.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "a"));
-  const Result pitch = divesim(dir, {"compare", "backstepping_3m", "--controllers", "mrac_mit", "-o", (dir / "b").string()});
+  const Result pitch =
+      divesim(dir, {"compare", "backstepping_3m", "--controllers", "mrac_mit", "-o", (dir / "b").string()});
   EXPECT_EQ(pitch.status, 2);
   EXPECT_NE(pitch.err.find("pitch loop"), std::string::npos) << pitch.err;
-  const Result open = divesim(dir, {"compare", "rudder_turn", "--controllers", "pid", "-o", (dir / "c").string()});
+  const Result open =
+      divesim(dir, {"compare", "rudder_turn", "--controllers", "pid", "-o", (dir / "c").string()});
   EXPECT_EQ(open.status, 2);
   EXPECT_NE(open.err.find("open loop"), std::string::npos) << open.err;
 }

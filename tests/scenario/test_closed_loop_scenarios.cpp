@@ -7,9 +7,9 @@
 
 #include "common/input_error.hpp"
 #include "common/units.hpp"
-#include "telemetry/metrics.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
+#include "telemetry/metrics.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
 namespace divesim::sim {
@@ -21,7 +21,9 @@ telemetry::Telemetry run(const scenario::Scenario& s) {
   return sim.take_telemetry();
 }
 
-scenario::Scenario shipped(const std::string& name) { return scenario::load_scenario(testing::shipped_scenario(name)); }
+scenario::Scenario shipped(const std::string& name) {
+  return scenario::load_scenario(testing::shipped_scenario(name));
+}
 
 telemetry::RunMetrics metrics_of(const scenario::Scenario& s, const telemetry::Telemetry& t) {
   return telemetry::compute_metrics(t, s.actuators.limits.stern.angle_limit);
@@ -55,7 +57,7 @@ TEST(ClosedLoopScenarios, FuzzyMracTenMetresAtHalfAMetrePerSecond) {
   EXPECT_LT(m.depth->overshoot, 1.0);
   EXPECT_LT(std::abs(m.depth->steady_state_error), 0.02);
   EXPECT_LT(m.pitch_excursion, common::deg_to_rad(8.5));  // never asks for more than the fin can hold
-  EXPECT_NEAR(m.final_speed, 0.5, 0.005);         // the speed hold keeps the thesis' speed
+  EXPECT_NEAR(m.final_speed, 0.5, 0.005);                 // the speed hold keeps the thesis' speed
   EXPECT_EQ(t.controller, "fuzzy_mrac");
 }
 
@@ -189,7 +191,8 @@ TEST(ClosedLoopScenarios, MracHalfRadianIsFinLimitedOnTheCorrectedModel) {
 
 TEST(ClosedLoopScenarios, MracReachesTheCommandOnTheThesisPrintedPlant) {
   // The thesis' Figs. 3.3/3.4 appear when the plant is its printed transfer function.
-  for (const auto& [name, target] : {std::pair{"mrac_pitch_0p5rad_thesis_tf", 0.5}, std::pair{"mrac_pitch_minus1rad_thesis_tf", -1.0}}) {
+  for (const auto& [name, target] :
+       {std::pair{"mrac_pitch_0p5rad_thesis_tf", 0.5}, std::pair{"mrac_pitch_minus1rad_thesis_tf", -1.0}}) {
     const scenario::Scenario s = shipped(name);
     EXPECT_EQ(s.physics.plant, "thesis_tf");
     const telemetry::RunMetrics m = metrics_of(s, run(s));
@@ -211,7 +214,8 @@ TEST(ClosedLoopScenarios, ReferenceRampsAndControllerRate) {
   // A ramp reference at 0.02 m/s, the pid updating at 10 Hz under a 50 Hz command tick.
   const std::string text =
       "name = \"ramp\"\nduration_s = 900\n[vehicle]\nfile = \"vehicles/infante.toml\"\ngravity_m_s2 = 9.80\n"
-      "[physics]\nplant = \"rk4\"\noutput_rate_hz = 50\n[initial]\nposition_m = [0, 0, 10]\nvelocity_m_s = [0.5, 0, 0]\n"
+      "[physics]\nplant = \"rk4\"\noutput_rate_hz = 50\n[initial]\nposition_m = [0, 0, 10]\nvelocity_m_s = "
+      "[0.5, 0, 0]\n"
       "[control]\ncontroller = \"pid\"\nrate_hz = 10\n"
       "[reference]\nspeed_m_s = 0.5\n[[reference.depth]]\nt_s = 100\ndepth_m = 16\nrate_m_s = 0.02\n";
   const scenario::Scenario s = scenario::parse_scenario(text, "ramp.toml", testing::assets_dir());
@@ -251,20 +255,20 @@ std::vector<std::string> errors(const std::string& text) {
 }
 
 const std::string kClosed =
-    "name = \"x\"\n"                       // 1
-    "duration_s = 60\n"                    // 2
-    "[physics]\n"                          // 3
-    "control_rate_hz = 50\n"               // 4
-    "[initial]\n"                          // 5
-    "position_m = [0, 0, 20]\n"            // 6
-    "[control]\n"                          // 7
-    "controller = \"fuzzy_mrac\"\n"        // 8
-    "[control.params]\n"                   // 9
-    "outer.error_scale = 3.0\n"            // 10
-    "[reference]\n"                        // 11
-    "[[reference.depth]]\n"                // 12
-    "t_s = 0\n"                            // 13
-    "depth_m = 25\n";                      // 14
+    "name = \"x\"\n"                 // 1
+    "duration_s = 60\n"              // 2
+    "[physics]\n"                    // 3
+    "control_rate_hz = 50\n"         // 4
+    "[initial]\n"                    // 5
+    "position_m = [0, 0, 20]\n"      // 6
+    "[control]\n"                    // 7
+    "controller = \"fuzzy_mrac\"\n"  // 8
+    "[control.params]\n"             // 9
+    "outer.error_scale = 3.0\n"      // 10
+    "[reference]\n"                  // 11
+    "[[reference.depth]]\n"          // 12
+    "t_s = 0\n"                      // 13
+    "depth_m = 25\n";                // 14
 
 std::string closed_with(const std::string& from, const std::string& to) {
   std::string text = kClosed;
@@ -279,25 +283,31 @@ std::string only_error(const std::string& text) {
   return e.empty() ? "" : e.front();
 }
 
-TEST(ClosedLoopScenarioErrors, TheValidOneLoads) { EXPECT_TRUE(errors(kClosed).empty()); }
+TEST(ClosedLoopScenarioErrors, TheValidOneLoads) {
+  EXPECT_TRUE(errors(kClosed).empty());
+}
 
 TEST(ClosedLoopScenarioErrors, UnknownControllerSuggestsTheClosest) {
-  EXPECT_EQ(only_error(closed_with("\"fuzzy_mrac\"", "\"fuzy_mrac\"")),
-            "x.toml:8:1: key 'control.controller': unknown controller 'fuzy_mrac'; did you mean 'fuzzy_mrac'? "
-            "(`divesim controllers` lists them)");
+  EXPECT_EQ(
+      only_error(closed_with("\"fuzzy_mrac\"", "\"fuzy_mrac\"")),
+      "x.toml:8:1: key 'control.controller': unknown controller 'fuzy_mrac'; did you mean 'fuzzy_mrac'? "
+      "(`divesim controllers` lists them)");
 }
 
 TEST(ClosedLoopScenarioErrors, ParametersAreCheckedAgainstTheControllersOwnList) {
   const std::string unknown = only_error(closed_with("outer.error_scale", "outer.eror_scale"));
-  EXPECT_NE(unknown.find("x.toml:10:7: key 'control.params.outer.eror_scale': unknown key; did you mean 'error_scale'?"),
-            std::string::npos)
+  EXPECT_NE(
+      unknown.find(
+          "x.toml:10:7: key 'control.params.outer.eror_scale': unknown key; did you mean 'error_scale'?"),
+      std::string::npos)
       << unknown;
   const std::string range = only_error(closed_with("outer.error_scale = 3.0", "outer.error_scale = -3.0"));
   EXPECT_NE(range.find("x.toml:10:"), std::string::npos) << range;
   EXPECT_NE(range.find("key 'control.params.outer.error_scale': expected a number in [0.01, 1000] m, got -3"),
             std::string::npos)
       << range;
-  const std::string flag = only_error(closed_with("outer.error_scale = 3.0", "inner.freeze_when_saturated = 0.5"));
+  const std::string flag =
+      only_error(closed_with("outer.error_scale = 3.0", "inner.freeze_when_saturated = 0.5"));
   EXPECT_NE(flag.find("key 'control.params.inner.freeze_when_saturated'"), std::string::npos) << flag;
   EXPECT_NE(flag.find("expected 0 or 1"), std::string::npos) << flag;
 }
@@ -309,9 +319,11 @@ TEST(ClosedLoopScenarioErrors, CrossSectionChecks) {
   EXPECT_NE(only_error(closed_with("[[reference.depth]]\nt_s = 0\ndepth_m = 25\n", ""))
                 .find("needs at least one [[reference.depth]] entry"),
             std::string::npos);
-  EXPECT_NE(only_error(closed_with("controller = \"fuzzy_mrac\"\n", "controller = \"fuzzy_mrac\"\nrate_hz = 15\n"))
-                .find("key 'control.rate_hz': expected physics.control_rate_hz = 50 Hz divided by it to be a whole number"),
-            std::string::npos);
+  EXPECT_NE(
+      only_error(closed_with("controller = \"fuzzy_mrac\"\n", "controller = \"fuzzy_mrac\"\nrate_hz = 15\n"))
+          .find("key 'control.rate_hz': expected physics.control_rate_hz = 50 Hz divided by it to be a whole "
+                "number"),
+      std::string::npos);
   EXPECT_NE(only_error(kClosed + "[[schedule]]\nt_s = 0\nstern_deg = 5\n").find("commands the stern plane"),
             std::string::npos);
   const std::string open_loop_reference =

@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -30,7 +30,9 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-scenario::Scenario shipped(const std::string& name) { return scenario::load_scenario(testing::shipped_scenario(name)); }
+scenario::Scenario shipped(const std::string& name) {
+  return scenario::load_scenario(testing::shipped_scenario(name));
+}
 
 telemetry::Telemetry run(const scenario::Scenario& s) {
   Simulation sim(s);
@@ -68,7 +70,9 @@ Reference read_reference(const std::string& file) {
   return r;
 }
 
-double wrap_deg(double a) { return std::remainder(a, 360.0); }
+double wrap_deg(double a) {
+  return std::remainder(a, 360.0);
+}
 
 struct Worst {
   double position = 0, attitude = 0, speed = 0;  // [m], [deg], [m/s]
@@ -77,8 +81,9 @@ struct Worst {
 // Worst differences over the rows both share (time matched to 1e-6 s). MSS's rudder turns the other
 // way, but the trajectory is DiveSim's own: positions, angles and velocities compare directly. The
 // DiveSim run may start deeper (z_offset) since MSS has no surface.
-Worst compare(const telemetry::Telemetry& t, const Reference& ref, const std::string& roll, const std::string& pitch,
-              const std::string& yaw, const std::string& u, const std::string& v, const std::string& w, double z_offset) {
+Worst compare(const telemetry::Telemetry& t, const Reference& ref, const std::string& roll,
+              const std::string& pitch, const std::string& yaw, const std::string& u, const std::string& v,
+              const std::string& w, double z_offset) {
   Worst worst;
   std::size_t matched = 0;
   std::size_t k = 0;
@@ -106,24 +111,33 @@ TEST(RemusVehicleFile, LoadsToTheModelsOwnValues) {
   const model::ComponentBuildupParams& a = *d.buildup;
   const model::ComponentBuildupParams b = model::remus100_params();
   const auto near = [](double x, double y) { return std::abs(x - y) <= 1e-12 * std::max(1.0, std::abs(y)); };
-  EXPECT_TRUE(near(a.length, b.length) && near(a.diameter, b.diameter) && near(a.spheroid_scale, b.spheroid_scale));
-  EXPECT_TRUE(near(a.planform_fraction, b.planform_fraction) && near(a.hull_drag_coefficient, b.hull_drag_coefficient));
+  EXPECT_TRUE(near(a.length, b.length) && near(a.diameter, b.diameter) &&
+              near(a.spheroid_scale, b.spheroid_scale));
+  EXPECT_TRUE(near(a.planform_fraction, b.planform_fraction) &&
+              near(a.hull_drag_coefficient, b.hull_drag_coefficient));
   EXPECT_TRUE(near(a.oswald_efficiency, b.oswald_efficiency) && a.cross_flow_strips == b.cross_flow_strips);
   EXPECT_TRUE(a.r_G.isApprox(b.r_G) && a.r_B == b.r_B);
-  EXPECT_TRUE(near(a.rho, b.rho) && near(a.rho_rigid_body, b.rho_rigid_body) && near(a.rho_added_mass, b.rho_added_mass));
+  EXPECT_TRUE(near(a.rho, b.rho) && near(a.rho_rigid_body, b.rho_rigid_body) &&
+              near(a.rho_added_mass, b.rho_added_mass));
   EXPECT_TRUE(near(a.rho_cross_flow, b.rho_cross_flow) && near(a.kinematic_viscosity, b.kinematic_viscosity));
   EXPECT_TRUE(near(a.gravity, b.gravity) && near(a.delta_weight, b.delta_weight));
-  EXPECT_TRUE(near(a.roll_added_inertia_ratio, b.roll_added_inertia_ratio) && a.drop_pitch_yaw_munk == b.drop_pitch_yaw_munk);
-  EXPECT_TRUE(near(a.surge_time_constant, b.surge_time_constant) && near(a.sway_time_constant, b.sway_time_constant));
-  EXPECT_TRUE(near(a.yaw_time_constant, b.yaw_time_constant) && near(a.roll_damping_ratio, b.roll_damping_ratio));
-  EXPECT_TRUE(near(a.pitch_damping_ratio, b.pitch_damping_ratio) && near(a.surge_fade_rate, b.surge_fade_rate));
+  EXPECT_TRUE(near(a.roll_added_inertia_ratio, b.roll_added_inertia_ratio) &&
+              a.drop_pitch_yaw_munk == b.drop_pitch_yaw_munk);
+  EXPECT_TRUE(near(a.surge_time_constant, b.surge_time_constant) &&
+              near(a.sway_time_constant, b.sway_time_constant));
+  EXPECT_TRUE(near(a.yaw_time_constant, b.yaw_time_constant) &&
+              near(a.roll_damping_ratio, b.roll_damping_ratio));
+  EXPECT_TRUE(near(a.pitch_damping_ratio, b.pitch_damping_ratio) &&
+              near(a.surge_fade_rate, b.surge_fade_rate));
   EXPECT_EQ(a.surge_fade_speed_as_mss, b.surge_fade_speed_as_mss);
   const auto& pa = a.propeller;
   const auto& pb = b.propeller;
   EXPECT_TRUE(near(pa.diameter, pb.diameter) && near(pa.thrust_deduction, pb.thrust_deduction) &&
               near(pa.advance_speed_ratio, pb.advance_speed_ratio));
-  EXPECT_TRUE(near(pa.kt0, pb.kt0) && near(pa.kq0, pb.kq0) && near(pa.kt_max, pb.kt_max) && near(pa.kq_max, pb.kq_max));
-  EXPECT_TRUE(near(pa.j_max, pb.j_max) && near(pa.roll_torque_factor, pb.roll_torque_factor) && near(pa.max_rpm, pb.max_rpm));
+  EXPECT_TRUE(near(pa.kt0, pb.kt0) && near(pa.kq0, pb.kq0) && near(pa.kt_max, pb.kt_max) &&
+              near(pa.kq_max, pb.kq_max));
+  EXPECT_TRUE(near(pa.j_max, pb.j_max) && near(pa.roll_torque_factor, pb.roll_torque_factor) &&
+              near(pa.max_rpm, pb.max_rpm));
   for (const auto& [fa, fb] : {std::pair{a.rudder, b.rudder}, {a.stern, b.stern}})
     EXPECT_TRUE(near(fa.area, fb.area) && near(fa.lift_slope, fb.lift_slope) && near(fa.x, fb.x));
   EXPECT_TRUE(near(a.max_fin_angle, b.max_fin_angle));
@@ -132,7 +146,8 @@ TEST(RemusVehicleFile, LoadsToTheModelsOwnValues) {
   EXPECT_DOUBLE_EQ(d.params.gravity, a.gravity);
   EXPECT_DOUBLE_EQ(d.params.fins.stall_angle, a.max_fin_angle);
   // INFANTE keeps its family without a model key.
-  EXPECT_EQ(scenario::load_vehicle_file(common::data_path("assets/vehicles/infante.toml")).model, "coefficients");
+  EXPECT_EQ(scenario::load_vehicle_file(common::data_path("assets/vehicles/infante.toml")).model,
+            "coefficients");
 }
 
 TEST(RemusValidationScenario, Ref2IdealActuatorsInCurrentMatchesMss) {
@@ -142,13 +157,13 @@ TEST(RemusValidationScenario, Ref2IdealActuatorsInCurrentMatchesMss) {
   ASSERT_EQ(s.physics.plant, "rk4");
   ASSERT_EQ(s.physics.step, 0.01);
   const telemetry::Telemetry t = run(s);
-  const Worst w = compare(t, read_reference("ref2_ideal_current_200s.csv"), "roll_deg", "pitch_deg", "yaw_deg",
-                          "u_m_s", "v_m_s", "w_m_s", 0.0);
+  const Worst w = compare(t, read_reference("ref2_ideal_current_200s.csv"), "roll_deg", "pitch_deg",
+                          "yaw_deg", "u_m_s", "v_m_s", "w_m_s", 0.0);
   RecordProperty("worst_position_m", common::format_number(w.position));
   RecordProperty("worst_attitude_deg", common::format_number(w.attitude));
   RecordProperty("worst_speed_m_s", common::format_number(w.speed));
-  std::printf("ref2 scenario (rk4, 0.01 s): worst position %.3g m, attitude %.3g deg, speed %.3g m/s\n", w.position,
-              w.attitude, w.speed);
+  std::printf("ref2 scenario (rk4, 0.01 s): worst position %.3g m, attitude %.3g deg, speed %.3g m/s\n",
+              w.position, w.attitude, w.speed);
   EXPECT_LT(w.position, 0.05);
   EXPECT_LT(w.attitude, 0.1);
   EXPECT_LT(w.speed, 0.005);
@@ -163,10 +178,10 @@ TEST(RemusValidationScenario, Ref1OpenLoopWithLagsMatchesMss) {
   ASSERT_EQ(s.physics.plant, "rk4");
   ASSERT_EQ(s.physics.step, 0.01);
   const telemetry::Telemetry t = run(s);
-  const Worst w = compare(t, read_reference("ref1_openloop_from_rest_300s.csv"), "phi_deg", "theta_deg", "psi_deg",
-                          "u_mps", "v_mps", "w_mps", s.initial.state.eta[2]);
-  std::printf("ref1 scenario (rk4, 0.01 s): worst position %.3g m, attitude %.3g deg, speed %.3g m/s\n", w.position,
-              w.attitude, w.speed);
+  const Worst w = compare(t, read_reference("ref1_openloop_from_rest_300s.csv"), "phi_deg", "theta_deg",
+                          "psi_deg", "u_mps", "v_mps", "w_mps", s.initial.state.eta[2]);
+  std::printf("ref1 scenario (rk4, 0.01 s): worst position %.3g m, attitude %.3g deg, speed %.3g m/s\n",
+              w.position, w.attitude, w.speed);
   EXPECT_LT(w.position, 1.0);
   EXPECT_LT(w.attitude, 0.3);
   EXPECT_LT(w.speed, 0.02);
@@ -178,15 +193,16 @@ TEST(RemusValidationScenario, Ref1OpenLoopWithLagsMatchesMss) {
 
 struct ClosedLoopBound {
   const char* scenario;
-  double t90_max;         // [s]
-  double overshoot_max;   // [% of the step]
-  double steady_max;      // |steady-state error| over the last 30 s [m]
+  double t90_max;        // [s]
+  double overshoot_max;  // [% of the step]
+  double steady_max;     // |steady-state error| over the last 30 s [m]
 };
 
 void print_metrics(const std::string& name, const telemetry::RunMetrics& m) {
-  std::printf("%s: t90 %.1f s, overshoot %.2f %%, settling(5%%) %.1f s, steady error %.3f m, final speed %.3f m/s\n",
-              name.c_str(), m.depth->rise_time, m.depth->overshoot, m.depth->settling_time_5,
-              m.depth->steady_state_error, m.final_speed);
+  std::printf(
+      "%s: t90 %.1f s, overshoot %.2f %%, settling(5%%) %.1f s, steady error %.3f m, final speed %.3f m/s\n",
+      name.c_str(), m.depth->rise_time, m.depth->overshoot, m.depth->settling_time_5,
+      m.depth->steady_state_error, m.final_speed);
 }
 
 // Bounds from the measured runs (README.md "Vehicles"), with about 20 % margin on t90 (a retuning
@@ -238,7 +254,8 @@ TEST(RemusTelemetry, PropellerColumnsRoundTrip) {
   t.samples = {s};
   std::ostringstream out;
   telemetry::write_telemetry_csv(t, out);
-  EXPECT_NE(out.str().find("speed_ref_m_s,propeller_cmd_rpm,propeller_rpm,a[-]"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("speed_ref_m_s,propeller_cmd_rpm,propeller_rpm,a[-]"), std::string::npos)
+      << out.str();
   const telemetry::Telemetry back = telemetry::parse_telemetry_csv(out.str(), "x.csv");
   EXPECT_TRUE(back.propeller);
   ASSERT_EQ(back.samples.size(), 1u);
@@ -268,32 +285,44 @@ std::string load_error(const std::string& text) {
   return "";
 }
 
-constexpr const char* kRemus = "[vehicle]\nfile = \"remus100\"\n[initial]\nposition_m = [0, 0, 10]\nvelocity_m_s = [1.5, 0, 0]\n";
-constexpr const char* kInfante = "[vehicle]\nfile = \"vehicles/infante.toml\"\n[initial]\nposition_m = [0, 0, 10]\n";
+constexpr const char* kRemus =
+    "[vehicle]\nfile = \"remus100\"\n[initial]\nposition_m = [0, 0, 10]\nvelocity_m_s = [1.5, 0, 0]\n";
+constexpr const char* kInfante =
+    "[vehicle]\nfile = \"vehicles/infante.toml\"\n[initial]\nposition_m = [0, 0, 10]\n";
 
 TEST(RemusScenarioErrors, FamilySpecificKeysFailClearly) {
-  EXPECT_NE(load_error(std::string(kRemus) + "[[schedule]]\nt_s = 0\nthrust_N = 10\n").find("schedule propeller_rpm"),
+  EXPECT_NE(load_error(std::string(kRemus) + "[[schedule]]\nt_s = 0\nthrust_N = 10\n")
+                .find("schedule propeller_rpm"),
             std::string::npos);
-  EXPECT_NE(load_error(std::string(kInfante) + "[[schedule]]\nt_s = 0\npropeller_rpm = 1000\n").find("no propeller in rpm"),
+  EXPECT_NE(load_error(std::string(kInfante) + "[[schedule]]\nt_s = 0\npropeller_rpm = 1000\n")
+                .find("no propeller in rpm"),
             std::string::npos);
-  EXPECT_NE(load_error(std::string(kInfante) + "[actuators.propeller]\nmax_rpm = 1000\n").find("actuators.propeller"),
+  EXPECT_NE(load_error(std::string(kInfante) + "[actuators.propeller]\nmax_rpm = 1000\n")
+                .find("actuators.propeller"),
             std::string::npos);
-  EXPECT_NE(load_error(std::string(kRemus) + "[actuators.propeller]\nmax_rpm = 2000\n").find("propeller.max_rpm = 1525"),
+  EXPECT_NE(load_error(std::string(kRemus) + "[actuators.propeller]\nmax_rpm = 2000\n")
+                .find("propeller.max_rpm = 1525"),
             std::string::npos);
-  EXPECT_NE(load_error(std::string(kRemus) + "[actuators.stern]\nlimit_deg = 25\n").find("fins.max_angle_deg = 20"),
-            std::string::npos);
-  EXPECT_NE(load_error(std::string(kRemus) + "[uncertainty]\n[[uncertainty.parameter]]\nparameter = \"mass\"\npercent = 5\n")
+  EXPECT_NE(
+      load_error(std::string(kRemus) + "[actuators.stern]\nlimit_deg = 25\n").find("fins.max_angle_deg = 20"),
+      std::string::npos);
+  EXPECT_NE(load_error(std::string(kRemus) +
+                       "[uncertainty]\n[[uncertainty.parameter]]\nparameter = \"mass\"\npercent = 5\n")
                 .find("model uncertainty is not supported"),
             std::string::npos);
-  EXPECT_NE(load_error(std::string(kRemus) + "[physics]\nplant = \"thesis_tf\"\n").find("thesis_tf"), std::string::npos);
-  EXPECT_NE(load_error(std::string(kRemus).replace(std::string(kRemus).find("\n"), 1, "\nlinear_set = \"A\"\n"))
-                .find("linear sets"),
+  EXPECT_NE(load_error(std::string(kRemus) + "[physics]\nplant = \"thesis_tf\"\n").find("thesis_tf"),
             std::string::npos);
-  EXPECT_NE(load_error(std::string(kRemus) +
-                       "[control]\ncontroller = \"pid\"\n[control.speed_hold]\nK_p = 100\n[reference]\nspeed_m_s = 1.5\n"
-                       "[[reference.depth]]\nt_s = 0\ndepth_m = 12\n")
-                .find("K_p_rpm"),
-            std::string::npos);
+  EXPECT_NE(
+      load_error(std::string(kRemus).replace(std::string(kRemus).find("\n"), 1, "\nlinear_set = \"A\"\n"))
+          .find("linear sets"),
+      std::string::npos);
+  EXPECT_NE(
+      load_error(
+          std::string(kRemus) +
+          "[control]\ncontroller = \"pid\"\n[control.speed_hold]\nK_p = 100\n[reference]\nspeed_m_s = 1.5\n"
+          "[[reference.depth]]\nt_s = 0\ndepth_m = 12\n")
+          .find("K_p_rpm"),
+      std::string::npos);
 }
 
 TEST(RemusScenarioFile, ResolvedCopyLoadsBack) {
@@ -302,7 +331,8 @@ TEST(RemusScenarioFile, ResolvedCopyLoadsBack) {
     const scenario::Scenario s = shipped(name);
     const std::string text = scenario::scenario_to_toml(s);
     EXPECT_EQ(text.find("actuators.thrust"), std::string::npos) << name;
-    const scenario::Scenario back = scenario::parse_scenario(text, "resolved.toml", common::data_path("assets/scenarios"));
+    const scenario::Scenario back =
+        scenario::parse_scenario(text, "resolved.toml", common::data_path("assets/scenarios"));
     EXPECT_EQ(back.actuators.limits.propeller.max_rpm, s.actuators.limits.propeller.max_rpm);
     EXPECT_EQ(back.actuators.limits.propeller.time_constant, s.actuators.limits.propeller.time_constant);
     EXPECT_EQ(back.actuators.initial_rpm, s.actuators.initial_rpm);
@@ -337,7 +367,8 @@ TEST(RemusVehicleFileErrors, UnknownKeysAndRangesReadLikeInfantes) {
   EXPECT_NE(error_of("diameter_m = 0.19", "diameter_m = -0.19").find("hull.diameter_m"), std::string::npos);
   EXPECT_NE(error_of("latitude_deg = 63.446827", "latitude_deg = 63.4\ngravity_m_s2 = 9.81").find("not both"),
             std::string::npos);
-  EXPECT_NE(error_of("r_G_m = [0.0, 0.0, 0.02]", "r_G_m = [0.0, 0.0, -0.02]").find("hull"), std::string::npos);
+  EXPECT_NE(error_of("r_G_m = [0.0, 0.0, 0.02]", "r_G_m = [0.0, 0.0, -0.02]").find("hull"),
+            std::string::npos);
   EXPECT_NE(error_of("model = \"component_buildup\"", "model = \"component_build_up\"").find("vehicle.model"),
             std::string::npos);
   // The coefficient-only entry point refuses a build-up file, naming the key.
@@ -345,7 +376,8 @@ TEST(RemusVehicleFileErrors, UnknownKeysAndRangesReadLikeInfantes) {
     (void)scenario::load_vehicle(common::data_path("assets/vehicles/remus100.toml"));
     ADD_FAILURE() << "load_vehicle accepted a component_buildup file";
   } catch (const common::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("[vehicle] model = \"component_buildup\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[vehicle] model = \"component_buildup\""), std::string::npos)
+        << e.what();
   }
 }
 

@@ -11,19 +11,19 @@ namespace {
 
 // A valid scenario; each test breaks one thing in it.
 const std::string kValid =
-    "name = \"x\"\n"                    // 1
-    "duration_s = 60\n"                 // 2
-    "[vehicle]\n"                       // 3
+    "name = \"x\"\n"                      // 1
+    "duration_s = 60\n"                   // 2
+    "[vehicle]\n"                         // 3
     "file = \"vehicles/infante.toml\"\n"  // 4
-    "[physics]\n"                       // 5
-    "step_s = 0.005\n"                  // 6
-    "control_rate_hz = 50\n"            // 7
-    "output_rate_hz = 10\n"             // 8
-    "[initial]\n"                       // 9
-    "position_m = [0, 0, 20]\n"         // 10
-    "[[schedule]]\n"                    // 11
-    "t_s = 0\n"                         // 12
-    "thrust_N = 8.85\n";                // 13
+    "[physics]\n"                         // 5
+    "step_s = 0.005\n"                    // 6
+    "control_rate_hz = 50\n"              // 7
+    "output_rate_hz = 10\n"               // 8
+    "[initial]\n"                         // 9
+    "position_m = [0, 0, 20]\n"           // 10
+    "[[schedule]]\n"                      // 11
+    "t_s = 0\n"                           // 12
+    "thrust_N = 8.85\n";                  // 13
 
 std::string with(const std::string& from, const std::string& to) {
   std::string text = kValid;
@@ -72,8 +72,9 @@ TEST(ScenarioErrors, WrongType) {
 TEST(ScenarioErrors, OutOfRange) {
   EXPECT_EQ(only_error(with("step_s = 0.005", "step_s = -0.01")),
             "x.toml:6:1: key 'physics.step_s': expected a number in (0, 0.1] s, got -0.01");
-  EXPECT_EQ(only_error(with("position_m = [0, 0, 20]", "position_m = [0, 0, 20]\nattitude_deg = [0, 200, 0]")),
-            "x.toml:11:20: key 'initial.attitude_deg[1]': expected a number in [-180, 180] deg, got 200");
+  EXPECT_EQ(
+      only_error(with("position_m = [0, 0, 20]", "position_m = [0, 0, 20]\nattitude_deg = [0, 200, 0]")),
+      "x.toml:11:20: key 'initial.attitude_deg[1]': expected a number in [-180, 180] deg, got 200");
 }
 
 TEST(ScenarioErrors, MissingRequiredKey) {
@@ -83,8 +84,10 @@ TEST(ScenarioErrors, MissingRequiredKey) {
 
 TEST(ScenarioErrors, BadEnumValue) {
   EXPECT_EQ(only_error(with("step_s = 0.005", "plant = \"bulet\"\nstep_s = 0.005")),
-            "x.toml:6:1: key 'physics.plant': expected one of \"bullet\", \"rk4\", \"thesis_tf\", got \"bulet\"; did you mean 'bullet'?");
-  EXPECT_EQ(only_error(with("file = \"vehicles/infante.toml\"", "file = \"vehicles/infante.toml\"\nlinear_set = \"C\"")),
+            "x.toml:6:1: key 'physics.plant': expected one of \"bullet\", \"rk4\", \"thesis_tf\", got "
+            "\"bulet\"; did you mean 'bullet'?");
+  EXPECT_EQ(only_error(with("file = \"vehicles/infante.toml\"",
+                            "file = \"vehicles/infante.toml\"\nlinear_set = \"C\"")),
             "x.toml:5:1: key 'vehicle.linear_set': expected one of \"A\", \"B\", got \"C\"");
 }
 
@@ -96,38 +99,47 @@ TEST(ScenarioErrors, SyntaxErrorKeepsLineAndColumn) {
 
 TEST(ScenarioErrors, MissingVehicleFile) {
   const std::string m = only_error(with("vehicles/infante.toml", "vehicles/nope.toml"));
-  EXPECT_EQ(m.rfind("x.toml:4:1: key 'vehicle.file': vehicle file \"vehicles/nope.toml\" not found; looked in: ", 0), 0u)
+  EXPECT_EQ(
+      m.rfind("x.toml:4:1: key 'vehicle.file': vehicle file \"vehicles/nope.toml\" not found; looked in: ",
+              0),
+      0u)
       << m;
 }
 
 TEST(ScenarioErrors, ControlRateMustDivideThePhysicsRate) {
-  EXPECT_EQ(only_error(with("control_rate_hz = 50", "control_rate_hz = 30")),
-            "x.toml:7:1: key 'physics.control_rate_hz': expected an integer divisor of the physics rate 1/step_s = "
-            "200 Hz, got 30 Hz (6.666666666666667 physics steps per control tick)");
+  EXPECT_EQ(
+      only_error(with("control_rate_hz = 50", "control_rate_hz = 30")),
+      "x.toml:7:1: key 'physics.control_rate_hz': expected an integer divisor of the physics rate 1/step_s = "
+      "200 Hz, got 30 Hz (6.666666666666667 physics steps per control tick)");
   // Faster control than physics is no divisor either.
-  EXPECT_NE(only_error(with("control_rate_hz = 50", "control_rate_hz = 400")).find("expected an integer divisor"),
-            std::string::npos);
+  EXPECT_NE(
+      only_error(with("control_rate_hz = 50", "control_rate_hz = 400")).find("expected an integer divisor"),
+      std::string::npos);
 }
 
 TEST(ScenarioErrors, OutputRateMustDivideTheControlRate) {
   EXPECT_EQ(only_error(with("output_rate_hz = 10", "output_rate_hz = 20")),
-            "x.toml:8:1: key 'physics.output_rate_hz': expected an integer divisor of control_rate_hz = 50 Hz, got 20 Hz "
+            "x.toml:8:1: key 'physics.output_rate_hz': expected an integer divisor of control_rate_hz = 50 "
+            "Hz, got 20 Hz "
             "(2.5 control ticks per sample)");
 }
 
 TEST(ScenarioErrors, OutputRateIsCheckedOnlyAgainstAValidControlRate) {
   // 33 Hz divides neither 200 Hz nor is divided by 10 Hz: one mistake, one message.
-  EXPECT_NE(only_error(with("control_rate_hz = 50", "control_rate_hz = 33")).find("key 'physics.control_rate_hz'"),
-            std::string::npos);
+  EXPECT_NE(
+      only_error(with("control_rate_hz = 50", "control_rate_hz = 33")).find("key 'physics.control_rate_hz'"),
+      std::string::npos);
   // A default that does not fit says it is the default.
   EXPECT_EQ(only_error(with("control_rate_hz = 50\noutput_rate_hz = 10\n", "control_rate_hz = 25\n")),
-            "x.toml:5:1: key 'physics.output_rate_hz': expected an integer divisor of control_rate_hz = 25 Hz, got the "
+            "x.toml:5:1: key 'physics.output_rate_hz': expected an integer divisor of control_rate_hz = 25 "
+            "Hz, got the "
             "default 10 Hz (2.5 control ticks per sample)");
 }
 
 TEST(ScenarioErrors, DurationMustBeWholeOutputPeriods) {
   EXPECT_EQ(only_error(with("duration_s = 60", "duration_s = 60.05")),
-            "x.toml:2:1: key 'duration_s': expected a whole number of output periods (1/output_rate_hz = 0.1 s), got 60.05 s");
+            "x.toml:2:1: key 'duration_s': expected a whole number of output periods (1/output_rate_hz = 0.1 "
+            "s), got 60.05 s");
 }
 
 TEST(ScenarioErrors, ScheduleTimesIncreaseAndStayWithinTheRun) {
@@ -136,14 +148,17 @@ TEST(ScenarioErrors, ScheduleTimesIncreaseAndStayWithinTheRun) {
   EXPECT_EQ(only_error(kValid + "[[schedule]]\nt_s = 61\nstern_deg = 5\n"),
             "x.toml:15:1: key 'schedule[1].t_s': expected a time within the run's duration_s = 60 s, got 61");
   EXPECT_EQ(only_error(kValid + "[[schedule]]\nt_s = 10\n"),
-            "x.toml:14:1: table 'schedule[1]': expected at least one of stern_deg, rudder_deg, thrust_N, speed_m_s");
+            "x.toml:14:1: table 'schedule[1]': expected at least one of stern_deg, rudder_deg, thrust_N, "
+            "speed_m_s");
 }
 
 TEST(ScenarioErrors, InitialStateMustBeInTheWater) {
-  EXPECT_EQ(only_error(with("[0, 0, 20]", "[0, 0, -1]")),
-            "x.toml:10:1: key 'initial.position_m': expected a depth (third element) >= 0 m (NED, z down), got -1");
+  EXPECT_EQ(
+      only_error(with("[0, 0, 20]", "[0, 0, -1]")),
+      "x.toml:10:1: key 'initial.position_m': expected a depth (third element) >= 0 m (NED, z down), got -1");
   EXPECT_EQ(only_error(with("[0, 0, 20]", "[0, 0, 250]")),
-            "x.toml:10:1: key 'initial.position_m': expected a start depth above the seabed (physics.seabed_depth_m = "
+            "x.toml:10:1: key 'initial.position_m': expected a start depth above the seabed "
+            "(physics.seabed_depth_m = "
             "200 m), got 250 m");
 }
 
@@ -181,14 +196,16 @@ TEST(ScenarioErrors, ErrorsInTheVehicleFileNameTheVehicleFile) {
     FAIL() << "no error";
   } catch (const common::InputError& e) {
     ASSERT_EQ(e.messages().size(), 1u) << e.what();
-    EXPECT_NE(e.messages()[0].find((dir / "heavy.toml").string() + ":"), std::string::npos) << e.messages()[0];
+    EXPECT_NE(e.messages()[0].find((dir / "heavy.toml").string() + ":"), std::string::npos)
+        << e.messages()[0];
     EXPECT_NE(e.messages()[0].find("key 'mass.mass_kg': expected a number > 0 kg, got -1"), std::string::npos)
         << e.messages()[0];
   }
 }
 
 TEST(ScenarioErrors, OverridesAreRangeChecked) {
-  EXPECT_EQ(only_error(with("file = \"vehicles/infante.toml\"", "file = \"vehicles/infante.toml\"\ngravity_m_s2 = 98.1")),
+  EXPECT_EQ(only_error(with("file = \"vehicles/infante.toml\"",
+                            "file = \"vehicles/infante.toml\"\ngravity_m_s2 = 98.1")),
             "x.toml:5:1: key 'vehicle.gravity_m_s2': expected a number in [9.7, 9.9] m/s^2, got 98.1");
 }
 

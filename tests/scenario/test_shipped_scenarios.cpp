@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "common/units.hpp"
-#include "telemetry/run_summary.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
+#include "telemetry/run_summary.hpp"
 #include "telemetry/telemetry_csv.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
@@ -36,7 +36,9 @@ telemetry::Telemetry run(const scenario::Scenario& s) {
   return sim.take_telemetry();
 }
 
-telemetry::Telemetry run(const std::string& name) { return run(scenario::load_scenario(testing::shipped_scenario(name))); }
+telemetry::Telemetry run(const std::string& name) {
+  return run(scenario::load_scenario(testing::shipped_scenario(name)));
+}
 
 std::string without_comments(const std::string& toml) {
   std::istringstream in(toml);
@@ -50,8 +52,9 @@ std::string without_comments(const std::string& toml) {
 TEST(ShippedScenarios, TheChapterTwoSetIsThere) {
   std::vector<std::string> names;
   for (const auto& f : shipped()) names.push_back(f.stem().string());
-  for (const char* expected : {"default", "neutral_hold", "rudder_turn", "stern_minus28_6", "stern_minus86", "stern_plus40",
-                               "stern_plus86", "stern_plus40_fixed_thrust", "stern_minus28_6_fixed_thrust"}) {
+  for (const char* expected :
+       {"default", "neutral_hold", "rudder_turn", "stern_minus28_6", "stern_minus86", "stern_plus40",
+        "stern_plus86", "stern_plus40_fixed_thrust", "stern_minus28_6_fixed_thrust"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   }
 }
@@ -75,7 +78,8 @@ TEST(ShippedScenarios, ResolvedCopyReloadsToTheSameScenario) {
     SCOPED_TRACE(f.string());
     const scenario::Scenario s = scenario::load_scenario(f);
     const std::string copy = scenario::scenario_to_toml(s);
-    const scenario::Scenario again = scenario::parse_scenario(copy, "copy.toml", "/nonexistent");  // the vehicle path is absolute
+    const scenario::Scenario again =
+        scenario::parse_scenario(copy, "copy.toml", "/nonexistent");  // the vehicle path is absolute
     EXPECT_EQ(without_comments(scenario::scenario_to_toml(again)), without_comments(copy));
     EXPECT_EQ(again.initial.state.eta, s.initial.state.eta);
     EXPECT_EQ(again.initial.state.nu, s.initial.state.nu);
@@ -92,7 +96,9 @@ TEST(ShippedScenarios, ResolvedCopyReloadsToTheSameScenario) {
   }
   // And it reruns to the same bytes.
   const scenario::Scenario s = scenario::load_scenario(testing::shipped_scenario("rudder_turn"));
-  EXPECT_EQ(csv(run(scenario::parse_scenario(scenario::scenario_to_toml(s), "rudder_turn.toml", "/nonexistent"))), csv(run(s)));
+  EXPECT_EQ(
+      csv(run(scenario::parse_scenario(scenario::scenario_to_toml(s), "rudder_turn.toml", "/nonexistent"))),
+      csv(run(s)));
 }
 
 TEST(ShippedScenarios, NeutralHoldHoldsDepthPitchAndSpeed) {
@@ -137,7 +143,8 @@ TEST(ShippedScenarios, AtTheTrimThrustThePlanesDragSlowsTheVehicleAndTheDiveStop
   EXPECT_LT(sm.depth_change, -0.2);
   EXPECT_GT(sm.depth_change, -1.0);
   EXPECT_GT(sm.max_pitch, common::deg_to_rad(3.0));  // nose up
-  // The plane's drag slows the vehicle: thrust = (|X_uu| + |X_dsds| delta^2) u^2 gives 0.269 m/s at 25 degrees.
+  // The plane's drag slows the vehicle: thrust = (|X_uu| + |X_dsds| delta^2) u^2 gives 0.269 m/s at 25
+  // degrees.
   const double delta = common::deg_to_rad(25.0);
   const double u_eq = std::sqrt(8.85 / (35.4 + 455.0 * delta * delta));
   EXPECT_NEAR(sp.final_speed, u_eq, 0.1 * u_eq);
@@ -159,7 +166,7 @@ TEST(ShippedScenarios, ASpeedEntryHandsTheThrustToTheSpeedHoldAndAThrustEntryTak
   for (const auto& sample : t.samples)
     if (sample.t <= 199.0) at_199 = &sample;
   ASSERT_NE(at_199, nullptr);
-  EXPECT_NEAR(at_199->u, 1.0, 0.01);          // held: 0.5 -> 1 m/s
+  EXPECT_NEAR(at_199->u, 1.0, 0.01);  // held: 0.5 -> 1 m/s
   EXPECT_EQ(at_199->speed_ref, 1.0);
   EXPECT_NEAR(at_199->thrust_cmd, 35.4, 1.0);  // -X_uu u^2 at 1 m/s
   EXPECT_EQ(t.samples.back().thrust_cmd, 8.85);
@@ -179,8 +186,8 @@ TEST(ShippedScenarios, RudderTurnCirclesToPortAtAboutNineteenMetres) {
   radius /= n;
   EXPECT_NEAR(radius, 19.0, 2.5);  // model.md §4
   const telemetry::RunSummary r = telemetry::summarize(t);
-  EXPECT_GT(r.final_speed, 1.0);   // 100 N drives it far past 0.5 m/s ...
-  EXPECT_LT(r.final_speed, 1.68);  // ... toward sqrt(100/35.4), less the turn's drag
+  EXPECT_GT(r.final_speed, 1.0);                 // 100 N drives it far past 0.5 m/s ...
+  EXPECT_LT(r.final_speed, 1.68);                // ... toward sqrt(100/35.4), less the turn's drag
   EXPECT_LT(std::abs(r.late_depth_rate), 0.05);  // the buoyancy drift is mm/s to cm/s
   EXPECT_GT(std::abs(r.late_depth_rate), 0.001);
 }

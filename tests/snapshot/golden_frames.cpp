@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <memory>
 
+#include "common/number_format.hpp"
 #include "render/dive_video.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/timeline.hpp"
-#include "common/number_format.hpp"
 
 namespace divesim::snapshot {
 

@@ -68,7 +68,8 @@ MetricsTable read_metrics_csv(const std::filesystem::path& file) {
       continue;
     }
     const auto comma = line.find(',');
-    const auto value = comma == std::string::npos ? std::nullopt : common::parse_number(line.substr(comma + 1));
+    const auto value =
+        comma == std::string::npos ? std::nullopt : common::parse_number(line.substr(comma + 1));
     if (!value || comma == 0) throw std::runtime_error(where + "expected 'name,number', got '" + line + "'");
     table.emplace_back(line.substr(0, comma), *value);
   }

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "telemetry/metrics.hpp"
 #include "scenario/scenario.hpp"
+#include "telemetry/metrics.hpp"
 #include "telemetry/telemetry.hpp"
 
 namespace divesim::snapshot {

@@ -28,7 +28,8 @@ std::vector<double> sample_values(const telemetry::Sample& s) {
 
 namespace {
 
-void compare_identity(const telemetry::Telemetry& e, const telemetry::Telemetry& a, std::vector<std::string>& out) {
+void compare_identity(const telemetry::Telemetry& e, const telemetry::Telemetry& a,
+                      std::vector<std::string>& out) {
   if (e.scenario != a.scenario)
     out.push_back("scenario: expected '" + e.scenario + "', got '" + a.scenario + "'");
   if (e.controller != a.controller) {
@@ -133,8 +134,8 @@ std::string TelemetryDiff::csv() const {
   o << "t_s,column,expected,actual,abs_diff,bound\n";
   for (const auto& m : mismatches) {
     o << common::format_number(m.t) << "," << m.column << "," << common::format_number(m.expected) << ","
-      << common::format_number(m.actual) << "," << common::format_number(std::fabs(m.actual - m.expected)) << ","
-      << common::format_number(m.bound) << "\n";
+      << common::format_number(m.actual) << "," << common::format_number(std::fabs(m.actual - m.expected))
+      << "," << common::format_number(m.bound) << "\n";
   }
   return o.str();
 }

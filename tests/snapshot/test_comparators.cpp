@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "metrics_table.hpp"
-#include "telemetry/telemetry_csv.hpp"
 #include "snapshot_run.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "telemetry_diff.hpp"
 #include "tolerance.hpp"
 

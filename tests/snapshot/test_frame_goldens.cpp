@@ -9,9 +9,9 @@
 #include "frame_artifacts.hpp"
 #include "golden_frames.hpp"
 #include "scenario_params.hpp"
-#include "telemetry/telemetry_csv.hpp"
 #include "snapshot_paths.hpp"
 #include "snapshot_run.hpp"
+#include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::snapshot {
 namespace {

@@ -7,9 +7,9 @@
 #include "failure_report.hpp"
 #include "metrics_table.hpp"
 #include "scenario_params.hpp"
-#include "telemetry/telemetry_csv.hpp"
 #include "snapshot_paths.hpp"
 #include "snapshot_run.hpp"
+#include "telemetry/telemetry_csv.hpp"
 #include "telemetry_diff.hpp"
 
 namespace divesim::snapshot {

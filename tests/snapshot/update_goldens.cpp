@@ -10,13 +10,13 @@
 #include <sstream>
 #include <string>
 
+#include "common/atomic_file.hpp"
 #include "golden_frames.hpp"
 #include "metrics_table.hpp"
 #include "render/image_file.hpp"
-#include "common/atomic_file.hpp"
-#include "telemetry/telemetry_csv.hpp"
 #include "snapshot_paths.hpp"
 #include "snapshot_run.hpp"
+#include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::snapshot {
 namespace {
@@ -39,7 +39,7 @@ void write_golden(const std::filesystem::path& file) {
   std::filesystem::remove_all(dir);  // no stale frame survives a change of the plan
   std::filesystem::create_directories(dir);
   telemetry::write_telemetry_csv(golden_telemetry(run.telemetry, scenario.physics.output_rate),
-                           dir / "telemetry.csv");
+                                 dir / "telemetry.csv");
   common::write_atomically(dir / "metrics.csv", metrics_csv(metrics_table(run.metrics)));
   std::string frames;
   for (const auto& plan : frame_plan(scenario.duration)) {

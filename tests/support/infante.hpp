@@ -2,8 +2,8 @@
 // check the file users run, not a retyped copy.
 #pragma once
 
-#include "model/vehicle_params.hpp"
 #include "common/paths.hpp"
+#include "model/vehicle_params.hpp"
 #include "scenario/vehicle_file.hpp"
 
 namespace divesim::testing {

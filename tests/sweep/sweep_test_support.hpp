@@ -28,7 +28,8 @@ inline std::vector<std::int64_t> all_runs(const sweep::SweepDefinition& def) {
 
 // Every run of the small sweep, on two threads.
 inline const std::vector<sweep::RunRecord>& small_sweep_records() {
-  static const std::vector<sweep::RunRecord> records = sweep::run_sweep(small_sweep(), all_runs(small_sweep()), 2);
+  static const std::vector<sweep::RunRecord> records =
+      sweep::run_sweep(small_sweep(), all_runs(small_sweep()), 2);
   return records;
 }
 

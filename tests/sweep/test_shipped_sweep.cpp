@@ -1,7 +1,7 @@
-// The claim on the shipped sweep (docs/sweeps.md §6) (assets/sweeps/uncertainty.toml): under model mismatch (the
-// plant has Set A's linear terms while the controllers keep Set B, the estimated terms +-50 %, the
-// fin +-20 %, BG +-25 %, W - B up to +-22.4 N) the adaptive controllers hold depth better than their
-// fixed-gain counterparts.
+// The claim on the shipped sweep (docs/sweeps.md §6) (assets/sweeps/uncertainty.toml): under model mismatch
+// (the plant has Set A's linear terms while the controllers keep Set B, the estimated terms +-50 %, the fin
+// +-20 %, BG +-25 %, W - B up to +-22.4 N) the adaptive controllers hold depth better than their fixed-gain
+// counterparts.
 //
 // Metric: the steady-state depth error |e_ss| (target minus the mean depth over the last 30 s of the
 // 600 s dive), which is what adaptation is for: the fixed-gain loops leave an offset when the
@@ -62,13 +62,16 @@ class ShippedSweep : public ::testing::Test {
     for (const auto& x : def_->controllers) c.push_back(x.label);
     for (const auto& x : def_->manoeuvres) m.push_back(x.name);
     for (const auto& x : def_->disturbances) d.push_back(x.name);
-    const std::size_t k = (index_of(c, controller) * m.size() + index_of(m, manoeuvre)) * d.size() + index_of(d, disturbance);
+    const std::size_t k =
+        (index_of(c, controller) * m.size() + index_of(m, manoeuvre)) * d.size() + index_of(d, disturbance);
     return static_cast<std::int64_t>(k) * def_->samples + sample;
   }
 
-  static Paired compare(const std::string& better, const std::string& baseline, const std::string& manoeuvre) {
+  static Paired compare(const std::string& better, const std::string& baseline,
+                        const std::string& manoeuvre) {
     const auto& names = sweep::run_metric_names();
-    const auto k = static_cast<std::size_t>(std::find(names.begin(), names.end(), "abs_steady_error_m") - names.begin());
+    const auto k =
+        static_cast<std::size_t>(std::find(names.begin(), names.end(), "abs_steady_error_m") - names.begin());
     Paired p;
     std::vector<double> a, b;
     for (std::int64_t s = 0; s < def_->samples; ++s) {
@@ -107,7 +110,8 @@ TEST_F(ShippedSweep, AdaptiveBacksteppingRemovesTheOffsetOfFixedBackstepping) {
     const Paired p = compare("backstepping_adaptive", "backstepping", m);
     wins += p.wins;
     pairs += p.pairs;
-    EXPECT_LE(p.better_median, 0.1 * p.baseline_median) << m << ": " << p.better_median << " vs " << p.baseline_median;
+    EXPECT_LE(p.better_median, 0.1 * p.baseline_median)
+        << m << ": " << p.better_median << " vs " << p.baseline_median;
   }
   EXPECT_GE(wins, 34u) << "of " << pairs << " paired plants";
 }
@@ -118,7 +122,8 @@ TEST_F(ShippedSweep, FuzzyMracHoldsDepthBetterThanFuzzyOverFixedPid) {
     const Paired p = compare("fuzzy_mrac", "fuzzy_pid", m);
     wins += p.wins;
     pairs += p.pairs;
-    EXPECT_LE(p.better_median, 0.95 * p.baseline_median) << m << ": " << p.better_median << " vs " << p.baseline_median;
+    EXPECT_LE(p.better_median, 0.95 * p.baseline_median)
+        << m << ": " << p.better_median << " vs " << p.baseline_median;
   }
   EXPECT_GE(wins, 28u) << "of " << pairs << " paired plants";
 }

@@ -122,9 +122,11 @@ TEST(SweepDefinition, ErrorsPointIntoTheSweepFile) {
 // A disturbance whose sections parse but do not make a valid scenario with the base's rates: the
 // message names the case.
 TEST(SweepDefinition, ACaseThatIsNoValidScenarioIsNamed) {
-  const std::string message = error_of("kind = \"complementary\"",
-                                       "kind = \"complementary\"\n[disturbance.estimator.depth]\ncrossover_rad_s = 5");
-  EXPECT_NE(message.find("case pid__dive3m__all does not make a valid scenario"), std::string::npos) << message;
+  const std::string message =
+      error_of("kind = \"complementary\"",
+               "kind = \"complementary\"\n[disturbance.estimator.depth]\ncrossover_rad_s = 5");
+  EXPECT_NE(message.find("case pid__dive3m__all does not make a valid scenario"), std::string::npos)
+      << message;
   EXPECT_NE(message.find("crossover * control period <= 0.2"), std::string::npos) << message;
 }
 

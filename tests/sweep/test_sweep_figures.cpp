@@ -24,7 +24,9 @@ struct Image {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb;
   std::array<int, 3> at(int x, int y) const {
-    const auto* p = &rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3];
+    const auto* p =
+        &rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) *
+             3];
     return {p[0], p[1], p[2]};
   }
 };
@@ -32,8 +34,8 @@ struct Image {
 Image load(const fs::path& file) {
   Image image;
   int channels = 0;
-  std::unique_ptr<unsigned char, void (*)(void*)> data(stbi_load(file.c_str(), &image.width, &image.height, &channels, 3),
-                                                       &stbi_image_free);
+  std::unique_ptr<unsigned char, void (*)(void*)> data(
+      stbi_load(file.c_str(), &image.width, &image.height, &channels, 3), &stbi_image_free);
   if (!data) return image;
   image.rgb.assign(data.get(), data.get() + static_cast<std::size_t>(image.width * image.height * 3));
   return image;
@@ -43,7 +45,9 @@ Image load(const fs::path& file) {
 std::array<int, 3> tint(float amount) {
   const float blue[3] = {0.0F, 114.0F / 255.0F, 178.0F / 255.0F};
   std::array<int, 3> c{};
-  for (int i = 0; i < 3; ++i) c[static_cast<std::size_t>(i)] = static_cast<int>(std::lround(255.0F * (1.0F - amount * (1.0F - blue[i]))));
+  for (int i = 0; i < 3; ++i)
+    c[static_cast<std::size_t>(i)] =
+        static_cast<int>(std::lround(255.0F * (1.0F - amount * (1.0F - blue[i]))));
   return c;
 }
 
@@ -54,7 +58,9 @@ bool near(const std::array<int, 3>& a, const std::array<int, 3>& b) {
   return true;
 }
 
-sweep::SweepPlan small_plan() { return sweep::plan_of(testing::small_sweep()); }
+sweep::SweepPlan small_plan() {
+  return sweep::plan_of(testing::small_sweep());
+}
 
 TEST(SweepFigures, AControllersEnvelopePoolsItsRunsOfEveryDisturbance) {
   const sweep::SweepPlan plan = small_plan();
@@ -64,7 +70,8 @@ TEST(SweepFigures, AControllersEnvelopePoolsItsRunsOfEveryDisturbance) {
     EXPECT_EQ(pooled.runs, plan.disturbances.size() * static_cast<std::size_t>(plan.samples));
     std::vector<sweep::Envelope> cases;
     for (std::size_t d = 0; d < plan.disturbances.size(); ++d) {
-      cases.push_back(sweep::case_envelope(plan, records, (c * plan.manoeuvres.size()) * plan.disturbances.size() + d));
+      cases.push_back(
+          sweep::case_envelope(plan, records, (c * plan.manoeuvres.size()) * plan.disturbances.size() + d));
     }
     for (std::size_t k = 0; k < pooled.t.size(); ++k) {
       double lo = 1e300, hi = -1e300;
@@ -120,13 +127,13 @@ TEST(SweepFigures, TheBandsArePaintedWhereTheEnvelopeSays) {
     // Neighbouring intervals slope, so a pixel column may see a band up to a few pixels beyond its value.
     if (is_inner) {
       ++inner;
-      EXPECT_TRUE(fy >= y_p05 - 4.0F && fy <= y_p95 + 4.0F) << "5-95 % colour at y = " << y << ", band " << y_p05
-                                                            << ".." << y_p95;
+      EXPECT_TRUE(fy >= y_p05 - 4.0F && fy <= y_p95 + 4.0F)
+          << "5-95 % colour at y = " << y << ", band " << y_p05 << ".." << y_p95;
     }
     if (is_outer) {
       ++outer;
-      EXPECT_TRUE(fy >= y_min - 4.0F && fy <= y_max + 4.0F) << "min-max colour at y = " << y << ", band " << y_min
-                                                            << ".." << y_max;
+      EXPECT_TRUE(fy >= y_min - 4.0F && fy <= y_max + 4.0F)
+          << "min-max colour at y = " << y << ", band " << y_min << ".." << y_max;
     }
   }
   // Most of each band's height carries its colour (the median line crosses the inner one).
@@ -142,7 +149,8 @@ TEST(SweepFigures, DivesimSweepWritesBothFigures) {
                               testing::sweep_data("small_sweep.toml").string() + "' -o '" + out.string() +
                               "' -q > '" + (dir / "stdout").string() + "' 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << testing::read_file(dir / "stdout");
-  EXPECT_NE(testing::read_file(dir / "stdout").find("figures envelope_depth.png envelope_pitch.png"), std::string::npos);
+  EXPECT_NE(testing::read_file(dir / "stdout").find("figures envelope_depth.png envelope_pitch.png"),
+            std::string::npos);
   for (const char* name : {"envelope_depth.png", "envelope_pitch.png"}) {
     const Image image = load(out / name);
     EXPECT_EQ(image.width, 1200) << name;

@@ -26,7 +26,8 @@ std::map<std::string, std::string> contents(const std::filesystem::path& dir) {
   return files;
 }
 
-void write_shards(const std::filesystem::path& root, std::int64_t n, std::vector<std::filesystem::path>& dirs) {
+void write_shards(const std::filesystem::path& root, std::int64_t n,
+                  std::vector<std::filesystem::path>& dirs) {
   const sweep::SweepFiles files = sweep::sweep_files(small_sweep());
   for (std::int64_t k = n; k >= 1; --k) {  // in reverse: the order of the shards must not matter
     const sweep::ShardSpec shard{k, n};
@@ -43,15 +44,16 @@ TEST(SweepShards, StridedShardsCoverEveryRunOnce) {
   EXPECT_TRUE(sweep::shard_indices(2, {3, 3}).empty());
   EXPECT_EQ(sweep::parse_shard("3/16").index, 3);
   EXPECT_EQ(sweep::parse_shard("3/16").count, 16);
-  for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0", "2/3x", ""}) EXPECT_THROW(sweep::parse_shard(bad), std::invalid_argument) << bad;
+  for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0", "2/3x", ""})
+    EXPECT_THROW(sweep::parse_shard(bad), std::invalid_argument) << bad;
 }
 
 TEST(SweepShards, MergedShardsEqualTheSingleRunByteForByte) {
   testing::TempDir tmp;
   sweep::write_sweep_result(tmp / "single", sweep::sweep_files(small_sweep()), small_sweep_records());
   const auto single = contents(tmp / "single");
-  for (const char* name : {"plan.toml", "runs.csv", "traces.csv", "summary.json", "summary.csv", "envelopes.csv",
-                           "cases/bs__dive3m__all.toml"})
+  for (const char* name : {"plan.toml", "runs.csv", "traces.csv", "summary.json", "summary.csv",
+                           "envelopes.csv", "cases/bs__dive3m__all.toml"})
     EXPECT_TRUE(single.contains(name)) << name;
   for (std::int64_t n : {3, 5, 12}) {  // even, uneven, one run per shard
     std::vector<std::filesystem::path> dirs;
@@ -61,7 +63,8 @@ TEST(SweepShards, MergedShardsEqualTheSingleRunByteForByte) {
     sweep::write_sweep_result(out, merged.files, merged.records);
     const auto result = contents(out);
     ASSERT_EQ(result.size(), single.size()) << n << " shards";
-    for (const auto& [name, bytes] : single) EXPECT_TRUE(result.at(name) == bytes) << name << " differs, " << n << " shards";
+    for (const auto& [name, bytes] : single)
+      EXPECT_TRUE(result.at(name) == bytes) << name << " differs, " << n << " shards";
   }
 }
 
@@ -86,7 +89,8 @@ TEST(SweepShards, RunsAreRandomAndPairedAcrossControllers) {
   const sweep::SweepDefinition& def = small_sweep();
   // Run i = (case, sample): pid's and bs's runs of a sample share the plant; samples differ.
   for (std::int64_t s = 0; s < def.samples; ++s) {
-    const auto pid = static_cast<std::size_t>(1 * def.samples + s), bs = static_cast<std::size_t>(3 * def.samples + s);
+    const auto pid = static_cast<std::size_t>(1 * def.samples + s),
+               bs = static_cast<std::size_t>(3 * def.samples + s);
     EXPECT_EQ(r[pid].plant, r[bs].plant);
     EXPECT_EQ(r[pid].seed, r[bs].seed);
   }
@@ -142,7 +146,7 @@ TEST(SweepShards, AMergeRefusesWhatIsNotAllOfOneSweep) {
   other.seed = 5;
   const sweep::ShardSpec first{1, 3};
   sweep::write_sweep_shard(tmp / "other1", sweep::sweep_files(other), first,
-                    sweep::run_sweep(other, sweep::shard_indices(other.run_count(), first), 2));
+                           sweep::run_sweep(other, sweep::shard_indices(other.run_count(), first), 2));
   EXPECT_NE(message({dirs[0], dirs[1], tmp / "other1"}).find("not of one sweep"), std::string::npos);
 
   // A shard that lost its last run (from both files, so each file is consistent on its own).
@@ -153,7 +157,8 @@ TEST(SweepShards, AMergeRefusesWhatIsNotAllOfOneSweep) {
   };
   drop_last_lines(dirs[1] / "runs.csv", 1);
   drop_last_lines(dirs[1] / "traces.csv", 2);
-  EXPECT_NE(message(dirs).find("does not hold exactly the runs of shard 2/3"), std::string::npos) << message(dirs);
+  EXPECT_NE(message(dirs).find("does not hold exactly the runs of shard 2/3"), std::string::npos)
+      << message(dirs);
 }
 
 }  // namespace

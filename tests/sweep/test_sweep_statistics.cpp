@@ -40,7 +40,8 @@ TEST(SweepStatistics, MissingValuesAreCountedNotAveraged) {
   EXPECT_EQ(none.n, 0u);
   EXPECT_TRUE(std::isnan(none.mean));
   // The order of the values does not matter, to the last bit (sums run over the sorted values).
-  const sweep::MetricStats a = sweep::metric_stats({0.1, 0.7, 1e-17, 0.3}), b = sweep::metric_stats({0.3, 1e-17, 0.7, 0.1});
+  const sweep::MetricStats a = sweep::metric_stats({0.1, 0.7, 1e-17, 0.3}),
+                           b = sweep::metric_stats({0.3, 1e-17, 0.7, 0.1});
   EXPECT_EQ(a.mean, b.mean);
   EXPECT_EQ(a.std, b.std);
 }
@@ -62,7 +63,8 @@ Synthetic synthetic(const std::vector<double>& first, const std::vector<double>&
   s.plan.depth_points = {{scenario::DepthPoint{2.0, 7.0, std::nullopt}}};
   s.plan.comparisons = {{"adaptive", "fixed", "iae_m_s"}};
   const std::size_t iae = static_cast<std::size_t>(
-      std::find(sweep::run_metric_names().begin(), sweep::run_metric_names().end(), "iae_m_s") - sweep::run_metric_names().begin());
+      std::find(sweep::run_metric_names().begin(), sweep::run_metric_names().end(), "iae_m_s") -
+      sweep::run_metric_names().begin());
   for (std::int64_t i = 0; i < 8; ++i) {
     sweep::RunRecord r;
     r.index = i;
@@ -89,7 +91,7 @@ TEST(SweepStatistics, ComparisonsArePairedBySample) {
   EXPECT_EQ(c.wins, 2u);
   EXPECT_EQ(c.losses, 1u);
   EXPECT_EQ(c.ties, 1u);
-  EXPECT_EQ(c.difference.n, 3u);  // the NaN pair has no difference
+  EXPECT_EQ(c.difference.n, 3u);            // the NaN pair has no difference
   EXPECT_DOUBLE_EQ(c.difference.p50, 0.0);  // differences -1, +1, 0
   // Failures by kind: run 5 is the second controller's.
   ASSERT_EQ(summary.controllers.size(), 2u);
@@ -152,7 +154,8 @@ TEST(SweepStatistics, FailureKindsComeFromTheRunsTelemetry) {
   EXPECT_EQ(r.depth.size(), 121u);  // every 5th sample: 1 Hz
   EXPECT_DOUBLE_EQ(r.depth[120], 8.0);
   const auto min_depth = static_cast<std::size_t>(
-      std::find(sweep::run_metric_names().begin(), sweep::run_metric_names().end(), "min_depth_m") - sweep::run_metric_names().begin());
+      std::find(sweep::run_metric_names().begin(), sweep::run_metric_names().end(), "min_depth_m") -
+      sweep::run_metric_names().begin());
   ASSERT_LT(min_depth, r.metrics.size());
   EXPECT_DOUBLE_EQ(r.metrics[min_depth], 5.0);
 }

@@ -17,12 +17,15 @@ namespace {
 constexpr int kSize = 512;
 constexpr std::uint64_t kSeed = 20140601;  // any fixed value; this one is the thesis' year and month
 
-double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 // Periodic value noise on a lattice of `cells` per side, smooth (quintic) interpolation.
 class TileNoise {
  public:
-  TileNoise(int cells, std::mt19937_64& rng) : cells_(cells), values_(static_cast<std::size_t>(cells * cells)) {
+  TileNoise(int cells, std::mt19937_64& rng)
+      : cells_(cells), values_(static_cast<std::size_t>(cells * cells)) {
     for (auto& v : values_) v = uniform(rng);
   }
   double at(double u, double v) const {  // u, v in [0, 1)

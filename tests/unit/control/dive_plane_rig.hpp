@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "common/paths.hpp"
 #include "control/actuator.hpp"
 #include "control/controller.hpp"
 #include "model/hydrodynamics.hpp"
 #include "model/linearization.hpp"
 #include "model/vehicle_params.hpp"
-#include "common/paths.hpp"
 #include "scenario/vehicle_file.hpp"
 
 namespace divesim::testing {
@@ -63,8 +63,11 @@ class DivePlaneRig {
   // Holds the command over dt: actuator first (exact), then RK4 of the linear plant.
   void advance(double stern_command, double dt) {
     const double delta = stern_.step(stern_command, dt);
-    const auto f = [&](const Eigen::Vector4d& x) { return Eigen::Vector4d(lin_.A * x + lin_.B * delta + bias_); };
-    const Eigen::Vector4d k1 = f(x_), k2 = f(x_ + 0.5 * dt * k1), k3 = f(x_ + 0.5 * dt * k2), k4 = f(x_ + dt * k3);
+    const auto f = [&](const Eigen::Vector4d& x) {
+      return Eigen::Vector4d(lin_.A * x + lin_.B * delta + bias_);
+    };
+    const Eigen::Vector4d k1 = f(x_), k2 = f(x_ + 0.5 * dt * k1), k3 = f(x_ + 0.5 * dt * k2),
+                          k4 = f(x_ + dt * k3);
     x_ += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     t_ += dt;
   }

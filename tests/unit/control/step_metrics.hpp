@@ -13,9 +13,9 @@ namespace divesim::testing {
 struct DepthStep {
   double t90 = std::numeric_limits<double>::quiet_NaN();
   double settle5 = std::numeric_limits<double>::quiet_NaN();  // last exit from the 5 % band
-  double overshoot = 0;                                        // fraction of the step
+  double overshoot = 0;                                       // fraction of the step
   double final_depth = 0;
-  double late_peak_to_peak = 0;                                // over the last third of the run
+  double late_peak_to_peak = 0;  // over the last third of the run
 };
 
 inline DepthStep depth_step(const Trace& tr, double target) {
@@ -49,7 +49,8 @@ inline Trace depth_run(control::Controller& c, const model::VehicleParams& v, do
   control::Reference ref;
   ref.z = target;
   ref.u = speed;
-  return run_closed_loop(c, rig, [&](double) { return ref; }, duration);
+  return run_closed_loop(
+      c, rig, [&](double) { return ref; }, duration);
 }
 
 }  // namespace divesim::testing

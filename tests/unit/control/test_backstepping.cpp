@@ -52,7 +52,8 @@ TEST(Backstepping, LyapunovFunctionDecreasesAwayFromSaturation) {
   testing::DivePlaneRig rig(testing::infante("B"), 0.5);
   Reference ref;
   ref.z = 0.3;
-  const auto tr = testing::run_closed_loop(*c, rig, [&](double) { return ref; }, 60.0);
+  const auto tr = testing::run_closed_loop(
+      *c, rig, [&](double) { return ref; }, 60.0);
   const auto iv = testing::signal_index(*c, "V");
   double previous = tr.signals[0][iv];
   std::size_t checked = 0;
@@ -84,7 +85,8 @@ TEST(Backstepping, ModelMdLiteralFormLimitCyclesWhichIsWhyItIsNotTheDefault) {
   auto literal = create_controller("backstepping", {{"heave_filter_omega", 0}, {"keep_natural_damping", 0}});
   const auto slow = depth_step(depth_run(*literal, testing::infante("B"), 0.5, 3.0, 800.0), 3.0);
   EXPECT_GT(slow.late_peak_to_peak, 0.05);
-  auto literal_fast = create_controller("backstepping", {{"heave_filter_omega", 0}, {"keep_natural_damping", 0}});
+  auto literal_fast =
+      create_controller("backstepping", {{"heave_filter_omega", 0}, {"keep_natural_damping", 0}});
   const auto fast = depth_step(depth_run(*literal_fast, testing::infante("A", 22.4), 1.5, 10.0, 600.0), 10.0);
   EXPECT_GT(fast.late_peak_to_peak, 0.3);
 }

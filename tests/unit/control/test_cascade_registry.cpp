@@ -34,7 +34,8 @@ TEST(Registry, UnknownNameSuggestsTheClosest) {
   const std::string m = message_of([] { (void)create_controller("fuzy_mrac"); });
   EXPECT_NE(m.find("unknown controller 'fuzy_mrac'"), std::string::npos) << m;
   EXPECT_NE(m.find("did you mean 'fuzzy_mrac'"), std::string::npos) << m;
-  EXPECT_NE(message_of([] { (void)create_controller("backsteping"); }).find("'backstepping'"), std::string::npos);
+  EXPECT_NE(message_of([] { (void)create_controller("backsteping"); }).find("'backstepping'"),
+            std::string::npos);
 }
 
 TEST(Registry, AppliesParametersAndRejectsBadOnes) {
@@ -70,17 +71,21 @@ TEST(Cascade, ParametersAndSignalsAreTheChildrensPrefixed) {
 
   const std::string unprefixed = message_of([&] { c->set("gamma", 1.0); });
   EXPECT_EQ(unprefixed,
-            "fuzzy_mrac: unknown parameter 'gamma' (cascade parameters start with 'outer.' or 'inner.'); did you mean "
+            "fuzzy_mrac: unknown parameter 'gamma' (cascade parameters start with 'outer.' or 'inner.'); did "
+            "you mean "
             "'inner.gamma'?");
-  EXPECT_NE(message_of([&] { c->set("gama", 1.0); }).find("; did you mean 'inner.gamma'?"), std::string::npos);
-  EXPECT_NE(message_of([&] { c->set("inner.gama", 1.0); }).find("; did you mean 'inner.gamma'?"), std::string::npos);
+  EXPECT_NE(message_of([&] { c->set("gama", 1.0); }).find("; did you mean 'inner.gamma'?"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] { c->set("inner.gama", 1.0); }).find("; did you mean 'inner.gamma'?"),
+            std::string::npos);
   const std::string range = message_of([&] { c->set("inner.gamma", 1e6); });
   EXPECT_NE(range.find("inner loop"), std::string::npos) << range;
   EXPECT_NE(range.find("'gamma'"), std::string::npos) << range;
 
   const auto signals = c->signals();
   EXPECT_EQ(signals.front().name, "outer.e_n");
-  EXPECT_TRUE(std::any_of(signals.begin(), signals.end(), [](const SignalInfo& s) { return s.name == "inner.vartheta1"; }));
+  EXPECT_TRUE(std::any_of(signals.begin(), signals.end(),
+                          [](const SignalInfo& s) { return s.name == "inner.vartheta1"; }));
   std::vector<double> values(signals.size());
   c->signal_values(values);
   std::vector<double> wrong(signals.size() + 1);
@@ -112,7 +117,8 @@ TEST(Cascade, FuzzyMracDivesTenMetresInTheThesisTime) {
   EXPECT_LT(s.overshoot, 0.01);
   // With W - B = 22.4 N neither loop integrates: a steady offset of +0.1 ... +0.35 m remains.
   auto heavy = create_controller("fuzzy_mrac");
-  const auto h = testing::depth_step(testing::depth_run(*heavy, testing::infante("B", 22.4), 0.5, 10.0, 1200.0), 10.0);
+  const auto h =
+      testing::depth_step(testing::depth_run(*heavy, testing::infante("B", 22.4), 0.5, 10.0, 1200.0), 10.0);
   EXPECT_GT(h.final_depth - 10.0, 0.1);
   EXPECT_LT(h.final_depth - 10.0, 0.35);
 }
@@ -145,7 +151,8 @@ TEST(EveryController, HonoursTheByNameContract) {
     EXPECT_TRUE(std::isfinite(out.stern) && std::isfinite(out.theta_cmd)) << d.name;
     std::vector<double> v(signals.size());
     c->signal_values(v);
-    for (std::size_t i = 0; i < v.size(); ++i) EXPECT_TRUE(std::isfinite(v[i])) << d.name << "." << signals[i].name;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      EXPECT_TRUE(std::isfinite(v[i])) << d.name << "." << signals[i].name;
     c->reset();
   }
 }

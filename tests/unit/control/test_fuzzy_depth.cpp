@@ -19,7 +19,9 @@ namespace {
 constexpr std::array<double, 7> kCentres{-1.0, -2.0 / 3, -1.0 / 3, 0.0, 1.0 / 3, 2.0 / 3, 1.0};
 const std::array<std::string, 7> kTerms{"NB", "NM", "NS", "ZO", "PS", "PM", "PB"};
 
-FuzzyDepth make() { return FuzzyDepth(common::data_path(FuzzyDepth::kDefaultRuleBase)); }
+FuzzyDepth make() {
+  return FuzzyDepth(common::data_path(FuzzyDepth::kDefaultRuleBase));
+}
 
 // Independent reference: the rule base of model.md §3b written out by hand, defuzzified by the
 // trapezoid rule on 20 001 points (exact to ~1e-8 for these piecewise-linear shapes).
@@ -63,10 +65,12 @@ TEST(FuzzyDepth, ReproducesTable32AtAllFortyNineSetCentres) {
   ASSERT_EQ(f.rule_count(), 49u);
   for (int i = 0; i < 7; ++i)
     for (int j = 0; j < 7; ++j) {
-      const double y = f.evaluate(kCentres[static_cast<std::size_t>(i)], kCentres[static_cast<std::size_t>(j)]);
+      const double y =
+          f.evaluate(kCentres[static_cast<std::size_t>(i)], kCentres[static_cast<std::size_t>(j)]);
       const auto k = static_cast<std::size_t>(std::clamp(i + j - 3, 0, 6));
       // Only rule (i, j) fires, with strength 1; its output set is symmetric about its centre.
-      EXPECT_NEAR(y, kCentres[k], 2e-4) << kTerms[static_cast<std::size_t>(i)] << "," << kTerms[static_cast<std::size_t>(j)];
+      EXPECT_NEAR(y, kCentres[k], 2e-4)
+          << kTerms[static_cast<std::size_t>(i)] << "," << kTerms[static_cast<std::size_t>(j)];
       const auto& fire = f.firing_strengths();
       EXPECT_NEAR(fire[static_cast<std::size_t>(7 * i + j)], 1.0, 1e-9);
       // The FLL stores the vertices with 9 decimals, so neighbours fire at ~1e-8, not exactly 0.
@@ -100,8 +104,8 @@ TEST(FuzzyDepth, IsOddAndMonotoneInBothInputs) {
         EXPECT_GE(y[i][j], y[i][j - 1] - (strict ? 1e-9 : 0.015)) << grid(i) << "," << grid(j);
       }
     }
-  EXPECT_GT(worst_dip, 0.01);          // the dips are real (and documented above)
-  EXPECT_GT(y[n - 1][n / 2], 0.99);    // the output reaches the ends of its range
+  EXPECT_GT(worst_dip, 0.01);                             // the dips are real (and documented above)
+  EXPECT_GT(y[n - 1][n / 2], 0.99);                       // the output reaches the ends of its range
   EXPECT_GT(y[n / 2 + 4][n / 2], y[n / 2][n / 2] + 0.1);  // and it does depend on the error
 }
 
@@ -246,7 +250,8 @@ TEST(FuzzyDepth, RejectsARuleBaseWithoutTheExpectedVariables) {
     FuzzyDepth f(missing);
     FAIL() << "accepted a rule base that does not exist";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "fuzzy rule base: " + missing.string() + ": cannot open: No such file or directory");
+    EXPECT_EQ(std::string(e.what()),
+              "fuzzy rule base: " + missing.string() + ": cannot open: No such file or directory");
   }
 }
 

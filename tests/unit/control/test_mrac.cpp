@@ -26,7 +26,9 @@ StepResult pitch_step(const std::string& name, double step_deg, double duration,
   testing::DivePlaneRig rig(testing::infante("B"), 0.5);
   Reference ref;
   ref.theta = step_deg * kDeg;
-  StepResult r{testing::run_closed_loop(*c, rig, [&](double) { return ref; }, duration), 0.0};
+  StepResult r{testing::run_closed_loop(
+                   *c, rig, [&](double) { return ref; }, duration),
+               0.0};
   r.relative_error = std::abs(r.trace.theta.back() - ref.theta) / std::abs(ref.theta);
   return r;
 }
@@ -40,7 +42,8 @@ TEST(MitMrac, ConvergesOnTheLinearDivePlane) {
   testing::DivePlaneRig rig(testing::infante("B"), 0.5);
   Reference ref;
   ref.theta = 2.0 * kDeg;
-  const auto tr = testing::run_closed_loop(*c, rig, [&](double) { return ref; }, 50.0);
+  const auto tr = testing::run_closed_loop(
+      *c, rig, [&](double) { return ref; }, 50.0);
   const auto v1 = testing::signal_index(*c, "vartheta1");
   EXPECT_GT(tr.signals.back()[v1], 1.5);
 }
@@ -95,7 +98,8 @@ TEST(Mrac, AdaptationIsFrozenWhileTheSternPlaneIsSaturated) {
     testing::DivePlaneRig rig(testing::infante("B"), 0.5);
     Reference ref;
     ref.theta = 0.5;
-    const auto tr = testing::run_closed_loop(*c, rig, [&](double) { return ref; }, 100.0);
+    const auto tr = testing::run_closed_loop(
+        *c, rig, [&](double) { return ref; }, 100.0);
     const bool lyapunov = std::string(name) == "mrac_lyapunov";
     const auto g = testing::signal_index(*c, lyapunov ? "k_r" : "vartheta1");
     const auto adapting = testing::signal_index(*c, "adapting");
@@ -108,10 +112,11 @@ TEST(Mrac, AdaptationIsFrozenWhileTheSternPlaneIsSaturated) {
     }
     EXPECT_GT(frozen_ticks, tr.t.size() / 2) << name;  // the fin is saturated most of the run
     // Without the freeze the same run winds the gain up much further.
-    auto free_running = create_controller(name, {{"schedule_theta_max", 0}, {"theta_max_deg", 90},
-                                                 {"freeze_when_saturated", 0}});
+    auto free_running = create_controller(
+        name, {{"schedule_theta_max", 0}, {"theta_max_deg", 90}, {"freeze_when_saturated", 0}});
     testing::DivePlaneRig rig2(testing::infante("B"), 0.5);
-    const auto tr2 = testing::run_closed_loop(*free_running, rig2, [&](double) { return ref; }, 100.0);
+    const auto tr2 = testing::run_closed_loop(
+        *free_running, rig2, [&](double) { return ref; }, 100.0);
     EXPECT_GT(std::abs(tr2.signals.back()[g]), 1.5 * std::abs(tr.signals.back()[g])) << name;
   }
 }
@@ -121,7 +126,8 @@ TEST(MitMrac, ReferenceModelIsCriticallyDampedAtOmegaM) {
   testing::DivePlaneRig rig(testing::infante("B"), 0.5);
   Reference ref;
   ref.theta = 3.0 * kDeg;
-  const auto tr = testing::run_closed_loop(*c, rig, [&](double) { return ref; }, 40.0);
+  const auto tr = testing::run_closed_loop(
+      *c, rig, [&](double) { return ref; }, 40.0);
   const auto im = testing::signal_index(*c, "theta_m");
   for (std::size_t k = 0; k < tr.t.size(); k += 100) {
     // theta_m at tick k has seen the command for k ticks.

@@ -38,7 +38,8 @@ TEST(PidDepth, IntegratorsDoNotWindUpWhileSaturated) {
   testing::DivePlaneRig rig(testing::infante("B"), 0.5);
   Reference ref;
   ref.z = 60.0;
-  const auto tr = testing::run_closed_loop(*c, rig, [&](double) { return ref; }, 300.0);
+  const auto tr = testing::run_closed_loop(
+      *c, rig, [&](double) { return ref; }, 300.0);
   const auto iz = testing::signal_index(*c, "I_z"), ith = testing::signal_index(*c, "I_theta");
   const auto outer = testing::signal_index(*c, "outer_saturated");
   std::size_t outer_saturated = 0, fin_saturated = 0;
@@ -68,12 +69,14 @@ TEST(PitchPid, GainsAreScheduledWithSpeedAndFeedForwardHoldsThePitch) {
   c->signal_values(v);
   EXPECT_DOUBLE_EQ(v[testing::signal_index(*c, "gain_scale")], 0.25);  // (0.5 / 1.0)^2
   // Feed-forward: the fin moment that balances the restoring moment at theta_c.
-  EXPECT_NEAR(v[testing::signal_index(*c, "feedforward")], 897.8 * std::sin(-5.0 * kDeg) / (-791.3 * 1.0), 1e-12);
+  EXPECT_NEAR(v[testing::signal_index(*c, "feedforward")], 897.8 * std::sin(-5.0 * kDeg) / (-791.3 * 1.0),
+              1e-12);
   // On the plant, the pitch loop settles on the command without steady error.
   auto loop = create_controller("pitch_pid");
   testing::DivePlaneRig rig(testing::infante("B"), 0.5);
   ref.theta = 4.0 * kDeg;
-  const auto tr = testing::run_closed_loop(*loop, rig, [&](double) { return ref; }, 120.0);
+  const auto tr = testing::run_closed_loop(
+      *loop, rig, [&](double) { return ref; }, 120.0);
   EXPECT_NEAR(tr.theta.back() / kDeg, 4.0, 0.02);
 }
 

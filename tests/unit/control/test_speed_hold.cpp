@@ -52,8 +52,8 @@ TEST(SpeedHold, RespectsThrustLimitsWithoutWindingUp) {
   }
   std::vector<double> v(hold.signals().size());
   hold.signal_values(v);
-  EXPECT_EQ(v[4], 1.0);                    // thrust_clamped
-  EXPECT_LT(std::abs(v[1]), 1.0);          // the integral stayed small while clamped
+  EXPECT_EQ(v[4], 1.0);            // thrust_clamped
+  EXPECT_LT(std::abs(v[1]), 1.0);  // the integral stayed small while clamped
   // Asked for 0.5 m/s again, it comes back within a minute (no wound-up integral to unwind).
   double back = -1;
   for (int k = 0; k < 10000; ++k) {

@@ -35,7 +35,8 @@ TEST(ParameterTable, SetsGetsAndRejectsWithNameRangeAndUnit) {
   EXPECT_EQ(gain, 2.5);  // a rejected value changes nothing
 
   EXPECT_EQ(message_of([&] { t.set("gian", 1.0); }), "demo: unknown parameter 'gian'; did you mean 'gain'?");
-  EXPECT_EQ(message_of([&] { t.set("velocity", 1.0); }), "demo: unknown parameter 'velocity'");  // nothing close
+  EXPECT_EQ(message_of([&] { t.set("velocity", 1.0); }),
+            "demo: unknown parameter 'velocity'");  // nothing close
   EXPECT_NE(message_of([&] { (void)t.get("step"); }).find("did you mean 'steps'"), std::string::npos);
   EXPECT_NE(message_of([&] { t.set("steps", 2.5); }).find("whole number"), std::string::npos);
   EXPECT_NE(message_of([&] { t.set("enabled", 0.5); }).find("flag"), std::string::npos);
@@ -106,7 +107,8 @@ TEST(SpeedSchedule, PitchLimitFollowsModelMdSection25) {
   EXPECT_NEAR(pitch_limit_for_speed(1.5), 20.0 * deg, 1e-12);
   EXPECT_NEAR(pitch_limit_for_speed(2.0), 25.0 * deg, 1e-12);
   EXPECT_NEAR(pitch_limit_for_speed(5.0), 25.0 * deg, 1e-12);
-  for (double u = 0.0; u < 3.0; u += 0.05) EXPECT_LE(pitch_limit_for_speed(u), pitch_limit_for_speed(u + 0.05));
+  for (double u = 0.0; u < 3.0; u += 0.05)
+    EXPECT_LE(pitch_limit_for_speed(u), pitch_limit_for_speed(u + 0.05));
 }
 
 }  // namespace

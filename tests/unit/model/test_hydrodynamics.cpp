@@ -103,7 +103,8 @@ TEST(Hydrodynamics, HullDampingIsDissipative) {
     for (const Eigen::Matrix2d& m : {dive, horiz}) {
       const Eigen::Matrix2d sym = 0.5 * (m + m.transpose());
       EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(sym).eigenvalues().minCoeff(), 0.0)
-          << "U = " << speed << "\n" << m;
+          << "U = " << speed << "\n"
+          << m;
     }
   }
   // Every single-axis motion loses energy to the water: nu_i * (D(nu) nu)_i > 0.

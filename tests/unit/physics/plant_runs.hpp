@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -24,7 +23,9 @@ struct Trajectory {
   std::vector<model::RigidState> states;
 };
 
-inline long ticks_for(double duration, double dt) { return std::lround(duration / dt); }
+inline long ticks_for(double duration, double dt) {
+  return std::lround(duration / dt);
+}
 
 // Samples the state at t = 0 and every sample_period after it (sample_period a multiple of dt).
 inline Trajectory run(Plant& plant, const model::RigidState& initial, const Profile& profile, double dt,

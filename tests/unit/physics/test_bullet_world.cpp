@@ -1,15 +1,14 @@
 // The Bullet world is set up so that Bullet adds nothing of its own to the motion, runs in double
 // precision, and ticks exactly once per step (platform.md §7 pitfalls).
-#include <gtest/gtest.h>
-
 #include <btBulletDynamicsCommon.h>
+#include <gtest/gtest.h>
 
 #include <limits>
 #include <stdexcept>
 
-#include "support/infante.hpp"
 #include "physics/bullet_plant.hpp"
 #include "plant_runs.hpp"
+#include "support/infante.hpp"
 
 namespace divesim::physics::testing {
 namespace {

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "support/infante.hpp"
 #include "model/hydrodynamics.hpp"
 #include "model/kinematics.hpp"
 #include "physics/bullet_plant.hpp"
 #include "physics/compensated_wrench.hpp"
+#include "support/infante.hpp"
 
 namespace divesim::physics::testing {
 namespace {

@@ -5,11 +5,11 @@
 
 #include <cstdio>
 
-#include "support/infante.hpp"
-#include "vacuum_body.hpp"
 #include "physics/bullet_plant.hpp"
 #include "physics/rk4_plant.hpp"
 #include "plant_runs.hpp"
+#include "support/infante.hpp"
+#include "vacuum_body.hpp"
 
 namespace divesim::physics::testing {
 namespace {

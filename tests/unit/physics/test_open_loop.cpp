@@ -7,15 +7,15 @@
 #include <memory>
 #include <string>
 
-#include "support/infante.hpp"
 #include "physics/plant_factory.hpp"
 #include "plant_runs.hpp"
+#include "support/infante.hpp"
 
 namespace divesim::physics::testing {
 namespace {
 
-constexpr double kDt = 0.005;      // 200 Hz, the simulation's physics rate
-constexpr double kHold05 = 8.85;   // N: thrust that holds 0.5 m/s against X_uu = -35.4 (§2.3)
+constexpr double kDt = 0.005;     // 200 Hz, the simulation's physics rate
+constexpr double kHold05 = 8.85;  // N: thrust that holds 0.5 m/s against X_uu = -35.4 (§2.3)
 
 model::RigidState cruising(double u, double depth) {
   model::RigidState s;
@@ -29,7 +29,9 @@ class OpenLoop : public ::testing::TestWithParam<std::string> {
   std::unique_ptr<Plant> plant_ = make_plant(GetParam(), divesim::testing::infante(), PlantOptions{});
 
   model::RigidState after(const model::RigidState& s0, const model::ActuatorState& act, double duration) {
-    return run(*plant_, s0, [act](double) { return act; }, kDt, duration, duration).states.back();
+    return run(
+               *plant_, s0, [act](double) { return act; }, kDt, duration, duration)
+        .states.back();
   }
 };
 

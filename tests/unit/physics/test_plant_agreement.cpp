@@ -5,10 +5,10 @@
 
 #include <cstdio>
 
-#include "support/infante.hpp"
 #include "physics/bullet_plant.hpp"
 #include "physics/rk4_plant.hpp"
 #include "plant_runs.hpp"
+#include "support/infante.hpp"
 
 namespace divesim::physics::testing {
 namespace {
@@ -51,7 +51,8 @@ TEST(PlantAgreement, BulletConvergesToRk4AtFirstOrder) {
   std::printf("|---|---|---|---|---|\n");
   for (int i = 0; i < 3; ++i) {
     err[i] = compare(bullet(steps[i]), ref);
-    std::printf("| %.3f | %.4f | %.4f | %.2e | ", steps[i], err[i].position, err[i].attitude / kDeg, err[i].velocity);
+    std::printf("| %.3f | %.4f | %.4f | %.2e | ", steps[i], err[i].position, err[i].attitude / kDeg,
+                err[i].velocity);
     if (i == 0) {
       std::printf("- |\n");
     } else {
@@ -81,7 +82,8 @@ TEST(PlantAgreement, Rk4ConvergesAtFourthOrder) {
   const Trajectory fine = reference(0.0025);
   const TrajectoryError coarse = compare(reference(0.04), fine);
   const TrajectoryError medium = compare(reference(0.02), fine);
-  std::printf("RK4 vs RK4(0.0025 s): dt = 0.04 s %.3e m, dt = 0.02 s %.3e m\n", coarse.position, medium.position);
+  std::printf("RK4 vs RK4(0.0025 s): dt = 0.04 s %.3e m, dt = 0.02 s %.3e m\n", coarse.position,
+              medium.position);
   // Halving the step divides the error by 2^4 = 16 for a smooth right-hand side; the cross-flow terms
   // w|w| and q|q| are only C1 where w or q crosses zero, which costs some of that (measured: ~11).
   // Anything above 8 is clearly beyond second order.

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "support/infante.hpp"
 #include "physics/plant_diverged.hpp"
 #include "physics/plant_factory.hpp"
+#include "support/infante.hpp"
 
 namespace divesim::physics::testing {
 namespace {

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "support/infante.hpp"
 #include "physics/bullet_plant.hpp"
 #include "plant_runs.hpp"
+#include "support/infante.hpp"
 
 namespace divesim::physics::testing {
 namespace {
@@ -34,7 +34,8 @@ struct Landing {
   int contacts = 0;
 };
 
-Landing land(BulletPlant& plant, const model::RigidState& s0, const model::ActuatorState& act, double duration) {
+Landing land(BulletPlant& plant, const model::RigidState& s0, const model::ActuatorState& act,
+             double duration) {
   plant.reset(s0);
   Landing out;
   for (long k = 0; k < ticks_for(duration, kSeabedDt); ++k) {
@@ -51,11 +52,14 @@ Landing land(BulletPlant& plant, const model::RigidState& s0, const model::Actua
 TEST(Seabed, HeavyVehicleComesToRestOnTheBottom) {
   // 500 N heavy sinks at sqrt(500 / 1200) = 0.65 m/s and lands flat.
   BulletPlant plant(heavy(500.0), PlantOptions{});
-  const Landing l = land(plant, [] {
-    model::RigidState s;
-    s.eta(2) = 195.0;
-    return s;
-  }(), {}, 120.0);
+  const Landing l = land(
+      plant,
+      [] {
+        model::RigidState s;
+        s.eta(2) = 195.0;
+        return s;
+      }(),
+      {}, 120.0);
   ASSERT_TRUE(l.finite);
   EXPECT_GT(l.contacts, 0);
   EXPECT_LT(l.deepest, 200.0 + 0.02) << "penetration";

@@ -35,7 +35,8 @@ TEST(ThesisTfPlant, PitchRateStepResponseIsTheThesisEquation37) {
   EXPECT_LT(s.eta[4], 0.0);
   EXPECT_EQ(s.nu[0], 0.5);
   // q_dot at t = 10 s, from the derivative of eq. 3.7 (the slow pole has not died out yet).
-  const double q_dot = 18.775 * 0.4996 * std::exp(-0.4996 * 10.0) - 115.33 * 1.79664 * std::exp(-1.79664 * 10.0);
+  const double q_dot =
+      18.775 * 0.4996 * std::exp(-0.4996 * 10.0) - 115.33 * 1.79664 * std::exp(-1.79664 * 10.0);
   EXPECT_NEAR(plant.last_acceleration()[4], q_dot, 1e-3);
 }
 

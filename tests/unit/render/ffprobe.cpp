@@ -11,7 +11,8 @@ namespace divesim::render::testing {
 VideoFacts probe(const std::filesystem::path& video) {
   const std::string command =
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=codec_name,pix_fmt,width,height,nb_read_frames:format=duration -of default=noprint_wrappers=1 '" +
+      "stream=codec_name,pix_fmt,width,height,nb_read_frames:format=duration -of default=noprint_wrappers=1 "
+      "'" +
       video.string() + "'";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), &pclose);
   if (!pipe) throw std::runtime_error("cannot run ffprobe");

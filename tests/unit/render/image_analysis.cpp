@@ -13,7 +13,8 @@ Image read_png(const std::filesystem::path& file) {
   int channels = 0;
   unsigned char* data = stbi_load(file.c_str(), &image.width, &image.height, &channels, 3);
   if (data == nullptr) return image;
-  image.rgb.assign(data, data + static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3U);
+  image.rgb.assign(
+      data, data + static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3U);
   stbi_image_free(data);
   return image;
 }

@@ -11,7 +11,8 @@ struct Image {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb;  // top row first
   const std::uint8_t* at(int x, int y) const {
-    return rgb.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3U;
+    return rgb.data() +
+           (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3U;
   }
 };
 
@@ -30,6 +31,7 @@ struct MaskShape {
 MaskShape hull_shape(const Image& image);
 
 // Pixels whose RGB differs by more than `tolerance` in any channel, inside [x0, x1) x [y0, y1).
-std::size_t differing_pixels(const Image& a, const Image& b, int x0, int y0, int x1, int y1, int tolerance = 8);
+std::size_t differing_pixels(const Image& a, const Image& b, int x0, int y0, int x1, int y1,
+                             int tolerance = 8);
 
 }  // namespace divesim::render::testing

@@ -13,6 +13,7 @@ telemetry::Telemetry synthetic_dive(double duration_s = 120.0, double rate_hz = 
 
 // Two identical samples one second apart: the vehicle held at a given depth and attitude, with the given
 // stern-plane angle (radians), for frame-content tests.
-telemetry::Telemetry still_vehicle(double depth_m, double pitch_rad, double stern_rad = 0.0, double yaw_rad = 0.0);
+telemetry::Telemetry still_vehicle(double depth_m, double pitch_rad, double stern_rad = 0.0,
+                                   double yaw_rad = 0.0);
 
 }  // namespace divesim::render::testing

@@ -12,7 +12,6 @@
 
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
-#include "render_hooks.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/framebuffer.hpp"
 #include "render/gl.hpp"
@@ -20,6 +19,7 @@
 #include "render/image_file.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/uncovered_area.hpp"
+#include "render_hooks.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::render {
@@ -46,7 +46,8 @@ Image render(FrameRenderer& renderer, const telemetry::Telemetry& telemetry, dou
   renderer.render(timeline, t, camera, t, 1.0F / 30.0F);
   Image image{renderer.settings().width, renderer.settings().height, {}};
   renderer.read_rgb(image.rgb);
-  if (artifact != nullptr) write_png(testing::artifact_dir() / artifact, image.width, image.height, image.rgb);
+  if (artifact != nullptr)
+    write_png(testing::artifact_dir() / artifact, image.width, image.height, image.rgb);
   return image;
 }
 
@@ -107,7 +108,8 @@ TEST_F(FrameContent, SideViewSilhouetteTiltsWithPitch) {
     const auto shape = testing::hull_shape(image);
     ASSERT_GT(shape.pixels, 2000U) << pitch_deg;
     // Nose up (theta > 0) turns the silhouette counter-clockwise on screen: x runs to the right.
-    EXPECT_NEAR(shape.axis_angle_deg, pitch_deg, 2.5) << "pitch " << pitch_deg << " deg, silhouette " << shape.axis_angle_deg;
+    EXPECT_NEAR(shape.axis_angle_deg, pitch_deg, 2.5)
+        << "pitch " << pitch_deg << " deg, silhouette " << shape.axis_angle_deg;
     EXPECT_GT(shape.axis_angle_deg, previous_angle);
     previous_angle = shape.axis_angle_deg;
     // The side camera keeps the vehicle centred.
@@ -120,8 +122,8 @@ TEST_F(FrameContent, SternPlanesMoveWithTheAppliedAngle) {
   FrameRenderer renderer(settings(640, 360));
   testing::leave_out_hud(renderer);
   const Image neutral = render(renderer, testing::still_vehicle(15.0, 0.0, 0.0), 0.5, CameraMode::side);
-  const Image deflected = render(renderer, testing::still_vehicle(15.0, 0.0, 25.0 * kDeg), 0.5, CameraMode::side,
-                                 "side_stern_25.png");
+  const Image deflected = render(renderer, testing::still_vehicle(15.0, 0.0, 25.0 * kDeg), 0.5,
+                                 CameraMode::side, "side_stern_25.png");
   const Image same = render(renderer, testing::still_vehicle(15.0, 0.0, 0.0), 0.5, CameraMode::side);
   EXPECT_EQ(testing::differing_pixels(neutral, same, 0, 0, 640, 360), 0U);
   // The planes sit at the stern: the change is there (left of centre in the side view), not at the bow.
@@ -166,7 +168,8 @@ TEST_F(FrameContent, HudPanelsAreOpaque) {
   for (const Image* image : {&early, &late}) {
     for (int y = 172; y < 206; ++y) {
       for (int x = 280; x < 362; ++x) {
-        const std::uint8_t* p = &image->rgb[(static_cast<std::size_t>(y) * 1280U + static_cast<std::size_t>(x)) * 3U];
+        const std::uint8_t* p =
+            &image->rgb[(static_cast<std::size_t>(y) * 1280U + static_cast<std::size_t>(x)) * 3U];
         other += p[0] != 10 || p[1] != 27 || p[2] != 40;  // the panel colour (hud.cpp)
       }
     }
@@ -176,7 +179,8 @@ TEST_F(FrameContent, HudPanelsAreOpaque) {
 
 // Frames at `times` with the HUD's fixed layer cached are the same bytes as frames with every item drawn
 // into them, and the cache rasterised the layer once.
-void expect_fixed_layer_drawn_once(const telemetry::Telemetry& telemetry, std::initializer_list<double> times) {
+void expect_fixed_layer_drawn_once(const telemetry::Telemetry& telemetry,
+                                   std::initializer_list<double> times) {
   FrameRenderer cached(settings(1280, 720));
   FrameRenderer direct(settings(1280, 720));
   RenderHooks::hud_variant(direct).cache_fixed_layer = false;
@@ -316,7 +320,8 @@ TEST_F(FrameContent, OpenWaterBandDrawsTheSamePixelsAsTheWholeScreen) {
       glClearColor(1.0F, 0.0F, 1.0F, 1.0F);  // what a pixel left out would show
       glClear(GL_COLOR_BUFFER_BIT);
       scene.draw(in);
-      EXPECT_EQ(RenderHooks::drew_open_water_band(scene), k == 0 && c.band) << to_string(c.mode) << " at t = " << c.t;
+      EXPECT_EQ(RenderHooks::drew_open_water_band(scene), k == 0 && c.band)
+          << to_string(c.mode) << " at t = " << c.t;
       images[k] = Image{w, h, {}};
       target.read_rgb(images[k].rgb);
     }
@@ -371,7 +376,9 @@ TEST(HullModel, EveryPartIsClosedAndWoundCounterClockwiseFromOutside) {
     const auto& v = part.mesh.vertices;
     const auto& idx = part.mesh.indices;
     std::map<std::pair<std::array<float, 3>, std::array<float, 3>>, int> walked;  // directed edge -> count
-    auto key = [&](std::uint32_t i) { return std::array<float, 3>{v[i].position.x(), v[i].position.y(), v[i].position.z()}; };
+    auto key = [&](std::uint32_t i) {
+      return std::array<float, 3>{v[i].position.x(), v[i].position.y(), v[i].position.z()};
+    };
     std::size_t wound_outward = 0, proper = 0;
     for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
       const std::uint32_t a = idx[t], b = idx[t + 1], c = idx[t + 2];

@@ -24,7 +24,8 @@ using testing::read_png;
 std::size_t count_colour(const testing::Image& image, int r, int g, int b) {
   std::size_t n = 0;
   for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
-    if (std::abs(image.rgb[i] - r) < 30 && std::abs(image.rgb[i + 1] - g) < 30 && std::abs(image.rgb[i + 2] - b) < 30) {
+    if (std::abs(image.rgb[i] - r) < 30 && std::abs(image.rgb[i + 1] - g) < 30 &&
+        std::abs(image.rgb[i + 2] - b) < 30) {
       ++n;
     }
   }
@@ -50,7 +51,7 @@ TEST(Plots, WritesTheThesisFigureSetWithTheSeriesDrawn) {
   ASSERT_EQ(depth.width, 1600);
   ASSERT_EQ(depth.height, 900);
   EXPECT_GT(count_colour(depth, 255, 255, 255), 1600U * 900U / 2U);  // white paper
-  EXPECT_GT(count_colour(depth, 0, 114, 178), 1500U);               // the depth curve (blue)
+  EXPECT_GT(count_colour(depth, 0, 114, 178), 1500U);                // the depth curve (blue)
   EXPECT_GT(count_colour(depth, 213, 94, 0), 800U);                  // the dashed reference (vermillion)
   EXPECT_GT(count_colour(depth, 20, 20, 20), 3000U);                 // axes, ticks, numbers, labels
   const auto signals = read_png(dir / "signals.png");
@@ -109,7 +110,8 @@ TEST(RuleMap, EachRuleCellIsShadedByItsMeanFiring) {
   EXPECT_EQ(activity->error_terms, terms);
   EXPECT_EQ(activity->rate_terms, terms);
   EXPECT_DOUBLE_EQ(activity->at(1, 1), 1.0);
-  EXPECT_DOUBLE_EQ(activity->at(0, 2), 0.5 * static_cast<double>(halves) / static_cast<double>(telemetry.samples.size()));
+  EXPECT_DOUBLE_EQ(activity->at(0, 2),
+                   0.5 * static_cast<double>(halves) / static_cast<double>(telemetry.samples.size()));
   EXPECT_EQ(activity->at(2, 0), 0.0);
 
   FigurePage page(1600, 900, 24.0F);  // the figure set's page (plots.cpp)
@@ -121,7 +123,8 @@ TEST(RuleMap, EachRuleCellIsShadedByItsMeanFiring) {
   const auto pixel = [&](std::size_t row, std::size_t column) {
     const int x = static_cast<int>(frame.left + (static_cast<float>(column) + 0.15F) * frame.cell_width);
     const int y = static_cast<int>(frame.top + (static_cast<float>(row) + 0.15F) * frame.cell_height);
-    const std::uint8_t* p = &image.rgb[(static_cast<std::size_t>(y) * 1600U + static_cast<std::size_t>(x)) * 3U];
+    const std::uint8_t* p =
+        &image.rgb[(static_cast<std::size_t>(y) * 1600U + static_cast<std::size_t>(x)) * 3U];
     return std::array<int, 3>{p[0], p[1], p[2]};
   };
   const auto near = [](std::array<int, 3> a, std::array<int, 3> b) {

@@ -2,9 +2,8 @@
 // whole process group, so ffmpeg would get it too): the video ends at the next frame and is a valid,
 // shorter MP4; telemetry.csv ends there too, marked complete: false; exit 130; no temporaries left.
 // A second signal ends at once: whatever is under a final name is then still complete.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -97,7 +96,9 @@ bool wait_until(Ready ready) {
 }
 
 // Frames are being rendered and encoded: the temporary video exists.
-bool wait_for_encoding(const fs::path& out) { return wait_until([&] { return encoding_file(out).has_value(); }); }
+bool wait_for_encoding(const fs::path& out) {
+  return wait_until([&] { return encoding_file(out).has_value(); });
+}
 
 // Some frames are in the video: with --frames, divesim hands each frame to the encoder and then to a
 // PNG writer thread, so the second PNG on disk means the encoder has had at least two frames.
@@ -108,8 +109,8 @@ bool wait_for_frames_in_video(const fs::path& out) {
 void expect_clean_stop(int sig, const std::string& name) {
   divesim::testing::TempDir dir;
   const fs::path out = dir / "out";
-  const pid_t pid = start(dir, {"render", scenario(dir), "-o", out.string(), "--size", "320x180", "--speed", "1",
-                                "--no-plots", "--frames", "-q"});
+  const pid_t pid = start(dir, {"render", scenario(dir), "-o", out.string(), "--size", "320x180", "--speed",
+                                "1", "--no-plots", "--frames", "-q"});
   ASSERT_TRUE(wait_for_encoding(out)) << divesim::testing::read_file(dir / "stderr");
   ASSERT_TRUE(wait_for_frames_in_video(out)) << divesim::testing::read_file(dir / "stderr");
   ASSERT_EQ(::kill(-pid, sig), 0);
@@ -135,14 +136,18 @@ void expect_clean_stop(int sig, const std::string& name) {
   EXPECT_TRUE(hidden_files(out).empty()) << hidden_files(out).front();
 }
 
-TEST(RenderInterrupt, SigintFinishesAShorterValidVideoAndExits130) { expect_clean_stop(SIGINT, "SIGINT"); }
-TEST(RenderInterrupt, SigtermFinishesAShorterValidVideoAndExits130) { expect_clean_stop(SIGTERM, "SIGTERM"); }
+TEST(RenderInterrupt, SigintFinishesAShorterValidVideoAndExits130) {
+  expect_clean_stop(SIGINT, "SIGINT");
+}
+TEST(RenderInterrupt, SigtermFinishesAShorterValidVideoAndExits130) {
+  expect_clean_stop(SIGTERM, "SIGTERM");
+}
 
 TEST(RenderInterrupt, ASecondSignalEndsAtOnceLeavingOnlyCompleteFiles) {
   divesim::testing::TempDir dir;
   const fs::path out = dir / "out";
-  const pid_t pid = start(dir, {"render", scenario(dir), "-o", out.string(), "--size", "320x180", "--speed", "1",
-                                "--no-plots", "-q"});
+  const pid_t pid = start(dir, {"render", scenario(dir), "-o", out.string(), "--size", "320x180", "--speed",
+                                "1", "--no-plots", "-q"});
   ASSERT_TRUE(wait_for_encoding(out));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   ASSERT_EQ(::kill(pid, SIGINT), 0);

@@ -8,15 +8,15 @@
 #include <iterator>
 #include <string>
 
+#include "common/atomic_file.hpp"
 #include "ffprobe.hpp"
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
-#include "render_hooks.hpp"
-#include "render/frame_renderer.hpp"
 #include "render/dive_video.hpp"
+#include "render/frame_renderer.hpp"
 #include "render/png_sequence.hpp"
 #include "render/video_writer.hpp"
-#include "common/atomic_file.hpp"
+#include "render_hooks.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::render {
@@ -201,7 +201,8 @@ TEST(DiveVideo, EachFrameShowsTheStateAtItsTimeInOrder) {
   testing::ensure_gl();
   const auto dir = fresh_dir("frame_order");
   const auto telemetry = testing::synthetic_dive(30.0, 10.0);
-  DiveVideoJob job = small_job(160, 90, 2.0, 5.0);  // 2.5 s of dive between frames: each differs from the next
+  DiveVideoJob job =
+      small_job(160, 90, 2.0, 5.0);  // 2.5 s of dive between frames: each differs from the next
   job.frames_dir = dir / "frames";
   job.t0 = 0.0;
   job.t1 = 10.0;
@@ -221,7 +222,8 @@ TEST(DiveVideo, EachFrameShowsTheStateAtItsTimeInOrder) {
     direct.read_rgb(expected.rgb);
     const testing::Image written = testing::read_png(job.frames_dir / PngSequence::frame_name(k));
     ASSERT_EQ(written.rgb.size(), expected.rgb.size()) << "frame " << k;
-    EXPECT_EQ(written.rgb, expected.rgb) << "frame " << k << " is not the state at t = " << video_time * job.speed << " s";
+    EXPECT_EQ(written.rgb, expected.rgb)
+        << "frame " << k << " is not the state at t = " << video_time * job.speed << " s";
   }
 }
 

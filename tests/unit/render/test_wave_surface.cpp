@@ -8,14 +8,14 @@
 
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
-#include "render_hooks.hpp"
 #include "render/framebuffer.hpp"
 #include "render/image_file.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/wave_surface.hpp"
+#include "render_hooks.hpp"
+#include "synthetic_telemetry.hpp"
 #include "world/random.hpp"
 #include "world/wave_field.hpp"
-#include "synthetic_telemetry.hpp"
 
 namespace divesim::render {
 namespace {
@@ -24,7 +24,8 @@ using testing::Image;
 
 std::vector<SurfaceWave> as_surface(const world::WaveField& field) {
   std::vector<SurfaceWave> waves;
-  for (const auto& c : field.components()) waves.push_back({c.amplitude, c.omega, c.wavenumber, c.direction, c.phase});
+  for (const auto& c : field.components())
+    waves.push_back({c.amplitude, c.omega, c.wavenumber, c.direction, c.phase});
   return waves;
 }
 
@@ -48,8 +49,12 @@ TEST(WaveSurface, HeightsAndSlopesAreThePhysicsWaveField) {
         const std::size_t p = j * xs.size() + i;
         EXPECT_NEAR(s.elevation[p], field.elevation(xs[i], ys[j], t), 1e-9);
         const double h = 1e-4;
-        EXPECT_NEAR(s.slope_x[p], (field.elevation(xs[i] + h, ys[j], t) - field.elevation(xs[i] - h, ys[j], t)) / (2 * h), 1e-6);
-        EXPECT_NEAR(s.slope_y[p], (field.elevation(xs[i], ys[j] + h, t) - field.elevation(xs[i], ys[j] - h, t)) / (2 * h), 1e-6);
+        EXPECT_NEAR(s.slope_x[p],
+                    (field.elevation(xs[i] + h, ys[j], t) - field.elevation(xs[i] - h, ys[j], t)) / (2 * h),
+                    1e-6);
+        EXPECT_NEAR(s.slope_y[p],
+                    (field.elevation(xs[i], ys[j] + h, t) - field.elevation(xs[i], ys[j] - h, t)) / (2 * h),
+                    1e-6);
       }
     }
   }
@@ -86,7 +91,8 @@ class WaveSurfacePixels : public ::testing::Test {
     input.timeline = &timeline;
     input.now = timeline.at(0.5);
     input.now.t = t;
-    input.camera = {Eigen::Vector3d(0.0, 0.0, 7.0), Eigen::Vector3d(12.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, -1.0), 1.0};
+    input.camera = {Eigen::Vector3d(0.0, 0.0, 7.0), Eigen::Vector3d(12.0, 0.0, 0.0),
+                    Eigen::Vector3d(0.0, 0.0, -1.0), 1.0};
     input.animation_time_s = 3.0;
     input.width = kWidth;
     input.height = kHeight;
@@ -102,7 +108,8 @@ class WaveSurfacePixels : public ::testing::Test {
 
 TEST_F(WaveSurfacePixels, TheSurfaceMovesWithTheWavesAndRepeatsEachPeriod) {
   // A 0.6 m regular wave travelling north, toward the camera's view direction.
-  const std::vector<SurfaceWave> waves = as_surface(world::WaveField({world::regular_wave(0.6, kPeriod, 0.0, 0.0)}));
+  const std::vector<SurfaceWave> waves =
+      as_surface(world::WaveField({world::regular_wave(0.6, kPeriod, 0.0, 0.0)}));
   const Image calm = look_up({}, 10.0, "surface_calm.png");
   const Image wavy = look_up(waves, 10.0, "surface_waves_t10.png");
   const Image half = look_up(waves, 10.0 + 0.5 * kPeriod, "surface_waves_half_period.png");

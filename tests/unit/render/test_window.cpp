@@ -7,12 +7,12 @@
 
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
-#include "render_hooks.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/gl.hpp"
 #include "render/gl_loader.hpp"
 #include "render/glfw_context.hpp"
 #include "render/osmesa_context.hpp"
+#include "render_hooks.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::render {

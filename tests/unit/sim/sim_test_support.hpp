@@ -2,14 +2,13 @@
 // and the shipped data.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "common/paths.hpp"
 
@@ -56,7 +55,9 @@ inline std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
-inline std::filesystem::path assets_dir() { return common::data_path("assets"); }
+inline std::filesystem::path assets_dir() {
+  return common::data_path("assets");
+}
 inline std::filesystem::path shipped_scenario(const std::string& name) {
   return common::data_path("assets/scenarios/" + name + ".toml");
 }

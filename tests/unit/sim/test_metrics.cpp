@@ -83,7 +83,9 @@ TEST(Metrics, UnderdampedOvershootMatchesTheDampingRatio) {
   for (double t = 0; t <= 300.0; t += dt) {
     s.t.push_back(t);
     s.r.push_back(-10.0);  // a step downwards: overshoot still counts along the step
-    s.y.push_back(-10.0 * (1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t))));
+    s.y.push_back(-10.0 *
+                  (1.0 - std::exp(-zeta * wn * t) *
+                             (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t))));
   }
   s.y[0] = 0.0;
   s.r[0] = 0.0;  // the reference steps at t = dt
@@ -108,7 +110,8 @@ TEST(Metrics, TravelAndTimeAtTheLimit) {
   const std::vector<double> stern{0.0, 0.2, 0.436332, 0.436332, -0.1, 0.0};
   EXPECT_NEAR(telemetry::actuator_travel(stern), 0.436332 + 0.536332 + 0.1, 1e-12);
   EXPECT_NEAR(telemetry::time_at_limit(t, stern, 0.436332), 2.0, 1e-12);  // samples 2 and 3, one second each
-  EXPECT_THROW(telemetry::step_response(std::vector<double>{0, 0}, std::vector<double>{0, 1}, std::vector<double>{1, 1}),
+  EXPECT_THROW(telemetry::step_response(std::vector<double>{0, 0}, std::vector<double>{0, 1},
+                                        std::vector<double>{1, 1}),
                std::invalid_argument);
 }
 

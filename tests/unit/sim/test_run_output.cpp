@@ -5,8 +5,8 @@
 #include "scenario/scenario_file.hpp"
 #include "sim/run_output.hpp"
 #include "sim/simulation.hpp"
-#include "unit/sim/sim_test_support.hpp"
 #include "telemetry/telemetry_csv.hpp"
+#include "unit/sim/sim_test_support.hpp"
 
 namespace divesim::sim {
 namespace {

@@ -16,10 +16,13 @@ namespace divesim::sim {
 namespace {
 
 // A short scenario around INFANTE at trim (W = B, 8.85 N holds 0.5 m/s), with extra text appended.
-scenario::Scenario trim_scenario(const std::string& extra = "", double duration_s = 10.0, const std::string& plant = "bullet") {
+scenario::Scenario trim_scenario(const std::string& extra = "", double duration_s = 10.0,
+                                 const std::string& plant = "bullet") {
   const std::string text = "name = \"trim\"\nduration_s = " + common::format_number(duration_s) +
                            "\n[vehicle]\ngravity_m_s2 = 9.80\n"
-                           "[physics]\nplant = \"" + plant + "\"\nstep_s = 0.005\ncontrol_rate_hz = 50\noutput_rate_hz = 10\n"
+                           "[physics]\nplant = \"" +
+                           plant +
+                           "\"\nstep_s = 0.005\ncontrol_rate_hz = 50\noutput_rate_hz = 10\n"
                            "[initial]\nposition_m = [0, 0, 20]\nvelocity_m_s = [0.5, 0, 0]\n"
                            "[[schedule]]\nt_s = 0\nthrust_N = 8.85\n" +
                            extra;
@@ -64,14 +67,15 @@ TEST(Simulation, TelemetryNamesTheRunAndStartsWithTheThrustInForce) {
 
 TEST(Simulation, ScheduleEntriesActAtTheirControlTickAndCarryOver) {
   // 1.01 s is between control ticks (every 0.02 s): it takes effect at the next one, 1.02 s.
-  Simulation sim(trim_scenario("[[schedule]]\nt_s = 1.0\nstern_deg = 20\n[[schedule]]\nt_s = 1.01\nrudder_deg = -5\n"));
+  Simulation sim(
+      trim_scenario("[[schedule]]\nt_s = 1.0\nstern_deg = 20\n[[schedule]]\nt_s = 1.01\nrudder_deg = -5\n"));
   while (sim.time() < 0.979) sim.advance();  // t = 0.98
   EXPECT_EQ(sim.current().stern_cmd, 0.0);
   sim.advance();  // t = 1.0
   EXPECT_EQ(sim.current().stern_cmd, common::deg_to_rad(20.0));
   EXPECT_EQ(sim.current().rudder_cmd, 0.0);
   EXPECT_EQ(sim.current().thrust_cmd, 8.85);  // carried over from t = 0
-  sim.advance();  // t = 1.02
+  sim.advance();                              // t = 1.02
   EXPECT_EQ(sim.current().rudder_cmd, common::deg_to_rad(-5.0));
   EXPECT_EQ(sim.current().stern_cmd, common::deg_to_rad(20.0));
   // One second after the command the plane has slewed 10 degrees at the 10 deg/s rate limit.
@@ -113,7 +117,8 @@ TEST(Simulation, NonFiniteStateStopsTheRunAndKeepsTheTelemetrySoFar) {
     EXPECT_EQ(sim.run(), RunStatus::Failed) << plant;
     const telemetry::Telemetry& t = sim.telemetry();
     EXPECT_FALSE(t.complete);
-    EXPECT_EQ(t.stop_reason.rfind("non-finite state at t = 5.005 s (physics tick 1001): ", 0), 0u) << t.stop_reason;
+    EXPECT_EQ(t.stop_reason.rfind("non-finite state at t = 5.005 s (physics tick 1001): ", 0), 0u)
+        << t.stop_reason;
     EXPECT_NE(t.stop_reason.find("; last finite eta = ["), std::string::npos) << t.stop_reason;
     ASSERT_FALSE(t.samples.empty());
     EXPECT_EQ(t.samples.back().t, 1000 * 0.005);  // the last recorded instant, its NaN command included

@@ -45,17 +45,24 @@ std::string to_text(const telemetry::Telemetry& t) {
   return out.str();
 }
 
-bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) || (std::isnan(a) && std::isnan(b)); }
+bool same(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) ||
+         (std::isnan(a) && std::isnan(b));
+}
 
 TEST(TelemetryCsv, HeaderNamesEveryColumnWithItsUnit) {
   const std::string text = to_text(example());
   const std::string header =
-      "t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,u_m_s,v_m_s,w_m_s,p_rad_s,q_rad_s,r_rad_s,stern_cmd_rad,stern_rad,"
-      "rudder_cmd_rad,rudder_rad,thrust_cmd_N,thrust_N,depth_ref_m,pitch_cmd_rad,speed_ref_m_s,theta_m[rad],vartheta1[-]\n";
+      "t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,u_m_s,v_m_s,w_m_s,p_rad_s,q_rad_s,r_rad_s,stern_cmd_rad,"
+      "stern_rad,"
+      "rudder_cmd_rad,rudder_rad,thrust_cmd_N,thrust_N,depth_ref_m,pitch_cmd_rad,speed_ref_m_s,theta_m[rad],"
+      "vartheta1[-]\n";
   EXPECT_NE(text.find("\n" + header), std::string::npos) << text;
-  EXPECT_EQ(text.rfind("# divesim telemetry 1\n# scenario: round_trip\n# controller: mrac_mit\n", 0), 0u) << text;
+  EXPECT_EQ(text.rfind("# divesim telemetry 1\n# scenario: round_trip\n# controller: mrac_mit\n", 0), 0u)
+      << text;
   EXPECT_NE(text.find("# gain gamma: 0.5\n"), std::string::npos);
-  EXPECT_NE(text.find("# complete: false\n# stop_reason: non-finite state at t = 0.405 s\n"), std::string::npos);
+  EXPECT_NE(text.find("# complete: false\n# stop_reason: non-finite state at t = 0.405 s\n"),
+            std::string::npos);
 }
 
 TEST(TelemetryCsv, RoundTripIsExact) {
@@ -71,10 +78,15 @@ TEST(TelemetryCsv, RoundTripIsExact) {
   ASSERT_EQ(out.samples.size(), in.samples.size());
   for (std::size_t i = 0; i < in.samples.size(); ++i) {
     const telemetry::Sample &a = in.samples[i], &b = out.samples[i];
-    for (double telemetry::Sample::*m : {&telemetry::Sample::t, &telemetry::Sample::x, &telemetry::Sample::y, &telemetry::Sample::z, &telemetry::Sample::roll, &telemetry::Sample::pitch, &telemetry::Sample::yaw,
-                              &telemetry::Sample::u, &telemetry::Sample::v, &telemetry::Sample::w, &telemetry::Sample::p, &telemetry::Sample::q, &telemetry::Sample::r, &telemetry::Sample::stern_cmd,
-                              &telemetry::Sample::stern, &telemetry::Sample::rudder_cmd, &telemetry::Sample::rudder, &telemetry::Sample::thrust_cmd, &telemetry::Sample::thrust,
-                              &telemetry::Sample::depth_ref, &telemetry::Sample::pitch_cmd, &telemetry::Sample::speed_ref}) {
+    for (double telemetry::Sample::*m :
+         {&telemetry::Sample::t,          &telemetry::Sample::x,         &telemetry::Sample::y,
+          &telemetry::Sample::z,          &telemetry::Sample::roll,      &telemetry::Sample::pitch,
+          &telemetry::Sample::yaw,        &telemetry::Sample::u,         &telemetry::Sample::v,
+          &telemetry::Sample::w,          &telemetry::Sample::p,         &telemetry::Sample::q,
+          &telemetry::Sample::r,          &telemetry::Sample::stern_cmd, &telemetry::Sample::stern,
+          &telemetry::Sample::rudder_cmd, &telemetry::Sample::rudder,    &telemetry::Sample::thrust_cmd,
+          &telemetry::Sample::thrust,     &telemetry::Sample::depth_ref, &telemetry::Sample::pitch_cmd,
+          &telemetry::Sample::speed_ref}) {
       EXPECT_TRUE(same(a.*m, b.*m)) << "row " << i;
     }
     ASSERT_EQ(b.signals.size(), a.signals.size());
@@ -116,7 +128,8 @@ std::string error_for(const std::string& from, const std::string& to) {
 
 TEST(TelemetryCsv, ReaderLocatesBadNumbers) {
   // 7 metadata lines and the header come first: line 11 is the row at t = 0.2 s, x_m its column 5.
-  EXPECT_EQ(error_for("\n0.2,0.1,", "\n0.2,0.1x,"), "t.csv:11:5: column 'x_m': expected a number, got '0.1x'");
+  EXPECT_EQ(error_for("\n0.2,0.1,", "\n0.2,0.1x,"),
+            "t.csv:11:5: column 'x_m': expected a number, got '0.1x'");
 }
 
 TEST(TelemetryCsv, ReaderChecksFieldCountsAndTime) {
@@ -126,7 +139,8 @@ TEST(TelemetryCsv, ReaderChecksFieldCountsAndTime) {
 }
 
 TEST(TelemetryCsv, ReaderChecksHeaderAndMetadata) {
-  EXPECT_EQ(error_for("pitch_rad,", "theta_rad,"), "t.csv:8:26: header column 6: expected 'pitch_rad', got 'theta_rad'");
+  EXPECT_EQ(error_for("pitch_rad,", "theta_rad,"),
+            "t.csv:8:26: header column 6: expected 'pitch_rad', got 'theta_rad'");
   EXPECT_EQ(error_for("# divesim telemetry 1", "# something else"),
             "t.csv:1:1: expected the first line \"# divesim telemetry 1\" of a DiveSim telemetry file");
   EXPECT_EQ(error_for("# complete: false", "# complete: maybe"),
@@ -134,10 +148,13 @@ TEST(TelemetryCsv, ReaderChecksHeaderAndMetadata) {
   // Found by fuzz_telemetry: a signal named like a fixed column was read, then refused by the writer.
   const std::string header = to_text(example()).substr(0, to_text(example()).find(",vartheta1[-]\n"));
   const std::string column = std::to_string(header.size() - header.rfind('\n') + 1);
-  EXPECT_EQ(error_for(",vartheta1[-]\n", ",yaw_rad\n"),
-            "t.csv:8:" + column + ": header column 24: 'yaw_rad' is one of the fixed columns; a signal needs a name of its own");
+  EXPECT_EQ(
+      error_for(",vartheta1[-]\n", ",yaw_rad\n"),
+      "t.csv:8:" + column +
+          ": header column 24: 'yaw_rad' is one of the fixed columns; a signal needs a name of its own");
   EXPECT_EQ(error_for("# controller:", "# controler:"),
-            "t.csv:3:3: unknown metadata key 'controler'; expected scenario, controller, gain <name>, complete or stop_reason");
+            "t.csv:3:3: unknown metadata key 'controler'; expected scenario, controller, gain <name>, "
+            "complete or stop_reason");
 }
 
 TEST(TelemetryCsv, FileRoundTripThroughAnAtomicWrite) {

@@ -1,5 +1,6 @@
 // Numbers as text (round trip, exact degrees) and TOML strings.
 #include <gtest/gtest.h>
+#include <toml++/toml.h>
 
 #include <bit>
 #include <cmath>
@@ -7,8 +8,6 @@
 #include <limits>
 #include <random>
 #include <string>
-
-#include <toml++/toml.h>
 
 #include "common/number_format.hpp"
 #include "common/units.hpp"
@@ -30,7 +29,8 @@ TEST(NumberFormat, ShortestTextReadsBackToTheSameDouble) {
     if (!std::isfinite(v)) continue;
     const auto back = common::parse_number(common::format_number(v));
     ASSERT_TRUE(back.has_value()) << common::format_number(v);
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(*back), std::bit_cast<std::uint64_t>(v)) << common::format_number(v);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(*back), std::bit_cast<std::uint64_t>(v))
+        << common::format_number(v);
   }
 }
 

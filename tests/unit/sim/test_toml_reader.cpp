@@ -27,7 +27,8 @@ std::string only_error(const std::string& text, Read read) {
 }
 
 TEST(TomlReader, ReadsNumbersIntegersAsNumbersAndDefaults) {
-  scenario::TomlDocument doc = scenario::TomlDocument::parse_string("a = 0.25\nb = 3\n[t]\nc = -1e-3\n", "x.toml");
+  scenario::TomlDocument doc =
+      scenario::TomlDocument::parse_string("a = 0.25\nb = 3\n[t]\nc = -1e-3\n", "x.toml");
   scenario::TableReader root = doc.root();
   EXPECT_EQ(root.number("a", scenario::Range::positive(), "s"), 0.25);
   EXPECT_EQ(root.number("b", scenario::Range::positive(), "s"), 3.0);
@@ -39,10 +40,11 @@ TEST(TomlReader, ReadsNumbersIntegersAsNumbersAndDefaults) {
 }
 
 TEST(TomlReader, OutOfRangeNamesFileLineColumnKeyExpectationAndValue) {
-  const std::string message = only_error("name = \"n\"\n[physics]\nstep_s = -0.01\n", [](scenario::TableReader root) {
-    root.string("name");
-    root.section("physics").number("step_s", scenario::Range::open_closed(0, 0.1), "s");
-  });
+  const std::string message =
+      only_error("name = \"n\"\n[physics]\nstep_s = -0.01\n", [](scenario::TableReader root) {
+        root.string("name");
+        root.section("physics").number("step_s", scenario::Range::open_closed(0, 0.1), "s");
+      });
   EXPECT_EQ(message, "x.toml:3:1: key 'physics.step_s': expected a number in (0, 0.1] s, got -0.01");
 }
 
@@ -54,7 +56,8 @@ TEST(TomlReader, WrongTypeSaysWhatWasFound) {
 }
 
 TEST(TomlReader, NonFiniteNumbersAreRefused) {
-  const std::string message = only_error("v = nan\n", [](scenario::TableReader root) { root.number("v", scenario::Range::any(), "m"); });
+  const std::string message = only_error(
+      "v = nan\n", [](scenario::TableReader root) { root.number("v", scenario::Range::any(), "m"); });
   EXPECT_EQ(message, "x.toml:1:1: key 'v': expected a finite number m, got nan");
 }
 
@@ -65,7 +68,8 @@ TEST(TomlReader, MissingRequiredKeyPointsAtItsTable) {
     p.number("other", scenario::Range::any(), "");
     p.number("step_s", scenario::Range::open_closed(0, 0.1), "s");
   });
-  EXPECT_EQ(message, "x.toml:3:1: key 'physics.step_s': required key is missing; expected a number in (0, 0.1] s");
+  EXPECT_EQ(message,
+            "x.toml:3:1: key 'physics.step_s': required key is missing; expected a number in (0, 0.1] s");
 }
 
 TEST(TomlReader, UnknownKeySuggestsTheClosestKnownKey) {
@@ -82,7 +86,8 @@ TEST(TomlReader, UnknownKeyWithoutNearMatchListsTheKnownKeys) {
     p.number_or("step_s", 1, scenario::Range::any(), "");
     p.number_or("control_rate_hz", 1, scenario::Range::any(), "");
   });
-  EXPECT_EQ(message, "x.toml:2:1: key 'physics.wibble': unknown key; expected one of: control_rate_hz step_s");
+  EXPECT_EQ(message,
+            "x.toml:2:1: key 'physics.wibble': unknown key; expected one of: control_rate_hz step_s");
 }
 
 TEST(TomlReader, UnknownTableIsAnUnknownKeyOfItsParent) {
@@ -90,8 +95,8 @@ TEST(TomlReader, UnknownTableIsAnUnknownKeyOfItsParent) {
     root.section("physics");
     root.section("initial");
   });
-  EXPECT_EQ(message, "x.toml:1:2: key 'phyiscs': unknown key; did you mean 'physics'?");  // the name, after '['
-
+  EXPECT_EQ(message,
+            "x.toml:1:2: key 'phyiscs': unknown key; did you mean 'physics'?");  // the name, after '['
 }
 
 TEST(TomlReader, ChoiceListsAllowedValuesAndSuggests) {
@@ -99,7 +104,9 @@ TEST(TomlReader, ChoiceListsAllowedValuesAndSuggests) {
   const std::string message = only_error("[physics]\nplant = \"bulet\"\n", [](scenario::TableReader root) {
     root.section("physics").choice_or("plant", kinds, "bullet");
   });
-  EXPECT_EQ(message, "x.toml:2:1: key 'physics.plant': expected one of \"bullet\", \"rk4\", got \"bulet\"; did you mean 'bullet'?");
+  EXPECT_EQ(message,
+            "x.toml:2:1: key 'physics.plant': expected one of \"bullet\", \"rk4\", got \"bulet\"; did you "
+            "mean 'bullet'?");
 }
 
 TEST(TomlReader, Vec3ChecksLengthAndEachElementAtItsOwnColumn) {
@@ -114,9 +121,11 @@ TEST(TomlReader, Vec3ChecksLengthAndEachElementAtItsOwnColumn) {
 }
 
 TEST(TomlReader, ArrayOfTablesEntriesHaveIndexedPaths) {
-  const std::string message = only_error("[[schedule]]\nt_s = 0\n\n[[schedule]]\nt_s = -1\n", [](scenario::TableReader root) {
-    for (scenario::TableReader e : root.array_of_tables("schedule")) e.number("t_s", scenario::Range::non_negative(), "s");
-  });
+  const std::string message =
+      only_error("[[schedule]]\nt_s = 0\n\n[[schedule]]\nt_s = -1\n", [](scenario::TableReader root) {
+        for (scenario::TableReader e : root.array_of_tables("schedule"))
+          e.number("t_s", scenario::Range::non_negative(), "s");
+      });
   EXPECT_EQ(message, "x.toml:5:1: key 'schedule[1].t_s': expected a number >= 0 s, got -1");
 }
 
@@ -125,7 +134,8 @@ TEST(TomlReader, IntegersMustBeIntegersInRange) {
     root.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max());
   });
   EXPECT_EQ(fractional, "x.toml:1:1: key 'seed': expected an integer >= 0, got 1.5");
-  const std::string negative = only_error("n = -2\n", [](scenario::TableReader root) { root.integer_or("n", 1, 0, 9); });
+  const std::string negative =
+      only_error("n = -2\n", [](scenario::TableReader root) { root.integer_or("n", 1, 0, 9); });
   EXPECT_EQ(negative, "x.toml:1:1: key 'n': expected an integer in [0, 9], got -2");
 }
 

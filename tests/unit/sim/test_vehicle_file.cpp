@@ -12,7 +12,9 @@
 namespace divesim::sim {
 namespace {
 
-std::filesystem::path infante_path() { return common::data_path("assets/vehicles/infante.toml"); }
+std::filesystem::path infante_path() {
+  return common::data_path("assets/vehicles/infante.toml");
+}
 
 // The shipped file with the value of one key (the first line "key = ...") replaced.
 std::string infante_with(const std::string& key, const std::string& value) {
@@ -77,20 +79,23 @@ TEST(VehicleFile, OverridesSelectSetAAndChangeTheHydrostatics) {
 TEST(VehicleFile, RefusesNonPositiveMassWithPlaceAndReason) {
   const auto m = errors_of(infante_with("mass_kg", "0.0"));
   ASSERT_EQ(m.size(), 1u);
-  EXPECT_TRUE(std::regex_search(m[0], std::regex(R"(^.*v\.toml:[0-9]+:1: key 'mass\.mass_kg': expected a number > 0 kg, got 0$)")))
+  EXPECT_TRUE(std::regex_search(
+      m[0], std::regex(R"(^.*v\.toml:[0-9]+:1: key 'mass\.mass_kg': expected a number > 0 kg, got 0$)")))
       << m[0];
 }
 
 TEST(VehicleFile, RefusesNegativeInertia) {
   const auto m = errors_of(infante_with("inertia_kg_m2", "[700.0, -1700.0, 2000.0]"));
   ASSERT_EQ(m.size(), 1u);
-  EXPECT_TRUE(any_contains(m, "key 'mass.inertia_kg_m2[1]': expected a number > 0 kg m^2, got -1700")) << m[0];
+  EXPECT_TRUE(any_contains(m, "key 'mass.inertia_kg_m2[1]': expected a number > 0 kg m^2, got -1700"))
+      << m[0];
 }
 
 TEST(VehicleFile, RefusesInertiaNoRealBodyHas) {
   const auto m = errors_of(infante_with("inertia_kg_m2", "[100.0, 1700.0, 2000.0]"));
   ASSERT_EQ(m.size(), 1u);
-  EXPECT_TRUE(any_contains(m, "key 'mass.inertia_kg_m2': principal moments of inertia must satisfy the triangle inequality"))
+  EXPECT_TRUE(any_contains(
+      m, "key 'mass.inertia_kg_m2': principal moments of inertia must satisfy the triangle inequality"))
       << m[0];
 }
 
@@ -107,7 +112,8 @@ TEST(VehicleFile, RefusesAMassMatrixThatIsNotPositiveDefinite) {
                             std::regex_constants::format_first_only);
   const auto m = errors_of(text);
   ASSERT_EQ(m.size(), 1u);
-  EXPECT_TRUE(any_contains(m, "table 'added_mass': the mass matrix M_RB + M_A is not positive definite")) << m[0];
+  EXPECT_TRUE(any_contains(m, "table 'added_mass': the mass matrix M_RB + M_A is not positive definite"))
+      << m[0];
 }
 
 TEST(VehicleFile, RefusesWeightImbalanceLargerThanTheWeight) {
@@ -117,7 +123,8 @@ TEST(VehicleFile, RefusesWeightImbalanceLargerThanTheWeight) {
     scenario::load_vehicle(infante_path(), o);
     FAIL() << "no error";
   } catch (const common::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'hydrostatics.delta_weight_N': W - B must be smaller in magnitude than the weight"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "key 'hydrostatics.delta_weight_N': W - B must be smaller in magnitude than the weight"),
               std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("(set by the scenario)"), std::string::npos) << e.what();

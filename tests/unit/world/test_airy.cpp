@@ -7,15 +7,15 @@
 #include <vector>
 
 #include "common/units.hpp"
+#include "env_test_support.hpp"
 #include "world/random.hpp"
 #include "world/wave_field.hpp"
-#include "env_test_support.hpp"
 
 namespace divesim::world {
 namespace {
 
-using test_support::kPi;
 using test_support::kG;
+using test_support::kPi;
 
 TEST(Airy, DeepWaterDispersion) {
   const WaveComponent c = regular_wave(0.5, 8.0, 0.0, 0.0, kG);
@@ -29,7 +29,8 @@ TEST(Airy, ElevationVelocityAndAccelerationFollowTheFormulas) {
   const WaveComponent c = regular_wave(a, 6.0, beta, phase, kG);
   const WaveField field({c});
   const double w = c.omega, k = c.wavenumber;
-  for (const model::Vec3& p : {model::Vec3(3.0, -2.0, 4.0), model::Vec3(-40.0, 17.0, 0.5), model::Vec3(0, 0, 12.0)}) {
+  for (const model::Vec3& p :
+       {model::Vec3(3.0, -2.0, 4.0), model::Vec3(-40.0, 17.0, 0.5), model::Vec3(0, 0, 12.0)}) {
     for (double t : {0.0, 1.3, 7.9}) {
       const double chi = k * (p.x() * std::cos(beta) + p.y() * std::sin(beta)) - w * t + phase;
       const double e = std::exp(-k * p.z());
@@ -53,7 +54,8 @@ TEST(Airy, AmplitudeDecaysAsExpOfMinusKz) {
   const double k = field.components()[0].wavenumber;
   // At x = 0, t = 0 the phase is 0, so the horizontal velocity is its full amplitude.
   const double u0 = field.motion({0, 0, 0}, 0).velocity_ned.x();
-  for (double z : {1.0, 5.0, 20.0}) EXPECT_NEAR(field.motion({0, 0, z}, 0).velocity_ned.x() / u0, std::exp(-k * z), 1e-14);
+  for (double z : {1.0, 5.0, 20.0})
+    EXPECT_NEAR(field.motion({0, 0, z}, 0).velocity_ned.x() / u0, std::exp(-k * z), 1e-14);
 }
 
 TEST(Airy, TheWaveTravelsInItsDirectionAtThePhaseSpeed) {
@@ -65,7 +67,8 @@ TEST(Airy, TheWaveTravelsInItsDirectionAtThePhaseSpeed) {
   EXPECT_NEAR(field.elevation(x + speed * dt * std::cos(beta), y + speed * dt * std::sin(beta), dt),
               field.elevation(x, y, 0.0), 1e-12);
   // Along the crest (perpendicular to beta) nothing changes.
-  EXPECT_NEAR(field.elevation(x - 30.0 * std::sin(beta), y + 30.0 * std::cos(beta), 0.0), field.elevation(x, y, 0.0), 1e-12);
+  EXPECT_NEAR(field.elevation(x - 30.0 * std::sin(beta), y + 30.0 * std::cos(beta), 0.0),
+              field.elevation(x, y, 0.0), 1e-12);
 }
 
 // Potential flow: div v = 0 and curl v = 0; at the surface d(zeta)/dt = -w (w positive down);
@@ -87,13 +90,15 @@ TEST(Airy, KinematicsAreIncompressibleIrrotationalAndConsistent) {
   EXPECT_NEAR(dvdx.y(), dvdy.x(), 1e-7);
   const model::Vec3 dvdt = (vel(p, t + h) - vel(p, t - h)) / (2 * h);
   EXPECT_LT((dvdt - field.motion(p, t).acceleration_ned).norm(), 1e-7);
-  const double dzeta_dt = (field.elevation(p.x(), p.y(), t + h) - field.elevation(p.x(), p.y(), t - h)) / (2 * h);
+  const double dzeta_dt =
+      (field.elevation(p.x(), p.y(), t + h) - field.elevation(p.x(), p.y(), t - h)) / (2 * h);
   EXPECT_NEAR(dzeta_dt, -vel({p.x(), p.y(), 0.0}, t).z(), 1e-7);
 }
 
 TEST(Airy, AboveTheMeanLevelTheAttenuationIsHeldAtItsSurfaceValue) {
   const WaveField field({regular_wave(0.8, 6.0, 0.0, 0.0, kG)});
-  EXPECT_EQ(field.motion({1.0, 0.0, -0.3}, 0.4).velocity_ned, field.motion({1.0, 0.0, 0.0}, 0.4).velocity_ned);
+  EXPECT_EQ(field.motion({1.0, 0.0, -0.3}, 0.4).velocity_ned,
+            field.motion({1.0, 0.0, 0.0}, 0.4).velocity_ned);
 }
 
 // docs/model.md §5: sea state 3 (H_s = 1.25 m, T_p = 7.5 s) as a regular wave of a = H_s / 2 has a
@@ -102,7 +107,8 @@ TEST(Airy, SeaState3OrbitalAmplitudeScaleCheck) {
   const WaveField field({regular_wave(1.25 / 2.0, 7.5, 0.0, 0.0, kG)});
   auto vertical_amplitude = [&](double z) {
     double peak = 0.0;
-    for (int i = 0; i < 750; ++i) peak = std::max(peak, std::abs(field.motion({0, 0, z}, 0.01 * i).velocity_ned.z()));
+    for (int i = 0; i < 750; ++i)
+      peak = std::max(peak, std::abs(field.motion({0, 0, z}, 0.01 * i).velocity_ned.z()));
     return peak;
   };
   EXPECT_NEAR(vertical_amplitude(0.0), 0.52, 0.005);

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "common/units.hpp"
+#include "env_test_support.hpp"
 #include "model/kinematics.hpp"
 #include "world/current.hpp"
-#include "env_test_support.hpp"
 
 namespace divesim::world {
 namespace {

@@ -20,16 +20,23 @@ namespace divesim::sim {
 namespace {
 
 // Closed loop at 0.5 m/s on the RK4 plant (50 Hz physics, 10 Hz control), a 2 m dive, plus `extra`.
-std::string closed_loop(const std::string& extra, double duration_s = 120.0, const std::string& controller = "pid") {
-  return "name = \"loop\"\nduration_s = " + common::format_number(duration_s) + "\nseed = 11\n"
+std::string closed_loop(const std::string& extra, double duration_s = 120.0,
+                        const std::string& controller = "pid") {
+  return "name = \"loop\"\nduration_s = " + common::format_number(duration_s) +
+         "\nseed = 11\n"
          "[vehicle]\ngravity_m_s2 = 9.80\n"
          "[physics]\nplant = \"rk4\"\nstep_s = 0.02\ncontrol_rate_hz = 10\noutput_rate_hz = 10\n"
          "[initial]\nposition_m = [0, 0, 8]\nvelocity_m_s = [0.5, 0, 0]\n"
-         "[control]\ncontroller = \"" + controller + "\"\n"
-         "[reference]\nspeed_m_s = 0.5\n[[reference.depth]]\nt_s = 0\ndepth_m = 10\n" + extra;
+         "[control]\ncontroller = \"" +
+         controller +
+         "\"\n"
+         "[reference]\nspeed_m_s = 0.5\n[[reference.depth]]\nt_s = 0\ndepth_m = 10\n" +
+         extra;
 }
 
-scenario::Scenario load(const std::string& text) { return scenario::parse_scenario(text, "loop.toml", testing::assets_dir()); }
+scenario::Scenario load(const std::string& text) {
+  return scenario::parse_scenario(text, "loop.toml", testing::assets_dir());
+}
 
 std::string error_of(const std::string& text) {
   try {
@@ -158,15 +165,19 @@ TEST(EnvLoopSections, EverySectionLoadsInSiUnitsAndWritesBackToItself) {
 }
 
 TEST(EnvLoopSections, ErrorsNameTheKeyAndTheFix) {
-  EXPECT_NE(error_of(closed_loop("[environment.current.speed]\nmean_ms = 0.3\n")).find("did you mean 'mean_m_s'"),
+  EXPECT_NE(
+      error_of(closed_loop("[environment.current.speed]\nmean_ms = 0.3\n")).find("did you mean 'mean_m_s'"),
+      std::string::npos);
+  EXPECT_NE(error_of(closed_loop("[estimator]\nkind = \"kalman\"\n")).find("add a [sensors] section"),
             std::string::npos);
-  EXPECT_NE(error_of(closed_loop("[estimator]\nkind = \"kalman\"\n")).find("add a [sensors] section"), std::string::npos);
   EXPECT_NE(error_of(closed_loop("[estimator]\nkind = \"kalmann\"\n[sensors.depth]\nsigma_m = 0.1\n"))
                 .find("did you mean 'kalman'"),
             std::string::npos);
-  EXPECT_NE(error_of(closed_loop("[[uncertainty.perturbation]]\nparameter = \"hydro.M_uw\"\npercent = 5\namount = 1\n"))
-                .find("exactly one of percent (relative) and amount (absolute)"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(
+          closed_loop("[[uncertainty.perturbation]]\nparameter = \"hydro.M_uw\"\npercent = 5\namount = 1\n"))
+          .find("exactly one of percent (relative) and amount (absolute)"),
+      std::string::npos);
   EXPECT_NE(error_of(closed_loop("[[uncertainty.perturbation]]\nparameter = \"hydro.M_wu\"\npercent = 5\n"))
                 .find("did you mean 'hydro.M_uw'"),
             std::string::npos);
@@ -177,10 +188,13 @@ TEST(EnvLoopSections, ErrorsNameTheKeyAndTheFix) {
                                  "amplitude_m = 0.5\nperiod_s = 8\n"))
                 .find("integer divisor of the physics rate"),
             std::string::npos);
-  EXPECT_NE(error_of(closed_loop("[[environment.current.profile]]\ndepth_m = 10\n[[environment.current.profile]]\ndepth_m = 5\n"
-                                 "[environment.current.speed]\nmean_m_s = 0.1\n"))
-                .find("strictly increasing"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(
+          closed_loop(
+              "[[environment.current.profile]]\ndepth_m = 10\n[[environment.current.profile]]\ndepth_m = 5\n"
+              "[environment.current.speed]\nmean_m_s = 0.1\n"))
+          .find("strictly increasing"),
+      std::string::npos);
   const std::string positioned = error_of(closed_loop("[sensors.depth]\nsigma_m = -1\n"));
   EXPECT_NE(positioned.find("loop.toml:"), std::string::npos) << positioned;
   EXPECT_NE(positioned.find("sensors.depth.sigma_m"), std::string::npos) << positioned;
@@ -210,10 +224,11 @@ TEST(EnvLoop, TheControllerSeesTheSensorsThroughTheEstimator) {
     return std::pair{mean, std::sqrt(squares / static_cast<double>(n) - mean * mean)};
   };
   const auto [raw_mean, raw_sigma] = error_stats(run(load(closed_loop(noise))));
-  EXPECT_NEAR(raw_mean, 0.05, 0.02);    // the bias
-  EXPECT_NEAR(raw_sigma, 0.1, 0.015);   // the noise, as read (raw estimator)
-  const auto [kf_mean, kf_sigma] = error_stats(run(load(closed_loop(noise + "[estimator]\nkind = \"kalman\"\n"
-                                                                           "[estimator.depth]\ndepth_sigma_m = 0.1\n"))));
+  EXPECT_NEAR(raw_mean, 0.05, 0.02);   // the bias
+  EXPECT_NEAR(raw_sigma, 0.1, 0.015);  // the noise, as read (raw estimator)
+  const auto [kf_mean, kf_sigma] =
+      error_stats(run(load(closed_loop(noise + "[estimator]\nkind = \"kalman\"\n"
+                                               "[estimator.depth]\ndepth_sigma_m = 0.1\n"))));
   EXPECT_LT(kf_sigma, raw_sigma / 3);  // the filter the controller gets averages the noise out
   EXPECT_NEAR(kf_mean, 0.05, 0.03);    // but cannot know the bias
 }
@@ -221,7 +236,8 @@ TEST(EnvLoop, TheControllerSeesTheSensorsThroughTheEstimator) {
 TEST(EnvLoop, TheSpeedHoldKeepsTheSpeedThroughTheWater) {
   // A 0.3 m/s current flowing the way the vehicle heads: through the water it must still do 0.5 m/s,
   // so over ground it does 0.8 m/s.
-  const telemetry::Telemetry t = run(load(closed_loop("[environment.current.speed]\nmean_m_s = 0.3\n", 200.0)));
+  const telemetry::Telemetry t =
+      run(load(closed_loop("[environment.current.speed]\nmean_m_s = 0.3\n", 200.0)));
   EXPECT_NEAR(t.samples.back().u, 0.8, 0.02);
   EXPECT_NEAR(t.samples.back().speed_ref, 0.5, 1e-12);
 }
@@ -263,8 +279,9 @@ TEST(EnvLoop, EachRandomStreamIsIndependentOfTheOthers) {
 // Wave loads evaluated at a lower rate and interpolated in between converge on the loads evaluated
 // every physics step, and at the physics rate they are the same thing.
 TEST(EnvLoop, WaveLoadsBetweenUpdatesConvergeOnLoadsEveryStep) {
-  const std::string sea = "[environment.waves.irregular]\nsignificant_height_m = 1.25\npeak_period_s = 7.5\n"
-                          "components = 30\n";
+  const std::string sea =
+      "[environment.waves.irregular]\nsignificant_height_m = 1.25\npeak_period_s = 7.5\n"
+      "components = 30\n";
   const auto at_rate = [&](const std::string& hz) {
     return run(load(closed_loop("[environment]\nwave_update_rate_hz = " + hz + "\n" + sea, 60.0)));
   };
@@ -273,7 +290,8 @@ TEST(EnvLoop, WaveLoadsBetweenUpdatesConvergeOnLoadsEveryStep) {
   const telemetry::Telemetry calm = run(load(closed_loop("", 60.0)));
   const auto worst = [&](const telemetry::Telemetry& a, const telemetry::Telemetry& b) {
     double w = 0;
-    for (std::size_t i = 0; i < a.samples.size(); ++i) w = std::max(w, std::abs(a.samples[i].z - b.samples[i].z));
+    for (std::size_t i = 0; i < a.samples.size(); ++i)
+      w = std::max(w, std::abs(a.samples[i].z - b.samples[i].z));
     return w;
   };
   const double effect = worst(every, calm);  // what the waves do to the depth [m]

@@ -7,17 +7,16 @@
 #include <vector>
 
 #include "common/units.hpp"
-#include "support/infante.hpp"
-#include "model/hydrodynamics.hpp"
-#include "world/environment.hpp"
 #include "env_test_support.hpp"
+#include "model/hydrodynamics.hpp"
+#include "support/infante.hpp"
+#include "world/environment.hpp"
 
 namespace divesim::world {
 namespace {
 
 using test_support::kPi;
 using test_support::pose;
-
 
 EnvironmentParams current_only(double speed, double direction) {
   EnvironmentParams p;
@@ -56,8 +55,8 @@ TEST(Environment, WavesAddTheirOrbitalVelocityToTheCurrent) {
   const Environment env(p, v, rng);
   const model::Vec6 eta = pose(5, 0, 4);
   const model::Flow f = env.flow(eta, 2.0);
-  const WaveLoads loads = strip_wave_loads(env.hull(), {v.water_density, v.hydro.X_udot, v.hydro.Y_vdot, v.hydro.Z_wdot},
-                                           env.waves(), eta, 2.0);
+  const WaveLoads loads = strip_wave_loads(
+      env.hull(), {v.water_density, v.hydro.X_udot, v.hydro.Y_vdot, v.hydro.Z_wdot}, env.waves(), eta, 2.0);
   EXPECT_LT((f.current_ned - (model::Vec3(0.2, 0, 0) + loads.velocity_ned)).norm(), 1e-15);
   EXPECT_EQ(f.rotation_body, loads.rotation_body);
   EXPECT_EQ(f.external_wrench, loads.wrench_body);
@@ -115,7 +114,8 @@ TEST(Environment, AMovingHullSeesTheEncounterFrequency) {
 TEST(Environment, ASeedFixesTheSea) {
   EnvironmentParams p;
   p.current.emplace();
-  p.current->speed = {.mean = 0.3, .sigma = 0.05, .mu = 0.02, .lower = 0.0, .upper = 1.0, .initial = std::nan("")};
+  p.current->speed = {
+      .mean = 0.3, .sigma = 0.05, .mu = 0.02, .lower = 0.0, .upper = 1.0, .initial = std::nan("")};
   IrregularSeaParams sea;
   sea.spectrum.kind = SpectrumKind::Jonswap;
   sea.spectrum.significant_height = 1.25;
@@ -130,7 +130,8 @@ TEST(Environment, ASeedFixesTheSea) {
     a.advance(0.1);
     b.advance(0.1);
     c.advance(0.1);
-    const model::Flow fa = a.flow(pose(t, 0, 2), t), fb = b.flow(pose(t, 0, 2), t), fc = c.flow(pose(t, 0, 2), t);
+    const model::Flow fa = a.flow(pose(t, 0, 2), t), fb = b.flow(pose(t, 0, 2), t),
+                      fc = c.flow(pose(t, 0, 2), t);
     EXPECT_EQ(fa.current_ned, fb.current_ned);
     EXPECT_EQ(fa.external_wrench, fb.external_wrench);
     differs = differs || fa.current_ned != fc.current_ned;

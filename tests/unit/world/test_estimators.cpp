@@ -6,11 +6,11 @@
 #include <cmath>
 #include <vector>
 
+#include "env_test_support.hpp"
+#include "stats.hpp"
 #include "world/depth_estimators.hpp"
 #include "world/pitch_estimators.hpp"
 #include "world/state_estimator.hpp"
-#include "stats.hpp"
-#include "env_test_support.hpp"
 
 namespace divesim::world {
 namespace {
@@ -21,7 +21,9 @@ using testing::rms;
 constexpr double kDt = 0.02;
 
 // A descent at a constant 0.05 m/s from 5 m, like INFANTE's fin-limited dive at 0.5 m/s.
-double true_depth(double t) { return 5.0 + 0.05 * t; }
+double true_depth(double t) {
+  return 5.0 + 0.05 * t;
+}
 
 struct DepthRun {
   std::vector<double> z_err, rate_err, raw_err;
@@ -178,7 +180,8 @@ TEST(StateEstimator, KalmanChainBeatsTheRawSensors) {
   sp[Channel::Pitch] = {.sigma = 0.005, .bias = 0.0, .rate_hz = 10.0};
   sp[Channel::Q] = {.sigma = 0.002, .bias = 0.004, .rate_hz = 0.0};
   sp[Channel::W] = {.sigma = 0.01, .bias = 0.0, .rate_hz = 5.0};  // DVL
-  sp[Channel::AccelX] = sp[Channel::AccelY] = sp[Channel::AccelZ] = {.sigma = 0.005, .bias = 0.0, .rate_hz = 0.0};
+  sp[Channel::AccelX] = sp[Channel::AccelY] =
+      sp[Channel::AccelZ] = {.sigma = 0.005, .bias = 0.0, .rate_hz = 0.0};
   Rng rng(12);
   SensorSuite sensors(sp, rng);
   EstimatorParams ep;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "world/gauss_markov.hpp"
 #include "stats.hpp"
+#include "world/gauss_markov.hpp"
 
 namespace divesim::world {
 namespace {
@@ -51,7 +51,8 @@ void expect_statistics(const GaussMarkovParams& p, double h, std::size_t n, std:
   EXPECT_NEAR(autocorrelation(r.x, 1), a, 5.0 * autocorrelation_sd(a, 1.0, nn));
   const auto lag_tau = static_cast<std::size_t>(std::lround(1.0 / (p.mu * h)));
   const double rho_tau = std::exp(-p.mu * h * static_cast<double>(lag_tau));
-  EXPECT_NEAR(autocorrelation(r.x, lag_tau), rho_tau, 5.0 * autocorrelation_sd(a, static_cast<double>(lag_tau), nn));
+  EXPECT_NEAR(autocorrelation(r.x, lag_tau), rho_tau,
+              5.0 * autocorrelation_sd(a, static_cast<double>(lag_tau), nn));
 
   // The correlation time recovered from the lag-1 correlation, mu = -ln(rho_1) / h.
   const double rho1 = autocorrelation(r.x, 1);

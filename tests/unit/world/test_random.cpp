@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "world/random.hpp"
 #include "stats.hpp"
+#include "world/random.hpp"
 
 namespace divesim::world {
 namespace {
@@ -44,7 +44,7 @@ TEST(Random, StandardNormalHasUnitVarianceAndGaussianShape) {
     within_one += std::abs(v) <= 1.0 ? 1 : 0;
   }
   m4 /= n;
-  EXPECT_NEAR(m4, 3.0, 5.0 * std::sqrt(96.0 / n));  // var(z^4) = 105 - 9 = 96
+  EXPECT_NEAR(m4, 3.0, 5.0 * std::sqrt(96.0 / n));   // var(z^4) = 105 - 9 = 96
   const double p1 = std::erf(1.0 / std::sqrt(2.0));  // 0.6827
   EXPECT_NEAR(within_one / n, p1, 5.0 * std::sqrt(p1 * (1.0 - p1) / n));
 }

@@ -6,11 +6,11 @@
 #include <numbers>
 #include <vector>
 
+#include "env_test_support.hpp"
 #include "model/kinematics.hpp"
+#include "stats.hpp"
 #include "world/sensors.hpp"
 #include "world/state_estimator.hpp"
-#include "stats.hpp"
-#include "env_test_support.hpp"
 
 namespace divesim::world {
 namespace {
@@ -41,7 +41,10 @@ TEST(Sensors, NoiseHasTheConfiguredSigmaAndBias) {
     dq.push_back(r[Channel::Q]);
   }
   const double nn = n;
-  struct Case { const std::vector<double>* x; double sigma, bias; };
+  struct Case {
+    const std::vector<double>* x;
+    double sigma, bias;
+  };
   for (const Case& c : {Case{&dz, 0.05, 0.1}, Case{&dth, 0.004, -0.002}, Case{&dq, 0.001, 0.003}}) {
     EXPECT_NEAR(testing::mean_of(*c.x), c.bias, 5.0 * c.sigma / std::sqrt(nn));
     EXPECT_NEAR(std::sqrt(testing::variance_of(*c.x)), c.sigma, 5.0 * c.sigma / std::sqrt(2.0 * nn));
@@ -72,7 +75,8 @@ TEST(Sensors, NoiseIsReproducibleAndChannelsAreIndependent) {
   a.reset();
   for (int i = 0; i < 10; ++i) first.push_back(a.read(still_at(0.02 * i, 4.0))[Channel::Depth]);
   a.reset();
-  for (int i = 0; i < 10; ++i) EXPECT_EQ(a.read(still_at(0.02 * i, 4.0))[Channel::Depth], first[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 10; ++i)
+    EXPECT_EQ(a.read(still_at(0.02 * i, 4.0))[Channel::Depth], first[static_cast<std::size_t>(i)]);
 }
 
 TEST(Sensors, SampleAndHoldAtTheConfiguredRate) {
@@ -108,7 +112,8 @@ TEST(Sensors, AccelerometerReadsSpecificForce) {
   SensorReadings r = s.read(still_at(0.0, 5.0));
   EXPECT_NEAR(r[Channel::AccelZ], -kG, 1e-12);
   EXPECT_NEAR(r[Channel::AccelX], 0.0, 1e-12);
-  // Pitched nose up by theta: gravity appears along -x... f = -R^T (0,0,g) = (g sin(theta), ., -g cos(theta)).
+  // Pitched nose up by theta: gravity appears along -x... f = -R^T (0,0,g) = (g sin(theta), ., -g
+  // cos(theta)).
   r = s.read(still_at(0.1, 5.0, 0.2));
   EXPECT_NEAR(r[Channel::AccelX], kG * std::sin(0.2), 1e-12);
   EXPECT_NEAR(r[Channel::AccelZ], -kG * std::cos(0.2), 1e-12);

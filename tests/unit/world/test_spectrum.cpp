@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "common/units.hpp"
+#include "env_test_support.hpp"
+#include "stats.hpp"
 #include "world/wave_field.hpp"
 #include "world/wave_spectrum.hpp"
-#include "stats.hpp"
-#include "env_test_support.hpp"
 
 namespace divesim::world {
 namespace {
@@ -44,7 +44,9 @@ TEST(Spectrum, PiersonMoskowitzIntegratesToSignificantHeight) {
     for (double tp : {5.0, 7.5, 12.0}) {
       const WaveSpectrum s(sea(SpectrumKind::PiersonMoskowitz, hs, tp));
       EXPECT_NEAR(log_trapezoid_m0(s) / (hs * hs / 16.0), 1.0, 1e-5) << "Hs " << hs << " Tp " << tp;
-      EXPECT_NEAR(integrate(s, 0.2 * s.peak_frequency(), 60.0 * s.peak_frequency(), 20000) / s.zeroth_moment(), 1.0, 1e-4);
+      EXPECT_NEAR(
+          integrate(s, 0.2 * s.peak_frequency(), 60.0 * s.peak_frequency(), 20000) / s.zeroth_moment(), 1.0,
+          1e-4);
     }
   }
 }
@@ -144,7 +146,8 @@ TEST(Spectrum, PhasesComeFromTheSeed) {
   p.spectrum = sea(SpectrumKind::PiersonMoskowitz, 1.0, 8.0);
   const WaveSpectrum s(p.spectrum);
   Rng a(5), b(5), c(6);
-  const auto ca = sample_components(s, p, a), cb = sample_components(s, p, b), cc = sample_components(s, p, c);
+  const auto ca = sample_components(s, p, a), cb = sample_components(s, p, b),
+             cc = sample_components(s, p, c);
   int same_as_other_seed = 0;
   for (std::size_t i = 0; i < ca.size(); ++i) {
     EXPECT_EQ(ca[i].phase, cb[i].phase);

@@ -6,20 +6,21 @@
 #include <cmath>
 
 #include "common/units.hpp"
+#include "env_test_support.hpp"
 #include "model/kinematics.hpp"
 #include "world/hull_strips.hpp"
-#include "env_test_support.hpp"
 
 namespace divesim::world {
 namespace {
 
-using test_support::kPi;
 using test_support::kG;
+using test_support::kPi;
 using test_support::pose;
 constexpr double kL = 4.215, kRho = 1030.0, kVolume = 2234.5 / 1030.0, kZwdot = -4617.0;
 
-StripCoefficients infante_strips() { return {kRho, -141.9, -1715.4, kZwdot}; }
-
+StripCoefficients infante_strips() {
+  return {kRho, -141.9, -1715.4, kZwdot};
+}
 
 // Amplitude of a quantity that oscillates as A cos(-w t + phi): from two samples a quarter period apart.
 template <class F>
@@ -35,11 +36,16 @@ TEST(Strip, UniformHullInHeadSeasFiltersBySinc) {
     const double k = 2.0 * kPi / (lambda_over_l * kL);
     const double omega = std::sqrt(k * kG);
     const WaveField field({regular_wave(0.3, 2.0 * kPi / omega, 0.0, 0.0, kG)});
-    const double fz = amplitude([&](double t) { return strip_wave_loads(hull, infante_strips(), field, pose(0, 0, z), t).wrench_body(2); }, omega);
+    const double fz = amplitude(
+        [&](double t) {
+          return strip_wave_loads(hull, infante_strips(), field, pose(0, 0, z), t).wrench_body(2);
+        },
+        omega);
     // Long-wave limit: the whole hull's (rho V - Z_wdot) times the vertical orbital acceleration.
     const double full = (kRho * kVolume - kZwdot) * 0.3 * omega * omega * std::exp(-k * z);
     const double dx = kL / 10.0, half = 0.5 * k * kL;
-    const double dirichlet = std::sin(10.0 * k * dx / 2.0) / (10.0 * std::sin(k * dx / 2.0));  // exact for N stations
+    const double dirichlet =
+        std::sin(10.0 * k * dx / 2.0) / (10.0 * std::sin(k * dx / 2.0));  // exact for N stations
     const double sinc = std::sin(half) / half;
     EXPECT_NEAR(fz / full, std::abs(dirichlet), 1e-9) << "lambda/L = " << lambda_over_l;
     EXPECT_NEAR(fz / full, std::abs(sinc), 0.01) << "lambda/L = " << lambda_over_l;  // N = 10 vs continuum
@@ -50,10 +56,18 @@ TEST(Strip, BeamSeasAreNotFiltered) {
   const HullStations hull = uniform_hull(kL, kVolume, 10);
   const double k = 2.0 * kPi / kL, omega = std::sqrt(k * kG), z = 4.0;  // a wave exactly one hull long
   const WaveField field({regular_wave(0.3, 2.0 * kPi / omega, kPi / 2.0, 0.0, kG)});  // travelling east
-  const double fz = amplitude([&](double t) { return strip_wave_loads(hull, infante_strips(), field, pose(0, 0, z), t).wrench_body(2); }, omega);
+  const double fz = amplitude(
+      [&](double t) {
+        return strip_wave_loads(hull, infante_strips(), field, pose(0, 0, z), t).wrench_body(2);
+      },
+      omega);
   EXPECT_NEAR(fz, (kRho * kVolume - kZwdot) * 0.3 * omega * omega * std::exp(-k * z), 1e-6);
   // ... and push the hull sideways with the sway added mass, without a yaw moment.
-  const double fy = amplitude([&](double t) { return strip_wave_loads(hull, infante_strips(), field, pose(0, 0, z), t).wrench_body(1); }, omega);
+  const double fy = amplitude(
+      [&](double t) {
+        return strip_wave_loads(hull, infante_strips(), field, pose(0, 0, z), t).wrench_body(1);
+      },
+      omega);
   EXPECT_NEAR(fy, (kRho * kVolume + 1715.4) * 0.3 * omega * omega * std::exp(-k * z), 1e-6);
   EXPECT_NEAR(strip_wave_loads(hull, infante_strips(), field, pose(0, 0, z), 0.3).wrench_body(5), 0.0, 1e-9);
   EXPECT_NEAR(strip_wave_loads(hull, infante_strips(), field, pose(0, 0, z), 0.3).wrench_body(4), 0.0, 1e-9);
@@ -107,7 +121,8 @@ TEST(Strip, LongWavesRotateTheWaterByTheirVelocityGradient) {
   for (double t : {0.0, 5.0, 11.0}) {
     const WaveLoads loads = strip_wave_loads(hull, infante_strips(), field, pose(0, 0, z), t);
     const double chi = -omega * t;
-    const double dw_dx = -a * omega * k * std::exp(-k * z) * std::cos(chi);  // d/dx of -a w e^{-kz} sin(kx - wt)
+    const double dw_dx =
+        -a * omega * k * std::exp(-k * z) * std::cos(chi);  // d/dx of -a w e^{-kz} sin(kx - wt)
     EXPECT_NEAR(loads.rotation_body.y(), -dw_dx, 2e-3 * a * omega * k);
     EXPECT_LT((loads.velocity_ned - field.motion({0, 0, z}, t).velocity_ned).norm(), 3e-3 * a * omega);
   }
@@ -126,7 +141,8 @@ TEST(Strip, PitchedHullSeesEachStationAtItsOwnDepth) {
     const model::Vec3 p = eta.head<3>() + r * model::Vec3(x, 0.0, 0.0);
     fz += dm * (r.transpose() * field.motion(p, 0.7).acceleration_ned).z();
   }
-  EXPECT_NEAR(strip_wave_loads(hull, infante_strips(), field, eta, 0.7).wrench_body(2), fz, 1e-9 * std::abs(fz) + 1e-9);
+  EXPECT_NEAR(strip_wave_loads(hull, infante_strips(), field, eta, 0.7).wrench_body(2), fz,
+              1e-9 * std::abs(fz) + 1e-9);
 }
 
 TEST(Strip, DryAndDeepHullsFeelNothing) {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <vector>
 
+#include "stats.hpp"
 #include "support/infante.hpp"
 #include "world/uncertainty.hpp"
-#include "stats.hpp"
 
 namespace divesim::world {
 namespace {
@@ -18,12 +18,17 @@ using divesim::testing::infante;
 // Every number in VehicleParams, listed by hand (independently of uncertainty.cpp's table).
 std::vector<double> flatten(const model::VehicleParams& v) {
   const auto& h = v.hydro;
-  return {v.mass, v.inertia.x(), v.inertia.y(), v.inertia.z(), v.r_G.x(), v.r_G.y(), v.r_G.z(), v.r_B.x(),
-          v.r_B.y(), v.r_B.z(), v.gravity, v.delta_weight, v.length, v.water_density, v.fins.stall_angle,
-          h.X_udot, h.Y_vdot, h.Y_rdot, h.Z_wdot, h.Z_qdot, h.K_pdot, h.M_wdot, h.M_qdot, h.N_vdot, h.N_rdot,
-          h.X_uu, h.X_ww, h.X_vv, h.X_qq, h.X_rr, h.X_wq, h.Y_uv, h.Y_ur, h.Y_vv, h.Y_rr, h.N_uv, h.N_ur,
-          h.N_vv, h.N_rr, h.Z_uw, h.Z_uq, h.Z_ww, h.M_uw, h.M_uq, h.M_qq, h.K_p, h.K_pp, h.Z_ds, h.M_ds,
-          h.Y_dr, h.N_dr, h.X_dsds, h.X_drdr, h.X_wds, h.X_qds};
+  return {v.mass,    v.inertia.x(),  v.inertia.y(), v.inertia.z(),   v.r_G.x(),
+          v.r_G.y(), v.r_G.z(),      v.r_B.x(),     v.r_B.y(),       v.r_B.z(),
+          v.gravity, v.delta_weight, v.length,      v.water_density, v.fins.stall_angle,
+          h.X_udot,  h.Y_vdot,       h.Y_rdot,      h.Z_wdot,        h.Z_qdot,
+          h.K_pdot,  h.M_wdot,       h.M_qdot,      h.N_vdot,        h.N_rdot,
+          h.X_uu,    h.X_ww,         h.X_vv,        h.X_qq,          h.X_rr,
+          h.X_wq,    h.Y_uv,         h.Y_ur,        h.Y_vv,          h.Y_rr,
+          h.N_uv,    h.N_ur,         h.N_vv,        h.N_rr,          h.Z_uw,
+          h.Z_uq,    h.Z_ww,         h.M_uw,        h.M_uq,          h.M_qq,
+          h.K_p,     h.K_pp,         h.Z_ds,        h.M_ds,          h.Y_dr,
+          h.N_dr,    h.X_dsds,       h.X_drdr,      h.X_wds,         h.X_qds};
 }
 
 UncertaintySpec monte_carlo_spec() {
@@ -78,8 +83,10 @@ TEST(Uncertainty, DrawsRespectTheirBoundsAndSpread) {
   EXPECT_GT(*std::max_element(m_uw.begin(), m_uw.end()), 0.495);
   EXPECT_LT(*std::min_element(m_uw.begin(), m_uw.end()), -0.495);
   const double n = 20000.0;
-  // Uniform on (-w, w): sd w / sqrt(3). Normal clipped at c sigma: sd sigma sqrt(1 - 2 c phi(c) / (2 Phi(c) - 1)).
-  EXPECT_NEAR(std::sqrt(testing::variance_of(m_uw)), 0.5 / std::sqrt(3.0), 5.0 * 0.5 / std::sqrt(3.0) * std::sqrt(0.8 / (2.0 * n)));
+  // Uniform on (-w, w): sd w / sqrt(3). Normal clipped at c sigma: sd sigma sqrt(1 - 2 c phi(c) / (2 Phi(c) -
+  // 1)).
+  EXPECT_NEAR(std::sqrt(testing::variance_of(m_uw)), 0.5 / std::sqrt(3.0),
+              5.0 * 0.5 / std::sqrt(3.0) * std::sqrt(0.8 / (2.0 * n)));
   const auto clipped_sd = [](double c) {
     const double phi = std::exp(-0.5 * c * c) / std::sqrt(2.0 * 3.141592653589793);
     return std::sqrt(1.0 - 2.0 * c * phi / std::erf(c / std::sqrt(2.0)));
@@ -109,12 +116,14 @@ TEST(Uncertainty, EveryNamedParameterChangesExactlyItsField) {
 
 TEST(Uncertainty, ZqdotAndMwdotStayEqual) {
   UncertaintySpec s;
-  s.perturbations = {{"hydro.M_wdot", PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0}};
+  s.perturbations = {
+      {"hydro.M_wdot", PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0}};
   Rng rng(2);
   const model::VehicleParams p = perturb(infante(), s, rng);
   EXPECT_EQ(p.hydro.Z_qdot, p.hydro.M_wdot);
   EXPECT_NE(p.hydro.Z_qdot, infante().hydro.Z_qdot);
-  s.perturbations.push_back({"hydro.Z_qdot", PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0});
+  s.perturbations.push_back(
+      {"hydro.Z_qdot", PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0});
   EXPECT_THROW(perturb(infante(), s, rng), std::invalid_argument);
 }
 
@@ -130,10 +139,12 @@ TEST(Uncertainty, RejectsSpecsThatCannotMeanAnything) {
     perturb(nominal, one("hydro.M_uww", PerturbationMode::Relative, 10.0), rng);
     FAIL() << "unknown name accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "uncertainty: unknown parameter 'hydro.M_uww'; did you mean 'hydro.M_uw'?");
+    EXPECT_EQ(std::string(e.what()),
+              "uncertainty: unknown parameter 'hydro.M_uww'; did you mean 'hydro.M_uw'?");
   }
   // X_qq is 0 (model.md §1.3): a relative perturbation would silently do nothing.
-  EXPECT_THROW(perturb(nominal, one("hydro.X_qq", PerturbationMode::Relative, 10.0), rng), std::invalid_argument);
+  EXPECT_THROW(perturb(nominal, one("hydro.X_qq", PerturbationMode::Relative, 10.0), rng),
+               std::invalid_argument);
   EXPECT_NO_THROW(perturb(nominal, one("hydro.X_qq", PerturbationMode::Absolute, 500.0), rng));
   EXPECT_THROW(perturb(nominal, one("mass", PerturbationMode::Relative, -5.0), rng), std::invalid_argument);
   UncertaintySpec twice = one("mass", PerturbationMode::Relative, 5.0);
