@@ -149,7 +149,7 @@ TEST(ScenarioErrors, ScheduleTimesIncreaseAndStayWithinTheRun) {
             "x.toml:15:1: key 'schedule[1].t_s': expected a time within the run's duration_s = 60 s, got 61");
   EXPECT_EQ(only_error(kValid + "[[schedule]]\nt_s = 10\n"),
             "x.toml:14:1: table 'schedule[1]': expected at least one of stern_deg, rudder_deg, thrust_N, "
-            "speed_m_s");
+            "speed_m_s, propeller_rpm");
 }
 
 TEST(ScenarioErrors, InitialStateMustBeInTheWater) {
