@@ -10,7 +10,7 @@ endif()
 # The checks are split by library so the data-file targets need no physics (quicker to build).
 add_library(divesim_fuzz_checks_data STATIC fuzz_checks_data.cpp)
 target_include_directories(divesim_fuzz_checks_data PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(divesim_fuzz_checks_data PUBLIC divesim_scenario PRIVATE divesim_warnings)
+target_link_libraries(divesim_fuzz_checks_data PUBLIC divesim_scenario divesim_telemetry PRIVATE divesim_warnings)
 add_library(divesim_fuzz_checks_scenario STATIC fuzz_checks_scenario.cpp)
 target_include_directories(divesim_fuzz_checks_scenario PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(divesim_fuzz_checks_scenario PUBLIC divesim_sim PRIVATE divesim_warnings)
