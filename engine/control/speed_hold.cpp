@@ -5,6 +5,27 @@
 #include <stdexcept>
 
 namespace divesim::control {
+namespace {
+
+struct PiLimits {
+  double k_p, k_i, band, lo, hi;
+};
+
+// One step of the PI with feed-forward that both holds run: the command feedforward + K_p e +
+// K_i int(e) within [lo, hi]; the integral advances only within `band` of the set point and not
+// while a limit holds the command back in the direction it would push. clamped: 1 at a limit.
+double limited_pi_step(double feedforward, double error, const PiLimits& pi, double dt, double& integral,
+                       double& clamped) {
+  const double unclamped = feedforward + pi.k_p * error + pi.k_i * integral;
+  const double command = std::clamp(unclamped, pi.lo, pi.hi);
+  const bool high = unclamped > pi.hi, low = unclamped < pi.lo;
+  clamped = high || low ? 1.0 : 0.0;
+  const bool winds_up = (high && error > 0.0) || (low && error < 0.0);
+  if (!winds_up && std::abs(error) < pi.band) integral += error * dt;
+  return command;
+}
+
+}  // namespace
 
 SpeedHold::SpeedHold() {
   params_.add("K_p", "N/(m/s)", "proportional gain on the surge-speed error", 0.0, 1e5, &K_p_);
@@ -39,12 +60,8 @@ void SpeedHold::reset() {
 double SpeedHold::update(double u_d, double u, double dt) {
   error_ = u_d - u;
   feedforward_ = -X_uu_ * u_d * std::abs(u_d);
-  const double unclamped = feedforward_ + K_p_ * error_ + K_i_ * integral_;
-  thrust_ = std::clamp(unclamped, thrust_min_, thrust_max_);
-  const bool high = unclamped > thrust_max_, low = unclamped < thrust_min_;
-  clamped_ = high || low ? 1.0 : 0.0;
-  const bool winds_up = (high && error_ > 0.0) || (low && error_ < 0.0);
-  if (!winds_up && std::abs(error_) < band_) integral_ += error_ * dt;
+  thrust_ = limited_pi_step(feedforward_, error_, {K_p_, K_i_, band_, thrust_min_, thrust_max_}, dt,
+                            integral_, clamped_);
   return thrust_;
 }
 
@@ -82,12 +99,8 @@ void PropellerSpeedHold::reset() {
 double PropellerSpeedHold::update(double u_d, double u, double dt) {
   error_ = u_d - u;
   feedforward_ = rpm_per_speed_ * u_d;
-  const double unclamped = feedforward_ + K_p_ * error_ + K_i_ * integral_;
-  rpm_ = std::clamp(unclamped, rpm_min_, rpm_max_);
-  const bool high = unclamped > rpm_max_, low = unclamped < rpm_min_;
-  clamped_ = high || low ? 1.0 : 0.0;
-  const bool winds_up = (high && error_ > 0.0) || (low && error_ < 0.0);
-  if (!winds_up && std::abs(error_) < band_) integral_ += error_ * dt;
+  rpm_ =
+      limited_pi_step(feedforward_, error_, {K_p_, K_i_, band_, rpm_min_, rpm_max_}, dt, integral_, clamped_);
   return rpm_;
 }
 
