@@ -68,8 +68,7 @@ for ((i = 0; i < runs; i++)); do
 done
 
 samples=$(wc -l <"$work/run/telemetry.csv")
-printf 'divesim %s, %s, medians of %d alternated runs; load average %s\n' "$("$exe" --version | cut -d' ' -f2)" \
-  "$exe" "$runs" "$(cut -d' ' -f1-3 /proc/loadavg)"
+printf 'divesim %s, %s, medians of %d alternated runs\n' "$("$exe" --version | cut -d' ' -f2)" "$exe" "$runs"
 printf '  %-42s %8s %8s %8s\n' "" "wall ms" "CPU ms" "peak MB"
 printf '  %-42s %8.1f %8.1f %8.1f   targets: <= 10 ms wall, <= 15 MB\n' "divesim --version" \
   "$(median <"$work/version_ms")" "$(median <"$work/version_cpu")" "$(median <"$work/version_mb")"

@@ -33,7 +33,7 @@ std::unique_ptr<Plant> make_plant(std::string_view kind, const model::VehiclePar
                                   const PlantOptions& options) {
   if (kind == "bullet") return std::make_unique<BulletPlant>(params, options);
   if (kind == "rk4") return std::make_unique<Rk4Plant>(params);
-  if (kind == "thesis_tf") return std::make_unique<ThesisTfPlant>();  // eq. 3.6 as printed (issue 3)
+  if (kind == "thesis_tf") return std::make_unique<ThesisTfPlant>();  // the thesis eq. 3.6 as printed
   throw_unknown_kind(kind);
 }
 
