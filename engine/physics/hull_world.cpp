@@ -54,6 +54,9 @@ btRigidBody::btRigidBodyConstructionInfo hull_info(double mass, const model::Vec
 
 // Hull speeds are a few m/s, i.e. centimetres per tick; the pair is formed well before contact.
 constexpr double kSeabedPairMargin = 0.5;  // [m]
+// The collision pass is skipped while the hull's box is this far above the seabed box's top: more
+// than Bullet's contact threshold, the broadphase's box margin and any tick's travel together.
+constexpr double kCollisionPassSlack = 1.0;  // [m]
 
 }  // namespace
 
@@ -101,6 +104,7 @@ HullWorld::HullWorld(double mass, const model::Vec3& inertia, const PlantOptions
     info.m_restitution = options.seabed_restitution;
     seabed_.emplace(info);
     world_.addRigidBody(&*seabed_);
+    world_.skip_collisions_above(&hull_, options.seabed_depth - kSeabedPairMargin - kCollisionPassSlack);
   }
 }
 

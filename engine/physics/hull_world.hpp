@@ -32,13 +32,41 @@ class SeabedShape final : public btStaticPlaneShape {
 // the damping/interpolation pass (damping is zero and no body has a motion state) and the CCD
 // predictive contacts (no body has a CCD threshold). The integration itself (integrateTransforms)
 // and the contact pipeline are Bullet's own. Callgrind, one hull tick: 5650 -> 4250 instructions.
+// The collision pass (box refresh, broadphase, narrowphase) is skipped while it cannot find
+// anything: the hull alone in the world, or no pair with the seabed and the hull's box above
+// skip_above_z (set below the seabed box's top by more than a tick's travel, so the pair still forms
+// on the tick it did). Callgrind, the 600 s fuzzy_mrac_10m run: 1290 -> 1200 M instructions, the
+// telemetry identical byte for byte.
 class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
  public:
   using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
 
+  // The body whose box is watched and the NED depth above which its box finds no pair.
+  void skip_collisions_above(const btCollisionObject* body, double skip_above_z) {
+    watched_ = body;
+    skip_above_z_ = skip_above_z;
+  }
+  void performDiscreteCollisionDetection() override {
+    if (!collisions_impossible()) btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
+  }
+
  protected:
   void predictUnconstraintMotion(btScalar /*dt*/) override {}
   void createPredictiveContacts(btScalar /*dt*/) override {}
+
+ private:
+  bool collisions_impossible() const {
+    if (getNumCollisionObjects() < 2) return true;
+    if (watched_ == nullptr ||
+        m_broadphasePairCache->getOverlappingPairCache()->getNumOverlappingPairs() != 0)
+      return false;
+    btVector3 lo, hi;
+    watched_->getCollisionShape()->getAabb(watched_->getWorldTransform(), lo, hi);
+    return hi.z() < skip_above_z_;
+  }
+
+  const btCollisionObject* watched_ = nullptr;
+  double skip_above_z_ = 0.0;
 };
 
 class HullWorld {
