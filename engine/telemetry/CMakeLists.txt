@@ -5,4 +5,4 @@ add_library(divesim_telemetry STATIC
   metrics.cpp
   run_summary.cpp)
 target_include_directories(divesim_telemetry PUBLIC ${PROJECT_SOURCE_DIR}/engine)
-target_link_libraries(divesim_telemetry PUBLIC divesim_common PRIVATE divesim_warnings)
+target_link_libraries(divesim_telemetry PUBLIC divesim_common PRIVATE Threads::Threads divesim_warnings)

@@ -7,6 +7,7 @@
 #include <limits>
 #include <ostream>
 #include <stdexcept>
+#include <thread>
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
@@ -91,6 +92,43 @@ std::uint32_t u32(std::size_t v) {
   return static_cast<std::uint32_t>(v);
 }
 
+// Below this many rows a second thread costs more than it saves.
+constexpr std::size_t kRowsWorthAThread = 2000;
+
+// Appends rows [begin, end) of t to text; with out set, writes text to it in blocks as it grows
+// (no string per value, no stream call per row) and leaves the last block written too.
+void append_rows(const Telemetry& t, std::size_t begin, std::size_t end, std::string& text,
+                 std::ostream* out) {
+  constexpr std::size_t kBlock = 1 << 16;
+  text.reserve(out ? kBlock + 4096 : (end - begin) * 12 * (kFixed + t.signal_names.size()));
+  for (std::size_t row = begin; row < end; ++row) {
+    const Sample& s = t.samples[row];
+    for (std::size_t i = 0; i < kFixed; ++i) {
+      if (i) text += ',';
+      common::append_number(text, s.*(kColumns[i].member));
+    }
+    if (t.propeller) {
+      for (const auto& c : kPropellerColumns) {
+        text += ',';
+        common::append_number(text, s.*(c.member));
+      }
+    }
+    for (const double v : s.signals) {
+      text += ',';
+      common::append_number(text, v);
+    }
+    text += '\n';
+    if (out && text.size() >= kBlock) {
+      out->write(text.data(), static_cast<std::streamsize>(text.size()));
+      text.clear();
+    }
+  }
+  if (out) {
+    out->write(text.data(), static_cast<std::streamsize>(text.size()));
+    text.clear();
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& telemetry_fixed_columns() {
@@ -141,37 +179,32 @@ void write_telemetry_csv(const Telemetry& t, std::ostream& out) {
   text += "\n";
   out << text;
 
-  // Rows are appended to one buffer and written in blocks: no string per value, no stream call per row.
-  constexpr std::size_t kBlock = 1 << 16;
-  std::string block;
-  block.reserve(kBlock + 4096);
   for (const Sample& s : t.samples) {
     if (s.signals.size() != t.signal_names.size()) {
       throw std::invalid_argument("telemetry: a sample at t = " + common::format_number(s.t) + " has " +
                                   std::to_string(s.signals.size()) + " signal values for " +
                                   std::to_string(t.signal_names.size()) + " signal names");
     }
-    for (std::size_t i = 0; i < kFixed; ++i) {
-      if (i) block += ',';
-      common::append_number(block, s.*(kColumns[i].member));
-    }
-    if (t.propeller) {
-      for (const auto& c : kPropellerColumns) {
-        block += ',';
-        common::append_number(block, s.*(c.member));
-      }
-    }
-    for (const double v : s.signals) {
-      block += ',';
-      common::append_number(block, v);
-    }
-    block += '\n';
-    if (block.size() >= kBlock) {
-      out.write(block.data(), static_cast<std::streamsize>(block.size()));
-      block.clear();
-    }
   }
-  out.write(block.data(), static_cast<std::streamsize>(block.size()));
+  // Formatting the numbers is most of the writer's time: a long run's second half is formatted on
+  // another core while this thread formats and writes the first. The bytes are the same either way.
+  const std::size_t rows = t.samples.size();
+  const bool split = rows >= kRowsWorthAThread && std::thread::hardware_concurrency() > 1;
+  const std::size_t half = split ? rows / 2 : rows;
+  std::string second_half;
+  std::thread worker;
+  if (split) worker = std::thread([&] { append_rows(t, half, rows, second_half, nullptr); });
+  try {
+    std::string block;
+    append_rows(t, 0, half, block, &out);
+  } catch (...) {
+    if (worker.joinable()) worker.join();
+    throw;
+  }
+  if (worker.joinable()) {
+    worker.join();
+    out.write(second_half.data(), static_cast<std::streamsize>(second_half.size()));
+  }
 }
 
 void write_telemetry_csv(const Telemetry& telemetry, const std::filesystem::path& path) {

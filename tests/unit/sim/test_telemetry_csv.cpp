@@ -96,6 +96,34 @@ TEST(TelemetryCsv, RoundTripIsExact) {
   EXPECT_EQ(to_text(out), text);
 }
 
+TEST(TelemetryCsv, ALongRunIsWrittenInOrderWhateverThreadFormatsIt) {
+  // A run of many rows is formatted in two halves (the second on another thread); its file must be
+  // the header followed by every row in order, each as a one-row file writes it.
+  const telemetry::Telemetry one_row = [] {
+    telemetry::Telemetry t = example();
+    t.samples.resize(1);
+    return t;
+  }();
+  const std::string header = to_text([&] {
+    telemetry::Telemetry t = one_row;
+    t.samples.clear();
+    return t;
+  }());
+  telemetry::Telemetry t = one_row;
+  t.samples.clear();
+  std::string expected = header;
+  for (int k = 0; k < 5001; ++k) {
+    telemetry::Sample s = example().samples[static_cast<std::size_t>(k % 5)];
+    s.t = 0.1 * k;
+    s.x = std::sqrt(static_cast<double>(k));
+    t.samples.push_back(s);
+    telemetry::Telemetry single = one_row;
+    single.samples = {s};
+    expected += to_text(single).substr(header.size());
+  }
+  EXPECT_EQ(to_text(t), expected);
+}
+
 TEST(TelemetryCsv, WriterRefusesAmbiguousNames) {
   telemetry::Telemetry t = example();
   t.signal_names[0] = "a,b";
