@@ -14,6 +14,9 @@ option(DIVESIM_GUI "Interactive window with GLFW (gui command); needs DIVESIM_RE
 option(DIVESIM_TESTS "Build the GoogleTest suite" ON)
 option(DIVESIM_BENCH "Build the Google Benchmark programs under tests/bench" ON)
 option(DIVESIM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# The Python module (python/, docs/python.md). Off in the sanitizer presets: a sanitized extension
+# cannot be loaded into Debian's unsanitized python3.
+option(DIVESIM_PYTHON "Build the Python module divesim (pybind11, Debian's python3)" ON)
 # Unity builds: each target's sources compiled in batches of 16 per translation unit. Most of a
 # compile here is parsing and instantiating the same headers (CLI11 alone is 8.5 s, Eigen, toml++ and
 # GoogleTest ~2.3 s each) again in every file; batching does that once per batch, which is what lets
@@ -31,12 +34,16 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DivesimWarnings)
 include(DivesimDependencies)
+include(DivesimPython)
 
 # Where the executable finds assets/ and shaders/ when run from the build tree (see engine/sim/paths.hpp).
 set(DIVESIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(engine)
 add_subdirectory(app)
+if(DIVESIM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DIVESIM_TESTS)
   enable_testing()

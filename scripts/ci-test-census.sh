@@ -57,6 +57,10 @@ elif preset == "norender":  # simulation only
     labels, named = ALL_LABELS - {"gui", "render"}, {"slurm_job_array"}
 else:
     sys.exit(f"census: unknown preset '{preset}' (release, debug, asan, headless, norender)")
+# The Python module's tests: every preset but the sanitizer one, which builds no module (a sanitized
+# extension cannot be loaded into Debian's unsanitized python3).
+if preset != "asan":
+    labels = labels | {"python"}
 
 with open(registered_path) as f:
     tests = json.load(f)["tests"]

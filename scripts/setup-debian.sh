@@ -11,6 +11,7 @@ PACKAGES=(
   clang libclang-rt-14-dev clang-format
   slurm-wlm munge
   help2man dpkg-dev strace
+  pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

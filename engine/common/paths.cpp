@@ -15,11 +15,21 @@ std::filesystem::path executable_dir() {
   return ec ? std::filesystem::path{} : exe.parent_path();
 }
 
+std::filesystem::path& library_data_root() {
+  static std::filesystem::path root;
+  return root;
+}
+
 }  // namespace
+
+void set_library_data_root(const std::filesystem::path& root) {
+  library_data_root() = root;
+}
 
 std::filesystem::path data_path(std::string_view relative) {
   std::vector<std::filesystem::path> roots;
   if (const char* env = std::getenv("DIVESIM_DATA_DIR"); env && *env) roots.emplace_back(env);
+  if (!library_data_root().empty()) roots.push_back(library_data_root());
   if (auto dir = executable_dir(); !dir.empty()) roots.push_back(dir.parent_path() / "share" / "divesim");
   roots.emplace_back(DIVESIM_SOURCE_DIR);
   std::string tried;

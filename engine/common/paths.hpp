@@ -9,10 +9,15 @@
 
 namespace divesim::common {
 
-// Resolves a path relative to the data root, searched in this order: $DIVESIM_DATA_DIR, the
-// installed share/divesim beside the executable, the source tree the binary was built from.
-// Throws std::runtime_error naming every place it looked when the file is in none of them.
+// Resolves a path relative to the data root, searched in this order: $DIVESIM_DATA_DIR, the root
+// given to set_library_data_root, the installed share/divesim beside the executable, the source tree
+// the binary was built from. Throws std::runtime_error naming every place it looked when the file is
+// in none of them.
 std::filesystem::path data_path(std::string_view relative);
+
+// For a library loaded into another program (the Python module, whose executable is python3): the
+// share/divesim of the prefix the library was installed into. Call before the first data_path.
+void set_library_data_root(const std::filesystem::path& root);
 
 // written as a path: as it is when absolute, else relative to dir (the folder of the file that names
 // it: a sweep's base scenario, a GUI script's files).

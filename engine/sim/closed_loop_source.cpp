@@ -134,7 +134,41 @@ std::map<std::string, double> controller_parameters(const scenario::ControlConfi
 }
 
 ClosedLoopSource::ClosedLoopSource(const scenario::Scenario& scenario)
-    : role_(role_of(scenario.control.value().controller)),
+    : ClosedLoopSource(scenario, role_of(scenario.control.value().controller),
+                       [&scenario](const std::map<std::string, double>& model) {
+                         const scenario::ControlConfig& c = *scenario.control;
+                         return control::create_controller(c.controller, controller_parameters(c, model),
+                                                           control::ControllerFiles{c.rule_base});
+                       }) {}
+
+namespace {
+
+// An injected controller gets what controller_parameters gives a registered one, for the parameters
+// it declares: the written value, else (with model_from_vehicle) the vehicle's nominal-model value.
+void set_declared_parameters(control::Controller& made, const scenario::ControlConfig& config,
+                             const std::map<std::string, double>& model) {
+  for (const auto& info : made.parameters()) {
+    if (const auto it = config.params.find(info.name); it != config.params.end()) {
+      made.set(info.name, it->second);
+    } else if (config.model_from_vehicle) {
+      if (const auto m = model.find(last_part(info.name)); m != model.end()) made.set(info.name, m->second);
+    }
+  }
+}
+
+}  // namespace
+
+ClosedLoopSource::ClosedLoopSource(const scenario::Scenario& scenario, control::ControllerPtr controller,
+                                   control::ControllerRole role)
+    : ClosedLoopSource(scenario, role, [&](const std::map<std::string, double>& model) {
+        if (!controller) throw std::invalid_argument("ClosedLoopSource: no controller");
+        set_declared_parameters(*controller, *scenario.control, model);
+        return std::move(controller);
+      }) {}
+
+ClosedLoopSource::ClosedLoopSource(const scenario::Scenario& scenario, control::ControllerRole role,
+                                   const ControllerMaker& make)
+    : role_(role),
       reference_(scenario.reference, scenario.initial.state),
       rudder_(rudder_only(scenario.schedule)),
       ticks_per_update_(scenario.control->control_ticks_per_update) {
@@ -143,9 +177,7 @@ ClosedLoopSource::ClosedLoopSource(const scenario::Scenario& scenario)
   if (scenario.vehicle.buildup) {
     const model::ComponentBuildup vehicle(*scenario.vehicle.buildup);
     const double u = scenario.reference.speed.value_or(scenario.initial.state.nu[0]);
-    controller_ = control::create_controller(c.controller,
-                                             controller_parameters(c, nominal_model_parameters(vehicle, u)),
-                                             control::ControllerFiles{c.rule_base});
+    controller_ = make(nominal_model_parameters(vehicle, u));
     rpm_hold_.set("rpm_max", c.speed_hold.contains("rpm_max") ? c.speed_hold.at("rpm_max")
                                                               : scenario.actuators.limits.propeller.max_rpm);
     if (c.model_from_vehicle && !c.speed_hold.contains("rpm_per_speed") && std::abs(u) > 0.0)
@@ -157,8 +189,7 @@ ClosedLoopSource::ClosedLoopSource(const scenario::Scenario& scenario)
     reset();
     return;
   }
-  controller_ = control::create_controller(c.controller, controller_parameters(c, scenario.vehicle.params),
-                                           control::ControllerFiles{c.rule_base});
+  controller_ = make(nominal_model_parameters(scenario.vehicle.params));
   // The thrust limits are the actuator's unless the scenario narrows them; max first, so that a
   // minimum above the default maximum is accepted.
   const auto& thrust = scenario.actuators.limits.thrust;

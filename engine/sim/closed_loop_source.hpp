@@ -8,6 +8,7 @@
 // command is held in between.
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "control/controller.hpp"
@@ -46,6 +47,12 @@ class ClosedLoopSource final : public CommandSource {
   // Throws std::invalid_argument for a controller or parameter the registry refuses (a loaded
   // scenario has been checked already).
   explicit ClosedLoopSource(const scenario::Scenario& scenario);
+  // A controller made elsewhere (a Python controller, python/py_controller.hpp) in place of the
+  // registered one: the scenario's [control] section gives the rate and the speed hold as before, and
+  // the controller gets what a registered one would be built with (controller_parameters) for the
+  // parameters it declares; the scenario's other [control.params] are left out.
+  ClosedLoopSource(const scenario::Scenario& scenario, control::ControllerPtr controller,
+                   control::ControllerRole role);
 
   std::string name() const override { return std::string(controller_->name()); }
   void reset() override;
@@ -64,6 +71,10 @@ class ClosedLoopSource final : public CommandSource {
   bool drives_propeller() const { return propeller_; }
 
  private:
+  // Builds the controller given the vehicle's nominal-model parameters (nominal_model_parameters).
+  using ControllerMaker = std::function<control::ControllerPtr(const std::map<std::string, double>& model)>;
+  ClosedLoopSource(const scenario::Scenario& scenario, control::ControllerRole role, const ControllerMaker& make);
+
   control::ControllerPtr controller_;
   control::ControllerRole role_;
   control::SpeedHold speed_hold_;

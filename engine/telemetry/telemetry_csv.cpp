@@ -18,11 +18,7 @@ namespace {
 
 constexpr std::string_view kMagic = "# divesim telemetry 1";
 
-// Column name and the Sample member it holds, in file order.
-struct Column {
-  const char* name;
-  double Sample::*member;
-};
+using Column = SampleColumn;
 
 constexpr Column kColumns[] = {
     {"t_s", &Sample::t},
@@ -92,6 +88,14 @@ std::uint32_t u32(std::size_t v) {
 }
 
 }  // namespace
+
+std::span<const SampleColumn> telemetry_sample_columns() {
+  return kColumns;
+}
+
+std::span<const SampleColumn> telemetry_sample_propeller_columns() {
+  return kPropellerColumns;
+}
 
 const std::vector<std::string>& telemetry_fixed_columns() {
   static const std::vector<std::string> names = [] {

@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,15 @@
 #include "telemetry/telemetry.hpp"
 
 namespace divesim::telemetry {
+
+// A column of the file and the Sample member it holds.
+struct SampleColumn {
+  const char* name;
+  double Sample::*member;
+};
+// The fixed columns and the propeller columns with their members, in file order.
+std::span<const SampleColumn> telemetry_sample_columns();
+std::span<const SampleColumn> telemetry_sample_propeller_columns();
 
 // The fixed columns, in file order (the controller's signals follow them).
 const std::vector<std::string>& telemetry_fixed_columns();
