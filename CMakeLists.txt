@@ -41,13 +41,13 @@ set(DIVESIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(engine)
 add_subdirectory(app)
-if(DIVESIM_PYTHON)
-  add_subdirectory(python)
-endif()
 
 if(DIVESIM_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DIVESIM_PYTHON)
+  add_subdirectory(python)
 endif()
 
 include(DivesimInstall)

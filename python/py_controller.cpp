@@ -92,22 +92,39 @@ void PyController::raised(py::error_already_set& e, const std::string& where) co
 
 void PyController::read_signals(double t) {
   if (signals_.empty()) return;
-  try {
-    const py::sequence values = signal_values_();
-    if (values.size() != signals_.size()) {
-      PyErr_SetString(PyExc_ValueError, ("signal_values() returned " + std::to_string(values.size()) +
-                                         " values for the " + std::to_string(signals_.size()) + " signals")
-                                            .c_str());
-      throw py::error_already_set();
-    }
-    for (std::size_t i = 0; i < signals_.size(); ++i) signal_values_now_[i] = values[i].cast<double>();
-  } catch (py::error_already_set& e) {
-    raised(e, "in signal_values() at t = " + common::format_number(t) + " s");
-  } catch (const py::cast_error&) {
-    PyErr_SetString(PyExc_TypeError, "signal_values() must return a sequence of numbers");
+  const auto where = [t] { return "in signal_values() at t = " + common::format_number(t) + " s"; };
+  // The C API directly: this runs at every control tick.
+  PyObject* values = PyObject_CallNoArgs(signal_values_.ptr());
+  if (values == nullptr) {
     py::error_already_set e;
-    raised(e, "in signal_values() at t = " + common::format_number(t) + " s");
+    raised(e, where());
   }
+  PyObject* fast = PySequence_Fast(values, "signal_values() must return a sequence of numbers");
+  Py_DECREF(values);
+  if (fast == nullptr) {
+    py::error_already_set e;
+    raised(e, where());
+  }
+  const Py_ssize_t n = PySequence_Fast_GET_SIZE(fast);
+  if (static_cast<std::size_t>(n) != signals_.size()) {
+    Py_DECREF(fast);
+    PyErr_SetString(PyExc_ValueError, ("signal_values() returned " + std::to_string(n) + " values for the " +
+                                       std::to_string(signals_.size()) + " signals")
+                                          .c_str());
+    py::error_already_set e;
+    raised(e, where());
+  }
+  PyObject** items = PySequence_Fast_ITEMS(fast);
+  for (Py_ssize_t i = 0; i < n; ++i) {
+    const double v = PyFloat_AsDouble(items[i]);
+    if (v == -1.0 && PyErr_Occurred()) {
+      Py_DECREF(fast);
+      py::error_already_set e;
+      raised(e, where());
+    }
+    signal_values_now_[static_cast<std::size_t>(i)] = v;
+  }
+  Py_DECREF(fast);
 }
 
 void PyController::reset() {
@@ -126,32 +143,49 @@ control::Output PyController::update(const control::Measurement& m, const contro
   *m_ = m;
   *ref_ = ref;
   *fb_ = fb;
-  control::Output out;
-  const std::string when = "at t = " + common::format_number(m.t) + " s";
-  try {
-    const py::object r = update_(m_obj_, ref_obj_, fb_obj_, dt);
-    if (PyFloat_Check(r.ptr()) || PyLong_Check(r.ptr())) {
-      out.stern = r.cast<double>();
-    } else if (py::isinstance<control::Output>(r)) {
-      out = r.cast<control::Output>();
-    } else if (py::isinstance<py::tuple>(r) && py::len(r) == 2) {
-      const py::tuple t = r;
-      out.stern = t[0].cast<double>();
-      out.theta_cmd = t[1].cast<double>();
-    } else {
-      PyErr_SetString(PyExc_TypeError,
-                      ("update() must return the stern command (a float), a (stern, theta_cmd) pair or an "
-                       "Output, got " +
-                       py::str(py::type::of(r).attr("__name__")).cast<std::string>())
-                          .c_str());
-      throw py::error_already_set();
-    }
-  } catch (py::error_already_set& e) {
-    raised(e, when);
-  } catch (const py::cast_error&) {
-    PyErr_SetString(PyExc_TypeError, "update() returned something that is not a number");
+  const auto when = [&m] { return "at t = " + common::format_number(m.t) + " s"; };
+  // The C API directly (vectorcall, no argument tuple): this runs at every control tick.
+  PyObject* step = PyFloat_FromDouble(dt);
+  PyObject* args[] = {m_obj_.ptr(), ref_obj_.ptr(), fb_obj_.ptr(), step};
+  PyObject* result = PyObject_Vectorcall(update_.ptr(), args, 4, nullptr);
+  Py_DECREF(step);
+  if (result == nullptr) {
     py::error_already_set e;
-    raised(e, when);
+    raised(e, when());
+  }
+  const py::object r = py::reinterpret_steal<py::object>(result);
+  control::Output out;
+  if (PyFloat_CheckExact(result)) {
+    out.stern = PyFloat_AS_DOUBLE(result);
+  } else if (PyTuple_CheckExact(result) && PyTuple_GET_SIZE(result) == 2 &&
+             PyFloat_CheckExact(PyTuple_GET_ITEM(result, 0)) && PyFloat_CheckExact(PyTuple_GET_ITEM(result, 1))) {
+    out.stern = PyFloat_AS_DOUBLE(PyTuple_GET_ITEM(result, 0));
+    out.theta_cmd = PyFloat_AS_DOUBLE(PyTuple_GET_ITEM(result, 1));
+  } else {
+    try {
+      if (PyFloat_Check(result) || PyLong_Check(result)) {
+        out.stern = r.cast<double>();
+      } else if (py::isinstance<control::Output>(r)) {
+        out = r.cast<control::Output>();
+      } else if (py::isinstance<py::tuple>(r) && py::len(r) == 2) {
+        const py::tuple t = r;
+        out.stern = t[0].cast<double>();
+        out.theta_cmd = t[1].cast<double>();
+      } else {
+        PyErr_SetString(PyExc_TypeError,
+                        ("update() must return the stern command (a float), a (stern, theta_cmd) pair or an "
+                         "Output, got " +
+                         py::str(py::type::of(r).attr("__name__")).cast<std::string>())
+                            .c_str());
+        throw py::error_already_set();
+      }
+    } catch (py::error_already_set& e) {
+      raised(e, when());
+    } catch (const py::cast_error&) {
+      PyErr_SetString(PyExc_TypeError, "update() returned something that is not a number");
+      py::error_already_set e;
+      raised(e, when());
+    }
   }
   read_signals(m.t);
   return out;

@@ -36,8 +36,8 @@ from cascade_pid import CascadePid  # noqa: E402
 
 
 def cpp_round():
-    out = subprocess.run([str(build / "tests" / "bench" / "bench_sim"), "--benchmark_filter=BM_Simulation600sBullet$",
-                          "--benchmark_min_time=1", "--benchmark_format=json"], capture_output=True, text=True,
+    out = subprocess.run([str(build / "tests" / "bench" / "bench_sim"), "--benchmark_filter=BM_Simulation600sBullet",
+                          "--benchmark_format=json"], capture_output=True, text=True,
                          check=True).stdout
     b = json.loads(out)["benchmarks"][0]
     return b["real_time"] / 1000.0  # ms -> s
