@@ -41,6 +41,10 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # frames to for dive.mp4.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, ffmpeg")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "slurm-client, xvfb")
+# The Python module (/usr/lib/python3/dist-packages/divesim) runs in Debian's python3 with NumPy.
+if(DIVESIM_PYTHON)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-numpy")
+endif()
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 include(CPack)

@@ -29,4 +29,10 @@ if(DIVESIM_TESTS AND DIVESIM_PYTHON_TESTS)
     set_tests_properties(python_${t} PROPERTIES LABELS "python" TIMEOUT 300
                          ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};DIVESIM_CLI=$<TARGET_FILE:divesim>;DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  if(DIVESIM_RENDER)
+    add_test(NAME python_render
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_render.py)
+    set_tests_properties(python_render PROPERTIES LABELS "python;render" TIMEOUT 300
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};DIVESIM_CLI=$<TARGET_FILE:divesim>;DIVESIM_DATA_DIR=${DIVESIM_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endif()
 endif()

@@ -74,7 +74,8 @@ PYBIND11_MODULE(_core, m) {
         }
         py::list params, signals;
         for (const auto& p : c->parameters())
-          params.append(py::make_tuple(p.name, p.unit, p.description, p.min, p.max, kind_name(p.kind), c->get(p.name)));
+          params.append(
+              py::make_tuple(p.name, p.unit, p.description, p.min, p.max, kind_name(p.kind), c->get(p.name)));
         for (const auto& s : c->signals()) signals.append(py::make_tuple(s.name, s.unit, s.description));
         return py::make_tuple(params, signals);
       },

@@ -23,7 +23,8 @@ std::string text_attr(const py::handle& o, const char* name, const std::string& 
 
 std::string describe_error(const py::error_already_set& e) {
   py::gil_scoped_acquire gil;
-  return py::str(e.type().attr("__name__")).cast<std::string>() + ": " + py::str(e.value()).cast<std::string>();
+  return py::str(e.type().attr("__name__")).cast<std::string>() + ": " +
+         py::str(e.value()).cast<std::string>();
 }
 
 }  // namespace
@@ -42,9 +43,11 @@ PyController::PyController(py::object controller)
   } else if (role == "pitch") {
     role_ = control::ControllerRole::Pitch;
   } else {
-    throw py::value_error("controller '" + name_ + "': role must be \"depth\" or \"pitch\", got \"" + role + "\"");
+    throw py::value_error("controller '" + name_ + "': role must be \"depth\" or \"pitch\", got \"" + role +
+                          "\"");
   }
-  const py::list params = py::hasattr(object_, "parameters") ? py::list(object_.attr("parameters")) : py::list();
+  const py::list params =
+      py::hasattr(object_, "parameters") ? py::list(object_.attr("parameters")) : py::list();
   values_.reserve(params.size());  // table_ keeps pointers into values_
   for (const py::handle p : params) {
     const std::string name = text_attr(p, "name");
@@ -54,7 +57,8 @@ PyController::PyController(py::object controller)
     table_.add(name, text_attr(p, "unit"), text_attr(p, "description"), min, max, &values_.back(),
                kind_of(text_attr(p, "kind", "real"), name));
     if (!py::hasattr(object_, name.c_str()))
-      throw py::value_error("controller '" + name_ + "': parameter '" + name + "' has no attribute of that name");
+      throw py::value_error("controller '" + name_ + "': parameter '" + name +
+                            "' has no attribute of that name");
     try {
       set(name, object_.attr(name.c_str()).cast<double>());
     } catch (const std::invalid_argument& e) {
@@ -87,7 +91,8 @@ PyController::~PyController() {
 }
 
 void PyController::raised(py::error_already_set& e, const std::string& where) const {
-  throw ControllerRaised("the Python controller '" + name_ + "' raised " + where + ": " + describe_error(e), e);
+  throw ControllerRaised("the Python controller '" + name_ + "' raised " + where + ": " + describe_error(e),
+                         e);
 }
 
 void PyController::read_signals(double t) {
@@ -158,7 +163,8 @@ control::Output PyController::update(const control::Measurement& m, const contro
   if (PyFloat_CheckExact(result)) {
     out.stern = PyFloat_AS_DOUBLE(result);
   } else if (PyTuple_CheckExact(result) && PyTuple_GET_SIZE(result) == 2 &&
-             PyFloat_CheckExact(PyTuple_GET_ITEM(result, 0)) && PyFloat_CheckExact(PyTuple_GET_ITEM(result, 1))) {
+             PyFloat_CheckExact(PyTuple_GET_ITEM(result, 0)) &&
+             PyFloat_CheckExact(PyTuple_GET_ITEM(result, 1))) {
     out.stern = PyFloat_AS_DOUBLE(PyTuple_GET_ITEM(result, 0));
     out.theta_cmd = PyFloat_AS_DOUBLE(PyTuple_GET_ITEM(result, 1));
   } else {
@@ -229,7 +235,8 @@ void bind_controller_types(py::module_& m) {
       .def_readonly("q", &control::Measurement::q, "pitch rate [rad/s]")
       .def_readonly("r", &control::Measurement::r, "yaw rate [rad/s]")
       .def_readonly("z_dot", &control::Measurement::z_dot, "depth rate [m/s]")
-      .def("copy", [](const control::Measurement& s) { return s; }, "An independent copy.");
+      .def(
+          "copy", [](const control::Measurement& s) { return s; }, "An independent copy.");
   py::class_<control::Reference>(m, "Reference", "What the controller is asked to follow at this tick.")
       .def(py::init<>())
       .def_readonly("z", &control::Reference::z, "depth reference [m]")
@@ -237,20 +244,23 @@ void bind_controller_types(py::module_& m) {
       .def_readonly("z_ddot", &control::Reference::z_ddot, "its acceleration [m/s^2]")
       .def_readonly("theta", &control::Reference::theta, "pitch command [rad] (pitch-loop controllers)")
       .def_readonly("u", &control::Reference::u, "surge-speed reference [m/s]")
-      .def("copy", [](const control::Reference& s) { return s; }, "An independent copy.");
+      .def(
+          "copy", [](const control::Reference& s) { return s; }, "An independent copy.");
   py::class_<control::ActuatorFeedback>(m, "ActuatorFeedback",
                                         "What the stern plane did with the previous command.")
       .def(py::init<>())
       .def_readonly("stern_saturated", &control::ActuatorFeedback::stern_saturated,
                     "angle or rate limit active")
       .def_readonly("stern_applied", &control::ActuatorFeedback::stern_applied, "applied angle [rad]")
-      .def("copy", [](const control::ActuatorFeedback& s) { return s; }, "An independent copy.");
+      .def(
+          "copy", [](const control::ActuatorFeedback& s) { return s; }, "An independent copy.");
   py::class_<control::Output>(m, "Output", "A controller's command: the stern plane, and a pitch command.")
-      .def(py::init([](double stern, double theta_cmd) { return control::Output{stern, theta_cmd}; }),
+      .def(py::init([](double stern, double theta_cmd) {
+             return control::Output{stern, theta_cmd};
+           }),
            py::arg("stern"), py::arg("theta_cmd") = 0.0)
       .def_readwrite("stern", &control::Output::stern, "stern-plane command [rad]")
-      .def_readwrite("theta_cmd", &control::Output::theta_cmd,
-                     "pitch command [rad], recorded as pitch_cmd");
+      .def_readwrite("theta_cmd", &control::Output::theta_cmd, "pitch command [rad], recorded as pitch_cmd");
 }
 
 }  // namespace divesim::python

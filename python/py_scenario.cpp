@@ -108,7 +108,8 @@ void insert_value(toml::table& t, const std::string& key, const py::handle& valu
       t.insert_or_assign(key, py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>());
     } catch (const py::error_already_set&) {
       throw py::type_error("key '" + key + "': cannot write a " +
-                           py::str(py::type::of(value).attr("__name__")).cast<std::string>() + " to a scenario");
+                           py::str(py::type::of(value).attr("__name__")).cast<std::string>() +
+                           " to a scenario");
     }
   }
 }
@@ -130,7 +131,9 @@ std::string write_text(const toml::table& t) {
 }  // namespace
 
 ScenarioHandle::ScenarioHandle(scenario::Scenario parsed, std::filesystem::path base_dir)
-    : scenario_(std::move(parsed)), text_(scenario::scenario_to_toml(scenario_)), base_dir_(std::move(base_dir)) {}
+    : scenario_(std::move(parsed)),
+      text_(scenario::scenario_to_toml(scenario_)),
+      base_dir_(std::move(base_dir)) {}
 
 ScenarioHandle ScenarioHandle::load(const std::string& name_or_path) {
   try {
@@ -188,10 +191,12 @@ void ScenarioHandle::set(const std::string& key, const py::handle& value) {
   }
   if (auto* t = parent->as_table()) {
     insert_value(*t, parts.back(), value);
-  } else if (auto* a = parent->as_array(); a && is_index(parts.back()) && std::stoul(parts.back()) < a->size()) {
+  } else if (auto* a = parent->as_array();
+             a && is_index(parts.back()) && std::stoul(parts.back()) < a->size()) {
     toml::table holder;
     insert_value(holder, "v", value);
-    a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(std::stoul(parts.back())), std::move(*holder.get("v")));
+    a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(std::stoul(parts.back())),
+               std::move(*holder.get("v")));
   } else {
     throw py::key_error("'" + key + "': its parent is not a table");
   }
@@ -228,15 +233,20 @@ void bind_scenario(py::module_& m) {
       .def_property_readonly("source", [](const ScenarioHandle& s) { return s.scenario().source; })
       .def_property_readonly("duration", [](const ScenarioHandle& s) { return s.scenario().duration; })
       .def_property_readonly("seed", [](const ScenarioHandle& s) { return s.scenario().seed; })
-      .def_property_readonly("closed_loop", [](const ScenarioHandle& s) { return s.scenario().control.has_value(); })
-      .def_property_readonly("controller", [](const ScenarioHandle& s) -> py::object {
-        if (!s.scenario().control) return py::none();
-        return py::str(s.scenario().control->controller);
-      })
-      .def_property_readonly("params", [](const ScenarioHandle& s) {
-        return s.scenario().control ? s.scenario().control->params : std::map<std::string, double>{};
-      })
-      .def_property_readonly("control_rate", [](const ScenarioHandle& s) { return s.scenario().physics.control_rate; });
+      .def_property_readonly("closed_loop",
+                             [](const ScenarioHandle& s) { return s.scenario().control.has_value(); })
+      .def_property_readonly("controller",
+                             [](const ScenarioHandle& s) -> py::object {
+                               if (!s.scenario().control) return py::none();
+                               return py::str(s.scenario().control->controller);
+                             })
+      .def_property_readonly("params",
+                             [](const ScenarioHandle& s) {
+                               return s.scenario().control ? s.scenario().control->params
+                                                           : std::map<std::string, double>{};
+                             })
+      .def_property_readonly("control_rate",
+                             [](const ScenarioHandle& s) { return s.scenario().physics.control_rate; });
   m.def("_shipped_scenarios", [] {
     std::vector<std::string> paths;
     for (const auto& p : scenario::shipped_scenarios()) paths.push_back(p.string());

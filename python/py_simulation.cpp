@@ -81,9 +81,11 @@ struct Session {
     simulation = std::make_unique<sim::Simulation>(*scenario, std::move(source));
   }
 
-  RunResult result() const {
+  // The run so far; take: the telemetry is moved out (the session ends), else copied.
+  RunResult result(bool take = false) {
     RunResult r;
-    r.telemetry.data = std::make_shared<const telemetry::Telemetry>(simulation->telemetry());
+    r.telemetry.data = std::make_shared<const telemetry::Telemetry>(take ? simulation->take_telemetry()
+                                                                         : simulation->telemetry());
     r.scenario = scenario;
     r.completed = simulation->status() == sim::RunStatus::Finished;
     r.wall_s = wall_s;
@@ -175,7 +177,8 @@ const char* status_name(sim::RunStatus s) {
 }
 
 sim::ClosedLoopSource& closed_loop(Session& s) {
-  if (!s.closed) throw py::value_error("scenario '" + s.scenario->name + "' is open loop: it has no controller");
+  if (!s.closed)
+    throw py::value_error("scenario '" + s.scenario->name + "' is open loop: it has no controller");
   return *s.closed;
 }
 
@@ -190,17 +193,20 @@ void edit_from_now(std::vector<Point>& points, Point point) {
 
 void bind_simulation(py::module_& m) {
   py::class_<RunResult>(m, "RunResult", "What divesim.run gives back.")
-      .def_property_readonly("telemetry", [](const RunResult& r) { return r.telemetry; },
-                             "The samples (divesim.Telemetry: NumPy arrays by column name).")
+      .def_property_readonly(
+          "telemetry", [](const RunResult& r) { return r.telemetry; },
+          "The samples (divesim.Telemetry: NumPy arrays by column name).")
       .def_property_readonly("metrics", &metrics_dict,
                              "metrics.json as a dict; the tracked step response's figures (depth, else "
                              "pitch) also at the top level, with t90_s its rise time.")
-      .def_property_readonly("completed", [](const RunResult& r) { return r.completed; },
-                             "True when the run reached the scenario's duration.")
-      .def_property_readonly("stop_reason", [](const RunResult& r) { return r.telemetry.data->stop_reason; },
-                             "Why it stopped early ('' when it completed).")
-      .def_property_readonly("wall_s", [](const RunResult& r) { return r.wall_s; },
-                             "Wall time of the simulation [s].")
+      .def_property_readonly(
+          "completed", [](const RunResult& r) { return r.completed; },
+          "True when the run reached the scenario's duration.")
+      .def_property_readonly(
+          "stop_reason", [](const RunResult& r) { return r.telemetry.data->stop_reason; },
+          "Why it stopped early ('' when it completed).")
+      .def_property_readonly(
+          "wall_s", [](const RunResult& r) { return r.wall_s; }, "Wall time of the simulation [s].")
       .def("metrics_json", &RunResult::metrics_json, "The metrics.json text `divesim run` writes.")
       .def(
           "write",
@@ -208,14 +214,15 @@ void bind_simulation(py::module_& m) {
             std::filesystem::create_directories(dir);
             sim::write_run_output(dir, *r.scenario, *r.telemetry.data);
           },
-          py::arg("dir"), "Writes telemetry.csv, scenario.toml and metrics.json into dir, as `divesim run -o dir`.");
+          py::arg("dir"),
+          "Writes telemetry.csv, scenario.toml and metrics.json into dir, as `divesim run -o dir`.");
 
   m.def(
       "_run",
       [](const ScenarioHandle& scenario, const py::object& controller) {
         auto session = open_session(scenario, controller);
         session->advance(std::numeric_limits<std::int64_t>::max());
-        return session->result();
+        return session->result(true);
       },
       py::arg("scenario"), py::arg("controller") = py::none());
 
@@ -252,7 +259,7 @@ void bind_simulation(py::module_& m) {
            [](const Session& s) {
              return TelemetryHandle{std::make_shared<const telemetry::Telemetry>(s.simulation->telemetry())};
            })
-      .def("result", &Session::result)
+      .def("result", [](Session& s) { return s.result(); })
       .def(
           "get_parameter",
           [](Session& s, const std::string& name) {
@@ -273,17 +280,17 @@ void bind_simulation(py::module_& m) {
             }
           },
           py::arg("name"), py::arg("value"))
-      .def(
-          "parameters",
-          [](Session& s) {
-            std::map<std::string, double> out;
-            auto& c = closed_loop(s).controller();
-            for (const auto& p : c.parameters()) out[p.name] = c.get(p.name);
-            return out;
-          })
+      .def("parameters",
+           [](Session& s) {
+             std::map<std::string, double> out;
+             auto& c = closed_loop(s).controller();
+             for (const auto& p : c.parameters()) out[p.name] = c.get(p.name);
+             return out;
+           })
       .def(
           "set_reference",
-          [](Session& s, std::optional<double> depth, std::optional<double> pitch, std::optional<double> speed) {
+          [](Session& s, std::optional<double> depth, std::optional<double> pitch,
+             std::optional<double> speed) {
             auto& source = closed_loop(s);
             scenario::ReferenceConfig edited = s.scenario->reference;
             const double t = s.simulation->time();
@@ -293,7 +300,8 @@ void bind_simulation(py::module_& m) {
               edit_from_now(edited.depth, scenario::DepthPoint{t, *depth, std::nullopt});
             }
             if (pitch) {
-              if (!std::isfinite(*pitch)) throw py::value_error("reference.pitch: expected a finite pitch [rad]");
+              if (!std::isfinite(*pitch))
+                throw py::value_error("reference.pitch: expected a finite pitch [rad]");
               edit_from_now(edited.pitch, scenario::PitchPoint{t, *pitch});
             }
             if (speed) {
@@ -306,7 +314,8 @@ void bind_simulation(py::module_& m) {
             copy->reference = edited;
             s.scenario = copy;
           },
-          py::kw_only(), py::arg("depth") = py::none(), py::arg("pitch") = py::none(), py::arg("speed") = py::none());
+          py::kw_only(), py::arg("depth") = py::none(), py::arg("pitch") = py::none(),
+          py::arg("speed") = py::none());
 }
 
 }  // namespace divesim::python

@@ -48,7 +48,8 @@ py::dict run_table(const sweep::SweepDefinition& def, const std::vector<sweep::R
     for (std::size_t m = 0; m < metric_names.size(); ++m) metrics[m][i] = r.metrics[m];
     for (std::size_t p = 0; p < plant.size(); ++p) plant[p][i] = r.plant[p];
     for (std::size_t k = 0; k < failure_names.size(); ++k)
-      failures[k].mutable_at(at) = std::find(r.failures.begin(), r.failures.end(), failure_names[k]) != r.failures.end();
+      failures[k].mutable_at(at) =
+          std::find(r.failures.begin(), r.failures.end(), failure_names[k]) != r.failures.end();
   }
   py::dict table;
   table["index"] = index;
@@ -57,8 +58,10 @@ py::dict run_table(const sweep::SweepDefinition& def, const std::vector<sweep::R
   table["sample"] = sample;
   table["seed"] = seed;
   table["complete"] = complete;
-  for (std::size_t m = 0; m < metric_names.size(); ++m) table[py::str(std::string(metric_names[m]))] = array_of(metrics[m]);
-  for (std::size_t p = 0; p < plant.size(); ++p) table[py::str("plant." + def.perturbed[p])] = array_of(plant[p]);
+  for (std::size_t m = 0; m < metric_names.size(); ++m)
+    table[py::str(std::string(metric_names[m]))] = array_of(metrics[m]);
+  for (std::size_t p = 0; p < plant.size(); ++p)
+    table[py::str("plant." + def.perturbed[p])] = array_of(plant[p]);
   for (std::size_t k = 0; k < failure_names.size(); ++k)
     table[py::str("failed." + std::string(failure_names[k]))] = failures[k];
   return table;
@@ -100,7 +103,8 @@ void bind_sweep(py::module_& m) {
         // Runs are numbered case by case, so a partial sweep (runs < all) has the envelopes of the
         // cases whose runs are all done.
         for (std::size_t c = 0; c < def.cases.size(); ++c) {
-          const bool whole = static_cast<std::int64_t>((c + 1) * static_cast<std::size_t>(def.samples)) <= count;
+          const bool whole =
+              static_cast<std::int64_t>((c + 1) * static_cast<std::size_t>(def.samples)) <= count;
           if (!whole) continue;
           const sweep::Envelope e = sweep::case_envelope(plan, records, c);
           py::dict d;

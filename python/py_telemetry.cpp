@@ -26,7 +26,8 @@ py::array view(const TelemetryHandle& h, double Sample::*member) {
   const auto& samples = h.data->samples;
   // The base owns a reference to the telemetry, so the view outlives the handle safely.
   auto* keep = new std::shared_ptr<const telemetry::Telemetry>(h.data);
-  py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<const telemetry::Telemetry>*>(p); });
+  py::capsule base(keep,
+                   [](void* p) { delete static_cast<std::shared_ptr<const telemetry::Telemetry>*>(p); });
   static const double empty = 0.0;
   const double* first = samples.empty() ? &empty : &(samples.front().*member);
   py::array a(py::dtype::of<double>(), {static_cast<py::ssize_t>(samples.size())},
@@ -62,14 +63,17 @@ void bind_telemetry(py::module_& m) {
                               "'theta_m[rad]'). The fixed columns are read-only views of the samples, not "
                               "copies.")
       .def("__getitem__", &column, py::arg("column"), "The column as a 1-D float64 array.")
-      .def("__len__", [](const TelemetryHandle& h) { return h.data->samples.size(); }, "Number of samples.")
+      .def(
+          "__len__", [](const TelemetryHandle& h) { return h.data->samples.size(); }, "Number of samples.")
       .def("__contains__",
            [](const TelemetryHandle& h, const std::string& name) {
              const auto names = columns(*h.data);
              return std::find(names.begin(), names.end(), name) != names.end();
            })
       .def("__iter__", [](const TelemetryHandle& h) { return py::iter(py::cast(columns(*h.data))); })
-      .def("keys", [](const TelemetryHandle& h) { return columns(*h.data); }, "The column names, in file order.")
+      .def(
+          "keys", [](const TelemetryHandle& h) { return columns(*h.data); },
+          "The column names, in file order.")
       .def(
           "as_dict",
           [](const TelemetryHandle& h) {
@@ -80,11 +84,13 @@ void bind_telemetry(py::module_& m) {
           "Every column, as a dict of arrays.")
       .def_property_readonly("scenario", [](const TelemetryHandle& h) { return h.data->scenario; })
       .def_property_readonly("controller", [](const TelemetryHandle& h) { return h.data->controller; })
-      .def_property_readonly("gains", [](const TelemetryHandle& h) { return h.data->gains; },
-                             "The controller's parameters as run.")
+      .def_property_readonly(
+          "gains", [](const TelemetryHandle& h) { return h.data->gains; },
+          "The controller's parameters as run.")
       .def_property_readonly("signal_names", [](const TelemetryHandle& h) { return h.data->signal_names; })
-      .def_property_readonly("complete", [](const TelemetryHandle& h) { return h.data->complete; },
-                             "False when the run stopped early.")
+      .def_property_readonly(
+          "complete", [](const TelemetryHandle& h) { return h.data->complete; },
+          "False when the run stopped early.")
       .def_property_readonly("stop_reason", [](const TelemetryHandle& h) { return h.data->stop_reason; })
       .def(
           "to_csv",
@@ -104,7 +110,8 @@ void bind_telemetry(py::module_& m) {
       "read_telemetry",
       [](const std::filesystem::path& path) {
         try {
-          return TelemetryHandle{std::make_shared<const telemetry::Telemetry>(telemetry::read_telemetry_csv(path))};
+          return TelemetryHandle{
+              std::make_shared<const telemetry::Telemetry>(telemetry::read_telemetry_csv(path))};
         } catch (const common::InputError& e) {
           throw py::value_error(e.what());
         }

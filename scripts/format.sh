@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Formats the project's C++ sources (engine/, app/, tests/: *.cpp, *.hpp) with Debian 12's clang-format
+# Formats the project's C++ sources (engine/, app/, tests/, python/: *.cpp, *.hpp) with Debian 12's clang-format
 # (14) and the repository's .clang-format. Only files git knows or would add are touched, so build
 # directories and anything .gitignore excludes are left alone.
 # Usage: scripts/format.sh [--check] [FILE...]
 #   (no option)  rewrites the files in place
 #   --check      changes nothing; lists the files that are not formatted and exits 1 if there are any
-#   FILE...      only these files (default: every C++ source under engine/, app/ and tests/)
+#   FILE...      only these files (default: every C++ source under engine/, app/, tests/ and python/)
 # CLANG_FORMAT overrides the binary (default clang-format-14, else clang-format); other major versions
 # format some constructs differently, so the tree is formatted and checked with 14.
 set -euo pipefail
@@ -39,7 +39,8 @@ if [ ${#files[@]} -eq 0 ]; then
   while IFS= read -r -d '' f; do
     [ -f "$f" ] && files+=("$f")
   done < <(git ls-files -z --cached --others --exclude-standard -- \
-             'engine/*.cpp' 'engine/*.hpp' 'app/*.cpp' 'app/*.hpp' 'tests/*.cpp' 'tests/*.hpp' | sort -zu)
+             'engine/*.cpp' 'engine/*.hpp' 'app/*.cpp' 'app/*.hpp' 'tests/*.cpp' 'tests/*.hpp' \
+             'python/*.cpp' 'python/*.hpp' | sort -zu)
 fi
 if [ ${#files[@]} -eq 0 ]; then
   echo "format: no C++ sources found" >&2

@@ -71,6 +71,21 @@ traced divesim sweep my_sweep.toml -o sweep -q > /dev/null
 [ -s sweep/summary.json ] || fail "divesim sweep wrote no summary.json"
 check "divesim sweep my_sweep.toml: $(($(wc -l < sweep/runs.csv) - 1)) runs"
 
+# The Python module (DIVESIM_PYTHON builds), imported by Debian's python3 from the prefix alone.
+pydir="$prefix/lib/python3/dist-packages"
+if grep -q '^DIVESIM_PYTHON:BOOL=ON' "$build/CMakeCache.txt" && [ -d "$build/python/divesim" ]; then
+  [ -f "$pydir/divesim/__init__.py" ] || fail "the install has no $pydir/divesim"
+  PYTHONPATH="$pydir" traced /usr/bin/python3 -c "
+import divesim
+assert divesim.__file__.startswith('$pydir/'), divesim.__file__
+r = divesim.run('default')
+assert r.completed and abs(r.metrics['t90_s'] - 323.2) < 1, r.metrics['t90_s']
+sc = divesim.load_scenario('my_dive.toml')
+assert sc.vehicle['file'] == '$prefix/share/divesim/assets/vehicles/infante.toml', sc.vehicle
+" || fail "the installed Python module"
+  check "the Python module from $pydir runs default and the user's scenario"
+fi
+
 if [ "$(id -u)" -eq 0 ] && command -v slurmctld > /dev/null && command -v munged > /dev/null; then
   DIVESIM_SLURM_DIR="$prefix/share/divesim/slurm" bash "$root/scripts/slurm/test-local.sh" \
     "$prefix/bin/divesim" my_sweep.toml 2 > "$tmp/slurm.log" 2>&1 || { cat "$tmp/slurm.log" >&2; fail "the Slurm job array"; }

@@ -73,7 +73,8 @@ class ClosedLoopSource final : public CommandSource {
  private:
   // Builds the controller given the vehicle's nominal-model parameters (nominal_model_parameters).
   using ControllerMaker = std::function<control::ControllerPtr(const std::map<std::string, double>& model)>;
-  ClosedLoopSource(const scenario::Scenario& scenario, control::ControllerRole role, const ControllerMaker& make);
+  ClosedLoopSource(const scenario::Scenario& scenario, control::ControllerRole role,
+                   const ControllerMaker& make);
 
   control::ControllerPtr controller_;
   control::ControllerRole role_;

@@ -23,7 +23,7 @@ from ._core import ActuatorFeedback, Measurement, Output, Reference, RunResult, 
 
 # Installed: <prefix>/lib/python3/dist-packages/divesim, with the data in <prefix>/share/divesim.
 # From the build tree the engine finds the source tree's assets/ by itself.
-_share = Path(__file__).resolve().parents[3] / "share" / "divesim"
+_share = Path(__file__).resolve().parents[4] / "share" / "divesim"
 if (_share / "assets").is_dir():
     _core._set_data_root(str(_share))
 
@@ -375,11 +375,14 @@ def sweep(definition, threads: int = 0, runs=None) -> SweepResult:
     return SweepResult(table, envelopes, summary, count)
 
 
-def render(source, output, *, camera=None, divesim_cli=None) -> Path:
+def render(source, output, *, camera=None, size=None, t0=None, t1=None, plots=True, divesim_cli=None) -> Path:
     """A dive video (dive.mp4) and the thesis' figures in the folder output, from a RunResult, a
-    telemetry.csv file or a scenario (run first), by the renderer of `divesim render`."""
+    telemetry.csv file, a Scenario or a scenario name (simulated first), by `divesim render`: the
+    executable beside the package (build tree, install prefix) or on PATH, or divesim_cli. camera:
+    chase, side, orbit or fixed; size: "WIDTHxHEIGHT"; t0, t1: the span shown [s]; plots: the
+    figures too. RuntimeError with the command's message when it fails."""
     from ._render import render as _render
-    return _render(source, output, camera=camera, divesim_cli=divesim_cli)
+    return _render(source, output, camera=camera, size=size, t0=t0, t1=t1, plots=plots, divesim_cli=divesim_cli)
 
 
 from ._env import DepthEnv  # noqa: E402  (uses Simulation above)

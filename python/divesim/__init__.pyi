@@ -193,6 +193,7 @@ class SweepResult(NamedTuple):
 
 def sweep(definition: _PathLike, threads: int = 0, runs: int | None = None) -> SweepResult: ...
 def render(source: RunResult | Scenario | _PathLike, output: _PathLike, *, camera: str | None = None,
+           size: str | None = None, t0: float | None = None, t1: float | None = None, plots: bool = True,
            divesim_cli: _PathLike | None = None) -> Path: ...
 
 class Box:

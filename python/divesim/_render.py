@@ -33,7 +33,7 @@ def _divesim_executable(given=None) -> str:
                             + ", ".join(str(c) for c in candidates) + " and divesim on PATH")
 
 
-def render(source, output, *, camera=None, divesim_cli=None) -> Path:
+def render(source, output, *, camera=None, size=None, t0=None, t1=None, plots=True, divesim_cli=None) -> Path:
     from . import RunResult, Scenario
 
     output = Path(output)
@@ -42,6 +42,15 @@ def render(source, output, *, camera=None, divesim_cli=None) -> Path:
     args = [exe, "render", "-o", str(output)]
     if camera:
         args += ["--camera", camera]
+    if size:
+        args += ["--size", size]
+    if t0 is not None:
+        args += ["--t0", str(t0)]
+    if t1 is not None:
+        args += ["--t1", str(t1)]
+    if not plots:
+        args.append("--no-plots")
+    args.append("-q")
     with tempfile.TemporaryDirectory(prefix="divesim-render-") as tmp:
         if isinstance(source, RunResult):
             csv = Path(tmp) / "telemetry.csv"

@@ -1,5 +1,8 @@
 """divesim.run gives what `divesim run` writes, byte for byte."""
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
@@ -59,3 +62,11 @@ def test_a_run_accepts_a_name_or_a_path():
     assert r.telemetry.scenario == "stern_plus40"
     with pytest.raises(ValueError, match="unknown scenario 'stern_plus4'.*did you mean"):
         divesim.run("stern_plus4")
+
+
+def test_importing_divesim_loads_no_graphics_library():
+    """As the core executable (ctest cli_core_loads_no_graphics): a run in a fresh interpreter maps none."""
+    code = ("import divesim; divesim.run('stern_plus40'); maps = open('/proc/self/maps').read(); "
+            "print([x for x in ('libGL', 'OSMesa', 'libglfw', 'libX11', 'LLVM', 'divesim-graphics') if x in maps])")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "[]"
