@@ -68,3 +68,23 @@ def test_a_controller_error_while_stepping_keeps_the_telemetry():
     assert sim.telemetry()["t_s"][-1] == pytest.approx(3.0)
     with pytest.raises(RuntimeError, match="has stopped"):
         sim.step()
+
+
+def test_ctrl_c_interrupts_a_run():
+    """SIGINT during a long run raises KeyboardInterrupt (the run looks for it every 2000 control ticks)."""
+    import subprocess
+    import sys
+
+    code = """
+import os, signal, threading, divesim
+sc = divesim.load_scenario("stern_plus40")
+sc.duration = 30000  # about 50 times the time to the signal
+threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT)).start()
+try:
+    divesim.run(sc)
+    print("finished")
+except KeyboardInterrupt:
+    print("interrupted")
+"""
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.stdout.strip() == "interrupted", done.stdout + done.stderr
