@@ -28,7 +28,7 @@ if (_share / "assets").is_dir():
     _core._set_data_root(str(_share))
 
 __all__ = [
-    "ActuatorFeedback", "Controller", "ControllerError", "ControllerInfo", "DepthEnv", "Measurement",
+    "ActuatorFeedback", "Box", "Controller", "ControllerError", "ControllerInfo", "DepthEnv", "Measurement",
     "Output", "Param", "Reference", "RunResult", "Scenario", "ScenarioInfo", "Signal", "Simulation",
     "SweepResult", "Telemetry", "controller_info", "controllers", "load_scenario", "read_telemetry",
     "render", "run", "scenario_from_toml", "scenarios", "sweep",
@@ -385,4 +385,4 @@ def render(source, output, *, camera=None, size=None, t0=None, t1=None, plots=Tr
     return _render(source, output, camera=camera, size=size, t0=t0, t1=t1, plots=plots, divesim_cli=divesim_cli)
 
 
-from ._env import DepthEnv  # noqa: E402  (uses Simulation above)
+from ._env import Box, DepthEnv  # noqa: E402  (uses Simulation above)
