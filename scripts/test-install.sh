@@ -111,5 +111,9 @@ for f in ./usr/bin/divesim ./usr/lib/divesim/divesim-graphics.so ./usr/share/div
          ./usr/share/divesim/slurm/submit.sh; do
   grep -q " $f" "$tmp/contents.txt" || fail "the package lacks $f"
 done
+if [ -d "$build/python/divesim" ]; then
+  grep -q " ./usr/lib/python3/dist-packages/divesim/__init__.py" "$tmp/contents.txt" ||
+    fail "the package lacks the Python module in /usr/lib/python3/dist-packages/divesim"
+fi
 check "$(basename "$deb"): $(wc -l < "$tmp/contents.txt") entries; Depends: $depends"
 echo "test-install: passed"
