@@ -19,11 +19,7 @@ namespace {
 
 constexpr std::string_view kMagic = "# divesim telemetry 1";
 
-// Column name and the Sample member it holds, in file order.
-struct Column {
-  const char* name;
-  double Sample::*member;
-};
+using Column = SampleColumn;
 
 constexpr Column kColumns[] = {
     {"t_s", &Sample::t},
@@ -130,6 +126,14 @@ void append_rows(const Telemetry& t, std::size_t begin, std::size_t end, std::st
 }
 
 }  // namespace
+
+std::span<const SampleColumn> telemetry_sample_columns() {
+  return kColumns;
+}
+
+std::span<const SampleColumn> telemetry_sample_propeller_columns() {
+  return kPropellerColumns;
+}
 
 const std::vector<std::string>& telemetry_fixed_columns() {
   static const std::vector<std::string> names = [] {
