@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <regex>
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
@@ -52,6 +53,20 @@ std::filesystem::path resolve_scenario(const std::string& argument) {
 void bad_input(std::string_view command, const std::string& message) {
   std::cerr << "divesim " << command << ": " << message << "\n";
   throw Exit(kExitBadInput);
+}
+
+VideoSize parse_video_size(std::string_view command, const std::string& text) {
+  static const std::regex pattern(R"(^([0-9]{2,5})x([0-9]{2,5})$)");
+  std::smatch match;
+  if (!std::regex_match(text, match, pattern))
+    bad_input(command, "--size: expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
+  const VideoSize size{std::stoi(match[1]), std::stoi(match[2])};
+  if (size.width < 64 || size.height < 64 || size.width > 7680 || size.height > 4320) {
+    bad_input(command, "--size: expected 64x64 to 7680x4320, got " + text);
+  }
+  if (size.width % 2 != 0 || size.height % 2 != 0)
+    bad_input(command, "--size: H.264 in yuv420p needs even sizes, got " + text);
+  return size;
 }
 
 std::string fixed(double v, int decimals, bool sign) {

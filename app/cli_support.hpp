@@ -50,6 +50,13 @@ inline constexpr const char* kOutputHelp =
 // Prints "divesim COMMAND: message" on stderr and ends the command with kExitBadInput.
 [[noreturn]] void bad_input(std::string_view command, const std::string& message);
 
+// A video size, WIDTHxHEIGHT: both even (H.264 in yuv420p), from 64x64 to 7680x4320. Ends `divesim
+// COMMAND` with kExitBadInput (bad_input, option --size) for anything else.
+struct VideoSize {
+  int width, height;
+};
+VideoSize parse_video_size(std::string_view command, const std::string& text);
+
 // v with a fixed number of decimals for people to read (sign: always print one); "-" when v is not
 // finite, and no "-0.000", which says nothing "0.000" does not.
 std::string fixed(double v, int decimals, bool sign = false);

@@ -4,12 +4,18 @@
 // controller (a "gamma" of one MRAC is not another's); the others run with their defaults. Its
 // nominal-model parameters (M_uw, BG_B, ...) describe what the controllers are told about the
 // vehicle, so they carry over to every controller that has them.
+//
+// With --render the graphics module (app/compare_video.hpp) then draws DIR/compare.mp4, every
+// controller's vehicle diving in the same water, and DIR/compare_*.png, one figure per quantity with
+// every controller's curve; without it no graphics library is loaded.
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
+#include "app/compare_video.hpp"
+#include "app/graphics_module.hpp"
 #include "app/interrupt.hpp"
 #include "app/metrics_report.hpp"
 #include "app/simulate.hpp"
@@ -28,7 +34,38 @@ struct CompareOptions {
   std::string scenario;
   std::vector<std::string> controllers;
   std::string output;
+  bool render = false;
+  std::string size = "1280x720";
+  CompareVideoOptions video;
 };
+
+// The graphics module for --render, loaded and the video options checked before anything runs; null
+// without --render.
+const GraphicsModule* video_module(CompareOptions& opt) {
+  if (!opt.render) return nullptr;
+  const VideoSize size = parse_video_size("compare", opt.size);
+  opt.video.width = size.width;
+  opt.video.height = size.height;
+  if (!(opt.video.fps > 0.0 && opt.video.fps <= 240.0))
+    bad_input("compare", "--fps: expected (0, 240], got " + std::to_string(opt.video.fps));
+  if (opt.video.speed < 0.0)
+    bad_input("compare", "--speed: expected a positive number of sim seconds per video second");
+#ifdef DIVESIM_HAVE_RENDER
+  const GraphicsModule* module = load_graphics_module("compare");
+  if (module == nullptr) throw Exit(kExitFailure);
+  if (module->check_compare_video == nullptr || module->render_compare_video == nullptr) {
+    std::cerr << "divesim compare: the graphics module lacks the comparison video (it was built with other "
+                 "options than this divesim)\n";
+    throw Exit(kExitFailure);
+  }
+  if (const std::string problem = module->check_compare_video(opt.video); !problem.empty())
+    bad_input("compare", problem);
+  return module;
+#else
+  bad_input("compare", "--render: this divesim was built without rendering (DIVESIM_RENDER=OFF)");
+#endif
+}
+
 
 std::string last_part(const std::string& name) {
   return name.substr(name.rfind('.') + 1);
@@ -80,7 +117,7 @@ scenario::Scenario scenario_for(const scenario::Scenario& base, const std::strin
   return s;
 }
 
-void compare(const CompareOptions& opt) {
+void compare(CompareOptions& opt) {
   install_interrupt_handlers();
   const scenario::Scenario base = scenario::load_scenario(resolve_scenario(opt.scenario));
   if (!base.control)
@@ -89,6 +126,7 @@ void compare(const CompareOptions& opt) {
   if (opt.controllers.empty()) bad_input("compare", "--controllers needs at least one name");
   std::vector<scenario::Scenario> runs;
   for (const auto& name : opt.controllers) runs.push_back(scenario_for(base, name));
+  const GraphicsModule* module = video_module(opt);
   const std::filesystem::path dir = output_dir(opt.output, base.name);
   try {
     common::ensure_writable_directory(dir);
@@ -102,12 +140,13 @@ void compare(const CompareOptions& opt) {
     std::cout << "(its tuning parameters apply to " << base.control->controller
               << " only; the others run with their defaults; nominal-model parameters carry over)\n";
   std::vector<ComparisonRow> rows;
+  CompareVideo video{dir, &base, {}, opt.video};
   bool all_complete = true;
   for (const auto& s : runs) {
     const std::string& name = s.control->controller;
     std::cerr << "running " << name << " ...\n";
     sim::Simulation simulation(s);
-    const SimulatedRun result = simulate(simulation, name, false);
+    SimulatedRun result = simulate(simulation, name, false);
     const telemetry::RunMetrics metrics = sim::write_run_output(dir / name, s, result.telemetry);
     if (result.stop_signal != 0) {
       std::cerr << "divesim compare: " << name << " " << result.telemetry.stop_reason
@@ -119,9 +158,13 @@ void compare(const CompareOptions& opt) {
       all_complete = false;
     }
     rows.push_back({metrics, result.wall_s});
+    if (module != nullptr) video.runs.push_back({name, std::move(result.telemetry), metrics});
   }
   std::cout << comparison_table(rows);
   std::cout << "outputs in " << dir.string() << "/<controller>/{telemetry.csv,metrics.json,scenario.toml}\n";
+  if (module != nullptr) {
+    if (const int status = module->render_compare_video(video); status != kExitOk) throw Exit(status);
+  }
   if (!all_complete) throw Exit(kExitIncomplete);
 }
 
@@ -130,7 +173,9 @@ void compare(const CompareOptions& opt) {
 void register_compare(CLI::App& app) {
   auto opt = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "compare", "Run one closed-loop scenario with several controllers; print their step-response figures");
+      "compare",
+      "Run one closed-loop scenario with several controllers; print their step-response figures (--render: "
+      "also one video of all of them in the same water, and one figure per quantity with every controller)");
   cmd->add_option("scenario", opt->scenario, "closed-loop scenario file, or the name of a shipped one")
       ->required();
   cmd->add_option("-c,--controllers", opt->controllers,
@@ -139,6 +184,29 @@ void register_compare(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("-o,--output", opt->output,
                   "output directory, one sub-directory per controller (default: out/<scenario name>)");
+  CLI::Option* render = cmd->add_flag(
+      "--render", opt->render,
+      "also write DIR/compare.mp4 (every controller's vehicle in the same water from the same start, drawn "
+      "side by side across the heading, in the picture only; depth and pitch charts; their t90 and "
+      "overshoot at the end) and DIR/compare_{depth,pitch,stern_plane,heave_rate,speed}.png");
+  cmd->add_option("--size", opt->size, "video size WIDTHxHEIGHT (even numbers)")
+      ->capture_default_str()
+      ->needs(render);
+  cmd->add_option("--fps", opt->video.fps, "video frames per second")
+      ->capture_default_str()
+      ->needs(render);
+  cmd->add_option("--camera", opt->video.camera,
+                  "chase, side, orbit or fixed, framing all the vehicles")
+      ->capture_default_str()
+      ->needs(render);
+  cmd->add_option("--speed", opt->video.speed,
+                  "sim seconds per video second (default: so the run lasts about 50 s, at least "
+                  "real time)")
+      ->needs(render);
+  cmd->add_option("--preset", opt->video.preset, "x264 preset (ultrafast ... veryslow)")
+      ->capture_default_str()
+      ->needs(render);
+  cmd->add_flag("-q,--quiet", opt->video.quiet, "no progress bar or video summary")->needs(render);
   cmd->callback([opt] { compare(*opt); });
 }
 

@@ -10,12 +10,12 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <regex>
 
 #include "app/cli_support.hpp"
 #include "app/commands.hpp"
 #include "app/graphics_module.hpp"
 #include "app/interrupt.hpp"
+#include "app/scene_setup.hpp"
 #include "app/simulate.hpp"
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
@@ -50,42 +50,8 @@ struct RenderOptions {
   bool quiet = false;
 };
 
-struct Size {
-  int width, height;
-};
-
-Size parse_size(const std::string& text) {
-  static const std::regex pattern(R"(^([0-9]{2,5})x([0-9]{2,5})$)");
-  std::smatch match;
-  if (!std::regex_match(text, match, pattern))
-    bad_input("render", "--size: expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
-  const Size size{std::stoi(match[1]), std::stoi(match[2])};
-  if (size.width < 64 || size.height < 64 || size.width > 7680 || size.height > 4320) {
-    bad_input("render", "--size: expected 64x64 to 7680x4320, got " + text);
-  }
-  if (size.width % 2 != 0 || size.height % 2 != 0)
-    bad_input("render", "--size: H.264 in yuv420p needs even sizes, got " + text);
-  return size;
-}
-
-// The scenario's seabed for the scene (which draws a visual floor instead when it is too deep to be seen).
-double visible_seabed(const scenario::Scenario* scenario) {
-  if (scenario == nullptr || !scenario->physics.seabed) return 0.0;
-  return scenario->physics.seabed_depth;
-}
-
 void print_line(bool quiet, const std::string& text) {
   if (!quiet) std::cout << text << "\n";
-}
-
-// The physics' wave components for the rendered surface (none in still water).
-std::vector<render::SurfaceWave> surface_waves(const world::Environment* environment) {
-  std::vector<render::SurfaceWave> waves;
-  if (environment == nullptr) return waves;
-  for (const world::WaveComponent& c : environment->waves().components()) {
-    waves.push_back({c.amplitude, c.omega, c.wavenumber, c.direction, c.phase});
-  }
-  return waves;
 }
 
 // A replay's sea comes from its scenario: the one named on the command line, else the scenario.toml
@@ -115,7 +81,7 @@ void cut_at(telemetry::Telemetry& telemetry, double t, const std::string& reason
 void render(const RenderOptions& opt) {
   install_interrupt_handlers();
   // All input is checked before anything is written.
-  const Size size = parse_size(opt.size);
+  const VideoSize size = parse_video_size("render", opt.size);
   if (!(opt.fps > 0.0 && opt.fps <= 240.0))
     bad_input("render", "--fps: expected (0, 240], got " + std::to_string(opt.fps));
   const auto camera = render::parse_camera_mode(opt.camera);

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "app/cli_support.hpp"
+#include "app/compare_video.hpp"
 #include "app/graphics_module.hpp"
 #include "sweep/run.hpp"
 
@@ -44,7 +45,8 @@ const GraphicsModule* open_module(const std::filesystem::path& path, std::string
     error = path.string() + " is not a divesim graphics module (no " + kGraphicsModuleEntry + ")";
   } else if (module->abi != kGraphicsModuleAbi || std::string_view(module->version) != DIVESIM_VERSION ||
              module->cli_app_size != sizeof(CLI::App) ||
-             module->run_record_size != sizeof(sweep::RunRecord)) {
+             module->run_record_size != sizeof(sweep::RunRecord) ||
+             module->compare_video_size != sizeof(CompareVideo)) {
     error = path.string() + " is from another build of divesim (module " + module->version + ", interface " +
             std::to_string(module->abi) + "; this divesim " + DIVESIM_VERSION + ", interface " +
             std::to_string(kGraphicsModuleAbi) + "); rebuild or reinstall both together";

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "app/compare_video.hpp"
 #include "render/envelope_figures.hpp"
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
@@ -35,6 +36,9 @@ GraphicsModule make_module_table() {
   table.register_gui = &register_gui;
 #endif
   table.write_envelope_figures = &draw_envelope_figures;
+  table.check_compare_video = &check_compare_video;
+  table.render_compare_video = &render_compare_video;
+  table.compare_video_size = sizeof(CompareVideo);
   return table;
 }
 

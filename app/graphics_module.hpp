@@ -1,7 +1,8 @@
-// The divesim-graphics module: `divesim render`, `divesim gui` and the sweep's envelope figures, the
-// parts of divesim that need GL (OSMesa and with it Mesa's LLVM, GLFW, X11). The divesim executable
-// holds the simulation commands only and loads the module with dlopen when a command needs it, so
-// `divesim run`, `compare`, `sweep --shard`, `--version` ... start without any GL library.
+// The divesim-graphics module: `divesim render`, `divesim gui`, the video of `divesim compare --render`
+// and the sweep's envelope figures, the parts of divesim that need GL (OSMesa and with it Mesa's LLVM,
+// GLFW, X11). The divesim executable holds the simulation commands only and loads the module with
+// dlopen when a command needs it, so `divesim run`, `compare`, `sweep --shard`, `--version` ... start
+// without any GL library.
 //
 // The module is built from the same sources as the executable and resolves the core's symbols (the
 // simulation, the CLI helpers, the interrupt flag) from it: the executable exports them (CMake
@@ -26,6 +27,9 @@ struct RunRecord;
 
 namespace divesim::app {
 
+struct CompareVideoOptions;  // app/compare_video.hpp
+struct CompareVideo;
+
 // The one-line descriptions in `divesim --help`; the executable lists the commands with them without
 // loading the module, which registers the commands with all their options under the same text.
 inline constexpr const char* kRenderDescription =
@@ -42,7 +46,7 @@ inline constexpr const char* kGraphicsModuleInstallDir = "lib/divesim";
 inline constexpr const char* kGraphicsModuleEntry = "divesim_graphics_module";
 
 // Raised whenever the table below changes meaning.
-inline constexpr int kGraphicsModuleAbi = 1;
+inline constexpr int kGraphicsModuleAbi = 2;
 
 struct GraphicsModule {
   int abi = 0;                      // kGraphicsModuleAbi of the module's build
@@ -55,6 +59,12 @@ struct GraphicsModule {
   std::vector<std::filesystem::path> (*write_envelope_figures)(
       const std::filesystem::path& dir, const sweep::SweepPlan& plan,
       std::span<const sweep::RunRecord> records) = nullptr;
+  // `divesim compare --render`: the options' problem in words ("" when they are fine), checked before
+  // anything runs; then the video and figures of the runs. Return an exit status (ExitStatus); the
+  // render prints its own messages.
+  std::string (*check_compare_video)(const CompareVideoOptions& options) = nullptr;
+  int (*render_compare_video)(const CompareVideo& video) = nullptr;
+  std::size_t compare_video_size = 0;  // sizeof(CompareVideo) in the module's build
 };
 
 // The loaded module, loading it on first use. When it is missing, unloadable or from another build,

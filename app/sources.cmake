@@ -24,7 +24,7 @@ if(DIVESIM_RENDER)
   # usage requirement of the libraries they call; the module is then linked from objects only (those
   # sources and the graphics libraries'), never from the core's static libraries: the core's symbols
   # come from the executable at dlopen time, one copy of each registry and global.
-  add_library(divesim_graphics_commands OBJECT graphics_module.cpp cmd_render.cpp)
+  add_library(divesim_graphics_commands OBJECT graphics_module.cpp cmd_render.cpp scene_setup.cpp compare_render.cpp)
   target_include_directories(divesim_graphics_commands PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(divesim_graphics_commands PRIVATE DIVESIM_VERSION="${PROJECT_VERSION}")
   target_link_libraries(divesim_graphics_commands PRIVATE divesim_render divesim_sweep_figures CLI11::CLI11

@@ -47,6 +47,7 @@ add_library(divesim_render STATIC
   texture.cpp
   framebuffer.cpp
   camera.cpp
+  fleet.cpp
   transforms.cpp
   timeline.cpp
   line_batch.cpp
@@ -60,6 +61,7 @@ add_library(divesim_render STATIC
   ticks.cpp
   chart.cpp
   figure_grid.cpp
+  comparison_figures.cpp
   figure_page.cpp
   hud.cpp
   plots.cpp

@@ -73,6 +73,30 @@ CameraPose camera_pose(const CameraSettings& s, const telemetry::Sample& vehicle
   return pose;
 }
 
+CameraPose camera_pose(const CameraSettings& settings, const telemetry::Sample& lead,
+                       std::span<const Eigen::Vector3d> positions) {
+  if (positions.empty()) return camera_pose(settings, lead);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& p : positions) centre += p;
+  centre /= static_cast<double>(positions.size());
+  double radius = 0.0;
+  for (const auto& p : positions) radius = std::max(radius, (p - centre).norm());
+  // One vehicle (4.5 m long) fills the single-vehicle rigs' view comfortably; the group's extent
+  // grows the distances from there.
+  const double scale = std::max(1.0, (2.0 * radius + 4.5) / 6.0);
+  CameraSettings scaled = settings;
+  scaled.chase_distance_m *= scale;
+  scaled.chase_height_m *= scale;
+  scaled.side_distance_m *= scale;
+  scaled.orbit_radius_m *= scale;
+  scaled.tripod_frame_m *= scale;
+  telemetry::Sample group = lead;
+  group.x = centre.x();
+  group.y = centre.y();
+  group.z = centre.z();
+  return camera_pose(scaled, group);
+}
+
 Eigen::Vector3d tripod_for(const telemetry::Sample& start) {
   const Eigen::Vector3d heading(std::cos(start.yaw), std::sin(start.yaw), 0.0);
   const Eigen::Vector3d starboard(-heading.y(), heading.x(), 0.0);

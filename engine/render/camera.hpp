@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -45,5 +46,11 @@ struct CameraSettings {
 Eigen::Vector3d tripod_for(const telemetry::Sample& start);
 
 CameraPose camera_pose(const CameraSettings& settings, const telemetry::Sample& vehicle);
+
+// The same rig framing several vehicles (a comparison, render/fleet.hpp): aimed at their mean position
+// with its distances (and the fixed camera's frame) grown with how far apart they are, so all stay in
+// view; it follows the heading and time of `lead` (the first vehicle's state).
+CameraPose camera_pose(const CameraSettings& settings, const telemetry::Sample& lead,
+                       std::span<const Eigen::Vector3d> positions);
 
 }  // namespace divesim::render

@@ -34,6 +34,11 @@ struct ChartSeries {
   std::string label;
 };
 
+// Whether the series has a finite value to draw.
+inline bool has_data(const ChartSeries& series) {
+  return std::any_of(series.y.begin(), series.y.end(), [](double v) { return std::isfinite(v); });
+}
+
 // A filled band between two curves over the same x (an envelope: min-max, 5-95 %), drawn under the
 // series in an opaque colour so overlapping bands stay legible in print. NaN ends a stretch.
 struct ChartBand {

@@ -20,11 +20,13 @@ std::size_t frame_count(double span_s, double speed, double fps) {
   return static_cast<std::size_t>(std::floor(span_s * fps / speed + 1e-9)) + 1U;
 }
 
-DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job) {
-  if (telemetry.samples.empty()) throw std::invalid_argument("telemetry has no samples to render");
+namespace {
+
+// The span, speed and frame count of a video of the recorded times [first, last].
+DiveVideoResult plan_video(double first, double last, const DiveVideoJob& job) {
   DiveVideoResult result;
-  result.t0 = std::max(job.t0.value_or(telemetry.samples.front().t), telemetry.samples.front().t);
-  result.t1 = std::min(job.t1.value_or(telemetry.samples.back().t), telemetry.samples.back().t);
+  result.t0 = std::max(job.t0.value_or(first), first);
+  result.t1 = std::min(job.t1.value_or(last), last);
   if (!(result.t1 > result.t0)) {
     throw std::invalid_argument("empty time span: t0 = " + std::to_string(result.t0) +
                                 " s, t1 = " + std::to_string(result.t1) + " s");
@@ -33,14 +35,22 @@ DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const D
   result.speed = job.speed > 0.0 ? job.speed : default_video_speed(result.t1 - result.t0);
   result.frames = frame_count(result.t1 - result.t0, result.speed, job.fps);
   result.video_seconds = static_cast<double>(result.frames) / job.fps;
+  return result;
+}
 
-  const Timeline timeline(telemetry, result.speed);
+CameraSettings video_camera(const DiveVideoJob& job, const DiveVideoResult& plan, const telemetry::Sample& start) {
   CameraSettings camera;
   camera.mode = job.camera;
-  camera.tripod = tripod_for(timeline.at(result.t0));
+  camera.tripod = tripod_for(start);
   // The orbit turns once every 20 s of video whatever the playback speed.
-  camera.orbit_period_s = 20.0 * result.speed;
+  camera.orbit_period_s = 20.0 * plan.speed;
+  return camera;
+}
 
+using DrawFrame = std::function<void(FrameRenderer& renderer, double t, double video_time, float dt)>;
+
+// Renders the planned frames with draw into the job's sinks; result gets what was written.
+void write_video(DiveVideoResult& result, const DiveVideoJob& job, const DrawFrame& draw) {
   std::vector<std::unique_ptr<FrameSink>> sinks;
   std::filesystem::path frames_dir = job.frames_dir;
   if (!job.video.empty()) {
@@ -82,7 +92,7 @@ DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const D
     }
     const double video_time = static_cast<double>(rendered) / job.fps;
     const double t = std::min(result.t0 + video_time * result.speed, result.t1);
-    renderer.render(timeline, t, camera, video_time, dt);
+    draw(renderer, t, video_time, dt);
     renderer.read_rgbx(rgbx);
     write_frame(rendered + 1);
     result.last_frame_t = t;
@@ -92,6 +102,44 @@ DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const D
   for (auto& sink : sinks) sink->finish();
   if (job.progress) progress.finish();
   result.wall_s = progress.elapsed_s();
+}
+
+// From this sim time on, the table of results: the last 3 s of video, or the last quarter of a video
+// shorter than 12 s.
+double results_from(const DiveVideoResult& plan, double fps) {
+  const double frames = std::min(3.0 * fps, 0.25 * static_cast<double>(plan.frames));
+  return plan.t1 - frames / fps * plan.speed;
+}
+
+}  // namespace
+
+DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job) {
+  if (telemetry.samples.empty()) throw std::invalid_argument("telemetry has no samples to render");
+  DiveVideoResult result = plan_video(telemetry.samples.front().t, telemetry.samples.back().t, job);
+  const Timeline timeline(telemetry, result.speed);
+  const CameraSettings camera = video_camera(job, result, timeline.at(result.t0));
+  write_video(result, job, [&](FrameRenderer& renderer, double t, double video_time, float dt) {
+    renderer.render(timeline, t, camera, video_time, dt);
+  });
+  return result;
+}
+
+DiveVideoResult render_fleet_video(const std::vector<FleetMember>& members, const DiveVideoJob& job) {
+  if (members.empty()) throw std::invalid_argument("no runs to render");
+  double first = 0.0, last = 0.0;
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const auto& samples = members[k].telemetry->samples;
+    if (samples.empty()) throw std::invalid_argument(members[k].label + ": telemetry has no samples to render");
+    first = k == 0 ? samples.front().t : std::min(first, samples.front().t);
+    last = k == 0 ? samples.back().t : std::max(last, samples.back().t);
+  }
+  DiveVideoResult result = plan_video(first, last, job);
+  Fleet fleet(members, result.speed);
+  fleet.results_from_t = results_from(result, job.fps);
+  const CameraSettings camera = video_camera(job, result, fleet.timeline(0).at(result.t0));
+  write_video(result, job, [&](FrameRenderer& renderer, double t, double video_time, float dt) {
+    renderer.render(fleet, t, camera, video_time, dt);
+  });
   return result;
 }
 

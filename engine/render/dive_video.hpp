@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "render/camera.hpp"
+#include "render/fleet.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/video_writer.hpp"
 #include "telemetry/telemetry.hpp"
@@ -53,5 +55,10 @@ std::size_t frame_count(double span_s, double speed, double fps);
 // left under its final name). When ffmpeg cannot be started it says so on stderr and writes PNG frames
 // to `frames_dir` (or video's directory / "frames") instead.
 DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job);
+
+// The same for several runs in the same water (render/fleet.hpp: colours, offsets, labels), over the
+// span of all of them; the last 3 s of video (the last quarter of a shorter one) show the table of the
+// runs' t90 and overshoot.
+DiveVideoResult render_fleet_video(const std::vector<FleetMember>& members, const DiveVideoJob& job);
 
 }  // namespace divesim::render

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "render/camera.hpp"
+#include "render/fleet.hpp"
 #include "render/framebuffer.hpp"
 #include "render/hud.hpp"
 #include "render/scene_renderer.hpp"
@@ -33,6 +35,9 @@ class FrameRenderer {
   // any playback speed).
   void render(const Timeline& timeline, double t, const CameraSettings& camera, double animation_time_s,
               float dt);
+  // The same for several runs in the same water (a comparison): every vehicle at time t, drawn at its
+  // offset in its paint and framed together by the camera; the HUD's comparison panel and charts.
+  void render(const Fleet& fleet, double t, const CameraSettings& camera, double animation_time_s, float dt);
   // The frame rendered last, as RGB or as RGBX (Framebuffer::read_rgbx).
   void read_rgb(std::vector<std::uint8_t>& rgb) const;
   void read_rgbx(std::vector<std::uint8_t>& rgbx) const;
@@ -41,6 +46,10 @@ class FrameRenderer {
 
  private:
   friend struct testing::RenderHooks;  // reaches the scene's and the HUD's variants
+
+  // Scene (input: the state and camera set), then the HUD by draw_hud over the panels of `layout`.
+  void compose(SceneInput& input, const HudLayout& layout,
+               const std::function<void(const std::vector<ScreenLabel>&)>& draw_hud);
 
   FrameSettings settings_;
   Framebuffer target_;

@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "render/fleet.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/timeline.hpp"
 
@@ -31,6 +32,9 @@ struct HudLayout {
   std::optional<PixelRect> state, control, warning, depth_chart, pitch_chart;
   // The strip charts sit in one panel across the bottom of the frame, which the scene never touches.
   std::optional<PixelRect> chart_strip;
+  // A comparison's (Fleet) panels instead of state and control: every vehicle's state in its colour,
+  // and from Fleet::results_from_t on the table of their step-response figures.
+  std::optional<PixelRect> comparison, results;
   std::vector<OpaquePanel> opaque_panels() const;  // those present, in the panel colour
 };
 
@@ -49,6 +53,12 @@ class Hud {
   // clock; nothing depends on it).
   void draw(const Timeline& timeline, const telemetry::Sample& now, const std::vector<ScreenLabel>& labels,
             const HudLayout& layout, const HudOptions& options, int width, int height, float dt);
+
+  // The same for several runs at sim time t: the comparison panel (and the results table at the end) and
+  // charts with one depth and one pitch curve per run in its colour.
+  HudLayout layout(const Fleet& fleet, double t, int width, int height) const;
+  void draw(const Fleet& fleet, double t, const std::vector<ScreenLabel>& labels, const HudLayout& layout,
+            const HudOptions& options, int width, int height, float dt);
 
  private:
   // What only tests and benchmarks change, through testing::RenderHooks: parts of the HUD left out, and

@@ -43,10 +43,6 @@ ChartSeries series_of(const telemetry::Telemetry& t, const Getter& x, const Gett
   return s;
 }
 
-bool has_data(const ChartSeries& s) {
-  return std::any_of(s.y.begin(), s.y.end(), [](double v) { return std::isfinite(v); });
-}
-
 bool nonzero(const ChartSeries& s) {
   return std::any_of(s.y.begin(), s.y.end(), [](double v) { return std::isfinite(v) && std::abs(v) > 1e-9; });
 }

@@ -88,6 +88,36 @@ Eigen::Matrix4f part_transform(const DrawnVehiclePart& part, const telemetry::Sa
   return hinge.matrix();
 }
 
+// The vehicles to draw: the input's fleet, or its one vehicle (unpainted).
+std::vector<SceneVehicle> drawn_vehicles(const SceneInput& in) {
+  if (!in.fleet.empty()) return in.fleet;
+  SceneVehicle one;
+  one.timeline = in.timeline;
+  one.now = in.now;
+  one.propeller_angle = in.propeller_angle;
+  return {one};
+}
+
+Vector3d drawn_position(const SceneVehicle& v) {
+  return Vector3d(v.now.x, v.now.y, v.now.z) + v.offset;
+}
+
+// The pixel (top-left origin) a point projects to, when it is in front of the camera and inside the
+// frame's central 98 %.
+std::optional<Eigen::Vector2f> screen_pixel(const Eigen::Matrix4f& vp, const Vector3d& point, int width,
+                                            int height) {
+  const Eigen::Vector4f clip = vp * Eigen::Vector4f(point.cast<float>().homogeneous());
+  if (clip.w() <= 0.1F) return std::nullopt;
+  const Eigen::Vector2f ndc = clip.head<2>() / clip.w();
+  if (ndc.cwiseAbs().maxCoeff() > 0.98F) return std::nullopt;
+  return Eigen::Vector2f((0.5F + 0.5F * ndc.x()) * static_cast<float>(width),
+                         (0.5F - 0.5F * ndc.y()) * static_cast<float>(height));
+}
+
+Vector4f with_alpha(const Eigen::Vector3f& rgb, float alpha) {
+  return {rgb.x(), rgb.y(), rgb.z(), alpha};
+}
+
 // Each panel's pixels get its colour and the nearest depth, so every later draw (depth test LEQUAL,
 // geometry beyond the near plane) fails there before its fragment shader runs. A scissored clear is
 // the cheapest fill there is: no shader, no blending.
@@ -227,7 +257,15 @@ SceneRenderer::~SceneRenderer() = default;
 std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   Impl& m = *impl_;
   const telemetry::Sample& s = in.now;
-  const Vector3d p(s.x, s.y, s.z);
+  const std::vector<SceneVehicle> vehicles = drawn_vehicles(in);
+  const bool painted = !in.fleet.empty();
+  // Where the vehicles are drawn: the one vehicle's position, or the fleet's mean.
+  Vector3d p(s.x, s.y, s.z);
+  if (painted) {
+    p = Vector3d::Zero();
+    for (const auto& v : vehicles) p += drawn_position(v);
+    p /= static_cast<double>(vehicles.size());
+  }
   const double aspect = static_cast<double>(in.width) / static_cast<double>(in.height);
   const Eigen::Matrix4f view = look_at(in.camera.eye, in.camera.target, in.camera.up);
   const Eigen::Matrix4f projection = perspective(in.camera.fov_y, aspect, 0.1, 900.0);
@@ -248,19 +286,24 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   // frame costs on a CPU rasterizer, and x264 needs the other core.
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  Eigen::Matrix4f body = Eigen::Matrix4f::Identity();
-  body.block<3, 3>(0, 0) = body_to_ned(s.roll, s.pitch, s.yaw).cast<float>();
-  body.block<3, 1>(0, 3) = p.cast<float>();
   if (variant_.vehicle) {
     Impl::common_uniforms(m.lit, vp, eye, time);
+    // A fleet's hulls in their paints: the paint replaces the hull's own yellow (lit.frag).
+    m.lit.set("u_paint_from", hull_albedo());
     // Every part is a closed surface wound counter-clockwise seen from outside (hull_mesh.hpp): the faces
     // turned away are hidden anyway, and culling them spares llvmpipe setting up and rasterising half the
     // vehicle's triangles.
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
-    for (const auto& part : m.parts) {
-      m.lit.set("u_model", Eigen::Matrix4f(body * part_transform(part, s, in.propeller_angle)));
-      part.buffer.draw();
+    for (const auto& v : vehicles) {
+      Eigen::Matrix4f body = Eigen::Matrix4f::Identity();
+      body.block<3, 3>(0, 0) = body_to_ned(v.now.roll, v.now.pitch, v.now.yaw).cast<float>();
+      body.block<3, 1>(0, 3) = drawn_position(v).cast<float>();
+      m.lit.set("u_paint", with_alpha(v.paint, painted ? 1.0F : 0.0F));
+      for (const auto& part : m.parts) {
+        m.lit.set("u_model", Eigen::Matrix4f(body * part_transform(part, v.now, v.propeller_angle)));
+        part.buffer.draw();
+      }
     }
     glDisable(GL_CULL_FACE);
   }
@@ -328,15 +371,17 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
   // Lines: trail, reference line, ruler.
   std::vector<ScreenLabel> labels;
   m.lines.clear();
-  const auto& samples = in.timeline->telemetry().samples;
   if (variant_.trail) {
-    const std::size_t stride = std::max<std::size_t>(1, samples.size() / kMaxTrailPoints);
-    const std::size_t last = in.timeline->index_at(s.t);
-    std::vector<Vector3d> trail;
-    for (std::size_t i = 0; i <= last; i += stride)
-      trail.emplace_back(samples[i].x, samples[i].y, samples[i].z);
-    trail.push_back(p);
-    m.lines.add_polyline(trail, kTrailColour, 3.0F);
+    for (const auto& v : vehicles) {
+      const auto& samples = v.timeline->telemetry().samples;
+      const std::size_t stride = std::max<std::size_t>(1, samples.size() / kMaxTrailPoints);
+      const std::size_t last = v.timeline->index_at(v.now.t);
+      std::vector<Vector3d> trail;
+      for (std::size_t i = 0; i <= last; i += stride)
+        trail.push_back(Vector3d(samples[i].x, samples[i].y, samples[i].z) + v.offset);
+      trail.push_back(drawn_position(v));
+      m.lines.add_polyline(trail, painted ? with_alpha(v.paint, kTrailColour.w()) : kTrailColour, 3.0F);
+    }
   }
   const Vector3d forward = (in.camera.target - in.camera.eye).normalized();
   const Vector3d right = forward.cross(in.camera.up).normalized();
@@ -366,22 +411,31 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
       m.lines.add_segment(at, at + (major ? 2.5 : 1.2) * tick * right, kRulerColour, major ? 2.0F : 1.5F);
       if (!major) continue;
       const Vector3d label_at = at + 3.0 * tick * right;
-      const Eigen::Vector4f clip = vp * Eigen::Vector4f(label_at.cast<float>().homogeneous());
       // Past the visibility of the water the ruler has faded into the fog: so do its numbers.
-      if (clip.w() <= 0.1F || (label_at - in.camera.eye).norm() > 70.0) continue;
-      const Eigen::Vector2f ndc = clip.head<2>() / clip.w();
-      if (ndc.cwiseAbs().maxCoeff() > 0.98F) continue;
+      if ((label_at - in.camera.eye).norm() > 70.0) continue;
+      const auto pixel = screen_pixel(vp, label_at, in.width, in.height);
+      if (!pixel) continue;
       char text[16];
       std::snprintf(text, sizeof(text), "%d m", d);
-      labels.push_back({Eigen::Vector2f((0.5F + 0.5F * ndc.x()) * static_cast<float>(in.width),
-                                        (0.5F - 0.5F * ndc.y()) * static_cast<float>(in.height)),
-                        text, kRulerColour});
+      labels.push_back({*pixel, text, kRulerColour});
     }
-    const Vector3d mark(base.x(), base.y(), p.z());
-    m.lines.add_segment(mark - 2.0 * tick * right, mark + 4.0 * tick * right, kVehicleMarkColour, 3.0F);
+    for (const auto& v : vehicles) {
+      const Vector3d mark(base.x(), base.y(), drawn_position(v).z());
+      m.lines.add_segment(mark - 2.0 * tick * right, mark + 4.0 * tick * right,
+                          painted ? with_alpha(v.paint, 1.0F) : kVehicleMarkColour, 3.0F);
+    }
     if (has_reference) {
       const Vector3d ref(base.x(), base.y(), s.depth_ref);
       m.lines.add_segment(ref - 2.0 * tick * right, ref + 4.0 * tick * right, kReferenceColour, 3.0F);
+    }
+  }
+  if (painted) {
+    // Each vehicle's name above it, in its paint, where it is in view.
+    for (const auto& v : vehicles) {
+      if (v.label.empty()) continue;
+      const auto pixel =
+          screen_pixel(vp, drawn_position(v) + Vector3d(0.0, 0.0, -1.1), in.width, in.height);
+      if (pixel) labels.push_back({*pixel, v.label, with_alpha(v.paint, 1.0F)});
     }
   }
   glEnable(GL_BLEND);

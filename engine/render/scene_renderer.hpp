@@ -43,6 +43,16 @@ struct OpaquePanel {
 // Fills each panel of the bound framebuffer (frame_height rows) with its colour and the nearest depth.
 void fill_panels(const std::vector<OpaquePanel>& panels, int frame_height);
 
+// One of several vehicles drawn in the same water (SceneInput::fleet).
+struct SceneVehicle {
+  const Timeline* timeline = nullptr;  // its run: the trail
+  telemetry::Sample now;               // its interpolated state
+  double propeller_angle = 0.0;        // [rad]
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // drawn this far from where it is (NED [m])
+  Eigen::Vector3f paint = Eigen::Vector3f::Ones();   // the hull's colour (RGB in [0, 1]), also its trail's
+  std::string label;                                 // printed above it, in its paint
+};
+
 struct SceneInput {
   const Timeline* timeline = nullptr;
   telemetry::Sample now;         // the interpolated state to draw
@@ -58,6 +68,10 @@ struct SceneInput {
   // wave grids: setting up their hundreds or thousands of triangles once per rectangle costs what it saves or
   // more. The same pixels either way.
   std::vector<PixelRect> open_areas;
+  // Several vehicles instead of the one of timeline, now and propeller_angle (which then describe the
+  // first of them: the reference, the waves' time): each with its paint, trail, label and mark on the
+  // ruler. The reference sheet and the surface are centred on the vehicles' mean position.
+  std::vector<SceneVehicle> fleet;
 };
 
 struct ScreenLabel {
