@@ -37,3 +37,12 @@ add_dependencies(test_render_interrupt divesim)
 # The sea surface follows the physics' waves (needs sim's wave field for the reference values).
 divesim_gtest(test_render_waves SOURCES test_wave_surface.cpp LIBS divesim_render_test_support divesim_sim
               LABELS render TIMEOUT 300)
+
+# A comparison's frames and figures (`divesim compare --render`), and the command itself: the video's
+# facts (ffprobe) and its frames' vehicles.
+divesim_gtest(test_render_fleet SOURCES test_fleet.cpp LIBS divesim_render_test_support PkgConfig::STB
+              LABELS render TIMEOUT 300)
+divesim_gtest(test_compare_render SOURCES test_compare_render.cpp LIBS divesim_render_test_support divesim_sim
+              PkgConfig::STB LABELS "render;cli" TIMEOUT 300)
+target_compile_definitions(test_compare_render PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
+add_dependencies(test_compare_render divesim)

@@ -2,6 +2,7 @@
 
 #include <stb_image.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
@@ -23,6 +24,44 @@ bool is_hull_colour(const std::uint8_t* p) {
   const int r = p[0], g = p[1], b = p[2];
   // Yellow, not orange: green close to red (the reference markers are orange, g ~ 0.5 r).
   return r > 70 && g > 0.62 * r && r - b > 0.45 * r && g - b > 0.30 * g;
+}
+
+void hsv(double r, double g, double b, double& hue, double& saturation, double& value) {
+  const double hi = std::max({r, g, b}), lo = std::min({r, g, b});
+  value = hi;
+  saturation = hi > 0.0 ? (hi - lo) / hi : 0.0;
+  hue = 0.0;
+  if (hi - lo <= 0.0) return;
+  if (hi == r) {
+    hue = 60.0 * std::fmod((g - b) / (hi - lo) + 6.0, 6.0);
+  } else if (hi == g) {
+    hue = 60.0 * ((b - r) / (hi - lo) + 2.0);
+  } else {
+    hue = 60.0 * ((r - g) / (hi - lo) + 4.0);
+  }
+}
+
+PaintPixels paint_pixels(const Image& image, const float paint[3], int x0, int y0, int x1, int y1) {
+  double paint_hue = 0, paint_s = 0, paint_v = 0;
+  hsv(paint[0], paint[1], paint[2], paint_hue, paint_s, paint_v);
+  PaintPixels found;
+  for (int y = std::max(y0, 0); y < std::min(y1, image.height); ++y) {
+    for (int x = std::max(x0, 0); x < std::min(x1, image.width); ++x) {
+      const std::uint8_t* p = image.at(x, y);
+      double h = 0, s = 0, v = 0;
+      hsv(p[0] / 255.0, p[1] / 255.0, p[2] / 255.0, h, s, v);
+      const double apart = std::abs(std::remainder(h - paint_hue, 360.0));
+      if (s < 0.45 || v < 0.25 || apart > 28.0) continue;
+      ++found.pixels;
+      found.centroid_x += x;
+      found.centroid_y += y;
+    }
+  }
+  if (found.pixels > 0) {
+    found.centroid_x /= static_cast<double>(found.pixels);
+    found.centroid_y /= static_cast<double>(found.pixels);
+  }
+  return found;
 }
 
 MaskShape hull_shape(const Image& image) {

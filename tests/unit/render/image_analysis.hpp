@@ -30,6 +30,17 @@ struct MaskShape {
 };
 MaskShape hull_shape(const Image& image);
 
+// The pixels of a paint (render/fleet.hpp) under the scene's lighting and fog, inside [x0, x1) x [y0, y1):
+// saturated and bright enough, with a hue within 28 degrees of the paint's (the water's saturated blue
+// lies 45 degrees or more from every paint but the sixth).
+struct PaintPixels {
+  std::size_t pixels = 0;
+  double centroid_x = 0, centroid_y = 0;  // [px], top-left origin
+};
+PaintPixels paint_pixels(const Image& image, const float paint[3], int x0, int y0, int x1, int y1);
+// The hue of an RGB colour in degrees [0, 360), its saturation and value in [0, 1] (HSV).
+void hsv(double r, double g, double b, double& hue, double& saturation, double& value);
+
 // Pixels whose RGB differs by more than `tolerance` in any channel, inside [x0, x1) x [y0, y1).
 std::size_t differing_pixels(const Image& a, const Image& b, int x0, int y0, int x1, int y1,
                              int tolerance = 8);
