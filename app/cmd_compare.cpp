@@ -66,7 +66,6 @@ const GraphicsModule* video_module(CompareOptions& opt) {
 #endif
 }
 
-
 std::string last_part(const std::string& name) {
   return name.substr(name.rfind('.') + 1);
 }
@@ -192,11 +191,8 @@ void register_compare(CLI::App& app) {
   cmd->add_option("--size", opt->size, "video size WIDTHxHEIGHT (even numbers)")
       ->capture_default_str()
       ->needs(render);
-  cmd->add_option("--fps", opt->video.fps, "video frames per second")
-      ->capture_default_str()
-      ->needs(render);
-  cmd->add_option("--camera", opt->video.camera,
-                  "chase, side, orbit or fixed, framing all the vehicles")
+  cmd->add_option("--fps", opt->video.fps, "video frames per second")->capture_default_str()->needs(render);
+  cmd->add_option("--camera", opt->video.camera, "chase, side, orbit or fixed, framing all the vehicles")
       ->capture_default_str()
       ->needs(render);
   cmd->add_option("--speed", opt->video.speed,

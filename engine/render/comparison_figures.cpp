@@ -36,8 +36,8 @@ const Quantity kQuantities[] = {
      [](const telemetry::Sample& s) { return s.u; }, nullptr},
 };
 
-ChartSeries run_series(const telemetry::Telemetry& t, ValueOf value, ImU32 colour, bool dashed, std::string label,
-                      float thickness) {
+ChartSeries run_series(const telemetry::Telemetry& t, ValueOf value, ImU32 colour, bool dashed,
+                       std::string label, float thickness) {
   ChartSeries s;
   s.colour = colour;
   s.dashed = dashed;
@@ -53,9 +53,9 @@ ChartSeries run_series(const telemetry::Telemetry& t, ValueOf value, ImU32 colou
 }  // namespace
 
 ImU32 comparison_colour(std::size_t k) {
-  static const ImU32 kColours[] = {IM_COL32(0, 114, 178, 255),   IM_COL32(213, 94, 0, 255),
-                                   IM_COL32(0, 158, 115, 255),   IM_COL32(204, 121, 167, 255),
-                                   IM_COL32(230, 159, 0, 255),   IM_COL32(86, 180, 233, 255)};
+  static const ImU32 kColours[] = {IM_COL32(0, 114, 178, 255), IM_COL32(213, 94, 0, 255),
+                                   IM_COL32(0, 158, 115, 255), IM_COL32(204, 121, 167, 255),
+                                   IM_COL32(230, 159, 0, 255), IM_COL32(86, 180, 233, 255)};
   return kColours[k % std::size(kColours)];
 }
 
@@ -83,15 +83,18 @@ std::vector<ComparisonFigure> write_comparison_figures(const std::vector<Compare
     figure.file = dir / q.file;
     for (std::size_t k = 0; k < runs.size(); ++k) {
       figure.run_colours.push_back(comparison_colour(k));
-      spec.series.push_back(run_series(*runs[k].telemetry, q.value, comparison_colour(k), false, runs[k].label, 2.6F));
+      spec.series.push_back(
+          run_series(*runs[k].telemetry, q.value, comparison_colour(k), false, runs[k].label, 2.6F));
     }
     if (q.reference != nullptr) {
-      ChartSeries reference = run_series(lead, q.reference, IM_COL32(20, 20, 20, 255), true, "reference", 2.0F);
+      ChartSeries reference =
+          run_series(lead, q.reference, IM_COL32(20, 20, 20, 255), true, "reference", 2.0F);
       if (has_data(reference)) spec.series.push_back(std::move(reference));
     }
     FigureGrid grid;
     grid.title = lead.scenario + ": " + q.title + ", " + std::to_string(runs.size()) + " controllers";
-    grid.caption = "divesim compare " + lead.scenario + " (same scenario, seed and conditions for every controller)";
+    grid.caption =
+        "divesim compare " + lead.scenario + " (same scenario, seed and conditions for every controller)";
     grid.width = 1600;
     grid.height = 900;
     grid.panels = {spec};

@@ -21,8 +21,8 @@ struct ComparedRun {
 
 struct ComparisonFigure {
   std::filesystem::path file;
-  ChartFrame panel;                 // where the data is drawn, to find a curve's pixels
-  std::vector<ImU32> run_colours;   // each run's curve colour, in run order
+  ChartFrame panel;                // where the data is drawn, to find a curve's pixels
+  std::vector<ImU32> run_colours;  // each run's curve colour, in run order
 };
 
 // The k-th run's curve colour in the comparison figures.

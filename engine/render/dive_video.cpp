@@ -38,7 +38,8 @@ DiveVideoResult plan_video(double first, double last, const DiveVideoJob& job) {
   return result;
 }
 
-CameraSettings video_camera(const DiveVideoJob& job, const DiveVideoResult& plan, const telemetry::Sample& start) {
+CameraSettings video_camera(const DiveVideoJob& job, const DiveVideoResult& plan,
+                            const telemetry::Sample& start) {
   CameraSettings camera;
   camera.mode = job.camera;
   camera.tripod = tripod_for(start);
@@ -129,7 +130,8 @@ DiveVideoResult render_fleet_video(const std::vector<FleetMember>& members, cons
   double first = 0.0, last = 0.0;
   for (std::size_t k = 0; k < members.size(); ++k) {
     const auto& samples = members[k].telemetry->samples;
-    if (samples.empty()) throw std::invalid_argument(members[k].label + ": telemetry has no samples to render");
+    if (samples.empty())
+      throw std::invalid_argument(members[k].label + ": telemetry has no samples to render");
     first = k == 0 ? samples.front().t : std::min(first, samples.front().t);
     last = k == 0 ? samples.back().t : std::max(last, samples.back().t);
   }

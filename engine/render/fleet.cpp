@@ -22,7 +22,8 @@ Fleet::Fleet(std::vector<FleetMember> members, double video_speed, double spacin
     : members_(std::move(members)), spacing_m_(spacing_m) {
   if (members_.empty()) throw std::invalid_argument("a fleet needs at least one run");
   for (const auto& m : members_) {
-    if (m.telemetry == nullptr) throw std::invalid_argument("fleet member '" + m.label + "' has no telemetry");
+    if (m.telemetry == nullptr)
+      throw std::invalid_argument("fleet member '" + m.label + "' has no telemetry");
     timelines_.emplace_back(*m.telemetry, video_speed);
   }
   // Across the first run's start heading, to starboard in member order, centred on the start.

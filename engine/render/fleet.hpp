@@ -16,10 +16,10 @@
 namespace divesim::render {
 
 struct FleetMember {
-  const telemetry::Telemetry* telemetry = nullptr;  // outlives the Fleet
-  std::string label;                                // the controller's name
-  Eigen::Vector3f colour = Eigen::Vector3f::Ones(); // RGB in [0, 1]: fleet_colour(k)
-  std::string t90, overshoot;                       // as the table at the end shows them ("323.5 s")
+  const telemetry::Telemetry* telemetry = nullptr;   // outlives the Fleet
+  std::string label;                                 // the controller's name
+  Eigen::Vector3f colour = Eigen::Vector3f::Ones();  // RGB in [0, 1]: fleet_colour(k)
+  std::string t90, overshoot;                        // as the table at the end shows them ("323.5 s")
 };
 
 // The k-th colour of the fleet (cycling after six): the hull's own yellow first, then hues that stay

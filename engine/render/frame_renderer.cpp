@@ -26,8 +26,8 @@ void FrameRenderer::render(const Timeline& timeline, double t, const CameraSetti
   });
 }
 
-void FrameRenderer::render(const Fleet& fleet, double t, const CameraSettings& camera, double animation_time_s,
-                           float dt) {
+void FrameRenderer::render(const Fleet& fleet, double t, const CameraSettings& camera,
+                           double animation_time_s, float dt) {
   SceneInput input;
   std::vector<Eigen::Vector3d> positions;
   for (std::size_t k = 0; k < fleet.size(); ++k) {

@@ -323,7 +323,8 @@ struct Hud::Impl {
     }
     y += line();
     const char* heads[] = {"controller", "depth", "pitch", "stern"};
-    for (int c = 0; c < 4; ++c) fixed->AddText(f.small, f.small->FontSize, ImVec2(columns[c], y), kLabel, heads[c]);
+    for (int c = 0; c < 4; ++c)
+      fixed->AddText(f.small, f.small->FontSize, ImVec2(columns[c], y), kLabel, heads[c]);
     y += line();
     for (std::size_t k = 0; k < fleet.size(); ++k) {
       const telemetry::Sample now = fleet.timeline(k).at(t);
@@ -333,7 +334,8 @@ struct Hud::Impl {
       fixed->AddRectFilled(ImVec2(x0, mid - 0.5F * swatch), ImVec2(x0 + swatch, mid + 0.5F * swatch), colour);
       const std::string name = fitted(f.bold, fleet.member(k).label, columns[1] - x0 - swatch - pad());
       fixed->AddText(f.bold, f.bold->FontSize, ImVec2(x0 + swatch + 0.5F * pad(), y), colour, name.c_str());
-      changing->AddText(f.bold, f.bold->FontSize, ImVec2(columns[1], y), kValue, number(now.z, 2, " m").c_str());
+      changing->AddText(f.bold, f.bold->FontSize, ImVec2(columns[1], y), kValue,
+                        number(now.z, 2, " m").c_str());
       changing->AddText(f.bold, f.bold->FontSize, ImVec2(columns[2], y), kValue,
                         number(now.pitch * common::kDegPerRad, 1, kDegSign, true).c_str());
       changing->AddText(f.bold, f.bold->FontSize, ImVec2(columns[3], y), kValue,
@@ -357,7 +359,8 @@ struct Hud::Impl {
     fixed->AddText(f.large, f.large->FontSize, ImVec2(x0, y), kHeading, "Step response");
     y += f.large->FontSize * 1.25F;
     const char* heads[] = {"controller", "t90", "overshoot"};
-    for (int c = 0; c < 3; ++c) fixed->AddText(f.small, f.small->FontSize, ImVec2(columns[c], y), kLabel, heads[c]);
+    for (int c = 0; c < 3; ++c)
+      fixed->AddText(f.small, f.small->FontSize, ImVec2(columns[c], y), kLabel, heads[c]);
     y += line();
     for (std::size_t k = 0; k < fleet.size(); ++k) {
       const FleetMember& member = fleet.member(k);
@@ -501,8 +504,8 @@ HudLayout Hud::layout(const Fleet& fleet, double t, int width, int height) const
   if (t >= fleet.results_from_t) {
     const float table_w = 420.0F * s;
     const float table_h = 2.0F * m.pad() + m.imgui.fonts().large->FontSize * 1.25F + line * (rows + 1.0F);
-    const float top = layout.depth_chart ? static_cast<float>(layout.depth_chart->y) - margin
-                                         : static_cast<float>(height);
+    const float top =
+        layout.depth_chart ? static_cast<float>(layout.depth_chart->y) - margin : static_cast<float>(height);
     const float y = std::max(margin + panel_h + margin, 0.5F * (top - table_h));
     layout.results = whole_pixels(static_cast<float>(width) - margin - table_w, y, table_w, table_h);
   }

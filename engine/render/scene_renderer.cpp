@@ -433,8 +433,7 @@ std::vector<ScreenLabel> SceneRenderer::draw(const SceneInput& in) {
     // Each vehicle's name above it, in its paint, where it is in view.
     for (const auto& v : vehicles) {
       if (v.label.empty()) continue;
-      const auto pixel =
-          screen_pixel(vp, drawn_position(v) + Vector3d(0.0, 0.0, -1.1), in.width, in.height);
+      const auto pixel = screen_pixel(vp, drawn_position(v) + Vector3d(0.0, 0.0, -1.1), in.width, in.height);
       if (pixel) labels.push_back({*pixel, v.label, with_alpha(v.paint, 1.0F)});
     }
   }

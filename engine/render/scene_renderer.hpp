@@ -45,9 +45,9 @@ void fill_panels(const std::vector<OpaquePanel>& panels, int frame_height);
 
 // One of several vehicles drawn in the same water (SceneInput::fleet).
 struct SceneVehicle {
-  const Timeline* timeline = nullptr;  // its run: the trail
-  telemetry::Sample now;               // its interpolated state
-  double propeller_angle = 0.0;        // [rad]
+  const Timeline* timeline = nullptr;                // its run: the trail
+  telemetry::Sample now;                             // its interpolated state
+  double propeller_angle = 0.0;                      // [rad]
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // drawn this far from where it is (NED [m])
   Eigen::Vector3f paint = Eigen::Vector3f::Ones();   // the hull's colour (RGB in [0, 1]), also its trail's
   std::string label;                                 // printed above it, in its paint

@@ -6,7 +6,8 @@
 #   - LD_DEBUG=libs: --version, --help, scenarios, controllers, run, compare and a sweep shard load
 #     none at run time either (not even through dlopen);
 #   - --help still lists render and gui;
-#   - with rendering: `divesim render --help` does load OSMesa (so the check above can see it), and a
+#   - with rendering: `divesim render --help` does load OSMesa (so the check above can see it), so does
+#     `divesim compare --render` (refused here for its camera before anything runs: exit 2), and a
 #     missing module is a message naming the path tried and exit status 1.
 set -u
 exe=$1 source_dir=$2 with_render=$3 with_gui=$4
@@ -72,6 +73,15 @@ if [ "$with_render" = 1 ]; then
   case "$loaded" in
     *libOSMesa.so*) echo "ok: divesim render loads the module and with it $loaded" ;;
     *) fail "divesim render --help did not load libOSMesa (loaded: ${loaded:-nothing}): the trace check is blind" ;;
+  esac
+
+  trace compare backstepping_3m --controllers pid --render --camera none -o "$work/compare-render"
+  if [ "$status" -ne 2 ] || ! grep -q -- "--camera" "$work/stderr"; then
+    fail "divesim compare --render --camera none: status $status (expected 2), stderr: $(cat "$work/stderr")"
+  fi
+  case "$loaded" in
+    *libOSMesa.so*) echo "ok: divesim compare --render loads the module (its camera checked there)" ;;
+    *) fail "divesim compare --render did not load libOSMesa (loaded: ${loaded:-nothing})" ;;
   esac
 
   DIVESIM_MODULE_DIR="$work/no-such-dir" "$exe" render --help >"$work/stdout" 2>"$work/stderr"

@@ -31,8 +31,8 @@ struct MaskShape {
 MaskShape hull_shape(const Image& image);
 
 // The pixels of a paint (render/fleet.hpp) under the scene's lighting and fog, inside [x0, x1) x [y0, y1):
-// saturated and bright enough, with a hue within 28 degrees of the paint's (the water's saturated blue
-// lies 45 degrees or more from every paint but the sixth).
+// saturated and bright enough, with a hue within 28 degrees of the paint's (the water's saturated
+// blue-green lies 45 degrees or more from the first four paints' hues).
 struct PaintPixels {
   std::size_t pixels = 0;
   double centroid_x = 0, centroid_y = 0;  // [px], top-left origin

@@ -45,11 +45,11 @@ render::testing::Image decoded_frame(const fs::path& video, int n, const fs::pat
 TEST(CompareRender, OneVideoWithEveryControllersVehicleAndTheOverlaidFigures) {
   const divesim::testing::TempDir dir;
   const fs::path out = dir / "cmp";
-  const auto result = divesim::testing::run_cli(
-      DIVESIM_EXE, dir,
-      {"compare", short_dive(dir), "--controllers", "backstepping,pid,fuzzy_mrac", "--render", "--size",
-       std::to_string(kWidth) + "x" + std::to_string(kHeight), "--fps", "10", "--speed", "1", "-q", "-o",
-       out.string()});
+  const auto result =
+      divesim::testing::run_cli(DIVESIM_EXE, dir,
+                                {"compare", short_dive(dir), "--controllers", "backstepping,pid,fuzzy_mrac",
+                                 "--render", "--size", std::to_string(kWidth) + "x" + std::to_string(kHeight),
+                                 "--fps", "10", "--speed", "1", "-q", "-o", out.string()});
   ASSERT_EQ(result.status, 0) << result.err;
   for (const char* name : {"backstepping", "pid", "fuzzy_mrac"})
     EXPECT_TRUE(fs::exists(out / name / "telemetry.csv")) << name;
@@ -69,8 +69,8 @@ TEST(CompareRender, OneVideoWithEveryControllersVehicleAndTheOverlaidFigures) {
   for (std::size_t k = 0; k < 4; ++k) {
     const Eigen::Vector3f c = render::fleet_colour(k);
     const float paint[3] = {c.x(), c.y(), c.z()};
-    const auto found = render::testing::paint_pixels(frame, paint, kWidth / 4, kHeight * 3 / 10, kWidth,
-                                                     kHeight * 2 / 3);
+    const auto found =
+        render::testing::paint_pixels(frame, paint, kWidth / 4, kHeight * 3 / 10, kWidth, kHeight * 2 / 3);
     if (k < 3) {
       EXPECT_GT(found.pixels, 100U) << "controller " << k << "'s vehicle in its paint";
     } else {
@@ -95,7 +95,8 @@ TEST(CompareRender, BadVideoOptionsAreRefusedBeforeAnythingRuns) {
   const std::vector<std::vector<std::string>> bad{
       {"--render", "--camera", "above"}, {"--render", "--size", "321x200"}, {"--render", "--fps", "0"}};
   for (const auto& options : bad) {
-    std::vector<std::string> args{"compare", scenario, "--controllers", "backstepping,pid", "-o", out.string()};
+    std::vector<std::string> args{"compare",          scenario, "--controllers",
+                                  "backstepping,pid", "-o",     out.string()};
     args.insert(args.end(), options.begin(), options.end());
     const auto result = divesim::testing::run_cli(DIVESIM_EXE, dir, args);
     EXPECT_EQ(result.status, 2) << options[1] << ": " << result.err;
@@ -104,7 +105,8 @@ TEST(CompareRender, BadVideoOptionsAreRefusedBeforeAnythingRuns) {
   }
   // A video option without --render is a mistake, not silently ignored.
   const auto result = divesim::testing::run_cli(
-      DIVESIM_EXE, dir, {"compare", scenario, "--controllers", "pid", "--size", "320x180", "-o", out.string()});
+      DIVESIM_EXE, dir,
+      {"compare", scenario, "--controllers", "pid", "--size", "320x180", "-o", out.string()});
   EXPECT_EQ(result.status, 2) << result.err;
   EXPECT_FALSE(fs::exists(out));
 }

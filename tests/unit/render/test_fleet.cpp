@@ -57,8 +57,8 @@ std::vector<FleetMember> members(const std::vector<telemetry::Telemetry>& runs) 
 
 TEST_F(Fleets, EveryVehicleShowsInItsPaintApartFromTheOthers) {
   // Three runs held at the same depth and attitude: in the water they would be one on top of another.
-  const std::vector<telemetry::Telemetry> runs{testing::still_vehicle(8.0, 0.0), testing::still_vehicle(8.0, 0.0),
-                                               testing::still_vehicle(8.0, 0.0)};
+  const std::vector<telemetry::Telemetry> runs{
+      testing::still_vehicle(8.0, 0.0), testing::still_vehicle(8.0, 0.0), testing::still_vehicle(8.0, 0.0)};
   const Fleet fleet(members(runs));
   const Image image = fleet_frame(fleet, 0.5, 480, 270, "fleet_three.png");
   std::vector<testing::PaintPixels> found;
@@ -79,7 +79,8 @@ TEST_F(Fleets, EveryVehicleShowsInItsPaintApartFromTheOthers) {
 }
 
 TEST_F(Fleets, TwoRunsShowTwoVehicles) {
-  const std::vector<telemetry::Telemetry> runs{testing::still_vehicle(8.0, 0.0), testing::still_vehicle(9.0, 0.1)};
+  const std::vector<telemetry::Telemetry> runs{testing::still_vehicle(8.0, 0.0),
+                                               testing::still_vehicle(9.0, 0.1)};
   const Image image = fleet_frame(Fleet(members(runs)), 0.5, 480, 270, "fleet_two.png");
   EXPECT_GT(paint_in(image, 0).pixels, 250U);
   EXPECT_GT(paint_in(image, 1).pixels, 250U);
