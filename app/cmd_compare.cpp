@@ -186,7 +186,7 @@ void register_compare(CLI::App& app) {
   CLI::Option* render = cmd->add_flag(
       "--render", opt->render,
       "also write DIR/compare.mp4 (every controller's vehicle in the same water from the same start, drawn "
-      "side by side across the heading, in the picture only; depth and pitch charts; their t90 and "
+      "side by side, in the picture only; depth and pitch charts; their t90 and "
       "overshoot at the end) and DIR/compare_{depth,pitch,stern_plane,heave_rate,speed}.png");
   cmd->add_option("--size", opt->size, "video size WIDTHxHEIGHT (even numbers)")
       ->capture_default_str()

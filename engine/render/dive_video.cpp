@@ -136,7 +136,10 @@ DiveVideoResult render_fleet_video(const std::vector<FleetMember>& members, cons
     last = k == 0 ? samples.back().t : std::max(last, samples.back().t);
   }
   DiveVideoResult result = plan_video(first, last, job);
-  Fleet fleet(members, result.speed);
+  // The side camera looks across the heading: there the vehicles stand apart along it, nose to tail
+  // with 1.5 m between them (the hull is 4.5 m long).
+  const bool side = job.camera == CameraMode::side;
+  Fleet fleet(members, result.speed, side ? 6.0 : 4.0, side);
   fleet.results_from_t = results_from(result, job.fps);
   const CameraSettings camera = video_camera(job, result, fleet.timeline(0).at(result.t0));
   write_video(result, job, [&](FrameRenderer& renderer, double t, double video_time, float dt) {

@@ -18,7 +18,7 @@ Eigen::Vector3f fleet_colour(std::size_t k) {
   return kColours[k % std::size(kColours)];
 }
 
-Fleet::Fleet(std::vector<FleetMember> members, double video_speed, double spacing_m)
+Fleet::Fleet(std::vector<FleetMember> members, double video_speed, double spacing_m, bool along_heading)
     : members_(std::move(members)), spacing_m_(spacing_m) {
   if (members_.empty()) throw std::invalid_argument("a fleet needs at least one run");
   for (const auto& m : members_) {
@@ -26,12 +26,14 @@ Fleet::Fleet(std::vector<FleetMember> members, double video_speed, double spacin
       throw std::invalid_argument("fleet member '" + m.label + "' has no telemetry");
     timelines_.emplace_back(*m.telemetry, video_speed);
   }
-  // Across the first run's start heading, to starboard in member order, centred on the start.
+  // Across the first run's start heading, to starboard in member order (or along it, the first run
+  // ahead), centred on the start.
   const double yaw = members_.front().telemetry->samples.front().yaw;
-  const Eigen::Vector3d starboard(-std::sin(yaw), std::cos(yaw), 0.0);
+  const Eigen::Vector3d direction = along_heading ? Eigen::Vector3d(-std::cos(yaw), -std::sin(yaw), 0.0)
+                                                  : Eigen::Vector3d(-std::sin(yaw), std::cos(yaw), 0.0);
   const double middle = 0.5 * static_cast<double>(members_.size() - 1);
   for (std::size_t k = 0; k < members_.size(); ++k)
-    offsets_.push_back((static_cast<double>(k) - middle) * spacing_m_ * starboard);
+    offsets_.push_back((static_cast<double>(k) - middle) * spacing_m_ * direction);
 }
 
 double Fleet::start_time() const {

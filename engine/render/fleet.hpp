@@ -1,7 +1,8 @@
 // Several runs of one scenario drawn in the same water, for `divesim compare --render`: each vehicle's
 // telemetry as a Timeline, its paint (hull, trail, label and chart colour), its name and its
 // step-response figures for the table at the end. The runs all start from the same point; to be seen
-// side by side they are drawn offset across the start heading, in the picture only (offset()).
+// side by side they are drawn offset across the start heading (along it for the side camera, which
+// looks across it), in the picture only (offset()).
 #pragma once
 
 #include <Eigen/Core>
@@ -29,9 +30,10 @@ Eigen::Vector3f fleet_colour(std::size_t k);
 class Fleet {
  public:
   // video_speed: sim seconds per video second (the timelines' propeller spin, Timeline). spacing_m: how
-  // far apart the vehicles are drawn, across the first one's start heading, centred on the start.
-  // Throws std::invalid_argument without members (or with one without telemetry).
-  Fleet(std::vector<FleetMember> members, double video_speed = 1.0, double spacing_m = 4.0);
+  // far apart the vehicles are drawn, across the first one's start heading (along_heading: along it),
+  // centred on the start. Throws std::invalid_argument without members (or with one without telemetry).
+  Fleet(std::vector<FleetMember> members, double video_speed = 1.0, double spacing_m = 4.0,
+        bool along_heading = false);
 
   std::size_t size() const { return members_.size(); }
   const FleetMember& member(std::size_t k) const { return members_[k]; }

@@ -87,7 +87,7 @@ TEST_F(Fleets, TwoRunsShowTwoVehicles) {
   EXPECT_LT(paint_in(image, 2).pixels, 5U);
 }
 
-TEST_F(Fleets, OffsetsAreAcrossTheStartHeadingAndCentred) {
+TEST_F(Fleets, OffsetsAreAcrossTheStartHeadingOrAlongItAndCentred) {
   const std::vector<telemetry::Telemetry> runs{testing::still_vehicle(8.0, 0.0, 0.0, 0.5),
                                                testing::still_vehicle(8.0, 0.0, 0.0, 0.5),
                                                testing::still_vehicle(8.0, 0.0, 0.0, 0.5)};
@@ -99,6 +99,10 @@ TEST_F(Fleets, OffsetsAreAcrossTheStartHeadingAndCentred) {
     EXPECT_NEAR(fleet.offset(k).dot(heading), 0.0, 1e-12);
     EXPECT_EQ(fleet.offset(k).z(), 0.0);
   }
+  // For the side camera, which looks across the heading: along it, the first run ahead.
+  const Fleet along(members(runs), 1.0, 4.0, true);
+  EXPECT_NEAR((along.offset(0) - along.offset(2)).dot(heading), 8.0, 1e-12);
+  EXPECT_NEAR((along.offset(0) + along.offset(1) + along.offset(2)).norm(), 0.0, 1e-12);
 }
 
 // The run's depth as drawn in a figure: the pixel of (t, z) on the panel, and whether a pixel within 3 px
