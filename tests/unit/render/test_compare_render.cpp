@@ -1,7 +1,9 @@
 // `divesim compare SCENARIO --controllers a,b,c --render` as a user runs it, on a 5 s dive in a small
 // frame: one H.264 MP4 of the asked size and frame count whose frames show one vehicle per controller
-// in its paint, the overlaid figures beside it, and bad video options refused before anything is run.
+// in its paint, the overlaid figures beside it, bad video options refused before anything is run, and
+// a SIGTERM while rendering leaving a valid, shorter video under the final name and no temporary.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <string>
 #include <vector>
@@ -21,10 +23,11 @@ constexpr double kDuration = 5.0;  // [s] of dive
 constexpr int kWidth = 384, kHeight = 216;
 
 // backstepping_3m cut to a few seconds on the RK4 plant: the three runs simulate in a blink.
-std::string short_dive(const divesim::testing::TempDir& dir) {
+std::string short_dive(const divesim::testing::TempDir& dir, int duration_s = 5) {
   const auto path = dir / "short_dive.toml";
   divesim::testing::write_file(
-      path, "name = \"short_dive\"\nduration_s = 5\nseed = 1\n[vehicle]\nfile = \"" +
+      path, "name = \"short_dive\"\nduration_s = " + std::to_string(duration_s) +
+                "\nseed = 1\n[vehicle]\nfile = \"" +
                 (divesim::testing::assets_dir() / "vehicles/infante.toml").string() +
                 "\"\ngravity_m_s2 = 9.80\n[physics]\nplant = \"rk4\"\nstep_s = 0.01\ncontrol_rate_hz = 50\n"
                 "output_rate_hz = 10\n[initial]\nposition_m = [0, 0, 10]\nvelocity_m_s = [0.5, 0, 0]\n"
@@ -109,6 +112,34 @@ TEST(CompareRender, BadVideoOptionsAreRefusedBeforeAnythingRuns) {
       {"compare", scenario, "--controllers", "pid", "--size", "320x180", "-o", out.string()});
   EXPECT_EQ(result.status, 2) << result.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CompareRender, InterruptedWhileRenderingLeavesAValidShorterVideoAndNoTemporary) {
+  const divesim::testing::TempDir dir;
+  const fs::path out = dir / "cmp";
+  // 120 s at --speed 1 and 10 fps: 1201 frames, far more than a second of work. SIGTERM (a background job of
+  // a non-interactive shell ignores SIGINT) once the video's temporary exists and a second has been rendered
+  // into it.
+  const std::string command =
+      divesim::testing::shell_quoted(DIVESIM_EXE) + " compare " + short_dive(dir, 120) +
+      " --controllers backstepping,pid --render --size 320x180 --fps 10 --speed 1 -q -o " +
+      divesim::testing::shell_quoted(out.string()) + " >" +
+      divesim::testing::shell_quoted((dir / "stdout").string()) + " 2>" +
+      divesim::testing::shell_quoted((dir / "stderr").string()) + " & pid=$!; for i in $(seq 1200); do ls " +
+      divesim::testing::shell_quoted(out.string()) +
+      "/.compare.tmp-*.mp4 >/dev/null 2>&1 && break; sleep 0.1; done; sleep 1; kill -TERM $pid; wait $pid; "
+      "exit $?";
+  const int raw = std::system(command.c_str());
+  const std::string err = divesim::testing::read_file(dir / "stderr");
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 130) << err;
+  EXPECT_NE(err.find("interrupted by SIGTERM"), std::string::npos) << err;
+  const auto facts = render::testing::probe(out / "compare.mp4");
+  EXPECT_EQ(facts.codec, "h264");
+  EXPECT_GT(facts.frames, 0);
+  EXPECT_LT(facts.frames, static_cast<long>(render::frame_count(120.0, 1.0, 10.0)));
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
 }
 
 }  // namespace
