@@ -1,7 +1,8 @@
 // divesim render SCENARIO -o DIR: simulate (or replay DIR's or another telemetry.csv with --from), then
 // write the run's files (telemetry.csv, scenario.toml, metrics.json: sim/run_output.hpp), the figure set
 // (PNG) and dive.mp4 rendered offscreen with OSMesa. Wiring only: the work is in engine/render
-// (render_dive_video, write_plots) and engine/sim (Simulation, run output).
+// (run_video_job: the scene of the run; render_dive_video, write_plots) and engine/sim (Simulation, run
+// output).
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,10 +25,10 @@
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/plots.hpp"
+#include "render/run_video.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/run_output.hpp"
 #include "sim/simulation.hpp"
-#include "sim/surroundings.hpp"
 #include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::app {
@@ -68,24 +69,8 @@ Size parse_size(const std::string& text) {
   return size;
 }
 
-// The scenario's seabed for the scene (which draws a visual floor instead when it is too deep to be seen).
-double visible_seabed(const scenario::Scenario* scenario) {
-  if (scenario == nullptr || !scenario->physics.seabed) return 0.0;
-  return scenario->physics.seabed_depth;
-}
-
 void print_line(bool quiet, const std::string& text) {
   if (!quiet) std::cout << text << "\n";
-}
-
-// The physics' wave components for the rendered surface (none in still water).
-std::vector<render::SurfaceWave> surface_waves(const world::Environment* environment) {
-  std::vector<render::SurfaceWave> waves;
-  if (environment == nullptr) return waves;
-  for (const world::WaveComponent& c : environment->waves().components()) {
-    waves.push_back({c.amplitude, c.omega, c.wavenumber, c.direction, c.phase});
-  }
-  return waves;
 }
 
 // A replay's sea comes from its scenario: the one named on the command line, else the scenario.toml
@@ -148,20 +133,14 @@ void render(const RenderOptions& opt) {
   // Telemetry: replayed, or simulated now and written like `divesim run` does.
   telemetry::Telemetry telemetry;
   bool stopped_early = false;
-  std::vector<render::SurfaceWave> waves;
   if (replay) {
     telemetry = std::move(*replay);
     print_line(opt.quiet,
                "replaying  " + opt.from + " (" + std::to_string(telemetry.samples.size()) + " samples)");
-    if (scenario) {
-      const sim::Surroundings surroundings(*scenario, sim::plant_parameters(*scenario));
-      waves = surface_waves(surroundings.environment());
-    } else {
+    if (!scenario)
       print_line(opt.quiet, "surface    calm: no scenario given and no scenario.toml beside the telemetry");
-    }
   } else {
     sim::Simulation simulation(*scenario);
-    waves = surface_waves(simulation.surroundings().environment());
     const bool tty = !opt.quiet && ::isatty(STDERR_FILENO);
     SimulatedRun result = simulate(simulation, "simulating " + scenario->name, tty);
     stopped_early = result.status == sim::RunStatus::Failed;
@@ -200,14 +179,13 @@ void render(const RenderOptions& opt) {
     print_line(opt.quiet, "figures    " + names);
   }
 
-  render::DiveVideoJob job;
+  // The scene (seabed, waves), cameras and clock of the run, as the snapshot goldens draw them.
+  render::DiveVideoJob job = render::run_video_job(scenario ? &*scenario : nullptr);
   if (!opt.frames_only) job.video = dir / "dive.mp4";
   if (opt.frames || opt.frames_only) job.frames_dir = dir / "frames";
   job.frame.width = size.width;
   job.frame.height = size.height;
   job.frame.msaa = opt.msaa;
-  job.frame.scene.seabed_depth_m = visible_seabed(scenario ? &*scenario : nullptr);
-  job.frame.scene.waves = std::move(waves);
   job.fps = opt.fps;
   job.speed = opt.speed;
   job.t0 = opt.t0;

@@ -27,9 +27,10 @@ if(DIVESIM_RENDER)
   add_library(divesim_graphics_commands OBJECT graphics_module.cpp cmd_render.cpp)
   target_include_directories(divesim_graphics_commands PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(divesim_graphics_commands PRIVATE DIVESIM_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(divesim_graphics_commands PRIVATE divesim_render divesim_sweep_figures CLI11::CLI11
+  target_link_libraries(divesim_graphics_commands PRIVATE divesim_render divesim_run_video divesim_sweep_figures CLI11::CLI11
                                                           divesim_warnings)
   set(_graphics_objects $<TARGET_OBJECTS:divesim_graphics_commands> $<TARGET_OBJECTS:divesim_sweep_figures>
+                        $<TARGET_OBJECTS:divesim_run_video>
                         $<TARGET_OBJECTS:divesim_render> $<TARGET_OBJECTS:divesim_imgui_gl3>
                         $<TARGET_OBJECTS:divesim_glad>)
   # The libraries of those objects that are not part of the core (the core links none of them).

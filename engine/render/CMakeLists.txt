@@ -91,6 +91,12 @@ add_library(divesim_sweep_figures STATIC envelope_figures.cpp)
 target_link_libraries(divesim_sweep_figures PUBLIC divesim_render divesim_sweep PRIVATE divesim_warnings)
 set_target_properties(divesim_sweep_figures PROPERTIES POSITION_INDEPENDENT_CODE ON)  # in the module too
 
+# What `divesim render` draws around a run of a scenario (its seabed and the physics' waves), shared by
+# the command and the snapshot goldens: a library of its own, since it needs the simulation.
+add_library(divesim_run_video STATIC run_video.cpp)
+target_link_libraries(divesim_run_video PUBLIC divesim_render divesim_sim PRIVATE divesim_warnings)
+set_target_properties(divesim_run_video PROPERTIES POSITION_INDEPENDENT_CODE ON)  # in the module too
+
 # The generator of assets/textures/seabed.png (see assets/textures/README.md). Not run by the build: the
 # texture is committed so a build needs no generation step, and rerunning it reproduces the same bytes.
 add_executable(divesim_make_seabed_texture tools/make_seabed_texture.cpp)

@@ -20,11 +20,13 @@ std::size_t frame_count(double span_s, double speed, double fps) {
   return static_cast<std::size_t>(std::floor(span_s * fps / speed + 1e-9)) + 1U;
 }
 
-DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job) {
-  if (telemetry.samples.empty()) throw std::invalid_argument("telemetry has no samples to render");
+namespace {
+
+// The span, speed and frame count of a video of the recorded times [first, last].
+DiveVideoResult plan_video(double first, double last, const DiveVideoJob& job) {
   DiveVideoResult result;
-  result.t0 = std::max(job.t0.value_or(telemetry.samples.front().t), telemetry.samples.front().t);
-  result.t1 = std::min(job.t1.value_or(telemetry.samples.back().t), telemetry.samples.back().t);
+  result.t0 = std::max(job.t0.value_or(first), first);
+  result.t1 = std::min(job.t1.value_or(last), last);
   if (!(result.t1 > result.t0)) {
     throw std::invalid_argument("empty time span: t0 = " + std::to_string(result.t0) +
                                 " s, t1 = " + std::to_string(result.t1) + " s");
@@ -33,13 +35,30 @@ DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const D
   result.speed = job.speed > 0.0 ? job.speed : default_video_speed(result.t1 - result.t0);
   result.frames = frame_count(result.t1 - result.t0, result.speed, job.fps);
   result.video_seconds = static_cast<double>(result.frames) / job.fps;
+  return result;
+}
 
-  const Timeline timeline(telemetry, result.speed);
+CameraSettings video_camera(const DiveVideoJob& job, const DiveVideoResult& plan,
+                            const telemetry::Sample& start) {
   CameraSettings camera;
   camera.mode = job.camera;
-  camera.tripod = tripod_for(timeline.at(result.t0));
+  camera.tripod = tripod_for(start);
   // The orbit turns once every 20 s of video whatever the playback speed.
-  camera.orbit_period_s = 20.0 * result.speed;
+  camera.orbit_period_s = 20.0 * plan.speed;
+  return camera;
+}
+
+DiveVideoResult plan_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job) {
+  if (telemetry.samples.empty()) throw std::invalid_argument("telemetry has no samples to render");
+  return plan_video(telemetry.samples.front().t, telemetry.samples.back().t, job);
+}
+
+}  // namespace
+
+DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job) {
+  DiveVideoResult result = plan_video(telemetry, job);
+  const Timeline timeline(telemetry, result.speed);
+  const CameraSettings camera = video_camera(job, result, timeline.at(result.t0));
 
   std::vector<std::unique_ptr<FrameSink>> sinks;
   std::filesystem::path frames_dir = job.frames_dir;
@@ -93,6 +112,21 @@ DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const D
   if (job.progress) progress.finish();
   result.wall_s = progress.elapsed_s();
   return result;
+}
+
+void render_video_frame(const telemetry::Telemetry& telemetry, const DiveVideoJob& job, double t,
+                        std::vector<std::uint8_t>& rgb) {
+  const DiveVideoResult plan = plan_video(telemetry, job);
+  if (!(t >= plan.t0 && t <= plan.t1)) {
+    throw std::invalid_argument("frame time " + std::to_string(t) + " s outside the video's span [" +
+                                std::to_string(plan.t0) + ", " + std::to_string(plan.t1) + "] s");
+  }
+  const Timeline timeline(telemetry, plan.speed);
+  FrameRenderer renderer(job.frame);
+  // Frame k is drawn at video time k / fps and sim time t0 + k / fps * speed: the same clock.
+  renderer.render(timeline, t, video_camera(job, plan, timeline.at(plan.t0)), (t - plan.t0) / plan.speed,
+                  static_cast<float>(1.0 / job.fps));
+  renderer.read_rgb(rgb);
 }
 
 }  // namespace divesim::render

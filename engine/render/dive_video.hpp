@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "render/camera.hpp"
 #include "render/frame_renderer.hpp"
@@ -53,5 +54,12 @@ std::size_t frame_count(double span_s, double speed, double fps);
 // left under its final name). When ffmpeg cannot be started it says so on stderr and writes PNG frames
 // to `frames_dir` (or video's directory / "frames") instead.
 DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job);
+
+// The frame render_dive_video(telemetry, job) shows at sim time t in [t0, t1], as RGB rows (width x height
+// x 3): the same span, speed, camera and video clock (video time (t - t0) / speed). Without writing a
+// video: for single frames, such as the snapshot goldens. Needs a current GL context; throws
+// std::invalid_argument as render_dive_video does, or when t is outside the span.
+void render_video_frame(const telemetry::Telemetry& telemetry, const DiveVideoJob& job, double t,
+                        std::vector<std::uint8_t>& rgb);
 
 }  // namespace divesim::render

@@ -18,7 +18,7 @@ divesim_gtest(test_snapshot_telemetry SOURCES test_telemetry_goldens.cpp scenari
 # --- Frames: the render module with OSMesa (this directory guards its own image parts) ------------------
 if(DIVESIM_RENDER)
   add_library(divesim_snapshot_frames STATIC image_diff.cpp golden_frames.cpp frame_artifacts.cpp)
-  target_link_libraries(divesim_snapshot_frames PUBLIC divesim_snapshot_support divesim_render
+  target_link_libraries(divesim_snapshot_frames PUBLIC divesim_snapshot_support divesim_render divesim_run_video
                                                 PRIVATE PkgConfig::STB divesim_warnings)
 
   divesim_gtest(test_snapshot_image_diff SOURCES test_image_diff.cpp LIBS divesim_snapshot_frames LABELS snapshot)
@@ -27,6 +27,10 @@ if(DIVESIM_RENDER)
   divesim_gtest(test_snapshot_inventory SOURCES test_golden_inventory.cpp LIBS divesim_snapshot_frames
                 LABELS snapshot)
   target_compile_definitions(test_snapshot_inventory PRIVATE DIVESIM_SNAPSHOT_FRAMES=1)
+  # `divesim render` as a process draws the goldens too (docs/snapshots.md, "The goldens are the CLI's").
+  divesim_gtest(test_snapshot_cli_frames SOURCES test_cli_frames.cpp LIBS divesim_snapshot_frames
+                LABELS snapshot render cli TIMEOUT 300)
+  target_compile_definitions(test_snapshot_cli_frames PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
 
   # The deliberate update: `cmake --build <build> --target update-goldens` (scripts/update-goldens.sh wraps it).
   add_executable(divesim_update_goldens update_goldens.cpp)

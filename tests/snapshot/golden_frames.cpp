@@ -5,10 +5,9 @@
 
 #include "common/number_format.hpp"
 #include "render/dive_video.hpp"
-#include "render/frame_renderer.hpp"
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
-#include "render/timeline.hpp"
+#include "render/run_video.hpp"
 
 namespace divesim::snapshot {
 
@@ -34,24 +33,15 @@ std::string ensure_offscreen_gl() {
 RgbImage render_golden_frame(const scenario::Scenario& scenario, const telemetry::Telemetry& telemetry,
                              const FramePlan& plan) {
   ensure_offscreen_gl();
-  render::FrameSettings settings;
-  settings.width = kFrameWidth;
-  settings.height = kFrameHeight;
-  // As `divesim render`: the scenario's seabed when it has one (the scene falls back to a visual floor).
-  settings.scene.seabed_depth_m = scenario.physics.seabed ? scenario.physics.seabed_depth : 0.0;
-  render::FrameRenderer renderer(settings);
-
-  const double span = telemetry.samples.back().t - telemetry.samples.front().t;
-  const double video_speed = render::default_video_speed(span);
-  const render::Timeline timeline(telemetry, video_speed);
-  render::CameraSettings camera;
-  camera.mode = plan.camera;
-  camera.tripod = render::tripod_for(timeline.at(timeline.start_time()));
-  // The frame's video time drives caustics and ripples, as in a video of the whole run.
-  const double video_time = (plan.t - timeline.start_time()) / video_speed;
-  renderer.render(timeline, plan.t, camera, video_time, 1.0F / 30.0F);
+  // The job `divesim render` runs for this scenario (its seabed and waves, the whole run at the default
+  // speed and 30 fps), at the golden size without MSAA; the frame is the one its video shows at plan.t.
+  render::DiveVideoJob job = render::run_video_job(&scenario);
+  job.frame.width = kFrameWidth;
+  job.frame.height = kFrameHeight;
+  job.frame.msaa = 0;
+  job.camera = plan.camera;
   RgbImage image{kFrameWidth, kFrameHeight, {}};
-  renderer.read_rgb(image.rgb);
+  render::render_video_frame(telemetry, job, plan.t, image.rgb);
   return image;
 }
 

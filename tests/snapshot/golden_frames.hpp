@@ -1,6 +1,7 @@
-// The golden frames of a run: which times and cameras (frame_plan), and rendering them through the render
-// module's own FrameRenderer (scene + HUD) into 320x180 RGB with an offscreen OSMesa context, exactly as
-// `divesim render` draws a frame.
+// The golden frames of a run: which times and cameras (frame_plan), and rendering them into 320x180 RGB
+// with an offscreen OSMesa context through the job `divesim render` runs (render::run_video_job: the
+// scenario's seabed and waves; render::render_video_frame: the video's span, speed, camera and clock),
+// so a golden is the frame `divesim render SCENARIO --frames-only --size 320x180` writes at that time.
 #pragma once
 
 #include <string>
@@ -29,7 +30,7 @@ std::vector<FramePlan> frame_plan(double duration);
 // bits)").
 std::string ensure_offscreen_gl();
 
-// Renders one planned frame of a run (a fresh FrameRenderer each call, so no frame depends on another).
+// Renders one planned frame of a run (a fresh renderer each call, so no frame depends on another).
 RgbImage render_golden_frame(const scenario::Scenario& scenario, const telemetry::Telemetry& telemetry,
                              const FramePlan& plan);
 
