@@ -1,7 +1,9 @@
 // What ships in assets/scenarios: every file loads, its resolved copy reloads to the same scenario,
-// and the thesis' chapter-2 studies behave as the physics says (docs/model.md §2.5, §4).
+// the thesis' chapter-2 studies behave as the physics says (docs/model.md §2.5, §4), and the closed-loop
+// turn under depth control turns, rolls and holds its depths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -190,6 +192,44 @@ TEST(ShippedScenarios, RudderTurnCirclesToPortAtAboutNineteenMetres) {
   EXPECT_LT(r.final_speed, 1.68);                // ... toward sqrt(100/35.4), less the turn's drag
   EXPECT_LT(std::abs(r.late_depth_rate), 0.05);  // the buoyancy drift is mm/s to cm/s
   EXPECT_GT(std::abs(r.late_depth_rate), 0.001);
+}
+
+TEST(ShippedScenarios, TurnDepthHoldTurnsWithTheRudderRollsAndHoldsDepth) {
+  const telemetry::Telemetry t = run("turn_depth_hold");
+  const auto sample_at = [&](double time) {
+    return *std::find_if(t.samples.begin(), t.samples.end(),
+                         [&](const auto& s) { return s.t >= time - 1e-9; });
+  };
+  // Yaw unwrapped over the run, so a leg's heading change is a difference of two samples.
+  std::vector<double> yaw{t.samples.front().yaw};
+  for (std::size_t i = 1; i < t.samples.size(); ++i)
+    yaw.push_back(yaw.back() + std::remainder(t.samples[i].yaw - t.samples[i - 1].yaw, 2.0 * M_PI));
+  const auto yaw_at = [&](double time) { return yaw[static_cast<std::size_t>(std::lround(time * 10.0))]; };
+  // Ten 30 s legs from 20 s: +20 deg of rudder turns to port (yaw decreasing), -20 deg back to starboard.
+  for (int leg = 0; leg < 10; ++leg) {
+    const double start = 20.0 + 30.0 * leg;
+    const double turned = yaw_at(start + 30.0) - yaw_at(start);
+    const double rudder = sample_at(start + 15.0).rudder;
+    EXPECT_NEAR(std::abs(rudder), common::deg_to_rad(20.0), 1e-9) << "leg from " << start << " s";
+    EXPECT_LT(turned * rudder, 0.0) << "leg from " << start << " s turns the wrong way";
+    EXPECT_GT(std::abs(turned), common::deg_to_rad(90.0)) << "leg from " << start << " s";
+  }
+  // The depth loop holds each reference from 40 s after it is set, through the turns.
+  double roll = 0.0, roll_rate = 0.0, sway = 0.0;
+  for (const telemetry::Sample& s : t.samples) {
+    roll = std::max(roll, std::abs(s.roll));
+    roll_rate = std::max(roll_rate, std::abs(s.p));
+    sway = std::max(sway, std::abs(s.v));
+    const bool held =
+        (s.t > 40 && s.t < 60) || (s.t > 100 && s.t < 150) || (s.t > 190 && s.t < 240) || s.t > 280;
+    if (held) {
+      ASSERT_LT(std::abs(s.z - s.depth_ref), 0.2) << "at t = " << s.t << " s";
+    }
+  }
+  // Roll and sway large enough for the lateral terms to matter (p|p| of K_pp: 2.5e-3 rad^2/s^2).
+  EXPECT_GT(roll, common::deg_to_rad(3.0));
+  EXPECT_GT(roll_rate, 0.04);
+  EXPECT_GT(sway, 0.3);
 }
 
 TEST(ShippedScenarios, DefaultDivesAndLevelsOff) {
