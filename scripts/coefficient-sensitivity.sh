@@ -63,7 +63,7 @@ for line in open(path).read().splitlines(keepends=True):
             if mode == "list":
                 print(f"{name}\t{v}")
             elif name == target:
-                new = repr(float(v) * 1.01) if float(v) != 0.0 else v
+                new = f"{float(v) * 1.01:.10g}" if float(v) != 0.0 else v
                 if index is None:
                     value = new
                 else:
@@ -106,7 +106,9 @@ for name in "${wanted[@]}"; do
     if [[ ${#fast[@]} -gt 0 ]]; then
       echo "| \`$name\` | $value | ${change#* -> } | caught (first: $names) |"
     else
-      echo "| \`$name\` | $value | ${change#* -> } | $count scenarios ($names) |"
+      plural=s
+      [[ "$count" -eq 1 ]] && plural=
+      echo "| \`$name\` | $value | ${change#* -> } | $count scenario$plural ($names) |"
     fi
     caught=$((caught + 1))
   elif grep -q '^\[  PASSED  \]' <<<"$output"; then
