@@ -1,7 +1,8 @@
 // divesim render SCENARIO -o DIR: simulate (or replay DIR's or another telemetry.csv with --from), then
 // write the run's files (telemetry.csv, scenario.toml, metrics.json: sim/run_output.hpp), the figure set
 // (PNG) and dive.mp4 rendered offscreen with OSMesa. Wiring only: the work is in engine/render
-// (render_dive_video, write_plots) and engine/sim (Simulation, run output).
+// (run_video_job: the scene of the run; render_dive_video, write_plots) and engine/sim (Simulation, run
+// output).
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,7 +16,6 @@
 #include "app/commands.hpp"
 #include "app/graphics_module.hpp"
 #include "app/interrupt.hpp"
-#include "app/scene_setup.hpp"
 #include "app/simulate.hpp"
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
@@ -24,10 +24,10 @@
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/plots.hpp"
+#include "render/run_video.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/run_output.hpp"
 #include "sim/simulation.hpp"
-#include "sim/surroundings.hpp"
 #include "telemetry/telemetry_csv.hpp"
 
 namespace divesim::app {
@@ -114,20 +114,14 @@ void render(const RenderOptions& opt) {
   // Telemetry: replayed, or simulated now and written like `divesim run` does.
   telemetry::Telemetry telemetry;
   bool stopped_early = false;
-  std::vector<render::SurfaceWave> waves;
   if (replay) {
     telemetry = std::move(*replay);
     print_line(opt.quiet,
                "replaying  " + opt.from + " (" + std::to_string(telemetry.samples.size()) + " samples)");
-    if (scenario) {
-      const sim::Surroundings surroundings(*scenario, sim::plant_parameters(*scenario));
-      waves = surface_waves(surroundings.environment());
-    } else {
+    if (!scenario)
       print_line(opt.quiet, "surface    calm: no scenario given and no scenario.toml beside the telemetry");
-    }
   } else {
     sim::Simulation simulation(*scenario);
-    waves = surface_waves(simulation.surroundings().environment());
     const bool tty = !opt.quiet && ::isatty(STDERR_FILENO);
     SimulatedRun result = simulate(simulation, "simulating " + scenario->name, tty);
     stopped_early = result.status == sim::RunStatus::Failed;
@@ -166,14 +160,13 @@ void render(const RenderOptions& opt) {
     print_line(opt.quiet, "figures    " + names);
   }
 
-  render::DiveVideoJob job;
+  // The scene (seabed, waves), cameras and clock of the run, as the snapshot goldens draw them.
+  render::DiveVideoJob job = render::run_video_job(scenario ? &*scenario : nullptr);
   if (!opt.frames_only) job.video = dir / "dive.mp4";
   if (opt.frames || opt.frames_only) job.frames_dir = dir / "frames";
   job.frame.width = size.width;
   job.frame.height = size.height;
   job.frame.msaa = opt.msaa;
-  job.frame.scene.seabed_depth_m = visible_seabed(scenario ? &*scenario : nullptr);
-  job.frame.scene.waves = std::move(waves);
   job.fps = opt.fps;
   job.speed = opt.speed;
   job.t0 = opt.t0;

@@ -8,13 +8,12 @@
 #include "app/cli_support.hpp"
 #include "app/compare_video.hpp"
 #include "app/interrupt.hpp"
-#include "app/scene_setup.hpp"
 #include "common/number_format.hpp"
 #include "render/comparison_figures.hpp"
 #include "render/dive_video.hpp"
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
-#include "sim/surroundings.hpp"
+#include "render/run_video.hpp"
 
 namespace divesim::app {
 namespace {
@@ -63,15 +62,11 @@ int render_compare_video(const CompareVideo& video) {
     names += (names.empty() ? "" : ", ") + figure.file.filename().string();
   report(opt.quiet, "figures    " + names);
 
-  render::DiveVideoJob job;
+  // The scenario's seabed and waves, as divesim render draws them.
+  render::DiveVideoJob job = render::run_video_job(video.scenario);
   job.video = video.dir / "compare.mp4";
   job.frame.width = opt.width;
   job.frame.height = opt.height;
-  job.frame.scene.seabed_depth_m = visible_seabed(video.scenario);
-  if (video.scenario != nullptr) {
-    const sim::Surroundings surroundings(*video.scenario, sim::plant_parameters(*video.scenario));
-    job.frame.scene.waves = surface_waves(surroundings.environment());
-  }
   job.fps = opt.fps;
   job.speed = opt.speed;
   job.camera = *render::parse_camera_mode(opt.camera);

@@ -48,6 +48,11 @@ CameraSettings video_camera(const DiveVideoJob& job, const DiveVideoResult& plan
   return camera;
 }
 
+DiveVideoResult plan_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job) {
+  if (telemetry.samples.empty()) throw std::invalid_argument("telemetry has no samples to render");
+  return plan_video(telemetry.samples.front().t, telemetry.samples.back().t, job);
+}
+
 using DrawFrame = std::function<void(FrameRenderer& renderer, double t, double video_time, float dt)>;
 
 // Renders the planned frames with draw into the job's sinks; result gets what was written.
@@ -115,8 +120,7 @@ double results_from(const DiveVideoResult& plan, double fps) {
 }  // namespace
 
 DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const DiveVideoJob& job) {
-  if (telemetry.samples.empty()) throw std::invalid_argument("telemetry has no samples to render");
-  DiveVideoResult result = plan_video(telemetry.samples.front().t, telemetry.samples.back().t, job);
+  DiveVideoResult result = plan_video(telemetry, job);
   const Timeline timeline(telemetry, result.speed);
   const CameraSettings camera = video_camera(job, result, timeline.at(result.t0));
   write_video(result, job, [&](FrameRenderer& renderer, double t, double video_time, float dt) {
@@ -146,6 +150,21 @@ DiveVideoResult render_fleet_video(const std::vector<FleetMember>& members, cons
     renderer.render(fleet, t, camera, video_time, dt);
   });
   return result;
+}
+
+void render_video_frame(const telemetry::Telemetry& telemetry, const DiveVideoJob& job, double t,
+                        std::vector<std::uint8_t>& rgb) {
+  const DiveVideoResult plan = plan_video(telemetry, job);
+  if (!(t >= plan.t0 && t <= plan.t1)) {
+    throw std::invalid_argument("frame time " + std::to_string(t) + " s outside the video's span [" +
+                                std::to_string(plan.t0) + ", " + std::to_string(plan.t1) + "] s");
+  }
+  const Timeline timeline(telemetry, plan.speed);
+  FrameRenderer renderer(job.frame);
+  // Frame k is drawn at video time k / fps and sim time t0 + k / fps * speed: the same clock.
+  renderer.render(timeline, t, video_camera(job, plan, timeline.at(plan.t0)), (t - plan.t0) / plan.speed,
+                  static_cast<float>(1.0 / job.fps));
+  renderer.read_rgb(rgb);
 }
 
 }  // namespace divesim::render

@@ -61,4 +61,11 @@ DiveVideoResult render_dive_video(const telemetry::Telemetry& telemetry, const D
 // runs' t90 and overshoot.
 DiveVideoResult render_fleet_video(const std::vector<FleetMember>& members, const DiveVideoJob& job);
 
+// The frame render_dive_video(telemetry, job) shows at sim time t in [t0, t1], as RGB rows (width x height
+// x 3): the same span, speed, camera and video clock (video time (t - t0) / speed). Without writing a
+// video: for single frames, such as the snapshot goldens. Needs a current GL context; throws
+// std::invalid_argument as render_dive_video does, or when t is outside the span.
+void render_video_frame(const telemetry::Telemetry& telemetry, const DiveVideoJob& job, double t,
+                        std::vector<std::uint8_t>& rgb);
+
 }  // namespace divesim::render
