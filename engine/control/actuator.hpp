@@ -15,6 +15,7 @@ struct FinLimits {
   double angle_limit = common::deg_to_rad(25.0);  // |delta| <= limit [rad]
   double rate_limit = common::deg_to_rad(10.0);   // |delta_dot| <= rate [rad/s]
   double lag = 0.1;                               // first-order time constant T [s]; 0 = none
+  bool operator==(const FinLimits&) const = default;
 };
 
 // One control surface: delta_dot = clamp((clamp(cmd, ±limit) - delta) / T, ±rate).
@@ -44,6 +45,7 @@ class FinActuator {
 struct ThrustLimits {
   double min = 0.0;    // [N]
   double max = 200.0;  // [N]
+  bool operator==(const ThrustLimits&) const = default;
 };
 
 // Propeller thrust is clipped to its limits; its dynamics are fast next to the vehicle's.
@@ -68,6 +70,7 @@ class ThrustActuator {
 struct PropellerLimits {
   double max_rpm = 0.0;        // [rpm]
   double time_constant = 0.0;  // T [s]; 0 = the command at once
+  bool operator==(const PropellerLimits&) const = default;
 };
 
 class PropellerActuator {
@@ -89,6 +92,7 @@ struct ActuatorLimits {
   FinLimits stern, rudder;
   ThrustLimits thrust;
   PropellerLimits propeller;
+  bool operator==(const ActuatorLimits&) const = default;
 };
 
 // The three actuators of the vehicle, commanded together once per physics tick.

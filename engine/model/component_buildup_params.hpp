@@ -21,6 +21,7 @@ struct PropellerParams {
   double j_max = 1;               // advance ratio of the second point [-]
   double roll_torque_factor = 1;  // fraction of the shaft torque felt in roll (calibration) [-]
   double max_rpm = 0;             // |n| saturation [rpm]
+  bool operator==(const PropellerParams&) const = default;
 };
 
 // A pair of control surfaces acting together (rudder: sway and yaw; stern planes: heave and pitch).
@@ -28,6 +29,7 @@ struct ControlSurfaceParams {
   double area = 0;        // total area of the pair [m^2]
   double lift_slope = 0;  // C_L per rad of deflection [-]; induced drag is lift_slope * delta^2
   double x = 0;           // position along body x of the centre of pressure [m] (< 0: aft)
+  bool operator==(const ControlSurfaceParams&) const = default;
 };
 
 struct ComponentBuildupParams {
@@ -78,6 +80,7 @@ struct ComponentBuildupParams {
   PropellerParams propeller;
   ControlSurfaceParams rudder, stern;
   double max_fin_angle = 0;  // |delta| saturation for rudder and stern planes [rad]
+  bool operator==(const ComponentBuildupParams&) const = default;
 };
 
 }  // namespace divesim::model

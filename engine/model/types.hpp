@@ -17,6 +17,7 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 struct RigidState {
   Vec6 eta = Vec6::Zero();
   Vec6 nu = Vec6::Zero();
+  bool operator==(const RigidState&) const = default;
 };
 
 // What the actuators apply to the water this instant (after limits, rate limits and lag).

@@ -44,11 +44,13 @@ struct HydroCoefficients {
   // Control surfaces: forces multiply u_r|u_r| * delta (lift), u_r^2 * delta^2 (drag).
   double Z_ds = 0, M_ds = 0, Y_dr = 0, N_dr = 0;
   double X_dsds = 0, X_drdr = 0, X_wds = 0, X_qds = 0;
+  bool operator==(const HydroCoefficients&) const = default;
 };
 
 struct FinParams {
   // Lift grows linearly up to the stall angle and collapses smoothly to zero at 90 degrees beyond it.
   double stall_angle = 0.436332;  // [rad]
+  bool operator==(const FinParams&) const = default;
 };
 
 // The two estimates of the missing linear terms a vehicle file carries (model.md §1.4).
@@ -74,6 +76,7 @@ struct VehicleParams {
 
   double weight() const { return mass * gravity; }
   double buoyancy() const { return weight() - delta_weight; }
+  bool operator==(const VehicleParams&) const = default;
 };
 
 }  // namespace divesim::model

@@ -32,6 +32,7 @@ struct EnvironmentConfig {
   bool still_water() const {
     return !params.current && params.waves.regular.empty() && !params.waves.irregular;
   }
+  bool operator==(const EnvironmentConfig&) const = default;
 };
 
 // [sensors] and [estimator]: when [sensors] is present the controller sees the sensor readings
@@ -39,6 +40,7 @@ struct EnvironmentConfig {
 struct SensorsConfig {
   std::optional<world::SensorParams> sensors;  // absent: the controller sees the true state
   world::EstimatorParams estimator;            // used only with sensors
+  bool operator==(const SensorsConfig&) const = default;
 };
 
 // [uncertainty]: the plant differs from the vehicle the controllers were given.
@@ -51,6 +53,7 @@ struct UncertaintyConfig {
   world::UncertaintySpec spec;                  // drawn from the scenario seed for every run
 
   bool present = false;  // the section was written (a plant differing from the vehicle)
+  bool operator==(const UncertaintyConfig&) const = default;
 };
 
 }  // namespace divesim::scenario

@@ -32,6 +32,7 @@ struct VehicleConfig {
   bool coefficients() const { return !buildup.has_value(); }
   // Vehicles with a propeller commanded in rpm ([actuators.propeller], propeller_rpm in the schedule).
   bool has_propeller() const { return buildup.has_value(); }
+  bool operator==(const VehicleConfig&) const = default;
 };
 
 // [physics]: plant and the three rates. Physics runs every step; commands every
@@ -47,11 +48,13 @@ struct PhysicsConfig {
   // Derived on load (exact integers; times are always tick * step, never accumulated).
   std::int64_t physics_steps_per_control = 10;
   std::int64_t control_ticks_per_output = 5;
+  bool operator==(const PhysicsConfig&) const = default;
 };
 
 // [initial]: the state at t = 0.
 struct InitialState {
   model::RigidState state;  // eta = [x y z phi theta psi], nu = [u v w p q r]
+  bool operator==(const InitialState&) const = default;
 };
 
 // [actuators]: limits, rates and lag of stern plane and rudder; thrust limits; the propeller (rpm)
@@ -60,6 +63,7 @@ struct ActuatorsConfig {
   control::ActuatorLimits limits;
   bool propeller_written = false;     // [actuators.propeller] is in the file
   std::optional<double> initial_rpm;  // applied rpm at t = 0; absent = the first command
+  bool operator==(const ActuatorsConfig&) const = default;
 };
 
 // One [[schedule]] entry: from time t on, the given commands (the others carry over).
@@ -71,6 +75,7 @@ struct ScheduleEntry {
   std::optional<double> thrust;   // thrust command [N]
   std::optional<double> speed;    // surge speed [m/s] the speed hold keeps from here on (instead of a thrust)
   std::optional<double> propeller_rpm;  // propeller command [rpm] (vehicles with a propeller)
+  bool operator==(const ScheduleEntry&) const = default;
 };
 
 // [control]: closed loop, a registered controller (control/registry.hpp) with the speed hold.
@@ -85,6 +90,7 @@ struct ControlConfig {
 
   // Derived on load: the controller runs every control_ticks_per_update control ticks.
   std::int64_t control_ticks_per_update = 1;
+  bool operator==(const ControlConfig&) const = default;
 };
 
 // One [[reference.depth]] entry: from time t on the depth reference goes to depth, at once or, with
@@ -93,12 +99,14 @@ struct DepthPoint {
   double t = 0.0;              // [s]
   double depth = 0.0;          // [m]
   std::optional<double> rate;  // ramp rate [m/s]; absent = a step
+  bool operator==(const DepthPoint&) const = default;
 };
 
 // One [[reference.pitch]] entry: from time t on the pitch command is pitch (pitch-loop controllers).
 struct PitchPoint {
   double t = 0.0;      // [s]
   double pitch = 0.0;  // [rad]
+  bool operator==(const PitchPoint&) const = default;
 };
 
 // [reference]: what the closed loop tracks.
@@ -106,6 +114,7 @@ struct ReferenceConfig {
   std::optional<double> speed;    // surge-speed reference [m/s]; absent = the initial surge speed
   std::vector<DepthPoint> depth;  // strictly increasing t; before the first, the initial depth
   std::vector<PitchPoint> pitch;  // strictly increasing t; before the first, the initial pitch
+  bool operator==(const ReferenceConfig&) const = default;
 };
 
 struct Scenario {
@@ -133,6 +142,7 @@ struct Scenario {
   double control_period() const {
     return static_cast<double>(physics.physics_steps_per_control) * physics.step;
   }
+  bool operator==(const Scenario&) const = default;
 };
 
 }  // namespace divesim::scenario

@@ -25,6 +25,7 @@ struct VehicleOverrides {
   std::optional<std::string> linear_set;  // "A" or "B" (docs/model.md §1.4)
   std::optional<double> delta_weight;     // W - B [N]
   std::optional<double> gravity;          // g [m/s^2]
+  bool operator==(const VehicleOverrides&) const = default;
 };
 
 // Throws InputError (file:line:column, key, expectation) for syntax errors, unknown, missing or
@@ -46,10 +47,16 @@ struct VehicleDescription {
   model::VehicleParams params;
   std::optional<model::ComponentBuildupParams> buildup;  // component_buildup only
   bool has_propeller() const { return buildup.has_value(); }
+  bool operator==(const VehicleDescription&) const = default;
 };
 
 // Either family. The overrides apply to both (linear_set only to coefficients: refused otherwise).
 VehicleDescription load_vehicle_file(const std::filesystem::path& path,
                                      const VehicleOverrides& overrides = {});
+
+// The description in the keys and units of its family (scenario/vehicle_file_writer.cpp): every
+// value written out, the heave/pitch linear set in use only, gravity as gravity_m_s2. Written to a
+// file, load_vehicle_file gives back a description equal to this one (tests/unit/sim/test_vehicle_file.cpp).
+std::string vehicle_to_toml(const VehicleDescription& vehicle);
 
 }  // namespace divesim::scenario

@@ -17,6 +17,7 @@ struct CurrentProfilePoint {
   double depth = 0.0;             // [m], NED z
   double speed_factor = 1.0;      // f(z): multiplies V_c [-], >= 0
   double direction_offset = 0.0;  // d(z): added to beta_c [rad]
+  bool operator==(const CurrentProfilePoint&) const = default;
 };
 
 struct CurrentParams {
@@ -32,6 +33,7 @@ struct CurrentParams {
   // Strictly increasing depths; between points linear, beyond the ends held at the end values.
   // Empty = the same current at every depth.
   std::vector<CurrentProfilePoint> profile;
+  bool operator==(const CurrentParams&) const = default;
 };
 
 // Throws std::invalid_argument with the offending field.

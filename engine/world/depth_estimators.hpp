@@ -31,6 +31,7 @@ struct DepthEstimate {
 struct DepthComplementaryParams {
   double crossover = 0.3;           // w_c [rad/s]
   bool estimate_accel_bias = true;  // third-order form (only with the accelerometer)
+  bool operator==(const DepthComplementaryParams&) const = default;
 };
 
 class DepthComplementaryFilter {
@@ -57,6 +58,7 @@ struct DepthKalmanParams {
   double accel_psd = 1e-6;
   double initial_rate_sigma = 0.2;   // prior on zdot [m/s]
   double initial_bias_sigma = 0.05;  // prior on b_a [m/s^2]
+  bool operator==(const DepthKalmanParams&) const = default;
 };
 
 class DepthKalmanFilter {

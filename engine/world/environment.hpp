@@ -22,23 +22,27 @@ struct RegularWaveParams {
   double period = 8.0;     // T [s]
   double direction = 0.0;  // travel direction beta [rad]
   double phase = 0.0;      // [rad]
+  bool operator==(const RegularWaveParams&) const = default;
 };
 
 struct WaveParams {
   std::vector<RegularWaveParams> regular;       // any number of regular components
   std::optional<IrregularSeaParams> irregular;  // plus one spectrum-based sea
+  bool operator==(const WaveParams&) const = default;
 };
 
 struct HullStripParams {
   int stations = 10;                  // N
   std::vector<double> relative_area;  // section shape, stern first (size N); empty = uniform hull
   double x_center = 0.0;              // body x of mid-length [m]
+  bool operator==(const HullStripParams&) const = default;
 };
 
 struct EnvironmentParams {
   std::optional<CurrentParams> current;
   WaveParams waves;
   HullStripParams hull;
+  bool operator==(const EnvironmentParams&) const = default;
 };
 
 class Environment {

@@ -6,6 +6,7 @@
 // correlation time: corr(x_k, x_{k+n}) = e^{-mu n h}.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <string_view>
 
@@ -22,6 +23,14 @@ struct GaussMarkovParams {
   // Starting value; NaN = start at the mean. Lets a scenario start a current away from its mean
   // and watch it relax (deterministically when sigma = 0).
   double initial = std::numeric_limits<double>::quiet_NaN();
+
+  // Field by field, with == on each double; an `initial` not given (NaN) equals another not given.
+  // No other field can be NaN: a scenario's numbers are finite (scenario/toml_reader.hpp).
+  bool operator==(const GaussMarkovParams& o) const {
+    const bool same_initial = initial == o.initial || (std::isnan(initial) && std::isnan(o.initial));
+    return mean == o.mean && sigma == o.sigma && mu == o.mu && lower == o.lower && upper == o.upper &&
+           same_initial;
+  }
 };
 
 // Throws std::invalid_argument naming `what` and the offending field.

@@ -23,6 +23,7 @@ struct PitchEstimate {
 struct PitchComplementaryParams {
   double crossover = 0.5;     // w_c [rad/s]
   bool estimate_bias = true;  // second-order form with the gyro-bias integrator
+  bool operator==(const PitchComplementaryParams&) const = default;
 };
 
 class PitchComplementaryFilter {
@@ -43,6 +44,7 @@ struct PitchKalmanParams {
   double gyro_sigma = 0.002;         // gyro noise per sample [rad/s]
   double gyro_bias_walk = 1e-5;      // bias random walk [rad/s / sqrt(s)]
   double initial_bias_sigma = 0.01;  // prior on b [rad/s]
+  bool operator==(const PitchKalmanParams&) const = default;
 };
 
 class PitchKalmanFilter {

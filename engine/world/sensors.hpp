@@ -44,6 +44,7 @@ struct ChannelParams {
   double sigma = 0.0;    // white-noise standard deviation [channel unit]
   double bias = 0.0;     // constant offset [channel unit]
   double rate_hz = 0.0;  // sample rate [Hz]; 0 = a new sample at every read
+  bool operator==(const ChannelParams&) const = default;
 };
 
 struct SensorParams {
@@ -52,6 +53,7 @@ struct SensorParams {
 
   ChannelParams& operator[](Channel c) { return channels[static_cast<std::size_t>(c)]; }
   const ChannelParams& operator[](Channel c) const { return channels[static_cast<std::size_t>(c)]; }
+  bool operator==(const SensorParams&) const = default;
 };
 
 void validate(const SensorParams& p);

@@ -26,6 +26,7 @@ struct EstimatorParams {
   PitchComplementaryParams pitch_complementary;
   DepthKalmanParams depth_kalman;
   PitchKalmanParams pitch_kalman;
+  bool operator==(const EstimatorParams&) const = default;
 };
 
 // Vertical NED acceleration from body specific force and attitude: a_z = (R f_b)_z + g.

@@ -30,10 +30,12 @@ struct Perturbation {
   // Absolute: the same in the parameter's own SI unit.
   double amount = 0.0;
   double clip_sigmas = 3.0;  // normal only: |d| <= clip_sigmas
+  bool operator==(const Perturbation&) const = default;
 };
 
 struct UncertaintySpec {
   std::vector<Perturbation> perturbations;  // applied in order, one draw sequence from the rng
+  bool operator==(const UncertaintySpec&) const = default;
 };
 
 struct AppliedPerturbation {

@@ -38,6 +38,7 @@ struct IrregularSeaParams {
   int components = 100;           // number of frequencies
   double omega_min_factor = 0.5;  // band [factor * w_p]; PM holds < 1e-8 of m0 below 0.5 w_p
   double omega_max_factor = 4.0;  // and 0.5 % above 4 w_p (the hull filters those waves anyway)
+  bool operator==(const IrregularSeaParams&) const = default;
 };
 
 void validate(const IrregularSeaParams& p);

@@ -22,6 +22,7 @@ struct SpectrumParams {
   double gamma = 3.3;               // JONSWAP peak enhancement [-]
   double sigma_low = 0.07;          // JONSWAP peak width below w_p [-]
   double sigma_high = 0.09;         // JONSWAP peak width above w_p [-]
+  bool operator==(const SpectrumParams&) const = default;
 };
 
 void validate(const SpectrumParams& p);                       // throws std::invalid_argument

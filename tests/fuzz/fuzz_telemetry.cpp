@@ -8,7 +8,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     divesim::fuzz::check_telemetry(divesim::fuzz::as_text(data, size));
   } catch (const divesim::fuzz::Finding& f) {
-    std::fprintf(stderr, "divesim fuzz_telemetry: %s\n", f.what);
+    std::fprintf(stderr, "divesim fuzz_telemetry: %s\n", f.what.c_str());
     std::abort();  // libFuzzer saves the input as crash-*
   }
   return 0;

@@ -2,6 +2,7 @@
 # signals and a failing file system, and the replay of every fuzz seed and saved fuzz crash.
 divesim_gtest(test_robustness
   SOURCES test_malformed_inputs.cpp test_numerical_guards.cpp test_fuzz_replay.cpp ../fuzz/fuzz_checks_data.cpp ../fuzz/fuzz_checks_scenario.cpp
+          ../fuzz/fuzz_checks_sim.cpp ../fuzz/fuzz_difference.cpp
   LIBS divesim_sim
   LABELS robustness)
 

@@ -1,0 +1,16 @@
+// libFuzzer entry point for the simulation: any accepted scenario run for a bounded time (see
+// fuzz_checks.hpp for what is checked).
+#include <cstdio>
+#include <cstdlib>
+
+#include "fuzz/fuzz_checks.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    divesim::fuzz::check_sim(divesim::fuzz::as_text(data, size));
+  } catch (const divesim::fuzz::Finding& f) {
+    std::fprintf(stderr, "divesim fuzz_sim: %s\n", f.what.c_str());
+    std::abort();  // libFuzzer saves the input as crash-*
+  }
+  return 0;
+}
