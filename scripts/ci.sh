@@ -5,7 +5,7 @@
 # (scripts/ci-test-census.sh) prints the tests run per label and fails on a test skipped, not run or
 # not registered.
 # Each stage prints its wall time; docs/reliability.md ("Sanitizers and CI") has the measured budget.
-# Usage: scripts/ci.sh [FUZZ_SECONDS per target, default 60]
+# Usage: scripts/ci.sh [FUZZ_SECONDS, default 60: scripts/ci-fuzz.sh shares 3 x FUZZ_SECONDS among its four targets]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CI mode: a missing xvfb-run is a configure error (tests/CMakeLists.txt) and the test census lets no

@@ -153,7 +153,9 @@ EnvironmentConfig parse_environment(TableReader section) {
 }
 
 void write_environment(const EnvironmentConfig& e, TomlWriter& out) {
-  if (e.still_water()) return;
+  // Still water with the defaults: no section. A still-water section that sets the wave update rate
+  // or the hull is written out, so that the copy reloads to the same configuration.
+  if (e.still_water() && e.wave_update_rate == 0.0 && e.params.hull == world::HullStripParams{}) return;
   const world::EnvironmentParams& p = e.params;
   out.table("environment");
   out.number("wave_update_rate_hz", e.wave_update_rate);

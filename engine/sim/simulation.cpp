@@ -70,19 +70,6 @@ std::string out_of_bounds(const model::RigidState& s, const scenario::PhysicsCon
   return {};
 }
 
-// The commanded actuator values that are not finite ("stern = nan, thrust = inf"); "" when all are.
-std::string non_finite_command(const model::ActuatorState& a) {
-  std::string bad;
-  const std::pair<const char*, double> values[] = {
-      {"stern", a.stern}, {"rudder", a.rudder}, {"thrust", a.thrust}, {"propeller_rpm", a.propeller_rpm}};
-  for (const auto& [name, value] : values) {
-    if (std::isfinite(value)) continue;
-    if (!bad.empty()) bad += ", ";
-    bad += std::string(name) + " = " + common::format_number(value);
-  }
-  return bad;
-}
-
 std::string describe(const model::Vec6& v) {
   std::string text = "[";
   for (Eigen::Index i = 0; i < v.size(); ++i) {
@@ -145,7 +132,7 @@ void Simulation::reset() {
   record();
 }
 
-bool Simulation::issue_command() {
+void Simulation::issue_command() {
   ControlInput in;
   in.tick = control_tick_;
   in.t = time();
@@ -153,17 +140,7 @@ bool Simulation::issue_command() {
   in.state = state_;
   in.feedback = actuators_.feedback();
   in.measured = surroundings_->measure(in.t, state_, plant_->last_acceleration(), in.dt);
-  const Command next = source_->update(in);
-  // A NaN command would reach the plant through the actuators and surface a physics tick later as
-  // a "non-finite state": stopped here instead, naming the command and its source.
-  if (const std::string bad = non_finite_command(next.actuators); !bad.empty()) {
-    fail("non-finite command at t = " + common::format_number(in.t) + " s (control tick " +
-         std::to_string(control_tick_) + "): " + bad + " from " + source_->name() +
-         "; likely cause: a controller's gains or state out of range (its signals are in the telemetry)");
-    return false;
-  }
-  command_ = next;
-  return true;
+  command_ = source_->update(in);
 }
 
 void Simulation::update_sample() {
@@ -248,11 +225,9 @@ RunStatus Simulation::advance() {
     if (!step_physics()) return status_;
   }
   ++control_tick_;
-  const bool commanded = issue_command();
+  issue_command();
   update_sample();
-  // A run stopped by its command keeps the state it reached, under the last finite command.
-  if (!commanded || control_tick_ % scenario_.physics.control_ticks_per_output == 0) record();
-  if (!commanded) return status_;
+  if (control_tick_ % scenario_.physics.control_ticks_per_output == 0) record();
   if (control_tick_ >= scenario_.control_ticks) status_ = RunStatus::Finished;
   return status_;
 }

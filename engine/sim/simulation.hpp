@@ -29,8 +29,7 @@ namespace divesim::sim {
 enum class RunStatus {
   Running,   // more control ticks to go
   Finished,  // reached the scenario's duration
-  Failed,    // stopped early: the state or a command became non-finite, or the state left the
-             // model's range (Telemetry::stop_reason says when and why)
+  Failed,    // stopped early: the state became non-finite (Telemetry::stop_reason says when and why)
 };
 
 struct Progress {
@@ -91,9 +90,7 @@ class Simulation {
   void set_flow_source(FlowSource flow) { flow_ = std::move(flow); }
 
  private:
-  // Asks the source for the command at the current control tick; false (status_ = Failed, the
-  // previous command kept) when a commanded actuator value is not finite.
-  bool issue_command();
+  void issue_command();  // asks the source for the command at the current control tick
   void update_sample();  // current_ from the state, the command and the actuators now
   void record();
   bool step_physics();  // one physics tick; false (and status_ = Failed) on a non-finite state

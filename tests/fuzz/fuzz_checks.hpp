@@ -42,8 +42,10 @@ void check_vehicle(std::string_view text);
 void check_telemetry(std::string_view text);
 // Scenario text run through the simulation for a bounded time (bound_for_fuzzing). The run must
 // finish or stop early with a located reason (Telemetry::stop_reason naming the time, what
-// `divesim run` reports with exit status 3), with a finite state, applied actuators and commands in
-// every sample; never throw, crash or hang.
+// `divesim run` reports with exit status 3), with a finite state and applied actuators in every
+// sample and finite commands in every sample but the last of a stopped run (a non-finite command
+// stops the run a physics tick later, "non-finite state at t = ...", and is recorded); never throw,
+// crash or hang.
 void check_sim(std::string_view text);
 
 // How far check_sim runs an accepted scenario: at most this much simulated time and this many

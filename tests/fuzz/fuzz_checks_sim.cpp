@@ -12,12 +12,17 @@
 namespace divesim::fuzz {
 namespace {
 
-bool finite_sample(const telemetry::Sample& s) {
+// The state and the applied actuators; with commands too unless `last_of_failed`: a run stopped by a
+// non-finite command (tests/unit/sim/test_simulation.cpp) records that command in its last sample.
+bool finite_sample(const telemetry::Sample& s, bool last_of_failed) {
   // depth_ref, pitch_cmd and speed_ref are NaN by design when there is no such reference; the
   // controllers' own signals are not checked.
-  for (const double v : {s.t, s.x, s.y, s.z, s.roll, s.pitch, s.yaw, s.u, s.v, s.w, s.p, s.q, s.r, s.stern_cmd,
-                         s.stern, s.rudder_cmd, s.rudder, s.thrust_cmd, s.thrust, s.propeller_rpm_cmd,
-                         s.propeller_rpm}) {
+  for (const double v : {s.t, s.x, s.y, s.z, s.roll, s.pitch, s.yaw, s.u, s.v, s.w, s.p, s.q, s.r, s.stern, s.rudder,
+                         s.thrust, s.propeller_rpm}) {
+    if (!std::isfinite(v)) return false;
+  }
+  if (last_of_failed) return true;
+  for (const double v : {s.stern_cmd, s.rudder_cmd, s.thrust_cmd, s.propeller_rpm_cmd}) {
     if (!std::isfinite(v)) return false;
   }
   return true;
@@ -64,8 +69,10 @@ void check_sim_with(std::string_view text, const MakeSimulation& make) {
     ticks = simulation->control_tick();
     const telemetry::Telemetry& t = simulation->telemetry();
     stop_reason = t.stop_reason;
-    for (const telemetry::Sample& sample : t.samples) finite = finite && finite_sample(sample);
-    finite = finite && finite_sample(simulation->current());
+    const bool failed = status == sim::RunStatus::Failed;
+    for (std::size_t i = 0; i < t.samples.size(); ++i)
+      finite = finite && finite_sample(t.samples[i], failed && i + 1 == t.samples.size());
+    finite = finite && finite_sample(simulation->current(), failed);
     if (status == sim::RunStatus::Failed && t.complete) throw Finding{"a failed run's telemetry is marked complete"};
   } catch (const Finding&) {
     throw;

@@ -37,11 +37,14 @@ std::vector<fs::path> files_in(const fs::path& dir) {
   return out;
 }
 
-// The seeds from assets/ (what a user starts from), the hand-made corpus and the saved crashes.
+// The seeds from assets/ (what a user starts from), the hand-made corpus and the saved crashes;
+// the simulation target starts from the scenario target's corpus too.
 std::vector<fs::path> inputs_for(const std::string& target, const fs::path& asset_dir) {
   const fs::path fuzz = fs::path(DIVESIM_SOURCE_DIR) / "tests" / "fuzz";
+  std::vector<fs::path> dirs = {asset_dir, fuzz / "corpus" / target, fuzz / "regressions" / target};
+  if (target == "sim") dirs.push_back(fuzz / "corpus" / "scenario");
   std::vector<fs::path> all;
-  for (const fs::path& dir : {asset_dir, fuzz / "corpus" / target, fuzz / "regressions" / target}) {
+  for (const fs::path& dir : dirs) {
     if (dir.empty()) continue;
     for (const auto& f : files_in(dir)) all.push_back(f);
   }
@@ -269,8 +272,8 @@ sim::RunStatus run_with(const scenario::Scenario& s, double stern, bool throws, 
   return status;
 }
 
-// The simulation check fails on a run that throws, and a controller's NaN command is a located stop
-// (`divesim run` exit status 3), not a NaN in the telemetry.
+// The simulation check fails on a run that throws; a controller's NaN command is a located stop
+// (`divesim run` exit status 3) a physics tick later, not a finding.
 TEST(FuzzReplay, SimCheckFindsRunsThatMisbehave) {
   const std::string text = testing::read_file(testing::shipped_scenario("fuzzy_mrac_10m"));
   const auto with = [](double stern, bool throws) {
@@ -287,8 +290,8 @@ TEST(FuzzReplay, SimCheckFindsRunsThatMisbehave) {
   ASSERT_TRUE(fuzz::bound_for_fuzzing(s));
   std::string reason;
   EXPECT_EQ(run_with(s, std::nan(""), false, &reason), sim::RunStatus::Failed);
-  EXPECT_THAT(reason, StartsWith("non-finite command at t = "));
-  EXPECT_THAT(reason, HasSubstr("stern"));
+  EXPECT_THAT(reason, StartsWith("non-finite state at t = "));
+  EXPECT_THAT(reason, HasSubstr("; last finite eta = ["));
 }
 
 // The fuzz bound: at most kSimMaxTime of simulated time, kSimMaxSteps physics steps, whole control ticks.

@@ -1,6 +1,6 @@
 # Scenario files end to end: error paths, the shipped scenarios (thesis chapter 2), the divesim CLI.
 divesim_gtest(test_scenarios
-  SOURCES test_scenario_errors.cpp test_shipped_scenarios.cpp
+  SOURCES test_scenario_errors.cpp test_shipped_scenarios.cpp ../fuzz/fuzz_difference.cpp
   LIBS divesim_sim
   LABELS scenario)
 

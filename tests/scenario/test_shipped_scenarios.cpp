@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/units.hpp"
+#include "fuzz/fuzz_checks.hpp"
 #include "scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 #include "telemetry/run_summary.hpp"
@@ -99,6 +100,21 @@ TEST(ShippedScenarios, ResolvedCopyReloadsToTheSameScenario) {
   EXPECT_EQ(
       csv(run(scenario::parse_scenario(scenario::scenario_to_toml(s), "rudder_turn.toml", "/nonexistent"))),
       csv(run(s)));
+}
+
+// The resolved copy of every shipped scenario loads back to an equal Scenario, member by member
+// (Scenario::operator==; fuzz::scenario_difference names the first member that differs), so a
+// value the writer drops, rounds or spells wrongly fails here, in the normal suite (tests/fuzz runs
+// the same oracle on fuzzed scenarios).
+TEST(ShippedScenarios, ResolvedCopyReloadsToAnEqualScenario) {
+  for (const auto& f : shipped()) {
+    SCOPED_TRACE(f.string());
+    const scenario::Scenario s = scenario::load_scenario(f);
+    // The same source name: the copy's vehicle path is absolute, so the directory is not used.
+    const scenario::Scenario again = scenario::parse_scenario(scenario::scenario_to_toml(s), f.string(), "/nonexistent");
+    EXPECT_EQ(fuzz::scenario_difference(s, again), "");
+    EXPECT_TRUE(s == again);
+  }
 }
 
 TEST(ShippedScenarios, NeutralHoldHoldsDepthPitchAndSpeed) {

@@ -2,6 +2,7 @@
 divesim_gtest(test_sim
   SOURCES test_toml_reader.cpp test_text_formats.cpp test_actuator.cpp test_telemetry_csv.cpp
           test_atomic_file.cpp test_vehicle_file.cpp test_simulation.cpp test_run_output.cpp
+          ../../fuzz/fuzz_difference.cpp
   LIBS divesim_sim
   LABELS unit)
 # Closed-loop metrics and metrics.json on synthetic signals.

@@ -6,6 +6,7 @@
 
 #include "common/input_error.hpp"
 #include "common/units.hpp"
+#include "fuzz/fuzz_checks.hpp"
 #include "scenario/vehicle_file.hpp"
 #include "unit/sim/sim_test_support.hpp"
 
@@ -41,6 +42,23 @@ bool any_contains(const std::vector<std::string>& messages, const std::string& p
     if (m.find(part) != std::string::npos) return true;
   }
   return false;
+}
+
+// Both shipped vehicles, one per model family, written with vehicle_to_toml and read back: an
+// equal VehicleDescription, member by member (fuzz::vehicle_difference names the first that
+// differs). tests/fuzz runs the same round trip on fuzzed vehicle files.
+TEST(VehicleFile, ShippedVehiclesWrittenBackReadToEqualDescriptions) {
+  for (const char* file : {"infante.toml", "remus100.toml"}) {
+    SCOPED_TRACE(file);
+    const scenario::VehicleDescription d = scenario::load_vehicle_file(common::data_path("assets/vehicles") / file);
+    testing::TempDir dir;
+    testing::write_file(dir / file, scenario::vehicle_to_toml(d));
+    scenario::VehicleDescription again = scenario::load_vehicle_file(dir / file);
+    EXPECT_EQ(again.params.source, (dir / file).string());
+    again.params.source = d.params.source;  // where each was read from
+    EXPECT_EQ(fuzz::vehicle_difference(d, again), "");
+    EXPECT_TRUE(d == again);
+  }
 }
 
 TEST(VehicleFile, ShippedInfanteMapsOntoVehicleParams) {
