@@ -16,7 +16,8 @@ void write_coefficients(const model::VehicleParams& p, TomlWriter& out) {
   out.number("length_m", p.length);
   out.number("water_density_kg_m3", p.water_density);
   out.string("linear_set", p.linear_set);
-  out.string("coriolis_form", p.coriolis_form == model::CoriolisForm::FullAddedMass ? "full_added_mass" : "totals");
+  out.string("coriolis_form",
+             p.coriolis_form == model::CoriolisForm::FullAddedMass ? "full_added_mass" : "totals");
 
   out.table("mass");
   out.number("mass_kg", p.mass);

@@ -51,10 +51,10 @@ void check_sim(std::string_view text);
 // How far check_sim runs an accepted scenario: at most this much simulated time and this many
 // physics steps (whole control ticks), with the costly sizes of the sea clamped. Returns false for
 // a scenario whose one control tick is already longer (not run).
-inline constexpr double kSimMaxTime = 5.0;           // [s]
-inline constexpr std::int64_t kSimMaxSteps = 1000;   // physics steps
-inline constexpr int kSimMaxWaveComponents = 32;     // irregular sea components
-inline constexpr int kSimMaxHullStations = 20;       // strip-model stations
+inline constexpr double kSimMaxTime = 5.0;          // [s]
+inline constexpr std::int64_t kSimMaxSteps = 1000;  // physics steps
+inline constexpr int kSimMaxWaveComponents = 32;    // irregular sea components
+inline constexpr int kSimMaxHullStations = 20;      // strip-model stations
 bool bound_for_fuzzing(scenario::Scenario& s);
 
 // The same checks on readers and writers passed in (each reader throws common::InputError for what

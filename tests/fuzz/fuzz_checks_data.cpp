@@ -92,7 +92,8 @@ void check_vehicle_with(std::string_view text, const LoadVehicle& load, const Wr
     try {
       check_model(model::ComponentBuildup(*d.buildup), d.buildup->propeller.max_rpm);
     } catch (const std::invalid_argument& e) {
-      throw Finding{std::string("an accepted component_buildup vehicle is refused by its model: ") + e.what()};
+      throw Finding{std::string("an accepted component_buildup vehicle is refused by its model: ") +
+                    e.what()};
     }
   } else {
     check_model(model::Hydrodynamics(d.params), 0.0);

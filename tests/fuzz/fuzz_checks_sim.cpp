@@ -17,8 +17,8 @@ namespace {
 bool finite_sample(const telemetry::Sample& s, bool last_of_failed) {
   // depth_ref, pitch_cmd and speed_ref are NaN by design when there is no such reference; the
   // controllers' own signals are not checked.
-  for (const double v : {s.t, s.x, s.y, s.z, s.roll, s.pitch, s.yaw, s.u, s.v, s.w, s.p, s.q, s.r, s.stern, s.rudder,
-                         s.thrust, s.propeller_rpm}) {
+  for (const double v : {s.t, s.x, s.y, s.z, s.roll, s.pitch, s.yaw, s.u, s.v, s.w, s.p, s.q, s.r, s.stern,
+                         s.rudder, s.thrust, s.propeller_rpm}) {
     if (!std::isfinite(v)) return false;
   }
   if (last_of_failed) return true;
@@ -34,8 +34,8 @@ bool bound_for_fuzzing(scenario::Scenario& s) {
   const std::int64_t steps_per_tick = s.physics.physics_steps_per_control;
   const double period = s.control_period();
   if (steps_per_tick > kSimMaxSteps || period > kSimMaxTime) return false;
-  const std::int64_t ticks =
-      std::min({s.control_ticks, kSimMaxSteps / steps_per_tick, static_cast<std::int64_t>(kSimMaxTime / period)});
+  const std::int64_t ticks = std::min(
+      {s.control_ticks, kSimMaxSteps / steps_per_tick, static_cast<std::int64_t>(kSimMaxTime / period)});
   s.control_ticks = std::max<std::int64_t>(ticks, 1);
   s.duration = static_cast<double>(s.control_ticks) * period;
   auto& sea = s.environment.params;
@@ -73,7 +73,8 @@ void check_sim_with(std::string_view text, const MakeSimulation& make) {
     for (std::size_t i = 0; i < t.samples.size(); ++i)
       finite = finite && finite_sample(t.samples[i], failed && i + 1 == t.samples.size());
     finite = finite && finite_sample(simulation->current(), failed);
-    if (status == sim::RunStatus::Failed && t.complete) throw Finding{"a failed run's telemetry is marked complete"};
+    if (status == sim::RunStatus::Failed && t.complete)
+      throw Finding{"a failed run's telemetry is marked complete"};
   } catch (const Finding&) {
     throw;
   } catch (const std::exception& e) {

@@ -49,19 +49,20 @@ std::string vehicle_difference(const scenario::VehicleDescription& a, const scen
                 std::vector{y.length, y.diameter, y.spheroid_scale, y.planform_fraction})
         .member("buildup.r_G", x.r_G, y.r_G)
         .member("buildup.r_B", x.r_B, y.r_B)
-        .member("buildup.water",
-                std::vector{x.rho, x.rho_rigid_body, x.rho_added_mass, x.rho_cross_flow, x.kinematic_viscosity},
-                std::vector{y.rho, y.rho_rigid_body, y.rho_added_mass, y.rho_cross_flow, y.kinematic_viscosity})
+        .member(
+            "buildup.water",
+            std::vector{x.rho, x.rho_rigid_body, x.rho_added_mass, x.rho_cross_flow, x.kinematic_viscosity},
+            std::vector{y.rho, y.rho_rigid_body, y.rho_added_mass, y.rho_cross_flow, y.kinematic_viscosity})
         .member("buildup.hull_drag_coefficient", x.hull_drag_coefficient, y.hull_drag_coefficient)
         .member("buildup.oswald_efficiency", x.oswald_efficiency, y.oswald_efficiency)
         .member("buildup.cross_flow_strips", x.cross_flow_strips, y.cross_flow_strips)
         .member("buildup.roll_added_inertia_ratio", x.roll_added_inertia_ratio, y.roll_added_inertia_ratio)
         .member("buildup.drop_pitch_yaw_munk", x.drop_pitch_yaw_munk, y.drop_pitch_yaw_munk)
         .member("buildup.damping",
-                std::vector{x.surge_time_constant, x.sway_time_constant, x.yaw_time_constant, x.roll_damping_ratio,
-                            x.pitch_damping_ratio, x.surge_fade_rate},
-                std::vector{y.surge_time_constant, y.sway_time_constant, y.yaw_time_constant, y.roll_damping_ratio,
-                            y.pitch_damping_ratio, y.surge_fade_rate})
+                std::vector{x.surge_time_constant, x.sway_time_constant, x.yaw_time_constant,
+                            x.roll_damping_ratio, x.pitch_damping_ratio, x.surge_fade_rate},
+                std::vector{y.surge_time_constant, y.sway_time_constant, y.yaw_time_constant,
+                            y.roll_damping_ratio, y.pitch_damping_ratio, y.surge_fade_rate})
         .member("buildup.surge_fade_speed_as_mss", x.surge_fade_speed_as_mss, y.surge_fade_speed_as_mss)
         .member("buildup.gravity", x.gravity, y.gravity)
         .member("buildup.delta_weight", x.delta_weight, y.delta_weight)

@@ -7,8 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <stdexcept>
 #include <regex>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -64,8 +64,6 @@ void replay(const std::vector<fs::path>& inputs, Check check) {
     }
   }
 }
-
-
 
 TEST(FuzzReplay, ScenarioSeedsAndCrashes) {
   replay(inputs_for("scenario", testing::assets_dir() / "scenarios"), fuzz::check_scenario);
@@ -123,8 +121,9 @@ TEST(FuzzReplay, ChecksFindReadersThatMisbehave) {
   const auto unreadable = [](const scenario::Scenario& s) {
     return scenario::scenario_to_toml(s) + "\nunknown_key = 1\n";
   };
-  EXPECT_THAT(finding_of([&](std::string_view t) { fuzz::check_scenario_with(t, parse, unreadable); }, scenario),
-              StartsWith("an accepted scenario's resolved copy is refused: "));
+  EXPECT_THAT(
+      finding_of([&](std::string_view t) { fuzz::check_scenario_with(t, parse, unreadable); }, scenario),
+      StartsWith("an accepted scenario's resolved copy is refused: "));
   // ... one whose copy drifts: it prefixes the name at every write ...
   const auto drifting = [](const scenario::Scenario& s) {
     std::string resolved = scenario::scenario_to_toml(s);
@@ -145,72 +144,72 @@ TEST(FuzzReplay, ChecksFindReadersThatMisbehave) {
   };
   const std::string seeded = std::regex_replace(scenario, std::regex("(^|\n)seed *= *[0-9]+"), "$1seed = 7");
   ASSERT_EQ(fuzz::parse_scenario(seeded).seed, 7u);
-  EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_scenario_with(t, parse, dropping("seed")); }, seeded),
-            "an accepted scenario's resolved copy reloads differently: seed");
+  EXPECT_EQ(
+      finding_of([&](std::string_view t) { fuzz::check_scenario_with(t, parse, dropping("seed")); }, seeded),
+      "an accepted scenario's resolved copy reloads differently: seed");
   const std::string remus = testing::read_file(testing::shipped_scenario("remus_pid_10m"));
-  EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_scenario_with(t, parse, dropping("max_rpm")); }, remus),
+  EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_scenario_with(t, parse, dropping("max_rpm")); },
+                       remus),
             "");  // max_rpm left out reloads as the vehicle's: the same scenario
-  EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_scenario_with(t, parse, dropping("duration_s")); }, remus),
-            "an accepted scenario's resolved copy reloads differently: duration");
+  EXPECT_EQ(
+      finding_of([&](std::string_view t) { fuzz::check_scenario_with(t, parse, dropping("duration_s")); },
+                 remus),
+      "an accepted scenario's resolved copy reloads differently: duration");
 
   // Vehicle loaders that let a negative mass through and NaN through, for either family; a writer
   // that drops a key with a default, and one whose text the reader refuses.
   const auto load = [](const fs::path& path) { return scenario::load_vehicle_file(path); };
-  for (const char* file : {"infante.toml", "remus100.toml"}) {
-    SCOPED_TRACE(file);
-    const std::string vehicle = testing::read_file(testing::assets_dir() / "vehicles" / file);
-    EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_vehicle_with(t, load, scenario::vehicle_to_toml); },
-                         vehicle),
-              "");
-    const auto negative_mass = [](const fs::path& path) {
-      scenario::VehicleDescription d = scenario::load_vehicle_file(path);
-      d.params.mass = -d.params.mass;
-      if (d.buildup) d.buildup->rho_rigid_body = -d.buildup->rho_rigid_body;
-      return d;
-    };
-    const auto nan_mass = [](const fs::path& path) {
-      scenario::VehicleDescription d = scenario::load_vehicle_file(path);
-      d.params.mass = std::nan("");
-      if (d.buildup) d.buildup->stern.area = std::nan("");
-      return d;
-    };
-    const auto unreadable_vehicle = [](const scenario::VehicleDescription& d) {
-      return scenario::vehicle_to_toml(d) + "\nunknown_key = 1\n";
-    };
-    const auto dropping_vehicle = [](const scenario::VehicleDescription& d) {
-      std::string text = scenario::vehicle_to_toml(d);
-      for (const char* key : {"\ncoriolis_form = ", "\nkinematic_viscosity_m2_s = "}) {
-        const auto at = text.find(key);
-        if (at != std::string::npos) text.erase(at + 1, text.find('\n', at + 1) - at);
-      }
-      return text;
-    };
-    if (std::string_view(file) == "infante.toml") {
-      EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_vehicle_with(t, negative_mass, scenario::vehicle_to_toml); },
-                           vehicle),
-                "an accepted vehicle's mass matrix is not positive definite");
-      EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_vehicle_with(t, nan_mass, scenario::vehicle_to_toml); },
-                           vehicle),
-                "an accepted vehicle has a non-finite mass matrix");
-      // full_added_mass dropped reloads as the default "totals".
-      const std::string full = std::regex_replace(vehicle, std::regex("coriolis_form = \"totals\""),
-                                                  "coriolis_form = \"full_added_mass\"");
-      EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_vehicle_with(t, load, dropping_vehicle); }, full),
-                "an accepted vehicle written back reads differently: params.coriolis_form");
-    } else {
-      EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_vehicle_with(t, negative_mass, scenario::vehicle_to_toml); },
-                           vehicle),
-                "an accepted vehicle's mass matrix is not positive definite");
-      EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_vehicle_with(t, nan_mass, scenario::vehicle_to_toml); },
-                           vehicle),
-                "an accepted vehicle gives a non-finite acceleration");
-      // A kinematic viscosity other than the default 1e-6 m^2/s dropped reloads as the default.
-      const std::string viscous = std::regex_replace(vehicle, std::regex("kinematic_viscosity_m2_s = 1e-6"),
-                                                     "kinematic_viscosity_m2_s = 1.2e-6");
-      EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_vehicle_with(t, load, dropping_vehicle); }, viscous),
-                "an accepted vehicle written back reads differently: buildup.water");
+  const auto negative_mass = [](const fs::path& path) {
+    scenario::VehicleDescription d = scenario::load_vehicle_file(path);
+    d.params.mass = -d.params.mass;
+    if (d.buildup) d.buildup->rho_rigid_body = -d.buildup->rho_rigid_body;
+    return d;
+  };
+  const auto nan_mass = [](const fs::path& path) {
+    scenario::VehicleDescription d = scenario::load_vehicle_file(path);
+    d.params.mass = std::nan("");
+    if (d.buildup) d.buildup->stern.area = std::nan("");
+    return d;
+  };
+  const auto unreadable_vehicle = [](const scenario::VehicleDescription& d) {
+    return scenario::vehicle_to_toml(d) + "\nunknown_key = 1\n";
+  };
+  const auto dropping_vehicle = [](const scenario::VehicleDescription& d) {
+    std::string text = scenario::vehicle_to_toml(d);
+    for (const char* key : {"\ncoriolis_form = ", "\nkinematic_viscosity_m2_s = "}) {
+      const auto at = text.find(key);
+      if (at != std::string::npos) text.erase(at + 1, text.find('\n', at + 1) - at);
     }
-    EXPECT_THAT(finding_of([&](std::string_view t) { fuzz::check_vehicle_with(t, load, unreadable_vehicle); }, vehicle),
+    return text;
+  };
+  struct Family {
+    const char* file;
+    const char* nan_finding;
+    const char *non_default, *non_default_value;  // a key set away from its default, which the writer drops
+    const char* dropped_member;
+  };
+  // INFANTE: NaN mass in the mass matrix; REMUS: the model computes its mass, a NaN fin area shows in
+  // the acceleration.
+  const Family families[] = {
+      {"infante.toml", "an accepted vehicle has a non-finite mass matrix", "coriolis_form = \"totals\"",
+       "coriolis_form = \"full_added_mass\"", "params.coriolis_form"},
+      {"remus100.toml", "an accepted vehicle gives a non-finite acceleration",
+       "kinematic_viscosity_m2_s = 1e-6", "kinematic_viscosity_m2_s = 1.2e-6", "buildup.water"}};
+  const auto finding_with = [](const auto& loader, const auto& writer, const std::string& text) {
+    return finding_of([&](std::string_view t) { fuzz::check_vehicle_with(t, loader, writer); }, text);
+  };
+  for (const Family& f : families) {
+    SCOPED_TRACE(f.file);
+    const std::string vehicle = testing::read_file(testing::assets_dir() / "vehicles" / f.file);
+    EXPECT_EQ(finding_with(load, scenario::vehicle_to_toml, vehicle), "");
+    EXPECT_EQ(finding_with(negative_mass, scenario::vehicle_to_toml, vehicle),
+              "an accepted vehicle's mass matrix is not positive definite");
+    EXPECT_EQ(finding_with(nan_mass, scenario::vehicle_to_toml, vehicle), f.nan_finding);
+    const std::string changed = std::regex_replace(vehicle, std::regex(f.non_default), f.non_default_value);
+    ASSERT_NE(changed, vehicle);
+    EXPECT_EQ(finding_with(load, dropping_vehicle, changed),
+              std::string("an accepted vehicle written back reads differently: ") + f.dropped_member);
+    EXPECT_THAT(finding_with(load, unreadable_vehicle, vehicle),
                 StartsWith("an accepted vehicle written back is refused: "));
   }
 
@@ -239,7 +238,6 @@ TEST(FuzzReplay, ChecksFindReadersThatMisbehave) {
   EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_telemetry_with(t, garbling); }, telemetry),
             "rewritten telemetry is refused");
 }
-
 
 // A command source that asks for a given stern-plane command from a given tick on (and otherwise
 // the scenario's own commands), or throws there.
@@ -285,7 +283,8 @@ TEST(FuzzReplay, SimCheckFindsRunsThatMisbehave) {
   EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_sim_with(t, with(0.1, false)); }, text), "");
   EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_sim_with(t, with(0.1, true)); }, text),
             "an accepted scenario's run throws: controller failure");
-  EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_sim_with(t, with(std::nan(""), false)); }, text), "");
+  EXPECT_EQ(finding_of([&](std::string_view t) { fuzz::check_sim_with(t, with(std::nan(""), false)); }, text),
+            "");
   scenario::Scenario s = fuzz::parse_scenario(text);
   ASSERT_TRUE(fuzz::bound_for_fuzzing(s));
   std::string reason;

@@ -111,7 +111,8 @@ TEST(ShippedScenarios, ResolvedCopyReloadsToAnEqualScenario) {
     SCOPED_TRACE(f.string());
     const scenario::Scenario s = scenario::load_scenario(f);
     // The same source name: the copy's vehicle path is absolute, so the directory is not used.
-    const scenario::Scenario again = scenario::parse_scenario(scenario::scenario_to_toml(s), f.string(), "/nonexistent");
+    const scenario::Scenario again =
+        scenario::parse_scenario(scenario::scenario_to_toml(s), f.string(), "/nonexistent");
     EXPECT_EQ(fuzz::scenario_difference(s, again), "");
     EXPECT_TRUE(s == again);
   }

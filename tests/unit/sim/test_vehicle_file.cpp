@@ -50,7 +50,8 @@ bool any_contains(const std::vector<std::string>& messages, const std::string& p
 TEST(VehicleFile, ShippedVehiclesWrittenBackReadToEqualDescriptions) {
   for (const char* file : {"infante.toml", "remus100.toml"}) {
     SCOPED_TRACE(file);
-    const scenario::VehicleDescription d = scenario::load_vehicle_file(common::data_path("assets/vehicles") / file);
+    const scenario::VehicleDescription d =
+        scenario::load_vehicle_file(common::data_path("assets/vehicles") / file);
     testing::TempDir dir;
     testing::write_file(dir / file, scenario::vehicle_to_toml(d));
     scenario::VehicleDescription again = scenario::load_vehicle_file(dir / file);
