@@ -35,6 +35,8 @@ class LiveSession {
   const sim::Simulation& simulation() const { return *simulation_; }
   const control::Controller& controller() const { return source_->controller(); }
   control::ControllerRole role() const { return role_; }
+  // The speed hold of the run: the thrust PI, or the rpm PI of a vehicle with a propeller.
+  sim::SpeedHoldView speed_hold() const { return source_->speed_hold_view(); }
 
   // One control tick; does nothing once the run has finished or failed.
   sim::RunStatus step();

@@ -103,6 +103,41 @@ void reference_section(const PanelState& s, std::vector<UiCommand>& out) {
   }
 }
 
+// The speed hold in force: the thrust PI in newtons, or for a vehicle with a propeller the rpm PI;
+// its parameters as the run uses them (the written ones, the model's feed-forward, the actuator's
+// limits) and its signals at the last control tick, the telemetry's speed_hold.* columns.
+void speed_hold_section(const PanelState& s) {
+  const sim::SpeedHoldView hold = s.session->speed_hold();
+  ImGui::PushTextWrapPos(0.0F);
+  ImGui::TextDisabled("%s", hold.rpm ? "propeller shaft speed: n = rpm_per_speed u_d + K_p_rpm e + K_i_rpm int(e)"
+                                     : "thrust: T = -X_uu u_d|u_d| + K_p e + K_i int(e)");
+  ImGui::PopTextWrapPos();
+  const auto rows = [](const char* id, std::size_t n, const auto& name, const auto& value, const auto& unit,
+                       const auto& description) {
+    if (!ImGui::BeginTable(id, 3, ImGuiTableFlags_SizingStretchProp)) return;
+    for (std::size_t i = 0; i < n; ++i) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(name(i).c_str());
+      if (ImGui::IsItemHovered() && !description(i).empty()) ImGui::SetTooltip("%s", description(i).c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%.6g", value(i));
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", unit(i).c_str());
+    }
+    ImGui::EndTable();
+  };
+  rows(
+      "##speed_hold_parameters", hold.parameters.size(), [&](std::size_t i) { return hold.parameters[i].name; },
+      [&](std::size_t i) { return hold.values[i]; }, [&](std::size_t i) { return hold.parameters[i].unit; },
+      [&](std::size_t i) { return hold.parameters[i].description; });
+  ImGui::Separator();
+  rows(
+      "##speed_hold_signals", hold.signals.size(), [&](std::size_t i) { return hold.signals[i].name; },
+      [&](std::size_t i) { return hold.signal_values[i]; }, [&](std::size_t i) { return hold.signals[i].unit; },
+      [&](std::size_t i) { return hold.signals[i].description; });
+}
+
 void controller_section(const PanelState& s, std::vector<UiCommand>& out) {
   const LiveSession& session = *s.session;
   const std::string active(session.controller().name());
@@ -201,6 +236,9 @@ std::vector<UiCommand> draw_side_panel(const PanelState& s, float x, float width
   run_section(s, out);
   status_line(s);
   if (ImGui::CollapsingHeader("Reference", ImGuiTreeNodeFlags_DefaultOpen)) reference_section(s, out);
+  if (ImGui::CollapsingHeader(s.session->speed_hold().rpm ? "Speed hold (propeller rpm)###speed_hold"
+                                                          : "Speed hold (thrust)###speed_hold"))
+    speed_hold_section(s);
   if (ImGui::CollapsingHeader("Controller", ImGuiTreeNodeFlags_DefaultOpen)) controller_section(s, out);
   if (ImGui::CollapsingHeader("Signals to chart")) signals_section(s);
   if (ImGui::CollapsingHeader("Disturbances")) disturbance_section(s, out);

@@ -35,15 +35,16 @@ std::vector<float> stations_between(float x0, float x1, int n, bool tip_only) {
 // Grid of rings along a centre line: ring i at station x[i] (ascending), point j at angle 2*pi*j/around, a
 // superellipse of half sizes (half_y, half_z) * scale(x). Normals come from the grid's own tangents so they
 // are smooth, and they are turned outward from the centre line.
+// scale[i] multiplies the half sizes at station i.
 void add_superellipse_loft(Mesh& mesh, const Vector3f& centre, const std::vector<float>& x, int around,
-                           float half_y, float half_z, float exponent, float (*scale)(float, float, float),
+                           float half_y, float half_z, float exponent, const std::vector<float>& scale,
                            const Vector3f& color) {
   const auto first = mesh.next_index();
   const int stations = static_cast<int>(x.size());
   auto point = [&](int i, int j) {
     const float phi = 2.0F * kPi * static_cast<float>(j) / static_cast<float>(around);
     const float xi = x[static_cast<std::size_t>(i)];
-    const float k = scale(xi, x.front(), x.back());
+    const float k = scale[static_cast<std::size_t>(i)];
     return Vector3f(xi, centre.y() + k * half_y * signed_pow(std::cos(phi), 2.0F / exponent),
                     centre.z() + k * half_z * signed_pow(std::sin(phi), 2.0F / exponent));
   };
@@ -90,6 +91,13 @@ void add_superellipse_loft(Mesh& mesh, const Vector3f& centre, const std::vector
       }
     }
   }
+}
+
+// The scale of a loft at each station, from a profile of (x, first station, last station).
+std::vector<float> station_scales(const std::vector<float>& x, float (*scale)(float, float, float)) {
+  std::vector<float> k;
+  for (const float xi : x) k.push_back(scale(xi, x.front(), x.back()));
+  return k;
 }
 
 // Box with flat-shaded faces, given by its half sizes and a placement (rotation then translation).
@@ -149,20 +157,61 @@ float hub_scale(float x, float x_aft, float x_fore) {
   return 0.55F + 0.45F * std::sqrt(std::max(0.0F, t));
 }
 
-Mesh propeller(float hub_radius, float blade_radius) {
+// A propeller about the x axis, its hub from x = -0.12 size to 0 and its blades at the hub's middle;
+// size 1 is INFANTE's (blade chord 0.1 m, thickness 24 mm).
+Mesh propeller(float hub_radius, float blade_radius, float size = 1.0F, int blades = 3,
+               const Vector3f& color = kBrass) {
   Mesh mesh;
-  add_superellipse_loft(mesh, Vector3f::Zero(), stations_between(-0.12F, 0.0F, 6, false), 12, hub_radius,
-                        hub_radius, 2.0F, &hub_scale, kBrass);
-  for (int blade = 0; blade < 3; ++blade) {
-    const float angle = 2.0F * kPi * static_cast<float>(blade) / 3.0F;
+  const std::vector<float> hub = stations_between(-0.12F * size, 0.0F, 6, false);
+  add_superellipse_loft(mesh, Vector3f::Zero(), hub, 12, hub_radius, hub_radius, 2.0F,
+                        station_scales(hub, &hub_scale), color);
+  for (int blade = 0; blade < blades; ++blade) {
+    const float angle = 2.0F * kPi * static_cast<float>(blade) / static_cast<float>(blades);
     Eigen::Affine3f placement = Eigen::Affine3f::Identity();
-    placement.translate(Vector3f(-0.06F, 0.0F, 0.0F));
+    placement.translate(Vector3f(-0.06F * size, 0.0F, 0.0F));
     placement.rotate(Eigen::AngleAxisf(angle, Vector3f::UnitX()));
     placement.translate(Vector3f(0.0F, 0.5F * (hub_radius + blade_radius), 0.0F));
     placement.rotate(Eigen::AngleAxisf(0.5F, Vector3f::UnitY()));  // blade pitch
-    add_box(mesh, Vector3f(0.012F, 0.5F * (blade_radius - hub_radius), 0.05F), placement, kBrass);
+    add_box(mesh, Vector3f(0.012F * size, 0.5F * (blade_radius - hub_radius), 0.05F * size), placement,
+            color);
   }
   return mesh;
+}
+
+// A surface of revolution about the x axis of a closed polygon in (x, r) (a duct's cross-section):
+// each edge of the polygon becomes a band, flat-shaded, wound so its normal points out of the polygon's
+// side of the band (the polygon runs counter-clockwise with r up).
+void add_revolved_polygon(Mesh& mesh, const std::vector<Eigen::Vector2f>& polygon, int around,
+                          const Vector3f& color) {
+  const std::size_t n = polygon.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2f p = polygon[k];
+    const Eigen::Vector2f q = polygon[(k + 1) % n];
+    const Eigen::Vector2f d = q - p;
+    const Eigen::Vector2f out(d.y(), -d.x());  // (x, r): right of the edge, outside a counter-clockwise polygon
+    for (int j = 0; j < around; ++j) {
+      const float phi0 = 2.0F * kPi * static_cast<float>(j) / static_cast<float>(around);
+      const float phi1 = 2.0F * kPi * static_cast<float>((j + 1) % around) / static_cast<float>(around);
+      auto at = [](const Eigen::Vector2f& xr, float phi) {
+        return Vector3f(xr.x(), xr.y() * std::cos(phi), xr.y() * std::sin(phi));
+      };
+      const float mid = 2.0F * kPi * (static_cast<float>(j) + 0.5F) / static_cast<float>(around);
+      const Vector3f normal = Vector3f(out.x(), out.y() * std::cos(mid), out.y() * std::sin(mid)).normalized();
+      const auto first = mesh.next_index();
+      for (const Vector3f& corner : {at(p, phi0), at(q, phi0), at(q, phi1), at(p, phi1)}) {
+        mesh.vertices.push_back({corner, normal, color});
+      }
+      const Vector3f face = (mesh.vertices[first + 1].position - mesh.vertices[first].position)
+                                .cross(mesh.vertices[first + 2].position - mesh.vertices[first].position);
+      if (face.dot(normal) >= 0.0F) {
+        mesh.add_triangle(first, first + 1, first + 2);
+        mesh.add_triangle(first, first + 2, first + 3);
+      } else {
+        mesh.add_triangle(first, first + 2, first + 1);
+        mesh.add_triangle(first, first + 3, first + 2);
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -188,7 +237,7 @@ std::vector<VehiclePart> make_infante_model(const VehicleGeometry& g) {
   body.pivot = Vector3f::Zero();
   for (float side : {-1.0F, 1.0F}) {
     add_superellipse_loft(body.mesh, Vector3f(0.0F, side * pod_offset_y, 0.0F), pod_stations, 20, pod_half_y,
-                          pod_half_z, 3.5F, &pod_scale, hull_albedo());
+                          pod_half_z, 3.5F, station_scales(pod_stations, &pod_scale), hull_albedo());
   }
   // The deck that makes the twin hull one vehicle, and the mast with the antennas.
   add_box(body.mesh, Vector3f(-0.33F * g.length_m, -pod_offset_y, -pod_half_z),
@@ -225,6 +274,106 @@ std::vector<VehiclePart> make_infante_model(const VehicleGeometry& g) {
     parts.push_back(std::move(prop));
   }
   return parts;
+}
+
+float myring_radius(const model::HullShape& h, float x) {
+  const double a = h.nose_length;
+  const double c = h.tail_length;
+  const double d = h.diameter;
+  const double b = h.length - (a - h.nose_offset) - (c - h.tail_offset);  // the parallel middle body
+  double s = h.nose_offset + (0.5 * h.length - static_cast<double>(x));  // from the profile's tip
+  constexpr double kEnd = 1e-6;  // [m]: float body coordinates of the ends still count as on the hull
+  if (s < h.nose_offset - kEnd || s > h.nose_offset + h.length + kEnd) return 0.0F;
+  s = std::clamp(s, h.nose_offset, h.nose_offset + h.length);
+  if (s < a) {
+    const double t = (s - a) / a;
+    return static_cast<float>(0.5 * d * std::pow(std::max(0.0, 1.0 - t * t), 1.0 / h.nose_exponent));
+  }
+  if (s <= a + b) return static_cast<float>(0.5 * d);
+  const double xi = s - a - b;
+  const double tan_angle = std::tan(h.tail_angle);
+  const double r = 0.5 * d - (1.5 * d / (c * c) - tan_angle / c) * xi * xi +
+                   (d / (c * c * c) - tan_angle / (c * c)) * xi * xi * xi;
+  return static_cast<float>(std::max(0.0, r));
+}
+
+std::vector<VehiclePart> make_torpedo_model(const model::HullShape& h) {
+  const float half_length = static_cast<float>(0.5 * h.length);
+  const float radius = static_cast<float>(0.5 * h.diameter);
+  const Vector3f colour(static_cast<float>(h.colour[0]), static_cast<float>(h.colour[1]),
+                        static_cast<float>(h.colour[2]));
+  const float x_aft = -half_length;
+  const float x_tail = x_aft + static_cast<float>(h.tail_length - h.tail_offset);   // where the tail starts
+  const float x_nose = half_length - static_cast<float>(h.nose_length - h.nose_offset);  // and the nose
+  // Rings along the tail cone and bunched toward the nose tip; none along the parallel middle body.
+  std::vector<float> stations = stations_between(x_aft, x_tail, 12, false);
+  for (const float x : stations_between(x_nose, half_length, 10, true)) {
+    if (x > stations.back()) stations.push_back(x);
+  }
+  // The end rings are the cut-off faces (flat caps), or a point where the profile closes.
+  std::vector<float> scale;
+  for (const float x : stations) scale.push_back(myring_radius(h, x) / radius);
+
+  std::vector<VehiclePart> parts;
+  VehiclePart body;
+  body.pivot = Vector3f::Zero();
+  add_superellipse_loft(body.mesh, Vector3f::Zero(), stations, 24, radius, radius, 2.0F, scale, colour);
+  parts.push_back(std::move(body));
+
+  // The cruciform fins: a thin plate each, hinged at a quarter of its chord, its root inside the hull
+  // (the tail narrows aft, so at the trailing edge's radius it is hidden along the whole chord).
+  const auto fin_x = static_cast<float>(h.fin_x);
+  const auto span = static_cast<float>(h.fin_span);
+  for (const bool rudder : {false, true}) {
+    const auto chord = static_cast<float>(rudder ? h.rudder_chord : h.stern_chord);
+    const float lead = fin_x + 0.25F * chord;
+    const float trail = fin_x - 0.75F * chord;
+    const float root = 0.9F * myring_radius(h, trail);
+    const float hinge_radius = myring_radius(h, fin_x);
+    const float half_thickness = std::max(0.06F * chord, 0.002F);  // a 12 % section
+    for (const float side : {-1.0F, 1.0F}) {
+      VehiclePart fin;
+      fin.motion = rudder ? PartMotion::rudder : PartMotion::stern_plane;
+      const float r0 = side > 0.0F ? root : -(root + span);
+      const float r1 = side > 0.0F ? root + span : -root;
+      if (rudder) {
+        fin.pivot = Vector3f(fin_x, 0.0F, side * hinge_radius);
+        add_box(fin.mesh, Vector3f(trail, -half_thickness, r0), Vector3f(lead, half_thickness, r1), kFinGrey);
+      } else {
+        fin.pivot = Vector3f(fin_x, side * hinge_radius, 0.0F);
+        add_box(fin.mesh, Vector3f(trail, r0, -half_thickness), Vector3f(lead, r1, half_thickness), kFinGrey);
+      }
+      parts.push_back(std::move(fin));
+    }
+  }
+
+  // The propeller on the tail's cut-off face (or just aft of its tip), scaled from INFANTE's by diameter.
+  const auto blade_radius = static_cast<float>(0.5 * h.propeller_diameter);
+  const float hub_radius = std::max(myring_radius(h, x_aft), 0.12F * blade_radius);
+  const float size = blade_radius / 0.21F;
+  VehiclePart prop;
+  prop.motion = PartMotion::propeller;
+  prop.pivot = Vector3f(x_aft, 0.0F, 0.0F);
+  prop.mesh = propeller(hub_radius, blade_radius, size, h.propeller_blades, kFinGrey);
+  for (auto& v : prop.mesh.vertices) v.position += prop.pivot;
+  parts.push_back(std::move(prop));
+
+  if (h.shroud) {
+    // A duct around the blades, a little longer than the hub, its section a thick ring.
+    VehiclePart shroud;
+    shroud.pivot = Vector3f::Zero();
+    const float inner = 1.05F * blade_radius;
+    const float outer = inner + 0.08F * blade_radius;
+    const float x0 = x_aft - 0.16F * size;
+    const float x1 = x_aft + 0.04F * size;
+    add_revolved_polygon(shroud.mesh, {{x0, outer}, {x0, inner}, {x1, inner}, {x1, outer}}, 24, kFinGrey);
+    parts.push_back(std::move(shroud));
+  }
+  return parts;
+}
+
+std::vector<VehiclePart> make_vehicle_model(const std::optional<model::HullShape>& shape) {
+  return shape ? make_torpedo_model(*shape) : make_infante_model();
 }
 
 }  // namespace divesim::render

@@ -1,14 +1,20 @@
-// The project's own INFANTE-like vehicle, generated in code (no mesh file to keep in sync): a box-like
-// twin hull about 4.5 x 1.1 x 0.6 m joined by a deck, two stern planes and two rudders on hinges, and two
-// three-bladed propellers. Parts are separate meshes so the renderer can turn each about its own hinge.
-// The whole model stays under 5k triangles because llvmpipe sets up every triangle on the CPU (platform.md
+// The vehicles the renderer draws, generated in code (no mesh file to keep in sync):
+// * INFANTE (coefficient-table vehicles): the project's own INFANTE-like vehicle, a box-like twin hull
+//   about 4.5 x 1.1 x 0.6 m joined by a deck, two stern planes and two rudders on hinges, and two
+//   three-bladed propellers;
+// * a torpedo (build-up vehicles, REMUS 100): the vehicle file's [shape], a Myring hull of its length
+//   and diameter, four fins in a cross, a propeller on the tail and an optional duct.
+// Parts are separate meshes so the renderer can turn each about its own hinge.
+// Each model stays under 5k triangles because llvmpipe sets up every triangle on the CPU (platform.md
 // §4). Every part is made of closed surfaces whose triangles turn counter-clockwise seen from outside
 // ((b - a) x (c - a) points out, body axes being right-handed), so the renderer culls back faces.
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
+#include "model/hull_shape.hpp"
 #include "render/mesh.hpp"
 
 namespace divesim::render {
@@ -38,5 +44,16 @@ struct VehicleGeometry {
 Eigen::Vector3f hull_albedo();
 
 std::vector<VehiclePart> make_infante_model(const VehicleGeometry& geometry = {});
+
+// The hull's radius [m] at body x [m] (origin at the hull's centre, x forward) of the Myring profile
+// (model/hull_shape.hpp); 0 outside the hull.
+float myring_radius(const model::HullShape& shape, float x);
+
+// A torpedo-shaped vehicle from its shape: the body (fixed), stern planes on +-y and rudders on +-z
+// (two of each), the propeller, and the duct when shape.shroud.
+std::vector<VehiclePart> make_torpedo_model(const model::HullShape& shape);
+
+// The vehicle's model: its shape's torpedo, or INFANTE without one.
+std::vector<VehiclePart> make_vehicle_model(const std::optional<model::HullShape>& shape);
 
 }  // namespace divesim::render

@@ -164,7 +164,7 @@ struct SceneRenderer::Impl {
       waves = std::make_unique<WaveSurface>(options.waves, kQuadHalfSize, kWaveGridCells);
       for (const auto& wave : options.waves) wave_lift += std::abs(wave.amplitude);
     }
-    for (auto& part : make_infante_model()) {
+    for (auto& part : make_vehicle_model(options.vehicle_shape)) {
       parts.push_back({MeshBuffer(part.mesh), part.pivot, part.motion, part.spin_sign});
     }
     const float corners[] = {-1, -1, 1, -1, -1, 1, 1, 1};

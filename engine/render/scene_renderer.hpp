@@ -6,9 +6,11 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "model/hull_shape.hpp"
 #include "render/camera.hpp"
 #include "render/pixel_rect.hpp"
 #include "render/seabed_rings.hpp"
@@ -28,6 +30,8 @@ struct SceneOptions {
   // The scenario's wave components (the physics' field); empty: a calm, level surface.
   std::vector<SurfaceWave> waves;
   SeabedDetail seabed_detail;  // where the seabed's texture gives way to its mean colour
+  // The vehicle's shape (a build-up vehicle's [shape]); none: the INFANTE model (render/hull_mesh.hpp).
+  std::optional<model::HullShape> vehicle_shape;
 };
 
 // A rectangle of the frame in whole pixels, top-left origin (ImGui's).

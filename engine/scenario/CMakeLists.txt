@@ -4,6 +4,7 @@ add_library(divesim_scenario STATIC
   toml_reader.cpp
   toml_writer.cpp
   vehicle_file.cpp
+  vehicle_shape.cpp
   scenario_file.cpp
   scenario_vehicle.cpp
   scenario_physics.cpp

@@ -35,6 +35,7 @@ VehicleConfig parse_vehicle(TableReader section, const std::filesystem::path& sc
     v.params = std::move(d.params);
     v.model = d.model;
     v.buildup = std::move(d.buildup);
+    v.shape = d.shape;
     if (v.buildup && v.overrides.linear_set) {
       section.error("linear_set", "only a model = \"coefficients\" vehicle has linear sets; " +
                                       v.file.filename().string() + " is model = \"" + v.model + "\"");

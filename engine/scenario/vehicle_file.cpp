@@ -12,6 +12,7 @@
 #include "model/hydrodynamics.hpp"
 #include "model/remus100.hpp"
 #include "scenario/toml_reader.hpp"
+#include "scenario/vehicle_shape.hpp"
 
 namespace divesim::scenario {
 namespace {
@@ -300,6 +301,7 @@ VehicleDescription load_vehicle_file(const std::filesystem::path& path, const Ve
   if (!doc.diagnostics().empty()) doc.diagnostics().throw_if_any();
   if (d.model == kComponentBuildupFamily) {
     d.buildup = read_buildup(doc, vehicle, path, overrides, d.params);
+    d.shape = read_hull_shape(doc.root().section("shape"), *d.buildup);
   } else {
     d.params = read_coefficients(doc, vehicle, path, overrides);
   }

@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "model/component_buildup_params.hpp"
+#include "model/hull_shape.hpp"
 #include "model/vehicle_params.hpp"
 
 namespace divesim::scenario {
@@ -45,6 +46,9 @@ struct VehicleDescription {
   // the fins' saturation); the hydrodynamic derivatives are zero and must not be used.
   model::VehicleParams params;
   std::optional<model::ComponentBuildupParams> buildup;  // component_buildup only
+  // component_buildup only: how the renderer draws it ([shape]; defaults when absent). A coefficient
+  // vehicle is drawn as INFANTE (render/hull_mesh.hpp).
+  std::optional<model::HullShape> shape;
   bool has_propeller() const { return buildup.has_value(); }
 };
 

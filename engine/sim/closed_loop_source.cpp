@@ -233,4 +233,22 @@ std::map<std::string, double> ClosedLoopSource::gains() const {
   return g;
 }
 
+SpeedHoldView ClosedLoopSource::speed_hold_view() const {
+  SpeedHoldView v;
+  v.rpm = propeller_;
+  const auto fill = [&v](const auto& hold) {
+    v.parameters = hold.parameters();
+    for (const auto& p : v.parameters) v.values.push_back(hold.get(p.name));
+    v.signals = hold.signals();
+    v.signal_values.resize(v.signals.size());
+    hold.signal_values(v.signal_values);
+  };
+  if (propeller_) {
+    fill(rpm_hold_);
+  } else {
+    fill(speed_hold_);
+  }
+  return v;
+}
+
 }  // namespace divesim::sim

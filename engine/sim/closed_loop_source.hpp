@@ -41,6 +41,16 @@ std::map<std::string, double> controller_parameters(const scenario::ControlConfi
 std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config,
                                                     const std::map<std::string, double>& model);
 
+// The speed hold in force, as the GUI's panel shows it: which law, its parameters with the values in
+// force, and its signals with their latest values (the speed_hold.* gains and signals of the telemetry).
+struct SpeedHoldView {
+  bool rpm = false;  // control::PropellerSpeedHold (rpm) or control::SpeedHold (thrust [N])
+  std::vector<control::ParamInfo> parameters;
+  std::vector<double> values;
+  std::vector<control::SignalInfo> signals;
+  std::vector<double> signal_values;
+};
+
 class ClosedLoopSource final : public CommandSource {
  public:
   // Throws std::invalid_argument for a controller or parameter the registry refuses (a loaded
@@ -62,6 +72,7 @@ class ClosedLoopSource final : public CommandSource {
   }
   control::SpeedHold& speed_hold() { return speed_hold_; }
   bool drives_propeller() const { return propeller_; }
+  SpeedHoldView speed_hold_view() const;
 
  private:
   control::ControllerPtr controller_;

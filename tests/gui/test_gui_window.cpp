@@ -75,9 +75,10 @@ class GuiWindow : public ::testing::Test {
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);
   }
-  int gui(const std::string& script_text, const std::string& extra = "") {
+  int gui(const std::string& script_text, const std::string& extra = "",
+          const std::string& scenario = "fuzzy_mrac_10m") {
     std::ofstream(dir_ / "session.script") << script_text;
-    return run(std::string(DIVESIM_EXE) + " gui fuzzy_mrac_10m --speed max --script " +
+    return run(std::string(DIVESIM_EXE) + " gui " + scenario + " --speed max --script " +
                (dir_ / "session.script").string() + " " + extra + " > " + (dir_ / "stdout.txt").string() +
                " 2> " + (dir_ / "stderr.txt").string());
   }
@@ -185,6 +186,31 @@ TEST_F(GuiWindow, TheOutcomeOfAnActionShowsUnderTheRunControls) {
   EXPECT_EQ(count(load_png(dir_ / "before.png"), under_run_controls, message), 0U) << "nothing done yet";
   EXPECT_GT(count(load_png(dir_ / "after.png"), under_run_controls, message), 60U)
       << "'recorded 21 samples to ...'";
+}
+
+TEST_F(GuiWindow, TheSpeedHoldSectionOpensOnTheRpmHoldsParametersAndSignals) {
+  // REMUS 100 holds its speed with the rpm PI. The "Speed hold (propeller rpm)" header sits under the
+  // Reference section, closed (y = 204 once the status line says "screenshot ..."); a click opens it
+  // over where the controller's sliders were: a column of numbers (K_p_rpm 300, ..., rpm_max 1525,
+  // then the signals) instead of slider frames.
+  ASSERT_EQ(gui("at 0.5 screenshot closed.png\n"
+                "at 1 click 1000 204\n"
+                "at 2 screenshot open.png\n"
+                "at 2 quit\n",
+                "", "remus_pid_10m"),
+            0)
+      << read_text(dir_ / "stderr.txt");
+  const Region values{1060, 255, 1160, 465};  // the middle column of the panel below the header
+  const auto slider_frame = [](const std::uint8_t* p) {
+    return std::abs(p[0] - 29) < 6 && std::abs(p[1] - 47) < 6 && std::abs(p[2] - 73) < 6;
+  };
+  const auto bright = [](const std::uint8_t* p) { return p[0] > 180 && p[1] > 180 && p[2] > 180; };
+  const Image closed = load_png(dir_ / "closed.png");
+  const Image open = load_png(dir_ / "open.png");
+  EXPECT_GT(count(closed, values, slider_frame), 5000U) << "closed: the controller's sliders";
+  EXPECT_LT(count(closed, values, bright), 50U);
+  EXPECT_LT(count(open, values, slider_frame), 100U) << "open: the speed hold's table";
+  EXPECT_GT(count(open, values, bright), 400U) << "its values, one row each";
 }
 
 TEST_F(GuiWindow, VideoRendersTheSessionSoFar) {

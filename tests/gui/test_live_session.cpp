@@ -212,5 +212,67 @@ TEST(SessionScene, TheViewDrawsThePhysicsWavesAndCalmsWithTheEnvironmentOff) {
   EXPECT_TRUE(scene_options_for(LiveSession(shipped("fuzzy_mrac_10m"))).waves.empty());
 }
 
+
+// The GUI draws the 3D view of the session's own vehicle: REMUS 100's torpedo from its file's [shape],
+// INFANTE's model (no shape) otherwise; a new vehicle is a new scene.
+TEST(SessionScene, TheViewDrawsTheSessionsVehicle) {
+  const render::SceneOptions remus = scene_options_for(LiveSession(shipped("remus_pid_10m")));
+  ASSERT_TRUE(remus.vehicle_shape.has_value());
+  EXPECT_EQ(remus.vehicle_shape->length, 1.6);
+  EXPECT_EQ(remus.vehicle_shape->diameter, 0.19);
+  const render::SceneOptions infante = scene_options_for(LiveSession(shipped("fuzzy_mrac_10m")));
+  EXPECT_FALSE(infante.vehicle_shape.has_value());
+  EXPECT_FALSE(same_surroundings(remus, infante));
+}
+
+// The panel's speed hold is the one the run uses: the rpm PI for a propeller vehicle (with the
+// model's feed-forward and the propeller's limit), the thrust PI otherwise; its parameters are the
+// telemetry's speed_hold.* gains and its signals the last sample's speed_hold.* signals.
+TEST(LiveSession, TheSpeedHoldShownIsTheRunsRpmOrThrustHold) {
+  for (const char* name : {"remus_pid_10m", "fuzzy_mrac_10m"}) {
+    LiveSession s(shipped(name));
+    run_until(s, 5.0);
+    const sim::SpeedHoldView hold = s.speed_hold();
+    const bool remus = std::string(name) == "remus_pid_10m";
+    EXPECT_EQ(hold.rpm, remus) << name;
+    const auto& telemetry = s.simulation().telemetry();
+    ASSERT_EQ(hold.parameters.size(), hold.values.size());
+    std::size_t from_the_run = 0;
+    for (std::size_t i = 0; i < hold.parameters.size(); ++i) {
+      const auto gain = telemetry.gains.find("speed_hold." + hold.parameters[i].name);
+      ASSERT_NE(gain, telemetry.gains.end()) << name << ": " << hold.parameters[i].name;
+      EXPECT_EQ(gain->second, hold.values[i]) << name << ": " << hold.parameters[i].name;
+      ++from_the_run;
+    }
+    EXPECT_GE(from_the_run, 5U);
+    const auto value = [&](const std::string& parameter) {
+      for (std::size_t i = 0; i < hold.parameters.size(); ++i)
+        if (hold.parameters[i].name == parameter) return hold.values[i];
+      ADD_FAILURE() << name << ": no parameter " << parameter;
+      return 0.0;
+    };
+    if (remus) {
+      EXPECT_NEAR(value("rpm_per_speed"), 601.0, 1.0) << "902 rpm hold 1.5 m/s (docs/vehicle-format.md)";
+      EXPECT_EQ(value("rpm_max"), 1525.0);
+      EXPECT_EQ(value("K_p_rpm"), 300.0);
+    } else {
+      EXPECT_EQ(value("X_uu"), s.scenario().vehicle.params.hydro.X_uu);
+    }
+    // The signals: the telemetry's speed_hold.* columns of the last sample, in order.
+    const auto& last = telemetry.samples.back();
+    std::size_t matched = 0;
+    for (std::size_t k = 0; k < telemetry.signal_names.size(); ++k) {
+      if (telemetry.signal_names[k].rfind("speed_hold.", 0) != 0) continue;
+      ASSERT_LT(matched, hold.signals.size()) << name;
+      EXPECT_EQ(telemetry.signal_names[k], "speed_hold." + hold.signals[matched].name + "[" +
+                                               hold.signals[matched].unit + "]");
+      EXPECT_EQ(last.signals[k], hold.signal_values[matched]) << telemetry.signal_names[k];
+      ++matched;
+    }
+    EXPECT_EQ(matched, hold.signals.size()) << name;
+    EXPECT_GT(matched, 0U) << name;
+  }
+}
+
 }  // namespace
 }  // namespace divesim::gui

@@ -39,6 +39,7 @@ RgbImage render_golden_frame(const scenario::Scenario& scenario, const telemetry
   settings.height = kFrameHeight;
   // As `divesim render`: the scenario's seabed when it has one (the scene falls back to a visual floor).
   settings.scene.seabed_depth_m = scenario.physics.seabed ? scenario.physics.seabed_depth : 0.0;
+  settings.scene.vehicle_shape = scenario.vehicle.shape;
   render::FrameRenderer renderer(settings);
 
   const double span = telemetry.samples.back().t - telemetry.samples.front().t;

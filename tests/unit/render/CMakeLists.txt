@@ -8,6 +8,8 @@ target_compile_definitions(divesim_render_test_support PRIVATE DIVESIM_BINARY_DI
 divesim_gtest(test_render_maths SOURCES test_render_maths.cpp LIBS divesim_render_test_support LABELS render)
 divesim_gtest(test_render_frames SOURCES test_frame_content.cpp LIBS divesim_render_test_support LABELS render
               TIMEOUT 600)
+divesim_gtest(test_torpedo_mesh SOURCES test_torpedo_mesh.cpp LIBS divesim_render_test_support divesim_scenario
+              LABELS render)
 divesim_gtest(test_render_video SOURCES test_video.cpp LIBS divesim_render_test_support LABELS render TIMEOUT 600)
 divesim_gtest(test_render_plots SOURCES test_plots.cpp LIBS divesim_render_test_support PkgConfig::STB
               LABELS render TIMEOUT 600)

@@ -7,11 +7,11 @@
 #include <array>
 #include <cmath>
 #include <initializer_list>
-#include <map>
 #include <numbers>
 
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
+#include "mesh_checks.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/framebuffer.hpp"
 #include "render/gl.hpp"
@@ -369,34 +369,12 @@ TEST(HullModel, StaysWithinTheTriangleBudgetAndHasEveryMovingPart) {
   EXPECT_NEAR(size.z(), 0.6F + 0.28F, 0.05F);
 }
 
-// What culling back faces relies on: each part is closed (every edge, by position, is walked once each
-// way) and each triangle's winding gives the outward side its vertex normals point to.
+// What culling back faces relies on (mesh_checks.hpp).
 TEST(HullModel, EveryPartIsClosedAndWoundCounterClockwiseFromOutside) {
   for (const auto& part : make_infante_model()) {
-    const auto& v = part.mesh.vertices;
-    const auto& idx = part.mesh.indices;
-    std::map<std::pair<std::array<float, 3>, std::array<float, 3>>, int> walked;  // directed edge -> count
-    auto key = [&](std::uint32_t i) {
-      return std::array<float, 3>{v[i].position.x(), v[i].position.y(), v[i].position.z()};
-    };
-    std::size_t wound_outward = 0, proper = 0;
-    for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
-      const std::uint32_t a = idx[t], b = idx[t + 1], c = idx[t + 2];
-      ++walked[{key(a), key(b)}];
-      ++walked[{key(b), key(c)}];
-      ++walked[{key(c), key(a)}];
-      const Eigen::Vector3f face = (v[b].position - v[a].position).cross(v[c].position - v[a].position);
-      if (face.norm() < 1e-9F) continue;  // the collapsed ring at a nose tip
-      ++proper;
-      wound_outward += face.dot(v[a].normal + v[b].normal + v[c].normal) > 0.0F;
-    }
-    EXPECT_EQ(wound_outward, proper) << "part with motion " << static_cast<int>(part.motion);
-    std::size_t open_edges = 0;
-    for (const auto& [edge, count] : walked) {
-      const auto back = walked.find({edge.second, edge.first});
-      open_edges += back == walked.end() || back->second != count;
-    }
-    EXPECT_EQ(open_edges, 0U) << "part with motion " << static_cast<int>(part.motion);
+    const testing::MeshCheck check = testing::check_mesh(part.mesh);
+    EXPECT_EQ(check.wound_outward, check.proper_triangles) << "part with motion " << static_cast<int>(part.motion);
+    EXPECT_EQ(check.open_edges, 0U) << "part with motion " << static_cast<int>(part.motion);
   }
 }
 
