@@ -208,6 +208,7 @@ void render(const RenderOptions& opt) {
   job.frame.msaa = opt.msaa;
   job.frame.scene.seabed_depth_m = visible_seabed(scenario ? &*scenario : nullptr);
   job.frame.scene.waves = std::move(waves);
+  if (scenario) job.frame.scene.vehicle_shape = scenario->vehicle.shape;  // else INFANTE
   job.fps = opt.fps;
   job.speed = opt.speed;
   job.t0 = opt.t0;

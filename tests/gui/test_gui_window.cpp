@@ -156,8 +156,8 @@ TEST_F(GuiWindow, InjectedClickOnPauseStopsTheRun) {
 
 TEST_F(GuiWindow, AFlagParameterIsACheckboxThatAClickTurnsOff) {
   // In a 1280 x 1200 window the whole parameter list fits; inner.freeze_when_saturated (a flag, on by
-  // default) is a checkbox at (918, 783). Clicking it switches the MIT rule's anti-windup off.
-  ASSERT_EQ(gui("at 1 click 918 783\n"
+  // default) is a checkbox at (918, 808). Clicking it switches the MIT rule's anti-windup off.
+  ASSERT_EQ(gui("at 1 click 918 808\n"
                 "at 2 save tuned.toml\n"
                 "at 2 screenshot flags.png\n"
                 "at 2 quit\n",
