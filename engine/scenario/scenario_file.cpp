@@ -136,15 +136,6 @@ void check_vehicle_family(Scenario& s, TableReader root, const std::vector<Table
                         ") has a thrust speed hold: K_p, K_i, integral_band, X_uu, thrust_min, thrust_max");
     }
   }
-  if (!v.coefficients()) {
-    const auto& w = s.environment.params.waves;
-    if (!w.regular.empty() || w.irregular) {
-      root.section("environment")
-          .error("waves", "waves are not supported for a model = \"" + v.model + "\" vehicle (" +
-                              v.file.filename().string() +
-                              "): the strip wave model takes a coefficient vehicle's added mass");
-    }
-  }
 }
 
 // The fastest pole of the build-up model's linearisation about straight and level flight at speed u

@@ -58,16 +58,18 @@ UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& ve
   UncertaintyConfig u;
   u.plant_nominal = vehicle.params;
   if (!section.present()) return u;
-  if (!vehicle.coefficients()) {
-    // The perturbations name coefficient-table entries (hydro.*, mass, inertia, ...).
-    section.table_error("table '" + section.path() +
-                        "': model uncertainty is not supported for a model = \"" + vehicle.model +
-                        "\" vehicle (" + vehicle.file.filename().string() +
-                        "); its parameters are those of a model = \"coefficients\" vehicle");
-    return u;
-  }
   u.present = true;
-  u.plant_linear_set = section.optional_choice("plant_linear_set", model::kLinearSets);
+  const bool buildup = vehicle.buildup.has_value();
+  if (buildup) {
+    // A build-up vehicle's perturbations name its own parameters (world::buildup_parameter_names()).
+    if (section.has("plant_linear_set")) {
+      section.error("plant_linear_set", "only a model = \"coefficients\" vehicle has linear sets; " +
+                                            vehicle.file.filename().string() + " is model = \"" + vehicle.model +
+                                            "\"");
+    }
+  } else {
+    u.plant_linear_set = section.optional_choice("plant_linear_set", model::kLinearSets);
+  }
   if (u.plant_linear_set && !vehicle.file.empty()) {
     VehicleOverrides overrides = vehicle.overrides;
     overrides.linear_set = u.plant_linear_set;
@@ -77,7 +79,7 @@ UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& ve
       diag.append(e);
     }
   }
-  const std::vector<std::string> names = world::parameter_names();
+  const std::vector<std::string> names = buildup ? world::buildup_parameter_names() : world::parameter_names();
   std::set<std::string> seen;
   for (TableReader t : section.array_of_tables("perturbation")) {
     const auto p = parse_perturbation(t, names);
@@ -90,7 +92,11 @@ UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& ve
       continue;
     }
     try {  // what only the nominal value can tell: a relative perturbation of a zero does nothing
-      world::validate(world::UncertaintySpec{{*p}}, u.plant_nominal);
+      if (buildup) {
+        world::validate(world::UncertaintySpec{{*p}}, *vehicle.buildup);
+      } else {
+        world::validate(world::UncertaintySpec{{*p}}, u.plant_nominal);
+      }
       u.spec.perturbations.push_back(*p);
     } catch (const std::invalid_argument& e) {
       t.error(p->mode == world::PerturbationMode::Relative ? "percent" : "amount", e.what());

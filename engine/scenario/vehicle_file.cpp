@@ -278,6 +278,11 @@ model::ComponentBuildupParams read_buildup(TomlDocument& doc, TableReader vehicl
     const model::ComponentBuildup buildup(p);
     stand_in.mass = buildup.body_mass();
     stand_in.inertia = buildup.body_inertia();
+    // The strip wave model's added mass of the whole hull (world/hull_strips.hpp): Imlay's, as the
+    // model has it.
+    stand_in.hydro.X_udot = -buildup.added_mass()(0, 0);
+    stand_in.hydro.Y_vdot = -buildup.added_mass()(1, 1);
+    stand_in.hydro.Z_wdot = -buildup.added_mass()(2, 2);
     if (std::abs(p.delta_weight) >= buildup.weight()) {
       hydrostatics.error("delta_weight_N", "W - B must be smaller in magnitude than the weight m g = " +
                                                common::format_number(buildup.weight()) + " N, got " +

@@ -43,7 +43,8 @@ struct VehicleDescription {
   std::string model = std::string(kCoefficientsFamily);  // one of kModelFamilies
   // coefficients: the file. component_buildup: a stand-in holding only what the family shares with the
   // coefficient table (name, length, density, mass, inertia, r_G, r_B, g, W - B, fin stall angle =
-  // the fins' saturation); the hydrodynamic derivatives are zero and must not be used.
+  // the fins' saturation, and the added mass X_udot, Y_vdot, Z_wdot the strip wave model takes); the
+  // other hydrodynamic derivatives are zero and must not be used.
   model::VehicleParams params;
   std::optional<model::ComponentBuildupParams> buildup;  // component_buildup only
   // component_buildup only: how the renderer draws it ([shape]; defaults when absent). A coefficient

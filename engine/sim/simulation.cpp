@@ -29,7 +29,8 @@ physics::PlantOptions plant_options(const scenario::Scenario& s) {
 
 std::shared_ptr<const model::VehicleModel> make_vehicle_model(const scenario::Scenario& s,
                                                               const model::VehicleParams& plant) {
-  if (s.vehicle.buildup) return std::make_shared<const model::ComponentBuildup>(*s.vehicle.buildup);
+  if (const auto buildup = plant_buildup_parameters(s))
+    return std::make_shared<const model::ComponentBuildup>(*buildup);
   return std::make_shared<const model::Hydrodynamics>(plant);
 }
 

@@ -18,7 +18,21 @@ model::VehicleParams plant_parameters(const scenario::Scenario& s,
   if (applied) applied->clear();
   if (!s.uncertainty.present) return s.vehicle.params;
   RunStreams streams(s.seed);
+  if (s.vehicle.buildup) {
+    // The draw is the build-up parameters' (plant_buildup_parameters); the stand-in stays nominal.
+    (void)world::perturb(*s.vehicle.buildup, s.uncertainty.spec, streams.uncertainty, applied);
+    return s.vehicle.params;
+  }
   return world::perturb(s.uncertainty.plant_nominal, s.uncertainty.spec, streams.uncertainty, applied);
+}
+
+std::optional<model::ComponentBuildupParams> plant_buildup_parameters(
+    const scenario::Scenario& s, std::vector<world::AppliedPerturbation>* applied) {
+  if (applied) applied->clear();
+  if (!s.vehicle.buildup) return std::nullopt;
+  if (!s.uncertainty.present) return s.vehicle.buildup;
+  RunStreams streams(s.seed);
+  return world::perturb(*s.vehicle.buildup, s.uncertainty.spec, streams.uncertainty, applied);
 }
 
 Surroundings::Surroundings(const scenario::Scenario& s, const model::VehicleParams& plant)

@@ -39,8 +39,15 @@ struct RunStreams {
 };
 
 // The plant of this run (see above); `applied`, when given, receives what was drawn.
+// For a build-up vehicle the perturbations apply to its model::ComponentBuildupParams instead
+// (plant_buildup_parameters, the same draw); plant_parameters then returns the nominal stand-in,
+// which the strip wave model takes its hull from, and fills `applied` with that draw.
 model::VehicleParams plant_parameters(const scenario::Scenario& scenario,
                                       std::vector<world::AppliedPerturbation>* applied = nullptr);
+// The build-up plant of this run: the vehicle's parameters, perturbed by [uncertainty]; none for a
+// coefficient vehicle.
+std::optional<model::ComponentBuildupParams> plant_buildup_parameters(
+    const scenario::Scenario& scenario, std::vector<world::AppliedPerturbation>* applied = nullptr);
 
 class Surroundings {
  public:

@@ -5,6 +5,7 @@
 #include <functional>
 #include <set>
 #include <stdexcept>
+#include <type_traits>
 
 #include "common/suggest.hpp"
 
@@ -14,11 +15,15 @@ namespace {
 using model::HydroCoefficients;
 using model::VehicleParams;
 
-struct Entry {
+template <typename Params>
+struct EntryOf {
   std::string_view name;
-  std::function<double&(VehicleParams&)> ref;
+  std::function<double&(Params&)> ref;
   bool must_be_positive = false;
 };
+using Entry = EntryOf<VehicleParams>;
+using model::ComponentBuildupParams;
+using BuildupEntry = EntryOf<ComponentBuildupParams>;
 
 #define DIVESIM_HYDRO(field)                                                          \
   Entry {                                                                             \
@@ -88,10 +93,65 @@ const std::vector<Entry>& table() {
 
 constexpr std::string_view kZq = "hydro.Z_qdot", kMw = "hydro.M_wdot";
 
-const Entry& find_entry(std::string_view name) {
-  for (const Entry& e : table())
+#define DIVESIM_BUILDUP(name, field, positive) \
+  BuildupEntry { name, [](ComponentBuildupParams& v) -> double& { return v.field; }, positive }
+
+// The build-up family's parameters, named after the vehicle file's keys (docs/vehicle-format.md).
+const std::vector<BuildupEntry>& buildup_table() {
+  static const std::vector<BuildupEntry> t = {
+      DIVESIM_BUILDUP("hull.length", length, true),
+      DIVESIM_BUILDUP("hull.diameter", diameter, true),
+      DIVESIM_BUILDUP("hull.spheroid_scale", spheroid_scale, true),
+      DIVESIM_BUILDUP("hull.planform_fraction", planform_fraction, true),
+      DIVESIM_BUILDUP("hull.drag_coefficient", hull_drag_coefficient, false),
+      DIVESIM_BUILDUP("hull.oswald_efficiency", oswald_efficiency, true),
+      DIVESIM_BUILDUP("r_G.x", r_G.x(), false),
+      DIVESIM_BUILDUP("r_G.y", r_G.y(), false),
+      DIVESIM_BUILDUP("r_G.z", r_G.z(), false),
+      DIVESIM_BUILDUP("r_B.x", r_B.x(), false),
+      DIVESIM_BUILDUP("r_B.y", r_B.y(), false),
+      DIVESIM_BUILDUP("r_B.z", r_B.z(), false),
+      DIVESIM_BUILDUP("delta_weight", delta_weight, false),
+      DIVESIM_BUILDUP("water_density", rho, true),
+      DIVESIM_BUILDUP("added_mass.roll_inertia_ratio", roll_added_inertia_ratio, false),
+      DIVESIM_BUILDUP("damping.surge_time_constant", surge_time_constant, true),
+      DIVESIM_BUILDUP("damping.sway_time_constant", sway_time_constant, true),
+      DIVESIM_BUILDUP("damping.yaw_time_constant", yaw_time_constant, true),
+      DIVESIM_BUILDUP("damping.roll_damping_ratio", roll_damping_ratio, false),
+      DIVESIM_BUILDUP("damping.pitch_damping_ratio", pitch_damping_ratio, false),
+      DIVESIM_BUILDUP("damping.surge_fade_rate", surge_fade_rate, false),
+      DIVESIM_BUILDUP("propeller.thrust_deduction", propeller.thrust_deduction, false),
+      DIVESIM_BUILDUP("propeller.advance_speed_ratio", propeller.advance_speed_ratio, true),
+      DIVESIM_BUILDUP("propeller.kt0", propeller.kt0, false),
+      DIVESIM_BUILDUP("propeller.kq0", propeller.kq0, false),
+      DIVESIM_BUILDUP("propeller.kt_max", propeller.kt_max, false),
+      DIVESIM_BUILDUP("propeller.kq_max", propeller.kq_max, false),
+      DIVESIM_BUILDUP("rudder.area", rudder.area, true),
+      DIVESIM_BUILDUP("rudder.lift_slope", rudder.lift_slope, true),
+      DIVESIM_BUILDUP("rudder.x", rudder.x, false),
+      DIVESIM_BUILDUP("stern.area", stern.area, true),
+      DIVESIM_BUILDUP("stern.lift_slope", stern.lift_slope, true),
+      DIVESIM_BUILDUP("stern.x", stern.x, false),
+  };
+  return t;
+}
+#undef DIVESIM_BUILDUP
+
+const std::vector<Entry>& entries(const VehicleParams*) { return table(); }
+const std::vector<BuildupEntry>& entries(const ComponentBuildupParams*) { return buildup_table(); }
+
+template <typename Params>
+std::vector<std::string> names_of() {
+  std::vector<std::string> out;
+  for (const auto& e : entries(static_cast<const Params*>(nullptr))) out.emplace_back(e.name);
+  return out;
+}
+
+template <typename Params>
+const EntryOf<Params>& find_entry(std::string_view name) {
+  for (const auto& e : entries(static_cast<const Params*>(nullptr)))
     if (e.name == name) return e;
-  const std::vector<std::string> names = parameter_names();
+  const std::vector<std::string> names = names_of<Params>();
   throw std::invalid_argument("uncertainty: unknown parameter '" + std::string(name) + "'" +
                               common::did_you_mean(name, names));
 }
@@ -106,19 +166,13 @@ double draw(const Perturbation& p, Rng& rng) {
   }
   return 0.0;
 }
-}  // namespace
-
-std::vector<std::string> parameter_names() {
-  std::vector<std::string> out;
-  for (const Entry& e : table()) out.emplace_back(e.name);
-  return out;
-}
-
-void validate(const UncertaintySpec& spec, const model::VehicleParams& nominal) {
+// The checks and the draws, the same for both families (the header). Z_qdot and M_wdot are one
+// parameter of the coefficient table; the build-up family has no such pair.
+template <typename Params>
+void validate_for(const UncertaintySpec& spec, const Params& nominal) {
   std::set<std::string> seen;
   for (const Perturbation& p : spec.perturbations) {
-    const Entry& e = find_entry(p.parameter);
-    // Z_qdot and M_wdot are one parameter (see the header).
+    const auto& e = find_entry<Params>(p.parameter);
     const std::string key = (p.parameter == kMw) ? std::string(kZq) : p.parameter;
     if (!seen.insert(key).second)
       throw std::invalid_argument(
@@ -129,7 +183,7 @@ void validate(const UncertaintySpec& spec, const model::VehicleParams& nominal) 
     if (p.distribution == PerturbationDistribution::Normal &&
         !(p.clip_sigmas >= 0.1 && p.clip_sigmas <= 10.0))
       throw std::invalid_argument("uncertainty: \"" + p.parameter + "\": clip_sigmas must be in [0.1, 10]");
-    VehicleParams copy = nominal;
+    Params copy = nominal;
     if (p.mode == PerturbationMode::Relative && e.ref(copy) == 0.0)
       throw std::invalid_argument("uncertainty: \"" + p.parameter +
                                   "\" is 0 in the nominal vehicle, so a relative perturbation does nothing; "
@@ -137,12 +191,13 @@ void validate(const UncertaintySpec& spec, const model::VehicleParams& nominal) 
   }
 }
 
-model::VehicleParams perturb(const model::VehicleParams& nominal, const UncertaintySpec& spec, Rng& rng,
-                             std::vector<AppliedPerturbation>* applied) {
-  validate(spec, nominal);
-  VehicleParams out = nominal;
+template <typename Params>
+Params perturb_for(const Params& nominal, const UncertaintySpec& spec, Rng& rng,
+                   std::vector<AppliedPerturbation>* applied) {
+  validate_for(spec, nominal);
+  Params out = nominal;
   for (const Perturbation& p : spec.perturbations) {
-    const Entry& e = find_entry(p.parameter);
+    const auto& e = find_entry<Params>(p.parameter);
     double& value = e.ref(out);
     const double nominal_value = value;
     const double d = draw(p, rng);
@@ -151,11 +206,41 @@ model::VehicleParams perturb(const model::VehicleParams& nominal, const Uncertai
     if (e.must_be_positive && !(value > 0.0))
       throw std::invalid_argument("uncertainty: \"" + p.parameter + "\" drawn as " + std::to_string(value) +
                                   " (must stay > 0); the perturbation is too wide");
-    if (p.parameter == kZq) out.hydro.M_wdot = value;
-    if (p.parameter == kMw) out.hydro.Z_qdot = value;
+    if constexpr (std::is_same_v<Params, VehicleParams>) {
+      if (p.parameter == kZq) out.hydro.M_wdot = value;
+      if (p.parameter == kMw) out.hydro.Z_qdot = value;
+    }
     if (applied) applied->push_back({p.parameter, nominal_value, value});
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<std::string> parameter_names() {
+  return names_of<VehicleParams>();
+}
+
+std::vector<std::string> buildup_parameter_names() {
+  return names_of<ComponentBuildupParams>();
+}
+
+void validate(const UncertaintySpec& spec, const model::VehicleParams& nominal) {
+  validate_for(spec, nominal);
+}
+
+void validate(const UncertaintySpec& spec, const model::ComponentBuildupParams& nominal) {
+  validate_for(spec, nominal);
+}
+
+model::VehicleParams perturb(const model::VehicleParams& nominal, const UncertaintySpec& spec, Rng& rng,
+                             std::vector<AppliedPerturbation>* applied) {
+  return perturb_for(nominal, spec, rng, applied);
+}
+
+model::ComponentBuildupParams perturb(const model::ComponentBuildupParams& nominal, const UncertaintySpec& spec,
+                                      Rng& rng, std::vector<AppliedPerturbation>* applied) {
+  return perturb_for(nominal, spec, rng, applied);
 }
 
 }  // namespace divesim::world

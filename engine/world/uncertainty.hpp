@@ -6,6 +6,12 @@
 // So a perturbed value always lies within nominal ± amount (uniform) or ± clip_sigmas * amount
 // (normal).
 //
+// A build-up vehicle (model::ComponentBuildupParams, REMUS 100) has its own names, after its vehicle
+// file's keys ("hull.drag_coefficient", "stern.lift_slope", "propeller.kt0", "r_G.z", ...;
+// buildup_parameter_names()): a perturbation scales or shifts that one entry of the build-up
+// parameters, and the model derives everything else from them (a perturbed hull.length changes the
+// spheroid's mass and added mass too), as the coefficient table's entries feed Hydrodynamics.
+//
 // Z_qdot and M_wdot are one parameter: an ideal fluid requires them equal (docs/model.md §1.3), so
 // perturbing either sets both to the same drawn value and naming both is an error.
 #pragma once
@@ -14,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "model/component_buildup_params.hpp"
 #include "model/vehicle_params.hpp"
 #include "world/random.hpp"
 
@@ -53,5 +60,11 @@ void validate(const UncertaintySpec& spec, const model::VehicleParams& nominal);
 // the length or the water density non-positive. `applied`, when given, receives what was drawn.
 model::VehicleParams perturb(const model::VehicleParams& nominal, const UncertaintySpec& spec, Rng& rng,
                              std::vector<AppliedPerturbation>* applied = nullptr);
+
+// The same for a build-up vehicle, with its own names.
+std::vector<std::string> buildup_parameter_names();
+void validate(const UncertaintySpec& spec, const model::ComponentBuildupParams& nominal);
+model::ComponentBuildupParams perturb(const model::ComponentBuildupParams& nominal, const UncertaintySpec& spec,
+                                      Rng& rng, std::vector<AppliedPerturbation>* applied = nullptr);
 
 }  // namespace divesim::world

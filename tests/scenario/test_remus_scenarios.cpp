@@ -4,6 +4,8 @@
 // depth, the telemetry's propeller columns round-trip, and the family-specific keys fail clearly.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -21,6 +23,7 @@
 #include "scenario/scenario_file.hpp"
 #include "scenario/vehicle_file.hpp"
 #include "sim/simulation.hpp"
+#include "sim/surroundings.hpp"
 #include "telemetry/metrics.hpp"
 #include "telemetry/telemetry_csv.hpp"
 #include "unit/sim/sim_test_support.hpp"
@@ -306,9 +309,12 @@ TEST(RemusScenarioErrors, FamilySpecificKeysFailClearly) {
   EXPECT_NE(
       load_error(std::string(kRemus) + "[actuators.stern]\nlimit_deg = 25\n").find("fins.max_angle_deg = 20"),
       std::string::npos);
+  // [uncertainty] names the build-up parameters, not the coefficient table's.
   EXPECT_NE(load_error(std::string(kRemus) +
-                       "[uncertainty]\n[[uncertainty.parameter]]\nparameter = \"mass\"\npercent = 5\n")
-                .find("model uncertainty is not supported"),
+                       "[uncertainty]\n[[uncertainty.perturbation]]\nparameter = \"hydro.M_ds\"\npercent = 5\n")
+                .find("unknown parameter 'hydro.M_ds'"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kRemus) + "[uncertainty]\nplant_linear_set = \"A\"\n").find("linear sets"),
             std::string::npos);
   EXPECT_NE(load_error(std::string(kRemus) + "[physics]\nplant = \"thesis_tf\"\n").find("thesis_tf"),
             std::string::npos);
@@ -379,6 +385,120 @@ TEST(RemusVehicleFileErrors, UnknownKeysAndRangesReadLikeInfantes) {
     EXPECT_NE(std::string(e.what()).find("[vehicle] model = \"component_buildup\""), std::string::npos)
         << e.what();
   }
+}
+
+
+// REMUS 100 holding 5 m at 1.5 m/s under PID, optionally in beam seas (the waves travel east, the
+// vehicle heads north: it meets them at their own period) and with a model uncertainty.
+std::string remus_hold(const std::string& extra) {
+  return "name = \"remus_hold\"\nduration_s = 200\nseed = 3\n"
+         "[vehicle]\nfile = \"remus100\"\n"
+         "[physics]\nplant = \"bullet\"\nstep_s = 0.005\ncontrol_rate_hz = 50\noutput_rate_hz = 10\n"
+         "[initial]\nposition_m = [0.0, 0.0, 5.0]\nvelocity_m_s = [1.5, 0.0, 0.0]\n"
+         "[actuators.stern]\nlimit_deg = 20.0\nrate_deg_s = 30.0\nlag_s = 0.1\n"
+         "[actuators.propeller]\nmax_rpm = 1525.0\ntime_constant_s = 0.5\n"
+         "[control]\ncontroller = \"pid\"\n"
+         "[control.params]\nprefilter_omega = 0.15\nschedule_theta_max = 0\ntheta_max_deg = 15.0\n"
+         "[reference]\nspeed_m_s = 1.5\n[[reference.depth]]\nt_s = 0\ndepth_m = 5.0\n" +
+         extra;
+}
+
+scenario::Scenario parse(const std::string& text) {
+  return scenario::parse_scenario(text, "remus_hold.toml", common::data_path("assets/scenarios"));
+}
+
+// The depth's oscillation at angular frequency omega after t = 100 s: a least-squares fit of
+// mean + drift t + a cos + b sin, its amplitude and mean depth, and the spacing of its upward crossings.
+struct Swing {
+  double amplitude = 0.0, mean_depth = 0.0, period = 0.0, residual = 0.0;
+};
+Swing depth_swing(const telemetry::Telemetry& t, double omega) {
+  std::vector<const telemetry::Sample*> late;
+  for (const auto& sample : t.samples)
+    if (sample.t >= 100.0) late.push_back(&sample);
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(late.size()), 4);
+  Eigen::VectorXd z(static_cast<Eigen::Index>(late.size()));
+  for (std::size_t i = 0; i < late.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    a.row(r) << 1.0, late[i]->t, std::cos(omega * late[i]->t), std::sin(omega * late[i]->t);
+    z(r) = late[i]->z;
+  }
+  const Eigen::Vector4d c = a.colPivHouseholderQr().solve(z);
+  Swing out;
+  out.amplitude = std::hypot(c(2), c(3));
+  out.mean_depth = z.mean();
+  out.residual = (a * c - z).cwiseAbs().maxCoeff();
+  std::vector<double> crossings;
+  for (std::size_t i = 1; i < late.size(); ++i) {
+    const double p = late[i - 1]->z - c(0) - c(1) * late[i - 1]->t, q = late[i]->z - c(0) - c(1) * late[i]->t;
+    if (p < 0.0 && q >= 0.0) crossings.push_back(late[i - 1]->t + (late[i]->t - late[i - 1]->t) * p / (p - q));
+  }
+  if (crossings.size() >= 2)
+    out.period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  return out;
+}
+
+// Waves act on a build-up vehicle through the relative velocity (the strip model's orbital motion)
+// and the strip loads, as on INFANTE. In 8 s beam seas of 0.5 m amplitude a neutrally buoyant REMUS
+// with its fins fixed heaves with the water, a e^{-k z} at its mean depth, within 2 % and at the
+// wave period; held at 5 m by the PID the swing stays bounded (the loop, far slower than 8 s, cannot
+// cancel it and amplifies it a little) at the same period; in calm water the depth holds.
+TEST(RemusEnvironment, WavesGiveABoundedDepthOscillationAtTheWavePeriod) {
+  const std::string waves =
+      "[[environment.waves.regular]]\namplitude_m = 0.5\nperiod_s = 8.0\ndirection_deg = 90.0\n";
+  const double omega = 2.0 * std::numbers::pi / 8.0;
+  const double k = omega * omega / model::remus100_params().gravity;  // deep water
+  std::string open_loop = remus_hold(waves);
+  open_loop.replace(open_loop.find("[control]"), std::string::npos,
+                    "[[schedule]]\nt_s = 0\npropeller_rpm = 902.0\nstern_deg = 0.0\n" + waves);
+  const Swing drifting = depth_swing(run(parse(open_loop)), omega);
+  EXPECT_NEAR(drifting.amplitude / (0.5 * std::exp(-k * drifting.mean_depth)), 1.0, 0.02);
+  EXPECT_NEAR(drifting.period, 8.0, 0.1);
+  EXPECT_LT(drifting.residual, 0.02) << "a clean sine at the wave period";
+
+  const telemetry::Telemetry held = run(parse(remus_hold(waves)));
+  const Swing swing = depth_swing(held, omega);
+  const double water = 0.5 * std::exp(-k * swing.mean_depth);
+  EXPECT_GT(swing.amplitude, 0.5 * water) << "the waves move the vehicle";
+  EXPECT_LT(swing.amplitude, 1.5 * water) << "bounded: no resonance";
+  EXPECT_NEAR(swing.mean_depth, 5.0, 0.1) << "around the depth held";
+  EXPECT_NEAR(swing.period, 8.0, 0.2) << "at the wave period";
+  EXPECT_LT(depth_swing(run(parse(remus_hold(""))), omega).amplitude, 0.002) << "calm water: the depth holds";
+  EXPECT_NE(std::find(held.signal_names.begin(), held.signal_names.end(), "wave.heave_force[N]"),
+            held.signal_names.end());
+}
+
+// [uncertainty] on a build-up vehicle perturbs the plant's named coefficient only, from the seed,
+// while the controllers keep the nominal vehicle: the run differs from the nominal one, repeats
+// itself bit for bit, and the scenario written beside the telemetry loads back to the same draw.
+TEST(RemusEnvironment, UncertaintyPerturbsThePlantsNamedCoefficient) {
+  const std::string uncertainty =
+      "[uncertainty]\n[[uncertainty.perturbation]]\nparameter = \"stern.lift_slope\"\npercent = 30\n";
+  const scenario::Scenario s = parse(remus_hold(uncertainty) + "[[reference.depth]]\nt_s = 20\ndepth_m = 8.0\n");
+  const scenario::Scenario nominal = parse(remus_hold("[[reference.depth]]\nt_s = 20\ndepth_m = 8.0\n"));
+  std::vector<world::AppliedPerturbation> applied;
+  const auto plant = plant_buildup_parameters(s, &applied);
+  ASSERT_TRUE(plant.has_value());
+  ASSERT_EQ(applied.size(), 1U);
+  EXPECT_EQ(applied[0].parameter, "stern.lift_slope");
+  EXPECT_EQ(applied[0].nominal, 0.7);
+  EXPECT_EQ(plant->stern.lift_slope, applied[0].perturbed);
+  EXPECT_NE(plant->stern.lift_slope, 0.7);
+  EXPECT_LE(std::abs(plant->stern.lift_slope / 0.7 - 1.0), 0.3);
+  EXPECT_EQ(s.vehicle.buildup->stern.lift_slope, 0.7) << "the controllers' vehicle stays nominal";
+  std::vector<world::AppliedPerturbation> recorded;
+  (void)plant_parameters(s, &recorded);  // what a sweep records: the same draw
+  ASSERT_EQ(recorded.size(), 1U);
+  EXPECT_EQ(recorded[0].perturbed, applied[0].perturbed);
+
+  const telemetry::Telemetry a = run(s), b = run(s), n = run(nominal);
+  ASSERT_EQ(a.samples.size(), n.samples.size());
+  double differs = 0.0;
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    ASSERT_EQ(a.samples[i].z, b.samples[i].z) << "t = " << a.samples[i].t;
+    differs = std::max(differs, std::abs(a.samples[i].stern - n.samples[i].stern));
+  }
+  EXPECT_GT(differs, 1e-4) << "another fin authority takes other stern angles";
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "stats.hpp"
 #include "support/infante.hpp"
+#include "model/remus100.hpp"
 #include "world/uncertainty.hpp"
 
 namespace divesim::world {
@@ -161,6 +162,117 @@ TEST(Uncertainty, RejectsSpecsThatCannotMeanAnything) {
   }
   EXPECT_GT(refused, 0);
   EXPECT_LT(refused, 30);
+}
+
+
+// Every number in ComponentBuildupParams, listed by hand (independently of uncertainty.cpp's table),
+// with the name the table gives it ("" for those it does not perturb).
+std::vector<std::pair<std::string, double>> flatten(const model::ComponentBuildupParams& b) {
+  const auto& p = b.propeller;
+  return {{"hull.length", b.length},
+          {"hull.diameter", b.diameter},
+          {"hull.spheroid_scale", b.spheroid_scale},
+          {"hull.planform_fraction", b.planform_fraction},
+          {"r_G.x", b.r_G.x()},
+          {"r_G.y", b.r_G.y()},
+          {"r_G.z", b.r_G.z()},
+          {"r_B.x", b.r_B.x()},
+          {"r_B.y", b.r_B.y()},
+          {"r_B.z", b.r_B.z()},
+          {"water_density", b.rho},
+          {"", b.rho_rigid_body},
+          {"", b.rho_added_mass},
+          {"", b.rho_cross_flow},
+          {"", b.kinematic_viscosity},
+          {"", b.gravity},
+          {"delta_weight", b.delta_weight},
+          {"added_mass.roll_inertia_ratio", b.roll_added_inertia_ratio},
+          {"", b.drop_pitch_yaw_munk ? 1.0 : 0.0},
+          {"hull.drag_coefficient", b.hull_drag_coefficient},
+          {"hull.oswald_efficiency", b.oswald_efficiency},
+          {"", static_cast<double>(b.cross_flow_strips)},
+          {"damping.surge_time_constant", b.surge_time_constant},
+          {"damping.sway_time_constant", b.sway_time_constant},
+          {"damping.yaw_time_constant", b.yaw_time_constant},
+          {"damping.roll_damping_ratio", b.roll_damping_ratio},
+          {"damping.pitch_damping_ratio", b.pitch_damping_ratio},
+          {"damping.surge_fade_rate", b.surge_fade_rate},
+          {"", b.surge_fade_speed_as_mss ? 1.0 : 0.0},
+          {"", p.diameter},
+          {"propeller.thrust_deduction", p.thrust_deduction},
+          {"propeller.advance_speed_ratio", p.advance_speed_ratio},
+          {"propeller.kt0", p.kt0},
+          {"propeller.kq0", p.kq0},
+          {"propeller.kt_max", p.kt_max},
+          {"propeller.kq_max", p.kq_max},
+          {"", p.j_max},
+          {"", p.roll_torque_factor},
+          {"", p.max_rpm},
+          {"rudder.area", b.rudder.area},
+          {"rudder.lift_slope", b.rudder.lift_slope},
+          {"rudder.x", b.rudder.x},
+          {"stern.area", b.stern.area},
+          {"stern.lift_slope", b.stern.lift_slope},
+          {"stern.x", b.stern.x},
+          {"", b.max_fin_angle}};
+}
+
+// A seeded draw on a build-up coefficient changes that entry, within its bounds, and nothing else;
+// the same seed draws the same value; every name the table lists is one field.
+TEST(BuildupUncertainty, ASeededDrawChangesTheNamedCoefficientAndOnlyIt) {
+  const model::ComponentBuildupParams nominal = model::remus100_params();
+  const auto before = flatten(nominal);
+  std::size_t named = 0;
+  for (const auto& [name, value] : before) named += !name.empty();
+  EXPECT_EQ(buildup_parameter_names().size(), named) << "the table and the hand-made list agree";
+  for (const std::string& name : buildup_parameter_names()) {
+    UncertaintySpec spec;
+    spec.perturbations = {{name, PerturbationMode::Absolute, PerturbationDistribution::Uniform, 0.01, 3.0}};
+    Rng rng(42);
+    std::vector<AppliedPerturbation> applied;
+    const auto after = flatten(perturb(nominal, spec, rng, &applied));
+    ASSERT_EQ(applied.size(), 1U);
+    EXPECT_EQ(applied[0].parameter, name);
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      if (before[i].first == name) {
+        EXPECT_NE(after[i].second, before[i].second) << name;
+        EXPECT_LE(std::abs(after[i].second - before[i].second), 0.01) << name;
+        EXPECT_EQ(after[i].second, applied[0].perturbed) << name;
+        EXPECT_EQ(before[i].second, applied[0].nominal) << name;
+      } else {
+        EXPECT_EQ(after[i].second, before[i].second) << name << " changed entry " << i << " ("
+                                                     << before[i].first << ")";
+      }
+    }
+  }
+  // Relative, seeded: the stern planes' lift slope within +-20 %, the same for the same seed.
+  UncertaintySpec lift;
+  lift.perturbations = {{"stern.lift_slope", PerturbationMode::Relative, PerturbationDistribution::Uniform, 20.0, 3.0}};
+  Rng a(7), b(7), c(8);
+  const double first = perturb(nominal, lift, a).stern.lift_slope;
+  EXPECT_EQ(perturb(nominal, lift, b).stern.lift_slope, first);
+  EXPECT_NE(perturb(nominal, lift, c).stern.lift_slope, first);
+  EXPECT_LE(std::abs(first / nominal.stern.lift_slope - 1.0), 0.2);
+  EXPECT_NE(first, nominal.stern.lift_slope);
+}
+
+TEST(BuildupUncertainty, RefusesWhatCannotMeanAnything) {
+  const model::ComponentBuildupParams nominal = model::remus100_params();
+  Rng rng(1);
+  auto one = [](std::string name, PerturbationMode mode, double amount) {
+    UncertaintySpec s;
+    s.perturbations = {{std::move(name), mode, PerturbationDistribution::Uniform, amount, 3.0}};
+    return s;
+  };
+  try {
+    perturb(nominal, one("hydro.M_uw", PerturbationMode::Relative, 10.0), rng);
+    FAIL() << "a coefficient-table name accepted for a build-up vehicle";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown parameter 'hydro.M_uw'"), std::string::npos);
+  }
+  // r_B.z is 0 in remus100.m: a relative perturbation would do nothing.
+  EXPECT_THROW(perturb(nominal, one("r_B.z", PerturbationMode::Relative, 10.0), rng), std::invalid_argument);
+  EXPECT_NO_THROW(perturb(nominal, one("r_B.z", PerturbationMode::Absolute, 0.005), rng));
 }
 
 }  // namespace
