@@ -109,8 +109,9 @@ void reference_section(const PanelState& s, std::vector<UiCommand>& out) {
 void speed_hold_section(const PanelState& s) {
   const sim::SpeedHoldView hold = s.session->speed_hold();
   ImGui::PushTextWrapPos(0.0F);
-  ImGui::TextDisabled("%s", hold.rpm ? "propeller shaft speed: n = rpm_per_speed u_d + K_p_rpm e + K_i_rpm int(e)"
-                                     : "thrust: T = -X_uu u_d|u_d| + K_p e + K_i int(e)");
+  ImGui::TextDisabled("%s", hold.rpm
+                                ? "propeller shaft speed: n = rpm_per_speed u_d + K_p_rpm e + K_i_rpm int(e)"
+                                : "thrust: T = -X_uu u_d|u_d| + K_p e + K_i int(e)");
   ImGui::PopTextWrapPos();
   const auto rows = [](const char* id, std::size_t n, const auto& name, const auto& value, const auto& unit,
                        const auto& description) {
@@ -128,13 +129,15 @@ void speed_hold_section(const PanelState& s) {
     ImGui::EndTable();
   };
   rows(
-      "##speed_hold_parameters", hold.parameters.size(), [&](std::size_t i) { return hold.parameters[i].name; },
-      [&](std::size_t i) { return hold.values[i]; }, [&](std::size_t i) { return hold.parameters[i].unit; },
+      "##speed_hold_parameters", hold.parameters.size(),
+      [&](std::size_t i) { return hold.parameters[i].name; }, [&](std::size_t i) { return hold.values[i]; },
+      [&](std::size_t i) { return hold.parameters[i].unit; },
       [&](std::size_t i) { return hold.parameters[i].description; });
   ImGui::Separator();
   rows(
       "##speed_hold_signals", hold.signals.size(), [&](std::size_t i) { return hold.signals[i].name; },
-      [&](std::size_t i) { return hold.signal_values[i]; }, [&](std::size_t i) { return hold.signals[i].unit; },
+      [&](std::size_t i) { return hold.signal_values[i]; },
+      [&](std::size_t i) { return hold.signals[i].unit; },
       [&](std::size_t i) { return hold.signals[i].description; });
 }
 

@@ -32,7 +32,7 @@ struct HullShape {
   double rudder_chord = 0.0776;
   double propeller_diameter = 0.14;  // [m] ([propeller] diameter_m)
   int propeller_blades = 3;
-  bool shroud = false;  // a duct around the propeller
+  bool shroud = false;                             // a duct around the propeller
   std::array<double, 3> colour{0.95, 0.74, 0.06};  // the hull's albedo, linear RGB in [0, 1]
 
   bool operator==(const HullShape&) const = default;

@@ -188,7 +188,8 @@ void add_revolved_polygon(Mesh& mesh, const std::vector<Eigen::Vector2f>& polygo
     const Eigen::Vector2f p = polygon[k];
     const Eigen::Vector2f q = polygon[(k + 1) % n];
     const Eigen::Vector2f d = q - p;
-    const Eigen::Vector2f out(d.y(), -d.x());  // (x, r): right of the edge, outside a counter-clockwise polygon
+    const Eigen::Vector2f out(d.y(),
+                              -d.x());  // (x, r): right of the edge, outside a counter-clockwise polygon
     for (int j = 0; j < around; ++j) {
       const float phi0 = 2.0F * kPi * static_cast<float>(j) / static_cast<float>(around);
       const float phi1 = 2.0F * kPi * static_cast<float>((j + 1) % around) / static_cast<float>(around);
@@ -196,7 +197,8 @@ void add_revolved_polygon(Mesh& mesh, const std::vector<Eigen::Vector2f>& polygo
         return Vector3f(xr.x(), xr.y() * std::cos(phi), xr.y() * std::sin(phi));
       };
       const float mid = 2.0F * kPi * (static_cast<float>(j) + 0.5F) / static_cast<float>(around);
-      const Vector3f normal = Vector3f(out.x(), out.y() * std::cos(mid), out.y() * std::sin(mid)).normalized();
+      const Vector3f normal =
+          Vector3f(out.x(), out.y() * std::cos(mid), out.y() * std::sin(mid)).normalized();
       const auto first = mesh.next_index();
       for (const Vector3f& corner : {at(p, phi0), at(q, phi0), at(q, phi1), at(p, phi1)}) {
         mesh.vertices.push_back({corner, normal, color});
@@ -281,7 +283,7 @@ float myring_radius(const model::HullShape& h, float x) {
   const double c = h.tail_length;
   const double d = h.diameter;
   const double b = h.length - (a - h.nose_offset) - (c - h.tail_offset);  // the parallel middle body
-  double s = h.nose_offset + (0.5 * h.length - static_cast<double>(x));  // from the profile's tip
+  double s = h.nose_offset + (0.5 * h.length - static_cast<double>(x));   // from the profile's tip
   constexpr double kEnd = 1e-6;  // [m]: float body coordinates of the ends still count as on the hull
   if (s < h.nose_offset - kEnd || s > h.nose_offset + h.length + kEnd) return 0.0F;
   s = std::clamp(s, h.nose_offset, h.nose_offset + h.length);
@@ -303,7 +305,7 @@ std::vector<VehiclePart> make_torpedo_model(const model::HullShape& h) {
   const Vector3f colour(static_cast<float>(h.colour[0]), static_cast<float>(h.colour[1]),
                         static_cast<float>(h.colour[2]));
   const float x_aft = -half_length;
-  const float x_tail = x_aft + static_cast<float>(h.tail_length - h.tail_offset);   // where the tail starts
+  const float x_tail = x_aft + static_cast<float>(h.tail_length - h.tail_offset);  // where the tail starts
   const float x_nose = half_length - static_cast<float>(h.nose_length - h.nose_offset);  // and the nose
   // Rings along the tail cone and bunched toward the nose tip; none along the parallel middle body.
   std::vector<float> stations = stations_between(x_aft, x_tail, 12, false);

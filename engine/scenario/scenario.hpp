@@ -29,7 +29,7 @@ struct VehicleConfig {
                                 // of VehicleDescription, without hydrodynamic derivatives)
   std::string model = std::string(kCoefficientsFamily);  // the file's model family (kModelFamilies)
   std::optional<model::ComponentBuildupParams> buildup;  // component_buildup vehicles only
-  std::optional<model::HullShape> shape;                  // how it is drawn (VehicleDescription)
+  std::optional<model::HullShape> shape;                 // how it is drawn (VehicleDescription)
   bool coefficients() const { return !buildup.has_value(); }
   // Vehicles with a propeller commanded in rpm ([actuators.propeller], propeller_rpm in the schedule).
   bool has_propeller() const { return buildup.has_value(); }

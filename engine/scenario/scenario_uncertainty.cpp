@@ -64,8 +64,8 @@ UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& ve
     // A build-up vehicle's perturbations name its own parameters (world::buildup_parameter_names()).
     if (section.has("plant_linear_set")) {
       section.error("plant_linear_set", "only a model = \"coefficients\" vehicle has linear sets; " +
-                                            vehicle.file.filename().string() + " is model = \"" + vehicle.model +
-                                            "\"");
+                                            vehicle.file.filename().string() + " is model = \"" +
+                                            vehicle.model + "\"");
     }
   } else {
     u.plant_linear_set = section.optional_choice("plant_linear_set", model::kLinearSets);
@@ -79,7 +79,8 @@ UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& ve
       diag.append(e);
     }
   }
-  const std::vector<std::string> names = buildup ? world::buildup_parameter_names() : world::parameter_names();
+  const std::vector<std::string> names =
+      buildup ? world::buildup_parameter_names() : world::parameter_names();
   std::set<std::string> seen;
   for (TableReader t : section.array_of_tables("perturbation")) {
     const auto p = parse_perturbation(t, names);

@@ -53,11 +53,10 @@ model::HullShape read_hull_shape(TableReader shape, const model::ComponentBuildu
   }
   // The Myring tail stays inside d/2 and closes monotonically only while tan(angle) <= 3 d / (2 c).
   if (std::tan(h.tail_angle) > 1.5 * h.diameter / h.tail_length) {
-    shape.error("tail_angle_deg", "a Myring tail of length " + format_number(h.tail_length) +
-                                      " m and diameter " + format_number(h.diameter) +
-                                      " m bulges past the hull beyond atan(3 d / (2 c)) = " +
-                                      format_number(common::rad_to_deg(std::atan(1.5 * h.diameter / h.tail_length))) +
-                                      " deg");
+    shape.error("tail_angle_deg",
+                "a Myring tail of length " + format_number(h.tail_length) + " m and diameter " +
+                    format_number(h.diameter) + " m bulges past the hull beyond atan(3 d / (2 c)) = " +
+                    format_number(common::rad_to_deg(std::atan(1.5 * h.diameter / h.tail_length))) + " deg");
   }
   if (h.fin_x >= 0.5 * h.length || h.fin_x <= -0.5 * h.length) {
     shape.error("fin_x_m", "expected a hinge on the hull, within (-L/2, L/2) = (" +

@@ -93,8 +93,10 @@ const std::vector<Entry>& table() {
 
 constexpr std::string_view kZq = "hydro.Z_qdot", kMw = "hydro.M_wdot";
 
-#define DIVESIM_BUILDUP(name, field, positive) \
-  BuildupEntry { name, [](ComponentBuildupParams& v) -> double& { return v.field; }, positive }
+#define DIVESIM_BUILDUP(name, field, positive)                                   \
+  BuildupEntry {                                                                 \
+    name, [](ComponentBuildupParams& v) -> double& { return v.field; }, positive \
+  }
 
 // The build-up family's parameters, named after the vehicle file's keys (docs/vehicle-format.md).
 const std::vector<BuildupEntry>& buildup_table() {
@@ -137,8 +139,12 @@ const std::vector<BuildupEntry>& buildup_table() {
 }
 #undef DIVESIM_BUILDUP
 
-const std::vector<Entry>& entries(const VehicleParams*) { return table(); }
-const std::vector<BuildupEntry>& entries(const ComponentBuildupParams*) { return buildup_table(); }
+const std::vector<Entry>& entries(const VehicleParams*) {
+  return table();
+}
+const std::vector<BuildupEntry>& entries(const ComponentBuildupParams*) {
+  return buildup_table();
+}
 
 template <typename Params>
 std::vector<std::string> names_of() {
@@ -238,8 +244,9 @@ model::VehicleParams perturb(const model::VehicleParams& nominal, const Uncertai
   return perturb_for(nominal, spec, rng, applied);
 }
 
-model::ComponentBuildupParams perturb(const model::ComponentBuildupParams& nominal, const UncertaintySpec& spec,
-                                      Rng& rng, std::vector<AppliedPerturbation>* applied) {
+model::ComponentBuildupParams perturb(const model::ComponentBuildupParams& nominal,
+                                      const UncertaintySpec& spec, Rng& rng,
+                                      std::vector<AppliedPerturbation>* applied) {
   return perturb_for(nominal, spec, rng, applied);
 }
 

@@ -64,7 +64,8 @@ model::VehicleParams perturb(const model::VehicleParams& nominal, const Uncertai
 // The same for a build-up vehicle, with its own names.
 std::vector<std::string> buildup_parameter_names();
 void validate(const UncertaintySpec& spec, const model::ComponentBuildupParams& nominal);
-model::ComponentBuildupParams perturb(const model::ComponentBuildupParams& nominal, const UncertaintySpec& spec,
-                                      Rng& rng, std::vector<AppliedPerturbation>* applied = nullptr);
+model::ComponentBuildupParams perturb(const model::ComponentBuildupParams& nominal,
+                                      const UncertaintySpec& spec, Rng& rng,
+                                      std::vector<AppliedPerturbation>* applied = nullptr);
 
 }  // namespace divesim::world

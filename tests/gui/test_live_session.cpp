@@ -212,7 +212,6 @@ TEST(SessionScene, TheViewDrawsThePhysicsWavesAndCalmsWithTheEnvironmentOff) {
   EXPECT_TRUE(scene_options_for(LiveSession(shipped("fuzzy_mrac_10m"))).waves.empty());
 }
 
-
 // The GUI draws the 3D view of the session's own vehicle: REMUS 100's torpedo from its file's [shape],
 // INFANTE's model (no shape) otherwise; a new vehicle is a new scene.
 TEST(SessionScene, TheViewDrawsTheSessionsVehicle) {
@@ -264,8 +263,8 @@ TEST(LiveSession, TheSpeedHoldShownIsTheRunsRpmOrThrustHold) {
     for (std::size_t k = 0; k < telemetry.signal_names.size(); ++k) {
       if (telemetry.signal_names[k].rfind("speed_hold.", 0) != 0) continue;
       ASSERT_LT(matched, hold.signals.size()) << name;
-      EXPECT_EQ(telemetry.signal_names[k], "speed_hold." + hold.signals[matched].name + "[" +
-                                               hold.signals[matched].unit + "]");
+      EXPECT_EQ(telemetry.signal_names[k],
+                "speed_hold." + hold.signals[matched].name + "[" + hold.signals[matched].unit + "]");
       EXPECT_EQ(last.signals[k], hold.signal_values[matched]) << telemetry.signal_names[k];
       ++matched;
     }

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -310,10 +309,11 @@ TEST(RemusScenarioErrors, FamilySpecificKeysFailClearly) {
       load_error(std::string(kRemus) + "[actuators.stern]\nlimit_deg = 25\n").find("fins.max_angle_deg = 20"),
       std::string::npos);
   // [uncertainty] names the build-up parameters, not the coefficient table's.
-  EXPECT_NE(load_error(std::string(kRemus) +
-                       "[uncertainty]\n[[uncertainty.perturbation]]\nparameter = \"hydro.M_ds\"\npercent = 5\n")
-                .find("unknown parameter 'hydro.M_ds'"),
-            std::string::npos);
+  EXPECT_NE(
+      load_error(std::string(kRemus) +
+                 "[uncertainty]\n[[uncertainty.perturbation]]\nparameter = \"hydro.M_ds\"\npercent = 5\n")
+          .find("unknown parameter 'hydro.M_ds'"),
+      std::string::npos);
   EXPECT_NE(load_error(std::string(kRemus) + "[uncertainty]\nplant_linear_set = \"A\"\n").find("linear sets"),
             std::string::npos);
   EXPECT_NE(load_error(std::string(kRemus) + "[physics]\nplant = \"thesis_tf\"\n").find("thesis_tf"),
@@ -377,6 +377,18 @@ TEST(RemusVehicleFileErrors, UnknownKeysAndRangesReadLikeInfantes) {
             std::string::npos);
   EXPECT_NE(error_of("model = \"component_buildup\"", "model = \"component_build_up\"").find("vehicle.model"),
             std::string::npos);
+  // [shape], how the vehicle is drawn, is checked like the rest.
+  EXPECT_NE(error_of("tail_offset_m = 0.0368", "tail_offset_m = 0.6").find("shape.tail_offset_m"),
+            std::string::npos);
+  EXPECT_NE(error_of("tail_length_m = 0.541", "tail_length_m = 1.541").find("shape.tail_length_m"),
+            std::string::npos);
+  EXPECT_NE(error_of("fin_x_m = -0.719", "fin_x_m = -0.9").find("shape.fin_x_m"), std::string::npos);
+  EXPECT_NE(error_of("tail_angle_deg = 25.0", "tail_angle_deg = 50.0").find("shape.tail_angle_deg"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("colour_rgb = [0.95, 0.74, 0.06]", "colour_rgb = [1.5, 0.74, 0.06]").find("shape.colour_rgb"),
+      std::string::npos);
+  EXPECT_NE(error_of("profile = \"myring\"", "profile = \"myrin\"").find("shape.profile"), std::string::npos);
   // The coefficient-only entry point refuses a build-up file, naming the key.
   try {
     (void)scenario::load_vehicle(common::data_path("assets/vehicles/remus100.toml"));
@@ -386,7 +398,6 @@ TEST(RemusVehicleFileErrors, UnknownKeysAndRangesReadLikeInfantes) {
         << e.what();
   }
 }
-
 
 // REMUS 100 holding 5 m at 1.5 m/s under PID, optionally in beam seas (the waves travel east, the
 // vehicle heads north: it meets them at their own period) and with a model uncertainty.
@@ -431,7 +442,8 @@ Swing depth_swing(const telemetry::Telemetry& t, double omega) {
   std::vector<double> crossings;
   for (std::size_t i = 1; i < late.size(); ++i) {
     const double p = late[i - 1]->z - c(0) - c(1) * late[i - 1]->t, q = late[i]->z - c(0) - c(1) * late[i]->t;
-    if (p < 0.0 && q >= 0.0) crossings.push_back(late[i - 1]->t + (late[i]->t - late[i - 1]->t) * p / (p - q));
+    if (p < 0.0 && q >= 0.0)
+      crossings.push_back(late[i - 1]->t + (late[i]->t - late[i - 1]->t) * p / (p - q));
   }
   if (crossings.size() >= 2)
     out.period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
@@ -474,7 +486,8 @@ TEST(RemusEnvironment, WavesGiveABoundedDepthOscillationAtTheWavePeriod) {
 TEST(RemusEnvironment, UncertaintyPerturbsThePlantsNamedCoefficient) {
   const std::string uncertainty =
       "[uncertainty]\n[[uncertainty.perturbation]]\nparameter = \"stern.lift_slope\"\npercent = 30\n";
-  const scenario::Scenario s = parse(remus_hold(uncertainty) + "[[reference.depth]]\nt_s = 20\ndepth_m = 8.0\n");
+  const scenario::Scenario s =
+      parse(remus_hold(uncertainty) + "[[reference.depth]]\nt_s = 20\ndepth_m = 8.0\n");
   const scenario::Scenario nominal = parse(remus_hold("[[reference.depth]]\nt_s = 20\ndepth_m = 8.0\n"));
   std::vector<world::AppliedPerturbation> applied;
   const auto plant = plant_buildup_parameters(s, &applied);

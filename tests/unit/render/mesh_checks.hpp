@@ -33,7 +33,9 @@ inline MeshCheck check_mesh(const Mesh& mesh) {
     ++walked[{key(a), key(b)}];
     ++walked[{key(b), key(c)}];
     ++walked[{key(c), key(a)}];
-    out.volume += v[a].position.cast<double>().dot(v[b].position.cast<double>().cross(v[c].position.cast<double>())) / 6.0;
+    out.volume +=
+        v[a].position.cast<double>().dot(v[b].position.cast<double>().cross(v[c].position.cast<double>())) /
+        6.0;
     const Eigen::Vector3f face = (v[b].position - v[a].position).cross(v[c].position - v[a].position);
     if (face.norm() < 1e-9F) continue;
     ++out.proper_triangles;

@@ -373,7 +373,8 @@ TEST(HullModel, StaysWithinTheTriangleBudgetAndHasEveryMovingPart) {
 TEST(HullModel, EveryPartIsClosedAndWoundCounterClockwiseFromOutside) {
   for (const auto& part : make_infante_model()) {
     const testing::MeshCheck check = testing::check_mesh(part.mesh);
-    EXPECT_EQ(check.wound_outward, check.proper_triangles) << "part with motion " << static_cast<int>(part.motion);
+    EXPECT_EQ(check.wound_outward, check.proper_triangles)
+        << "part with motion " << static_cast<int>(part.motion);
     EXPECT_EQ(check.open_edges, 0U) << "part with motion " << static_cast<int>(part.motion);
   }
 }

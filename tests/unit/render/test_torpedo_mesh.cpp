@@ -1,18 +1,15 @@
 // The torpedo model of a build-up vehicle (render/hull_mesh.hpp, make_torpedo_model) drawn from its
 // vehicle file's [shape]: closed parts wound outward (what back-face culling needs), the body as long
 // and as wide as the file says with the Myring profile's volume, the fins and propeller in place, and
-// the frame drawing it in the hull's colour.
+// the frame drawing it in the hull's colour. A bad [shape] key: RemusVehicleFileErrors
+// (tests/scenario/test_remus_scenarios.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <string>
 
-#include "common/input_error.hpp"
 #include "common/paths.hpp"
-#include "common/text_file.hpp"
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
 #include "mesh_checks.hpp"
@@ -131,38 +128,12 @@ TEST(TorpedoModel, FinsSitOnTheTailAtTheirHingesAndThePropellerAftOfIt) {
     }
     if (part.motion == PartMotion::propeller) {
       float tip = 0.0F;
-      for (const auto& v : part.mesh.vertices) tip = std::max(tip, std::hypot(v.position.y(), v.position.z()));
+      for (const auto& v : part.mesh.vertices)
+        tip = std::max(tip, std::hypot(v.position.y(), v.position.z()));
       EXPECT_NEAR(tip, 0.5 * shape.propeller_diameter, 0.005);  // the blade tips' corners
-      EXPECT_LE(box.max().x(), -0.8F + 1e-6F);  // behind the tail's end
+      EXPECT_LE(box.max().x(), -0.8F + 1e-6F);                  // behind the tail's end
     }
   }
-}
-
-TEST(TorpedoModel, ShapeErrorsNameTheKey) {
-  const auto dir = std::filesystem::temp_directory_path() / "divesim_torpedo_mesh";
-  std::filesystem::create_directories(dir);
-  const std::string text = common::read_text_file(common::data_path("assets/vehicles/remus100.toml"));
-  const auto bad = [&](const std::string& from, const std::string& to) {
-    std::string edited = text;
-    const auto at = edited.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    edited.replace(at, from.size(), to);
-    const auto file = dir / "remus_bad.toml";
-    std::ofstream(file) << edited;
-    try {
-      scenario::load_vehicle_file(file);
-    } catch (const common::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(bad("tail_offset_m = 0.0368", "tail_offset_m = 0.6").find("shape.tail_offset_m"), std::string::npos);
-  EXPECT_NE(bad("tail_length_m = 0.541", "tail_length_m = 1.541").find("shape.tail_length_m"), std::string::npos);
-  EXPECT_NE(bad("fin_x_m = -0.719", "fin_x_m = -0.9").find("shape.fin_x_m"), std::string::npos);
-  EXPECT_NE(bad("tail_angle_deg = 25.0", "tail_angle_deg = 50.0").find("shape.tail_angle_deg"), std::string::npos);
-  EXPECT_NE(bad("colour_rgb = [0.95, 0.74, 0.06]", "colour_rgb = [1.5, 0.74, 0.06]").find("shape.colour_rgb"),
-            std::string::npos);
-  EXPECT_NE(bad("profile = \"myring\"", "profile = \"myrin\"").find("shape.profile"), std::string::npos);
 }
 
 // The scene draws the file's torpedo, not INFANTE: seen level from 2.4 m abeam, a level body in the

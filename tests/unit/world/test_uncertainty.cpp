@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "model/remus100.hpp"
 #include "stats.hpp"
 #include "support/infante.hpp"
-#include "model/remus100.hpp"
 #include "world/uncertainty.hpp"
 
 namespace divesim::world {
@@ -128,14 +129,16 @@ TEST(Uncertainty, ZqdotAndMwdotStayEqual) {
   EXPECT_THROW(perturb(infante(), s, rng), std::invalid_argument);
 }
 
+// One uniform perturbation.
+UncertaintySpec one(std::string name, PerturbationMode mode, double amount) {
+  UncertaintySpec s;
+  s.perturbations = {{std::move(name), mode, PerturbationDistribution::Uniform, amount, 3.0}};
+  return s;
+}
+
 TEST(Uncertainty, RejectsSpecsThatCannotMeanAnything) {
   const model::VehicleParams nominal = infante();
   Rng rng(3);
-  auto one = [](std::string name, PerturbationMode mode, double amount) {
-    UncertaintySpec s;
-    s.perturbations = {{std::move(name), mode, PerturbationDistribution::Uniform, amount, 3.0}};
-    return s;
-  };
   try {
     perturb(nominal, one("hydro.M_uww", PerturbationMode::Relative, 10.0), rng);
     FAIL() << "unknown name accepted";
@@ -163,7 +166,6 @@ TEST(Uncertainty, RejectsSpecsThatCannotMeanAnything) {
   EXPECT_GT(refused, 0);
   EXPECT_LT(refused, 30);
 }
-
 
 // Every number in ComponentBuildupParams, listed by hand (independently of uncertainty.cpp's table),
 // with the name the table gives it ("" for those it does not perturb).
@@ -240,14 +242,15 @@ TEST(BuildupUncertainty, ASeededDrawChangesTheNamedCoefficientAndOnlyIt) {
         EXPECT_EQ(after[i].second, applied[0].perturbed) << name;
         EXPECT_EQ(before[i].second, applied[0].nominal) << name;
       } else {
-        EXPECT_EQ(after[i].second, before[i].second) << name << " changed entry " << i << " ("
-                                                     << before[i].first << ")";
+        EXPECT_EQ(after[i].second, before[i].second)
+            << name << " changed entry " << i << " (" << before[i].first << ")";
       }
     }
   }
   // Relative, seeded: the stern planes' lift slope within +-20 %, the same for the same seed.
   UncertaintySpec lift;
-  lift.perturbations = {{"stern.lift_slope", PerturbationMode::Relative, PerturbationDistribution::Uniform, 20.0, 3.0}};
+  lift.perturbations = {
+      {"stern.lift_slope", PerturbationMode::Relative, PerturbationDistribution::Uniform, 20.0, 3.0}};
   Rng a(7), b(7), c(8);
   const double first = perturb(nominal, lift, a).stern.lift_slope;
   EXPECT_EQ(perturb(nominal, lift, b).stern.lift_slope, first);
@@ -259,11 +262,6 @@ TEST(BuildupUncertainty, ASeededDrawChangesTheNamedCoefficientAndOnlyIt) {
 TEST(BuildupUncertainty, RefusesWhatCannotMeanAnything) {
   const model::ComponentBuildupParams nominal = model::remus100_params();
   Rng rng(1);
-  auto one = [](std::string name, PerturbationMode mode, double amount) {
-    UncertaintySpec s;
-    s.perturbations = {{std::move(name), mode, PerturbationDistribution::Uniform, amount, 3.0}};
-    return s;
-  };
   try {
     perturb(nominal, one("hydro.M_uw", PerturbationMode::Relative, 10.0), rng);
     FAIL() << "a coefficient-table name accepted for a build-up vehicle";
