@@ -7,7 +7,8 @@ namespace divesim::render {
 
 SceneOptions run_scene(const scenario::Scenario* scenario) {
   SceneOptions scene;
-  if (scenario == nullptr) return scene;
+  if (scenario == nullptr) return scene;  // INFANTE's hull, calm sea, visual floor
+  scene.vehicle_shape = scenario->vehicle.shape;
   if (scenario->physics.seabed) scene.seabed_depth_m = scenario->physics.seabed_depth;
   // The environment a run of the scenario builds: its wave components drawn from the scenario's seed.
   const sim::Surroundings surroundings(*scenario, sim::plant_parameters(*scenario));

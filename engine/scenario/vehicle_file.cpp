@@ -12,6 +12,7 @@
 #include "model/hydrodynamics.hpp"
 #include "model/remus100.hpp"
 #include "scenario/toml_reader.hpp"
+#include "scenario/vehicle_shape.hpp"
 
 namespace divesim::scenario {
 namespace {
@@ -277,6 +278,11 @@ model::ComponentBuildupParams read_buildup(TomlDocument& doc, TableReader vehicl
     const model::ComponentBuildup buildup(p);
     stand_in.mass = buildup.body_mass();
     stand_in.inertia = buildup.body_inertia();
+    // The strip wave model's added mass of the whole hull (world/hull_strips.hpp): Imlay's, as the
+    // model has it.
+    stand_in.hydro.X_udot = -buildup.added_mass()(0, 0);
+    stand_in.hydro.Y_vdot = -buildup.added_mass()(1, 1);
+    stand_in.hydro.Z_wdot = -buildup.added_mass()(2, 2);
     if (std::abs(p.delta_weight) >= buildup.weight()) {
       hydrostatics.error("delta_weight_N", "W - B must be smaller in magnitude than the weight m g = " +
                                                common::format_number(buildup.weight()) + " N, got " +
@@ -300,6 +306,7 @@ VehicleDescription load_vehicle_file(const std::filesystem::path& path, const Ve
   if (!doc.diagnostics().empty()) doc.diagnostics().throw_if_any();
   if (d.model == kComponentBuildupFamily) {
     d.buildup = read_buildup(doc, vehicle, path, overrides, d.params);
+    d.shape = read_hull_shape(doc.root().section("shape"), *d.buildup);
   } else {
     d.params = read_coefficients(doc, vehicle, path, overrides);
   }
