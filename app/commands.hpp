@@ -11,6 +11,7 @@ void register_scenarios(CLI::App& app);    // divesim scenarios
 void register_render(CLI::App& app);       // divesim render SCENARIO -o DIR (the graphics module)
 void register_compare(CLI::App& app);      // divesim compare SCENARIO --controllers a,b -o DIR
 void register_controllers(CLI::App& app);  // divesim controllers [NAME]
+void register_linearize(CLI::App& app);    // divesim linearize SCENARIO -o DIR
 void register_sweep(CLI::App& app);        // divesim sweep SWEEP -o DIR [--shard K/N]; divesim sweep merge
 void register_gui(CLI::App& app);          // divesim gui [SCENARIO] (the graphics module, DIVESIM_GUI)
 

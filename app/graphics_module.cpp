@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "render/bode_figure.hpp"
 #include "render/envelope_figures.hpp"
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
@@ -24,6 +25,12 @@ std::vector<std::filesystem::path> draw_envelope_figures(const std::filesystem::
   return files;
 }
 
+void draw_bode_figure(const std::filesystem::path& file, const render::BodeFigure& figure) {
+  render::OsmesaContext context(16, 16);
+  render::load_gl(context);
+  render::write_bode_figure(figure, file);
+}
+
 GraphicsModule make_module_table() {
   GraphicsModule table;
   table.abi = kGraphicsModuleAbi;
@@ -35,6 +42,7 @@ GraphicsModule make_module_table() {
   table.register_gui = &register_gui;
 #endif
   table.write_envelope_figures = &draw_envelope_figures;
+  table.write_bode_figure = &draw_bode_figure;
   return table;
 }
 

@@ -1,5 +1,6 @@
-// The divesim-graphics module: `divesim render`, `divesim gui` and the sweep's envelope figures, the
-// parts of divesim that need GL (OSMesa and with it Mesa's LLVM, GLFW, X11). The divesim executable
+// The divesim-graphics module: `divesim render`, `divesim gui`, the sweep's envelope figures and the
+// Bode figure of `divesim linearize`, the parts of divesim that need GL (OSMesa and with it Mesa's
+// LLVM, GLFW, X11). The divesim executable
 // holds the simulation commands only and loads the module with dlopen when a command needs it, so
 // `divesim run`, `compare`, `sweep --shard`, `--version` ... start without any GL library.
 //
@@ -23,6 +24,9 @@ namespace divesim::sweep {
 struct SweepPlan;
 struct RunRecord;
 }  // namespace divesim::sweep
+namespace divesim::render {
+struct BodeFigure;
+}
 
 namespace divesim::app {
 
@@ -42,7 +46,7 @@ inline constexpr const char* kGraphicsModuleInstallDir = "lib/divesim";
 inline constexpr const char* kGraphicsModuleEntry = "divesim_graphics_module";
 
 // Raised whenever the table below changes meaning.
-inline constexpr int kGraphicsModuleAbi = 1;
+inline constexpr int kGraphicsModuleAbi = 2;
 
 struct GraphicsModule {
   int abi = 0;                      // kGraphicsModuleAbi of the module's build
@@ -55,6 +59,8 @@ struct GraphicsModule {
   std::vector<std::filesystem::path> (*write_envelope_figures)(
       const std::filesystem::path& dir, const sweep::SweepPlan& plan,
       std::span<const sweep::RunRecord> records) = nullptr;
+  // Draws the Bode figure (render/bode_plot_data.hpp) offscreen into file.
+  void (*write_bode_figure)(const std::filesystem::path& file, const render::BodeFigure& figure) = nullptr;
 };
 
 // The loaded module, loading it on first use. When it is missing, unloadable or from another build,

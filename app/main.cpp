@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   divesim::app::register_compare(app);
   divesim::app::register_controllers(app);
   divesim::app::register_sweep(app);
+  divesim::app::register_linearize(app);
 #ifdef DIVESIM_HAVE_RENDER
   if (const int status = divesim::app::register_graphics_commands(app, named_command(argc, argv));
       status != 0) {

@@ -12,6 +12,7 @@ add_executable(divesim
   cmd_controllers.cpp
   metrics_report.cpp
   cmd_sweep.cpp
+  cmd_linearize.cpp
 )
 target_include_directories(divesim PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(divesim PRIVATE DIVESIM_VERSION="${PROJECT_VERSION}")

@@ -16,10 +16,11 @@ add_library(divesim_control STATIC
   pitch_pid.cpp
   pitch_pid_law.cpp
   pid_depth.cpp
+  pid_loops.cpp
   registry.cpp
   second_order_filter.cpp
   speed_hold.cpp
   speed_schedule.cpp
 )
 target_include_directories(divesim_control PUBLIC ${PROJECT_SOURCE_DIR}/engine)
-target_link_libraries(divesim_control PUBLIC Eigen3::Eigen divesim_common PRIVATE PkgConfig::FUZZYLITE divesim_warnings)
+target_link_libraries(divesim_control PUBLIC Eigen3::Eigen divesim_common divesim_model PRIVATE PkgConfig::FUZZYLITE divesim_warnings)

@@ -2,6 +2,8 @@ add_library(divesim_model STATIC
   hydrodynamics.cpp
   kinematics.cpp
   linearization.cpp
+  transfer_function.cpp
+  loop_margins.cpp
   spheroid.cpp
   cross_flow.cpp
   buildup_forces.cpp

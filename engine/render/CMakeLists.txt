@@ -61,6 +61,7 @@ add_library(divesim_render STATIC
   chart.cpp
   figure_grid.cpp
   figure_page.cpp
+  bode_figure.cpp
   hud.cpp
   plots.cpp
   rule_map.cpp

@@ -18,6 +18,11 @@ AxisTicks axis_ticks(const ChartAxis& axis, ValueRange data) {
     if (!axis.min) lo -= pad;
     if (!axis.max) hi += pad;
   }
+  if (axis.decades) {
+    AxisTicks ticks{lo, hi, 1.0, {}};
+    for (double d = std::ceil(lo - 1e-9); d <= hi + 1e-9; d += 1.0) ticks.values.push_back(d);
+    return ticks;
+  }
   AxisTicks ticks = nice_ticks(lo, hi, axis.ticks);
   // The axis spans the (padded) data or the fixed limits exactly, as in most plotting tools; only the
   // ticks inside it are kept. Snapping the range out to whole ticks can waste a third of the plot.
@@ -177,6 +182,13 @@ void add_band(ImDrawList* list, const ChartFrame& f, const ChartBand& band) {
   list->Flags = flags;
 }
 
+// A tick's label: the value, or for a decade axis the quantity 10^value.
+std::string tick_text(const ChartAxis& axis, double value, double step) {
+  if (!axis.decades) return format_tick(value, step);
+  const double q = std::pow(10.0, value);
+  return format_tick(q, std::min(1.0, q));
+}
+
 ImFont* or_default(ImFont* font) {
   return font != nullptr ? font : ImGui::GetFont();
 }
@@ -237,7 +249,7 @@ ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const Cha
   // Margins from what has to fit: y tick labels and label on the left, x ticks and label below, title above.
   float widest_y_tick = 0.0F;
   for (double v : yt.values) {
-    const auto text = format_tick(v, yt.step);
+    const auto text = tick_text(spec.y, v, yt.step);
     widest_y_tick =
         std::max(widest_y_tick, tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, text.c_str()).x);
   }
@@ -267,11 +279,22 @@ ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const Cha
   }
   // Grid and ticks.
   ImDrawList* x_axis = lists.x_axis != nullptr ? lists.x_axis : list;
+  if (spec.x.decades) {  // 2..9 of each decade, lighter than the decades' lines
+    const ImU32 minor = IM_COL32(238, 239, 243, 255);
+    for (double d = std::floor(xt.lo); d < xt.hi; d += 1.0) {
+      for (int k = 2; k <= 9; ++k) {
+        const double v = d + std::log10(static_cast<double>(k));
+        if (v <= xt.lo || v >= xt.hi) continue;
+        const float x = f.to_screen(v, yt.lo).x;
+        x_axis->AddLine(ImVec2(x, f.plot_min.y), ImVec2(x, f.plot_max.y), minor, 1.0F);
+      }
+    }
+  }
   for (double v : xt.values) {
     const float x = f.to_screen(v, yt.lo).x;
     x_axis->AddLine(ImVec2(x, f.plot_min.y), ImVec2(x, f.plot_max.y), style.grid, 1.0F);
     x_axis->AddLine(ImVec2(x, f.plot_max.y), ImVec2(x, f.plot_max.y + style.tick_length), style.frame, 1.0F);
-    const auto text = format_tick(v, xt.step);
+    const auto text = tick_text(spec.x, v, xt.step);
     const ImVec2 size = tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, text.c_str());
     x_axis->AddText(tick_font, tick_font->FontSize,
                     ImVec2(x - 0.5F * size.x, f.plot_max.y + style.tick_length + 3.0F), style.text,
@@ -281,7 +304,7 @@ ChartFrame draw_chart(const ChartLists& lists, ImVec2 min, ImVec2 max, const Cha
     const float y = f.to_screen(xt.lo, v).y;
     list->AddLine(ImVec2(f.plot_min.x, y), ImVec2(f.plot_max.x, y), style.grid, 1.0F);
     list->AddLine(ImVec2(f.plot_min.x - style.tick_length, y), ImVec2(f.plot_min.x, y), style.frame, 1.0F);
-    const auto text = format_tick(v, yt.step);
+    const auto text = tick_text(spec.y, v, yt.step);
     const ImVec2 size = tick_font->CalcTextSizeA(tick_font->FontSize, 1e9F, 0.0F, text.c_str());
     list->AddText(tick_font, tick_font->FontSize,
                   ImVec2(f.plot_min.x - style.tick_length - 4.0F - size.x, y - 0.5F * size.y), style.text,

@@ -47,6 +47,9 @@ struct ChartAxis {
   std::optional<double> min, max;  // fixed limits; unset: from the data, widened to whole ticks
   bool inverted = false;           // larger values downward (depth)
   int ticks = 6;                   // about this many intervals
+  // The values are log10 of the quantity (frequency on a Bode plot): ticks at whole decades labelled
+  // with the quantity (0.01, 0.1, 1, 10), thin grid lines at 2..9 of each decade.
+  bool decades = false;
 };
 
 struct ChartSpec {

@@ -7,7 +7,8 @@ add_library(divesim_sim STATIC
   schedule_source.cpp
   surroundings.cpp
   simulation.cpp
-  run_output.cpp)
+  run_output.cpp
+  linear_analysis.cpp)
 target_include_directories(divesim_sim PUBLIC ${PROJECT_SOURCE_DIR}/engine)
 target_link_libraries(divesim_sim PUBLIC divesim_scenario divesim_telemetry divesim_physics divesim_control divesim_world
                                   PRIVATE divesim_warnings)

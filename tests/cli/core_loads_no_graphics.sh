@@ -3,8 +3,8 @@
 #   core_loads_no_graphics.sh DIVESIM SOURCE_DIR RENDER(0|1) GUI(0|1)
 # Checks, failing on the first miss:
 #   - ldd: the executable needs no GL, X11, GLFW, LLVM or OSMesa library;
-#   - LD_DEBUG=libs: --version, --help, scenarios, controllers, run, compare and a sweep shard load
-#     none at run time either (not even through dlopen);
+#   - LD_DEBUG=libs: --version, --help, scenarios, controllers, run, compare, a sweep shard and
+#     linearize --no-figure load none at run time either (not even through dlopen);
 #   - --help still lists render and gui;
 #   - with rendering: `divesim render --help` does load OSMesa (so the check above can see it), and a
 #     missing module is a message naming the path tried and exit status 1.
@@ -52,9 +52,10 @@ check_core controllers
 check_core run stern_plus40 -o "$work/run" -q
 check_core compare backstepping_3m --controllers backstepping,pid -o "$work/compare"
 check_core sweep "$source_dir/tests/sweep/data/small_sweep.toml" -o "$work/shard" --shard 1/8 -q
+check_core linearize remus_pid_10m -o "$work/linearize" --no-figure
 
 "$exe" --help >"$work/help" 2>&1
-for command in run compare sweep scenarios controllers; do
+for command in run compare sweep scenarios controllers linearize; do
   grep -qE "^ +$command " "$work/help" || fail "divesim --help does not list $command"
 done
 if [ "$with_render" = 1 ]; then

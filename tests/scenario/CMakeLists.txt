@@ -35,3 +35,14 @@ divesim_gtest(test_remus_scenarios
   LIBS divesim_sim
   TIMEOUT 600
   LABELS scenario remus)
+
+# divesim linearize: the trim, transfer functions and margins in linearization.json.
+divesim_gtest(test_linearize_cli
+  SOURCES test_linearize_cli.cpp
+  LIBS divesim_sim
+  LABELS scenario cli)
+target_compile_definitions(test_linearize_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:divesim>")
+if(DIVESIM_RENDER)
+  target_compile_definitions(test_linearize_cli PRIVATE DIVESIM_TEST_RENDER=1)
+endif()
+add_dependencies(test_linearize_cli divesim)

@@ -9,6 +9,7 @@ divesim_gtest(test_control
     test_pid.cpp
     test_cascade_registry.cpp
     test_speed_hold.cpp
+    test_pid_loops.cpp
   LIBS divesim_control divesim_scenario divesim_model
   LABELS unit control)
 target_include_directories(test_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
