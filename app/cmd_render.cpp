@@ -25,6 +25,7 @@
 #include "render/osmesa_context.hpp"
 #include "render/plots.hpp"
 #include "scenario/scenario_file.hpp"
+#include "sim/closed_loop_source.hpp"
 #include "sim/run_output.hpp"
 #include "sim/simulation.hpp"
 #include "sim/surroundings.hpp"
@@ -151,6 +152,7 @@ void render(const RenderOptions& opt) {
   std::vector<render::SurfaceWave> waves;
   if (replay) {
     telemetry = std::move(*replay);
+    sim::describe_registered_controller(telemetry);  // which signals explain it, which are flags
     print_line(opt.quiet,
                "replaying  " + opt.from + " (" + std::to_string(telemetry.samples.size()) + " samples)");
     if (scenario) {

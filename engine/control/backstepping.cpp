@@ -43,6 +43,8 @@ Backstepping::Backstepping(std::string name, const BacksteppingGains& gains)
   s.add("V_dot_nominal", "1/s", "its nominal rate -k_z z~^2/lambda - k_theta theta~^2 - k_q q~^2",
         &v_dot_nominal_);
   s.add("delta_s", "rad", "stern-plane command", &delta_s_);
+  // The depth error, the virtual pitch command it asks for, the pitch error, and V falling.
+  s.explain({"z_tilde", "theta_d", "theta_tilde", "V"});
   parameters_changed();
   reset();
 }

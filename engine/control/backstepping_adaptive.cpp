@@ -29,6 +29,8 @@ AdaptiveBackstepping::AdaptiveBackstepping() : Backstepping("backstepping_adapti
   for (std::size_t i = 0; i < 4; ++i)
     s.add(std::string("hat_") + kNames[i], kUnits[i], std::string("estimate of ") + kNames[i], &estimate_[i]);
   s.add("adapting", "-", "1 while the estimates adapt, 0 while frozen", &adapting_);
+  s.explain({"hat_M_uw", "hat_M_uq", "hat_minus_BG_B", "hat_M_0"});
+  s.flag("adapting");
   reset();
 }
 

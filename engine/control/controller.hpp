@@ -59,6 +59,11 @@ struct SignalInfo {
   std::string name;  // e.g. "theta_m", "vartheta1", "V"
   std::string unit;
   std::string description;
+  // Declared by the controller next to its signals (SignalTable::explain, ::flag): the few signals
+  // that explain what it does, plotted on the run's one or two pages of controller signals
+  // (render/plots.hpp); and 0/1 internal flags, which the video's HUD leaves out.
+  bool explains = false;
+  bool flag = false;
 };
 
 class Controller {

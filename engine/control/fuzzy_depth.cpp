@@ -108,6 +108,8 @@ FuzzyDepth::FuzzyDepth(const std::filesystem::path& fll_file, std::string name)
   s.add("y", "-", "defuzzified output", &y_);
   s.add("theta_d", "rad", "pitch command -Theta y", &theta_d_);
   s.add("dominant_rule", "-", "1-based index of the strongest rule in the FLL file", &dominant_rule_);
+  // The two normalised inputs and the rule output (its firings are the rule table's page).
+  s.explain({"e_n", "edot_n", "y"});
   for (std::size_t t = 0; t < term_count; ++t) {
     output_terms_.push_back(engine_->output->getTerm(t)->getName());
     s.add("act_" + output_terms_.back(), "-", "aggregated activation of output term " + output_terms_.back(),

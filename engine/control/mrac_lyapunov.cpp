@@ -36,6 +36,9 @@ LyapunovMrac::LyapunovMrac() : BasicController("mrac_lyapunov") {
   s.add("k_r", "-", "adaptive feed-forward gain on the command", &k_r_);
   s.add("u_tilde", "rad", "control u~ = -delta_s", &u_tilde_);
   s.add("adapting", "-", "1 while the gains adapt, 0 while frozen or inside the dead-zone", &adapting_);
+  // The error from the reference model and the adaptive gains it drives.
+  s.explain({"e_theta", "k_x1", "k_x2", "k_r"});
+  s.flag("adapting");
   parameters_changed();
   reset();
 }

@@ -42,6 +42,9 @@ MitMrac::MitMrac(std::string name, MitRule rule)
   s.add("phi3", "rad/s", "sensitivity -G_m q", &phi_[2]);
   s.add("u_tilde", "rad", "control u~ = -delta_s", &u_tilde_);
   s.add("adapting", "-", "1 while the parameters adapt, 0 while frozen", &adapting_);
+  // The model-following error and the adaptive gains.
+  s.explain({"e", "vartheta1", "vartheta2", "vartheta3"});
+  s.flag("adapting");
   reset();
 }
 

@@ -1,5 +1,6 @@
 #include "control/parameter_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -58,6 +59,22 @@ void ParameterTable::set(std::string_view name, double value) {
   if (e.info.kind == ParamKind::Integer && value != std::round(value)) fail("must be a whole number in");
   if (e.info.kind == ParamKind::Flag && value != 0.0 && value != 1.0) fail("is a flag: expected 0 or 1 in");
   *e.value = value;
+}
+
+void SignalTable::explain(std::initializer_list<std::string_view> names) {
+  for (std::string_view name : names) {
+    auto it =
+        std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.info.name == name; });
+    if (it == entries_.end()) throw std::logic_error("explain: no signal '" + std::string(name) + "'");
+    it->info.explains = true;
+  }
+}
+
+void SignalTable::flag(std::string_view name) {
+  auto it =
+      std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.info.name == name; });
+  if (it == entries_.end()) throw std::logic_error("flag: no signal '" + std::string(name) + "'");
+  it->info.flag = true;
 }
 
 void SignalTable::add(std::string name, std::string unit, std::string description, const double* value) {

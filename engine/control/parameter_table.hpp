@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <string_view>
@@ -47,6 +48,10 @@ class SignalTable {
  public:
   // Binds a signal to the double that holds its current value (same lifetime rule as above).
   void add(std::string name, std::string unit, std::string description, const double* value);
+  // Marks signals already added as the ones that explain the controller (SignalInfo::explains), or
+  // as an internal 0/1 flag (SignalInfo::flag). Throws std::logic_error for a name not added.
+  void explain(std::initializer_list<std::string_view> names);
+  void flag(std::string_view name);
 
   std::vector<SignalInfo> infos() const;
   std::size_t size() const { return entries_.size(); }

@@ -29,6 +29,9 @@ PidDepth::PidDepth() : BasicController("pid") {
   s.add("feedforward", "rad", "hydrostatic feed-forward BG_B sin(theta_d)/(M_ds u^2)", &inner_.feedforward());
   s.add("gain_scale", "-", "inner-loop gain schedule (u_ref/u)^2", &inner_.gain_scale());
   s.add("delta_s", "rad", "stern-plane command", &delta_s_);
+  // Its terms: the depth error and integral behind theta_d, the pitch error and integral behind delta_s.
+  s.explain({"e_z", "I_z", "theta_d", "e_theta", "I_theta", "feedforward", "delta_s"});
+  s.flag("outer_saturated");
   parameters_changed();
   reset();
 }

@@ -17,6 +17,7 @@ PitchPid::PitchPid() : BasicController("pitch_pid") {
   s.add("feedforward", "rad", "hydrostatic feed-forward BG_B sin(theta_c)/(M_ds u^2)", &law_.feedforward());
   s.add("gain_scale", "-", "gain schedule (u_ref/u)^2", &law_.gain_scale());
   s.add("delta_s", "rad", "stern-plane command", &delta_s_);
+  s.explain({"e_theta", "I_theta", "feedforward", "delta_s"});
   reset();
 }
 

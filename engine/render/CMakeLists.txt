@@ -63,6 +63,7 @@ add_library(divesim_render STATIC
   figure_page.cpp
   bode_figure.cpp
   hud.cpp
+  hud_rows.cpp
   plots.cpp
   rule_map.cpp
   image_file.cpp

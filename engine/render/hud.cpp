@@ -10,6 +10,7 @@
 #include "common/units.hpp"
 #include "render/chart.hpp"
 #include "render/hud_layer_cache.hpp"
+#include "render/hud_rows.hpp"
 #include "render/imgui_layer.hpp"
 
 namespace divesim::render {
@@ -40,34 +41,12 @@ std::string number(double value, int decimals, const char* unit, bool sign = fal
   return text;
 }
 
-std::string general(double value) {
-  if (!std::isfinite(value)) return "-";
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.4g", value);
-  return text;
-}
+using Row = HudRow;
 
-// The text, shortened with an ellipsis to fit `width` pixels: long gain and signal names
-// ("inner.freeze_when_saturated") must not run into the value column.
-std::string fitted(ImFont* font, const std::string& text, float width) {
-  auto fits = [&](const std::string& t) {
-    return font->CalcTextSizeA(font->FontSize, 1e9F, 0.0F, t.c_str()).x <= width;
-  };
-  if (fits(text)) return text;
-  const std::string ellipsis = "\xE2\x80\xA6";
-  std::string cut = text;
-  while (!cut.empty() && !fits(cut + ellipsis)) {
-    // One whole UTF-8 character: its continuation bytes, then its lead byte.
-    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0U) == 0x80U) cut.pop_back();
-    if (!cut.empty()) cut.pop_back();
-  }
-  return cut + ellipsis;
+TextWidth width_in(ImFont* font) {
+  return
+      [font](const std::string& t) { return font->CalcTextSizeA(font->FontSize, 1e9F, 0.0F, t.c_str()).x; };
 }
-
-struct Row {
-  std::string label, value, extra;
-  bool fixed_value = false;  // the same all run (a gain): drawn with the fixed layer
-};
 
 PixelRect whole_pixels(float x, float y, float width, float height) {
   return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)),
@@ -105,20 +84,6 @@ std::vector<Row> state_rows(const telemetry::Sample& now) {
   };
 }
 
-// The controller panel's rows: up to 9 gains, then up to 7 internal signals at this state.
-std::vector<Row> control_rows(const telemetry::Telemetry& telemetry, const telemetry::Sample& now) {
-  std::vector<Row> rows;
-  for (const auto& [name, value] : telemetry.gains) {
-    if (rows.size() >= 9) break;
-    rows.push_back({name, general(value), "", true});
-  }
-  for (std::size_t k = 0; k < telemetry.signal_names.size() && k < now.signals.size() && k < 7; ++k) {
-    rows.push_back({telemetry.signal_names[k], general(now.signals[k]), ""});
-  }
-  if (rows.empty()) rows.push_back({"no gains or signals recorded", "", ""});
-  return rows;
-}
-
 bool shows_stop_warning(const Timeline& timeline, const telemetry::Sample& now) {
   return !timeline.telemetry().complete && now.t >= timeline.end_time() - 1e-9;
 }
@@ -145,7 +110,7 @@ struct Hud::Impl {
   ValueRange depth_range, pitch_range;
 
   explicit Impl(int frame_height)
-      : scale(static_cast<float>(frame_height) / 720.0F), imgui(std::round(15.0F * scale)) {}
+      : scale(static_cast<float>(frame_height) / 720.0F), imgui(std::round(kHudFontPx * scale)) {}
 
   void whole_run_ranges(const telemetry::Telemetry& telemetry) {
     if (ranges_for == &telemetry) return;
@@ -160,7 +125,7 @@ struct Hud::Impl {
     }
   }
 
-  float pad() const { return 10.0F * scale; }
+  float pad() const { return kPanelPad * scale; }
   float line() const { return imgui.fonts().regular->FontSize * 1.32F; }
   float panel_height(bool subtitle, std::size_t rows) const {
     return pad() * 2.0F + imgui.fonts().large->FontSize * 1.25F + (subtitle ? line() : 0.0F) +
@@ -184,15 +149,18 @@ struct Hud::Impl {
       fixed->AddText(f.regular, f.regular->FontSize, ImVec2(at.x + pad, y), kLabel, subtitle.c_str());
       y += line;
     }
-    const float value_x = at.x + pad + 0.36F * width;
+    const float value_x = at.x + pad + kValueColumn * width;
     const float extra_x = at.x + pad + 0.64F * width;
     for (const auto& row : rows) {
       // A row without a value (a note such as "no gains or signals recorded") has the panel's whole width.
       const float label_width = row.value.empty() ? width - 2.0F * pad : value_x - at.x - pad - 0.5F * pad;
-      const std::string label = fitted(f.regular, row.label, label_width);
+      const std::string label = fit_text(row.label, label_width, width_in(f.regular));
       fixed->AddText(f.regular, f.regular->FontSize, ImVec2(at.x + pad, y), kLabel, label.c_str());
+      // The value up to the extra column, or to the panel's edge when the row has no extra.
+      const float value_width = (row.extra.empty() ? at.x + width - pad : extra_x - 0.5F * pad) - value_x;
+      const std::string value = fit_text(row.value, value_width, width_in(f.bold));
       (row.fixed_value ? fixed : changing)
-          ->AddText(f.bold, f.bold->FontSize, ImVec2(value_x, y), kValue, row.value.c_str());
+          ->AddText(f.bold, f.bold->FontSize, ImVec2(value_x, y), kValue, value.c_str());
       if (!row.extra.empty()) {
         changing->AddText(f.regular, f.regular->FontSize, ImVec2(extra_x, y), kLabel, row.extra.c_str());
       }
@@ -231,9 +199,9 @@ HudLayout Hud::layout(const Timeline& timeline, const telemetry::Sample& now, in
   HudLayout layout;
   if (variant_.panels) {
     layout.state = whole_pixels(margin, margin, 360.0F * s, m.panel_height(false, state_rows(now).size()));
-    const float control_width = 320.0F * s;
+    const float control_width = kControllerPanelWidth * s;
     layout.control = whole_pixels(w - margin - control_width, margin, control_width,
-                                  m.panel_height(true, control_rows(timeline.telemetry(), now).size()));
+                                  m.panel_height(true, controller_rows(timeline.telemetry(), now).size()));
     if (shows_stop_warning(timeline, now)) {
       const ImFont* bold = m.imgui.fonts().bold;
       const std::string text = stop_warning(timeline.telemetry());
@@ -288,7 +256,8 @@ void Hud::draw(const Timeline& timeline, const telemetry::Sample& now, const std
   }
   if (layout.control) {
     m.panel(fixed, list, *layout.control, "Controller",
-            telemetry.controller.empty() ? "open_loop" : telemetry.controller, control_rows(telemetry, now));
+            telemetry.controller.empty() ? "open_loop" : telemetry.controller,
+            controller_rows(telemetry, now));
   }
   if (layout.warning) {
     const PixelRect& r = *layout.warning;

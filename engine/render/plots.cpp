@@ -127,6 +127,36 @@ ChartSpec time_chart(double t0, double t1, std::string title, std::string y_labe
 
 }  // namespace
 
+std::vector<SignalPage> controller_signal_pages(const telemetry::Telemetry& t, int per_page) {
+  const auto per = static_cast<std::size_t>(std::max(per_page, 1));
+  std::vector<std::size_t> shown;
+  for (const std::string& name : t.explaining_signals) {
+    const auto it = std::find(t.signal_names.begin(), t.signal_names.end(), name);
+    if (it != t.signal_names.end()) shown.push_back(static_cast<std::size_t>(it - t.signal_names.begin()));
+  }
+  if (shown.empty()) {
+    const auto rules = rule_activity(t);
+    for (std::size_t k = 0; k < t.signal_names.size(); ++k) {
+      const bool firing =
+          rules && std::find(rules->signals.begin(), rules->signals.end(), k) != rules->signals.end();
+      const std::string bare = split_unit(t.signal_names[k]).first;
+      const bool flag = std::find(t.flags.begin(), t.flags.end(), bare) != t.flags.end();
+      if (!firing && !flag) shown.push_back(k);
+    }
+  }
+  shown.resize(std::min(shown.size(), 2 * per));
+  std::vector<SignalPage> pages;
+  for (std::size_t first = 0; first < shown.size(); first += per) {
+    SignalPage page;
+    page.file = pages.empty() ? "signals.png" : "signals_2.png";
+    page.title = "Controller signals (" + t.controller + ")" + (pages.empty() ? "" : ", continued");
+    page.signals.assign(shown.begin() + static_cast<std::ptrdiff_t>(first),
+                        shown.begin() + static_cast<std::ptrdiff_t>(std::min(shown.size(), first + per)));
+    pages.push_back(std::move(page));
+  }
+  return pages;
+}
+
 std::vector<std::filesystem::path> write_plots(const telemetry::Telemetry& t,
                                                const std::filesystem::path& dir, const PlotOptions& options) {
   common::ensure_writable_directory(dir);
@@ -234,33 +264,25 @@ std::vector<std::filesystem::path> write_plots(const telemetry::Telemetry& t,
     figures.write("trajectory_xy.png", {xy});
   }
 
-  // Controller internals, a few per figure. A fuzzy loop's rule firings are its rule table instead: 49
-  // stacked charts, most of them flat at zero, would say less than the table's one page.
+  // The controller's explaining signals on one or two pages; a fuzzy loop's rule firings are its rule
+  // table instead (49 stacked charts, most flat at zero, would say less than the table's one page).
   const auto rules = rule_activity(t);
-  std::vector<std::size_t> shown;
-  for (std::size_t k = 0; k < t.signal_names.size(); ++k) {
-    if (!rules || std::find(rules->signals.begin(), rules->signals.end(), k) == rules->signals.end()) {
-      shown.push_back(k);
-    }
-  }
-  const std::size_t n = shown.size();
-  const auto per = static_cast<std::size_t>(std::max(options.signals_per_figure, 1));
-  for (std::size_t first = 0, figure = 1; first < n; first += per, ++figure) {
+  for (const SignalPage& page : controller_signal_pages(t, options.signals_per_figure)) {
     std::vector<ChartSpec> charts;
-    for (std::size_t i = first; i < std::min(n, first + per); ++i) {
-      const std::size_t k = shown[i];
+    for (std::size_t i = 0; i < page.signals.size(); ++i) {
+      const std::size_t k = page.signals[i];
       const auto [name, unit] = split_unit(t.signal_names[k]);
       auto spec = time_chart(
-          t0, t1, first == i ? "Controller signals (" + t.controller + ")" : "", name + " " + unit, false,
+          t0, t1, i == 0 ? page.title : "", name + " " + unit, false,
           {series_of(
               t, time,
               [k](const telemetry::Sample& s) { return k < s.signals.size() ? s.signals[k] : std::nan(""); },
               kSeries[i % std::size(kSeries)], false, name, thick)});
       spec.y.ticks = 4;
-      if (i + 1 < std::min(n, first + per)) spec.x.label.clear();
+      if (i + 1 < page.signals.size()) spec.x.label.clear();
       charts.push_back(spec);
     }
-    figures.write(figure == 1 ? "signals.png" : "signals_" + std::to_string(figure) + ".png", charts);
+    figures.write(page.file, charts);
   }
   if (rules) figures.write_rules(*rules);  // a fuzzy loop: which rules did the work
   return figures.written();

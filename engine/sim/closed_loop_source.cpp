@@ -203,6 +203,29 @@ Command ClosedLoopSource::update(const ControlInput& in) {
   return held_;
 }
 
+void describe_controller(const control::Controller& c, telemetry::Telemetry& t) {
+  t.explaining_signals.clear();
+  t.flags.clear();
+  t.gain_units.clear();
+  for (const auto& s : c.signals()) {
+    if (s.explains) t.explaining_signals.push_back(s.name + "[" + s.unit + "]");
+    if (s.flag) t.flags.push_back(s.name);
+  }
+  for (const auto& p : c.parameters()) {
+    t.gain_units[p.name] = p.unit;
+    if (p.kind == control::ParamKind::Flag) t.flags.push_back(p.name);
+  }
+}
+
+bool describe_registered_controller(telemetry::Telemetry& t) {
+  const auto registered = control::registered_controllers();
+  if (std::none_of(registered.begin(), registered.end(),
+                   [&](const auto& d) { return d.name == t.controller; }))
+    return false;
+  describe_controller(*control::create_controller(t.controller), t);
+  return true;
+}
+
 std::vector<std::string> ClosedLoopSource::signal_names() const {
   std::vector<std::string> names;
   for (const auto& s : controller_->signals()) names.push_back(s.name + "[" + s.unit + "]");

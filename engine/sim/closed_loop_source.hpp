@@ -41,6 +41,13 @@ std::map<std::string, double> controller_parameters(const scenario::ControlConfi
 std::map<std::string, double> controller_parameters(const scenario::ControlConfig& config,
                                                     const std::map<std::string, double>& model);
 
+// The Telemetry's presentation fields from the controller's declarations (names as the telemetry
+// records them: signals with "[unit]", gains as parameters).
+void describe_controller(const control::Controller& c, telemetry::Telemetry& t);
+// The same for a recorded run, from a controller of t.controller's name made by the registry; false
+// (t unchanged) when the name is not a registered controller (open_loop).
+bool describe_registered_controller(telemetry::Telemetry& t);
+
 class ClosedLoopSource final : public CommandSource {
  public:
   // Throws std::invalid_argument for a controller or parameter the registry refuses (a loaded
@@ -53,6 +60,7 @@ class ClosedLoopSource final : public CommandSource {
   std::vector<std::string> signal_names() const override;
   void signal_values(std::span<double> out) const override;
   std::map<std::string, double> gains() const override;
+  void describe(telemetry::Telemetry& t) const override { describe_controller(*controller_, t); }
 
   control::Controller& controller() { return *controller_; }
   // The GUI's live reference edits: a profile is a pure function of t, so a config that only adds

@@ -13,6 +13,7 @@
 
 #include "control/controller.hpp"
 #include "model/types.hpp"
+#include "telemetry/telemetry.hpp"
 
 namespace divesim::scenario {
 struct Scenario;
@@ -54,6 +55,8 @@ class CommandSource {
   virtual void signal_values(std::span<double> out) const { (void)out; }
   // Parameters as run (recorded in the telemetry's metadata).
   virtual std::map<std::string, double> gains() const { return {}; }
+  // Fills the Telemetry's presentation fields (explaining_signals, flags, gain_units).
+  virtual void describe(telemetry::Telemetry& t) const { (void)t; }
 };
 
 // The seam between open and closed loop: the command source a scenario asks for. Today every

@@ -118,6 +118,7 @@ void Simulation::reset() {
   telemetry_.gains = source_->gains();
   telemetry_.signal_names = source_->signal_names();
   telemetry_.propeller = scenario_.vehicle.has_propeller();
+  source_->describe(telemetry_);
   for (const std::string& name : surroundings_->signal_names()) telemetry_.signal_names.push_back(name);
   telemetry_.samples.reserve(
       static_cast<std::size_t>(scenario_.control_ticks / scenario_.physics.control_ticks_per_output + 1));

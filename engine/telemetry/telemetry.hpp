@@ -33,6 +33,13 @@ struct Telemetry {
   std::map<std::string, double> gains;    // the controller's parameters as run
   std::vector<std::string> signal_names;  // with units, e.g. "vartheta1[-]"
   bool propeller = false;                 // the propeller columns are recorded (vehicles driven in rpm)
+  // How to present the controller, from its own declarations (control::SignalInfo, ParamInfo; filled
+  // by sim::describe_controller, not stored in telemetry.csv, filled again from the registry when a
+  // recorded run is replayed): the signals that explain it (entries of signal_names), the names of
+  // the gains and signals that are 0/1 internal flags, and the gains' units.
+  std::vector<std::string> explaining_signals;
+  std::vector<std::string> flags;
+  std::map<std::string, std::string> gain_units;
   std::vector<Sample> samples;
   bool complete = true;     // false when the run stopped early (NaN, divergence, signal)
   std::string stop_reason;  // why it stopped early

@@ -5,11 +5,11 @@ add_library(divesim_render_test_support STATIC
 target_link_libraries(divesim_render_test_support PUBLIC divesim_render PRIVATE PkgConfig::STB divesim_warnings)
 target_compile_definitions(divesim_render_test_support PRIVATE DIVESIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
-divesim_gtest(test_render_maths SOURCES test_render_maths.cpp LIBS divesim_render_test_support LABELS render)
+divesim_gtest(test_render_maths SOURCES test_render_maths.cpp LIBS divesim_render_test_support divesim_sim LABELS render)
 divesim_gtest(test_render_frames SOURCES test_frame_content.cpp LIBS divesim_render_test_support LABELS render
               TIMEOUT 600)
 divesim_gtest(test_render_video SOURCES test_video.cpp LIBS divesim_render_test_support LABELS render TIMEOUT 600)
-divesim_gtest(test_render_plots SOURCES test_plots.cpp LIBS divesim_render_test_support PkgConfig::STB
+divesim_gtest(test_render_plots SOURCES test_plots.cpp LIBS divesim_render_test_support divesim_sim PkgConfig::STB
               LABELS render TIMEOUT 600)
 
 # The GLFW window path, only in GUI builds: run under a virtual X server so it needs no desktop.

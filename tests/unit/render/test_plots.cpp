@@ -3,14 +3,17 @@
 
 #include <array>
 #include <cmath>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "control/registry.hpp"
 #include "gl_test_context.hpp"
 #include "image_analysis.hpp"
 #include "render/plots.hpp"
 #include "render/rule_map.hpp"
+#include "sim/closed_loop_source.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::render {
@@ -154,6 +157,80 @@ TEST(Plots, RuleFiringsGoToTheRuleTableNotToTheSignalFigures) {
   EXPECT_TRUE(fs::exists(dir / "rules.png"));
   EXPECT_TRUE(fs::exists(dir / "signals.png"));
   EXPECT_FALSE(fs::exists(dir / "signals_2.png"));
+}
+
+}  // namespace
+}  // namespace divesim::render
+
+namespace divesim::render {
+namespace {
+
+// The run's controller-signal pages for a controller as the registry builds it: its declared
+// explaining signals, one or two pages, never its flags.
+std::vector<SignalPage> pages_of(const std::string& controller) {
+  telemetry::Telemetry t;
+  t.controller = controller;
+  const auto c = control::create_controller(controller);
+  for (const auto& s : c->signals()) t.signal_names.push_back(s.name + "[" + s.unit + "]");
+  t.signal_names.push_back("speed_hold.error[m/s]");
+  sim::describe_controller(*c, t);
+  return controller_signal_pages(t, PlotOptions{}.signals_per_figure);
+}
+
+std::vector<std::string> names_on(const std::string& controller, const SignalPage& page) {
+  const auto c = control::create_controller(controller);
+  std::vector<std::string> names;
+  const auto signals = c->signals();
+  for (std::size_t k : page.signals) names.push_back(signals.at(k).name);
+  return names;
+}
+
+TEST(SignalPages, EachControllerGetsOneOrTwoPagesOfTheSignalsThatExplainIt) {
+  const std::map<std::string, std::vector<std::vector<std::string>>> expected = {
+      {"pid", {{"e_z", "I_z", "theta_d", "e_theta"}, {"I_theta", "feedforward", "delta_s"}}},
+      {"pitch_pid", {{"e_theta", "I_theta", "feedforward", "delta_s"}}},
+      {"mrac_lyapunov", {{"e_theta", "k_x1", "k_x2", "k_r"}}},
+      {"mrac_normalised", {{"e", "vartheta1", "vartheta2", "vartheta3"}}},
+      {"fuzzy", {{"e_n", "edot_n", "y"}}},
+      {"fuzzy_mrac",
+       {{"outer.e_n", "outer.edot_n", "outer.y", "inner.e"},
+        {"inner.vartheta1", "inner.vartheta2", "inner.vartheta3"}}},
+      {"backstepping", {{"z_tilde", "theta_d", "theta_tilde", "V"}}},
+      {"backstepping_adaptive",
+       {{"z_tilde", "theta_d", "theta_tilde", "V"}, {"hat_M_uw", "hat_M_uq", "hat_minus_BG_B", "hat_M_0"}}},
+  };
+  for (const auto& [controller, pages] : expected) {
+    const auto got = pages_of(controller);
+    ASSERT_EQ(got.size(), pages.size()) << controller;
+    for (std::size_t i = 0; i < pages.size(); ++i) {
+      EXPECT_EQ(names_on(controller, got[i]), pages[i]) << controller << " page " << i + 1;
+      EXPECT_EQ(got[i].file, i == 0 ? "signals.png" : "signals_2.png");
+      EXPECT_EQ(got[i].title, "Controller signals (" + controller + ")" + (i == 0 ? "" : ", continued"));
+    }
+  }
+  // Every registered controller: one or two pages, no flag on them.
+  for (const auto& d : control::registered_controllers()) {
+    const auto got = pages_of(d.name);
+    EXPECT_GE(got.size(), 1u) << d.name;
+    EXPECT_LE(got.size(), 2u) << d.name;
+    for (const auto& page : got) {
+      for (const auto& name : names_on(d.name, page)) {
+        EXPECT_EQ(name.find("adapting"), std::string::npos) << d.name;
+        EXPECT_EQ(name.find("saturated"), std::string::npos) << d.name;
+      }
+    }
+  }
+}
+
+TEST(SignalPages, WithoutDeclarationsTheFirstSignalsButNotTheFlagsMakeAtMostTwoPages) {
+  telemetry::Telemetry t;
+  t.controller = "replayed";
+  for (int i = 0; i < 12; ++i) t.signal_names.push_back("s" + std::to_string(i) + "[-]");
+  t.flags = {"s1"};
+  const auto pages = controller_signal_pages(t, 4);
+  ASSERT_EQ(pages.size(), 2u);
+  EXPECT_EQ(pages[0].signals, (std::vector<std::size_t>{0, 2, 3, 4}));
+  EXPECT_EQ(pages[1].signals, (std::vector<std::size_t>{5, 6, 7, 8}));
 }
 
 }  // namespace

@@ -1,19 +1,25 @@
 // The renderer's pure parts: axis ticks, telemetry interpolation and propeller spin, camera rigs, the
 // frame left uncovered by the HUD's panels, the seabed's rings, the band where open water can show.
 #include <gtest/gtest.h>
+#include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <string>
 #include <vector>
 
+#include "control/registry.hpp"
 #include "render/camera.hpp"
+#include "render/hud_rows.hpp"
 #include "render/open_water_band.hpp"
 #include "render/seabed_rings.hpp"
 #include "render/ticks.hpp"
 #include "render/timeline.hpp"
 #include "render/transforms.hpp"
 #include "render/uncovered_area.hpp"
+#include "sim/closed_loop_source.hpp"
 #include "synthetic_telemetry.hpp"
 
 namespace divesim::render {
@@ -281,6 +287,102 @@ TEST(Transforms, BodyToNedFollowsFossenZyx) {
   const Eigen::Vector3d nose = r * Eigen::Vector3d::UnitX();
   EXPECT_GT(nose.x(), 0.98);
   EXPECT_LT(nose.z(), -0.17);
+}
+
+}  // namespace
+}  // namespace divesim::render
+
+namespace divesim::render {
+namespace {
+
+// The HUD's regular font (DejaVu Sans at the 720p size, the HUD's glyph ranges), without a GL context:
+// only its metrics are needed.
+class HudFont {
+ public:
+  HudFont() {
+    context_ = ImGui::CreateContext();
+    static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2027, 0};
+    ImFontConfig config;
+    font_ = ImGui::GetIO().Fonts->AddFontFromFileTTF("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+                                                     kHudFontPx, &config, ranges);
+    ImGui::GetIO().Fonts->Build();
+  }
+  ~HudFont() { ImGui::DestroyContext(context_); }
+  float width(const std::string& t) const {
+    return font_->CalcTextSizeA(font_->FontSize, 1e9F, 0.0F, t.c_str()).x;
+  }
+  bool loaded() const { return font_ != nullptr; }
+
+ private:
+  ImGuiContext* context_;
+  ImFont* font_;
+};
+
+// A run's telemetry for a registered controller: its parameters as gains, its signals, and what it
+// declares about them; one sample with long values.
+telemetry::Telemetry controller_telemetry(const std::string& name, telemetry::Sample& now) {
+  telemetry::Telemetry t;
+  t.controller = name;
+  const auto c = control::create_controller(name);
+  for (const auto& p : c->parameters()) t.gains[p.name] = c->get(p.name) - 1.0 / 3.0;
+  for (const auto& s : c->signals()) t.signal_names.push_back(s.name + "[" + s.unit + "]");
+  sim::describe_controller(*c, t);
+  now.signals.assign(t.signal_names.size(), -12345.678);
+  return t;
+}
+
+TEST(HudControllerPanel, EveryLabelAndValueFitsItsColumnAndNoFlagIsListed) {
+  const HudFont font;
+  ASSERT_TRUE(font.loaded());
+  for (const auto& d : control::registered_controllers()) {
+    telemetry::Sample now;
+    const telemetry::Telemetry t = controller_telemetry(d.name, now);
+    const auto rows = controller_rows(t, now);
+    ASSERT_GT(rows.size(), 3u) << d.name;
+    for (const HudRow& row : rows) {
+      // Whole, without the ellipsis the panel would add: the readable label fits its column.
+      const float room = row.value.empty() ? kControllerPanelWidth - 2 * kPanelPad : kControllerLabelWidth;
+      EXPECT_LE(font.width(row.label), room) << d.name << ": '" << row.label << "'";
+      EXPECT_EQ(fit_text(row.label, room, [&](const std::string& s) { return font.width(s); }), row.label);
+      EXPECT_LE(font.width(row.value), kControllerValueWidth) << d.name << ": '" << row.value << "'";
+      EXPECT_EQ(row.label.find("inner."), std::string::npos) << d.name;
+      EXPECT_EQ(row.label.find("outer."), std::string::npos) << d.name;
+    }
+    // No flag, parameter or signal, is listed.
+    for (const std::string& flag : t.flags) {
+      const std::string shown =
+          readable_name(flag.substr(flag.rfind('.') == std::string::npos ? 0 : flag.rfind('.') + 1));
+      for (const HudRow& row : rows) EXPECT_NE(row.label, shown) << d.name << " lists the flag " << flag;
+    }
+  }
+}
+
+TEST(HudControllerPanel, CascadeRowsAreGroupedUnderTheirLoopAndExplainingSignalsComeFirst) {
+  telemetry::Sample now;
+  const telemetry::Telemetry t = controller_telemetry("fuzzy_mrac", now);
+  const auto rows = controller_rows(t, now);
+  std::vector<std::string> labels;
+  for (const auto& r : rows) labels.push_back(r.label);
+  const auto outer = std::find(labels.begin(), labels.end(), "outer loop");
+  const auto inner = std::find(labels.begin(), labels.end(), "inner loop");
+  ASSERT_NE(outer, labels.end());
+  ASSERT_NE(inner, labels.end());
+  EXPECT_LT(outer, inner);
+  // ϑ1..ϑ3, the MIT rule's adaptive gains, are the inner loop's explaining signals.
+  for (const char* g : {"\xCF\x91"
+                        "1",
+                        "\xCF\x91"
+                        "2",
+                        "\xCF\x91"
+                        "3"})
+    EXPECT_NE(std::find(inner, labels.end(), g), labels.end()) << g;
+  EXPECT_EQ(std::find(labels.begin(), labels.end(), "freeze_when_saturated"), labels.end());
+  EXPECT_EQ(readable_name("vartheta1_0"),
+            "\xCF\x91"
+            "1(0)");
+  EXPECT_EQ(readable_name("theta_f_dot"), "\xCE\xB8_f'");
+  EXPECT_EQ(readable_name("z_tilde"), "z~");
+  EXPECT_EQ(readable_name("hat_M_uw"), "M_uw^");
 }
 
 }  // namespace
