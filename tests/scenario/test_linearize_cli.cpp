@@ -45,6 +45,9 @@ double number_after(const std::string& text, const std::string& after, const std
   return common::parse_number(text.substr(from, to - from)).value_or(common::kNaN);
 }
 
+// Eq. 3.6's numerator as printed: written and read back exactly.
+const std::vector<double> kThesisNumerator = {-197.84, -86.6653};
+
 TEST(LinearizeCli, InfanteAtHalfAMetrePerSecondGivesModelDocAndThesisSideBySide) {
   testing::TempDir dir;
   const auto out = dir / "lin";
@@ -70,10 +73,7 @@ TEST(LinearizeCli, InfanteAtHalfAMetrePerSecondGivesModelDocAndThesisSideBySide)
   EXPECT_EQ(number_after(json, "\"stern_to_depth\"", "integrators"), 1.0);
   EXPECT_LT(number_after(json, "\"rudder_to_yaw_rate\"", "dc_gain"), 0.0);
   // Side by side: the thesis' eq. 3.6 as printed, (−197.84 s − 86.6653)/(s (s + 0.4996)(s + 1.79664)).
-  const auto thesis = array_after(json, "\"thesis_eq_3_6\"", "numerator");
-  ASSERT_EQ(thesis.size(), 2u);
-  EXPECT_DOUBLE_EQ(thesis[0], -197.84);
-  EXPECT_DOUBLE_EQ(thesis[1], -86.6653);
+  EXPECT_EQ(array_after(json, "\"thesis_eq_3_6\"", "numerator"), kThesisNumerator);
   const auto thesis_den = array_after(json, "\"thesis_eq_3_6\"", "denominator");
   ASSERT_EQ(thesis_den.size(), 4u);
   EXPECT_NEAR(thesis_den[1], 0.4996 + 1.79664, 1e-12);
@@ -93,10 +93,7 @@ TEST(LinearizeCli, ThesisPlantScenarioIsEquationThreeSixItself) {
       divesim(dir, {"linearize", "mrac_pitch_0p5rad_thesis_tf", "-o", out.string(), "--no-figure"});
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string json = testing::read_file(out / "linearization.json");
-  const auto num = array_after(json, "\"stern_to_pitch\"", "numerator");
-  ASSERT_EQ(num.size(), 2u);
-  EXPECT_DOUBLE_EQ(num[0], -197.84);
-  EXPECT_DOUBLE_EQ(num[1], -86.6653);
+  EXPECT_EQ(array_after(json, "\"stern_to_pitch\"", "numerator"), kThesisNumerator);
   // z_dot = −u sin θ: z/δs = −U θ/δs at U = 0.5.
   const auto depth = array_after(json, "\"stern_to_depth\"", "numerator");
   ASSERT_EQ(depth.size(), 2u);
