@@ -26,6 +26,7 @@
 #include "render/plots.hpp"
 #include "render/run_video.hpp"
 #include "scenario/scenario_file.hpp"
+#include "sim/closed_loop_source.hpp"
 #include "sim/run_output.hpp"
 #include "sim/simulation.hpp"
 #include "telemetry/telemetry_csv.hpp"
@@ -116,6 +117,7 @@ void render(const RenderOptions& opt) {
   bool stopped_early = false;
   if (replay) {
     telemetry = std::move(*replay);
+    sim::describe_registered_controller(telemetry);  // which signals explain it, which are flags
     print_line(opt.quiet,
                "replaying  " + opt.from + " (" + std::to_string(telemetry.samples.size()) + " samples)");
     if (!scenario)

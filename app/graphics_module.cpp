@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "app/compare_video.hpp"
+#include "render/bode_figure.hpp"
 #include "render/envelope_figures.hpp"
 #include "render/gl_loader.hpp"
 #include "render/osmesa_context.hpp"
@@ -25,6 +26,12 @@ std::vector<std::filesystem::path> draw_envelope_figures(const std::filesystem::
   return files;
 }
 
+void draw_bode_figure(const std::filesystem::path& file, const render::BodeFigure& figure) {
+  render::OsmesaContext context(16, 16);
+  render::load_gl(context);
+  render::write_bode_figure(figure, file);
+}
+
 GraphicsModule make_module_table() {
   GraphicsModule table;
   table.abi = kGraphicsModuleAbi;
@@ -39,6 +46,7 @@ GraphicsModule make_module_table() {
   table.check_compare_video = &check_compare_video;
   table.render_compare_video = &render_compare_video;
   table.compare_video_size = sizeof(CompareVideo);
+  table.write_bode_figure = &draw_bode_figure;
   return table;
 }
 

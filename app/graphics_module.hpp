@@ -1,8 +1,8 @@
-// The divesim-graphics module: `divesim render`, `divesim gui`, the video of `divesim compare --render`
-// and the sweep's envelope figures, the parts of divesim that need GL (OSMesa and with it Mesa's LLVM,
-// GLFW, X11). The divesim executable holds the simulation commands only and loads the module with
-// dlopen when a command needs it, so `divesim run`, `compare`, `sweep --shard`, `--version` ... start
-// without any GL library.
+// The divesim-graphics module: `divesim render`, `divesim gui`, the video of `divesim compare --render`,
+// the sweep's envelope figures and the Bode figure of `divesim linearize`, the parts of divesim that
+// need GL (OSMesa and with it Mesa's LLVM, GLFW, X11). The divesim executable holds the simulation
+// commands only and loads the module with dlopen when a command needs it, so `divesim run`, `compare`,
+// `sweep --shard`, `--version` ... start without any GL library.
 //
 // The module is built from the same sources as the executable and resolves the core's symbols (the
 // simulation, the CLI helpers, the interrupt flag) from it: the executable exports them (CMake
@@ -24,6 +24,9 @@ namespace divesim::sweep {
 struct SweepPlan;
 struct RunRecord;
 }  // namespace divesim::sweep
+namespace divesim::render {
+struct BodeFigure;
+}
 
 namespace divesim::app {
 
@@ -65,6 +68,8 @@ struct GraphicsModule {
   std::string (*check_compare_video)(const CompareVideoOptions& options) = nullptr;
   int (*render_compare_video)(const CompareVideo& video) = nullptr;
   std::size_t compare_video_size = 0;  // sizeof(CompareVideo) in the module's build
+  // Draws the Bode figure (render/bode_plot_data.hpp) offscreen into file.
+  void (*write_bode_figure)(const std::filesystem::path& file, const render::BodeFigure& figure) = nullptr;
 };
 
 // The loaded module, loading it on first use. When it is missing, unloadable or from another build,

@@ -63,7 +63,9 @@ add_library(divesim_render STATIC
   figure_grid.cpp
   comparison_figures.cpp
   figure_page.cpp
+  bode_figure.cpp
   hud.cpp
+  hud_rows.cpp
   plots.cpp
   rule_map.cpp
   image_file.cpp
