@@ -9,6 +9,7 @@
 #include "frame_artifacts.hpp"
 #include "golden_frames.hpp"
 #include "scenario_params.hpp"
+#include "sim/closed_loop_source.hpp"
 #include "snapshot_paths.hpp"
 #include "snapshot_run.hpp"
 #include "telemetry/telemetry_csv.hpp"
@@ -43,10 +44,13 @@ TEST_P(FrameSnapshot, FramesMatchGolden) {
 TEST_P(FrameSnapshot, SameSampleGivesByteIdenticalFrame) {
   const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
   const SnapshotRun run = run_snapshot(scenario);
-  // What a replay sees: the telemetry written to CSV and read back (numbers round-trip exactly).
+  // What a replay sees: the telemetry written to CSV and read back (numbers round-trip exactly), and
+  // the controller's presentation (explaining signals, flags, units) from the registry, as
+  // `divesim render --from` fills it.
   std::ostringstream csv;
   telemetry::write_telemetry_csv(run.telemetry, csv);
-  const telemetry::Telemetry replayed = telemetry::parse_telemetry_csv(csv.str(), scenario.name);
+  telemetry::Telemetry replayed = telemetry::parse_telemetry_csv(csv.str(), scenario.name);
+  sim::describe_registered_controller(replayed);
   for (const auto& plan : frame_plan(scenario.duration)) {
     const RgbImage first = render_golden_frame(scenario, run.telemetry, plan);
     const RgbImage again = render_golden_frame(scenario, run.telemetry, plan);
