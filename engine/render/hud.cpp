@@ -300,7 +300,7 @@ struct Hud::Impl {
       const float swatch = 0.7F * f.regular->FontSize;
       const float mid = y + 0.5F * f.regular->FontSize;
       fixed->AddRectFilled(ImVec2(x0, mid - 0.5F * swatch), ImVec2(x0 + swatch, mid + 0.5F * swatch), colour);
-      const std::string name = fitted(f.bold, fleet.member(k).label, columns[1] - x0 - swatch - pad());
+      const std::string name = fit_text(fleet.member(k).label, columns[1] - x0 - swatch - pad(), width_in(f.bold));
       fixed->AddText(f.bold, f.bold->FontSize, ImVec2(x0 + swatch + 0.5F * pad(), y), colour, name.c_str());
       changing->AddText(f.bold, f.bold->FontSize, ImVec2(columns[1], y), kValue,
                         number(now.z, 2, " m").c_str());
@@ -332,7 +332,7 @@ struct Hud::Impl {
     y += line();
     for (std::size_t k = 0; k < fleet.size(); ++k) {
       const FleetMember& member = fleet.member(k);
-      const std::string name = fitted(f.bold, member.label, columns[1] - x0 - pad());
+      const std::string name = fit_text(member.label, columns[1] - x0 - pad(), width_in(f.bold));
       fixed->AddText(f.bold, f.bold->FontSize, ImVec2(x0, y), packed(member.colour), name.c_str());
       fixed->AddText(f.bold, f.bold->FontSize, ImVec2(columns[1], y), kValue, member.t90.c_str());
       fixed->AddText(f.bold, f.bold->FontSize, ImVec2(columns[2], y), kValue, member.overshoot.c_str());
