@@ -22,7 +22,7 @@ install(TARGETS divesim_python LIBRARY DESTINATION lib/python3/dist-packages/div
 
 # The tests (pytest from Debian, python/tests) and the examples (examples/python), one ctest each.
 if(DIVESIM_TESTS AND DIVESIM_PYTHON_TESTS)
-  set(_pytests run scenario controller simulation threads sweep env examples)
+  set(_pytests run scenario controller simulation threads sweep env examples linearize)
   foreach(t ${_pytests})
     add_test(NAME python_${t}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${t}.py)

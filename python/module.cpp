@@ -1,8 +1,5 @@
 // The compiled part of the Python package divesim (python/divesim/__init__.py is the public face;
 // docs/python.md the guide). Everything here calls the engine the CLI uses: no second implementation.
-//
-// divesim.linearize: bind the engine's linearisation here (as `divesim linearize` calls it) and wrap
-// it in python/divesim/__init__.py and __init__.pyi.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -13,6 +10,7 @@
 #include "py_scenario.hpp"
 #include "py_simulation.hpp"
 #include "py_telemetry.hpp"
+#include "sim/linear_analysis.hpp"
 
 namespace divesim::python {
 void bind_sweep(py::module_& m);
@@ -57,6 +55,16 @@ PYBIND11_MODULE(_core, m) {
   python::bind_telemetry(m);
   python::bind_simulation(m);
   python::bind_sweep(m);
+  // divesim.linearize: `divesim linearize`'s analysis, as its linearization.json and its printed report.
+  m.def("_linearize", [](const python::ScenarioHandle& h) {
+    sim::LinearAnalysis analysis;
+    try {
+      analysis = sim::analyse_linear(h.scenario());
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+    return py::make_tuple(sim::linear_analysis_json(analysis, ""), sim::linear_analysis_text(analysis));
+  });
   m.def("_registered_controllers", [] {
     py::list out;
     for (const auto& d : control::registered_controllers())

@@ -13,6 +13,7 @@ writes.
 
 from __future__ import annotations
 
+import json
 import os
 from collections import namedtuple
 from pathlib import Path
@@ -31,7 +32,7 @@ __all__ = [
     "ActuatorFeedback", "Box", "Controller", "ControllerError", "ControllerInfo", "DepthEnv", "Measurement",
     "Output", "Param", "Reference", "RunResult", "Scenario", "ScenarioInfo", "Signal", "Simulation",
     "SweepResult", "Telemetry", "controller_info", "controllers", "load_scenario", "read_telemetry",
-    "render", "run", "scenario_from_toml", "scenarios", "sweep",
+    "linearize", "render", "run", "scenario_from_toml", "scenarios", "sweep",
 ]
 
 ScenarioInfo = namedtuple("ScenarioInfo", "name description path")
@@ -281,6 +282,18 @@ def run(scenario, controller=None) -> RunResult:
     early otherwise (a NaN command, divergence) returns with completed False and its stop_reason.
     """
     return _core._run(_scenario(scenario), controller)
+
+
+def linearize(scenario) -> dict:
+    """The scenario's vehicle linearised at its speed and depth, as `divesim linearize` does it: the
+    trim, the transfer functions stern -> pitch, stern -> depth and rudder -> yaw rate (gain, poles,
+    zeros, coefficients) and a linear controller's loop margins. The dict is the command's
+    linearization.json (without the Bode figure); its "report" entry is the text the command prints.
+    ValueError when the scenario has no forward speed to trim about."""
+    text, report = _core._linearize(_scenario(scenario))
+    result = json.loads(text)
+    result["report"] = report
+    return result
 
 
 class Simulation:

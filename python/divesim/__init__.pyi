@@ -191,6 +191,7 @@ class SweepResult(NamedTuple):
     summary: dict[str, Any] | None
     run_count: int
 
+def linearize(scenario: Scenario | _PathLike) -> dict[str, Any]: ...
 def sweep(definition: _PathLike, threads: int = 0, runs: int | None = None) -> SweepResult: ...
 def render(source: RunResult | Scenario | _PathLike, output: _PathLike, *, camera: str | None = None,
            size: str | None = None, t0: float | None = None, t1: float | None = None, plots: bool = True,
