@@ -155,6 +155,23 @@ void write_buildup(const model::ComponentBuildupParams& p, TomlWriter& out) {
   out.raw("max_angle_deg", common::format_degrees_exact(p.max_fin_angle));
 }
 
+// [shape]: what read_hull_shape reads (the length, diameters and fin chords come from the physics).
+void write_shape(const model::HullShape& h, TomlWriter& out) {
+  out.table("shape");
+  out.string("profile", "myring");
+  out.number("nose_length_m", h.nose_length);
+  out.number("nose_exponent", h.nose_exponent);
+  out.number("nose_offset_m", h.nose_offset);
+  out.number("tail_length_m", h.tail_length);
+  out.raw("tail_angle_deg", common::format_degrees_exact(h.tail_angle));
+  out.number("tail_offset_m", h.tail_offset);
+  out.number("fin_x_m", h.fin_x);
+  out.number("fin_span_m", h.fin_span);
+  out.integer("propeller_blades", h.propeller_blades);
+  out.boolean("shroud", h.shroud);
+  out.vec3("colour_rgb", model::Vec3(h.colour[0], h.colour[1], h.colour[2]));
+}
+
 }  // namespace
 
 std::string vehicle_to_toml(const VehicleDescription& vehicle) {
@@ -162,6 +179,7 @@ std::string vehicle_to_toml(const VehicleDescription& vehicle) {
   out.comment("Vehicle " + vehicle.params.name + " as divesim read it (" + vehicle.params.source + ").");
   if (vehicle.buildup) {
     write_buildup(*vehicle.buildup, out);
+    if (vehicle.shape) write_shape(*vehicle.shape, out);
   } else {
     write_coefficients(vehicle.params, out);
   }

@@ -71,6 +71,7 @@ std::string vehicle_difference(const scenario::VehicleDescription& a, const scen
         .member("buildup.stern", x.stern, y.stern)
         .member("buildup.max_fin_angle", x.max_fin_angle, y.max_fin_angle);
   }
+  d.member("shape", a.shape, b.shape);
   return d.first().empty() ? "buildup (another member)" : d.first();
 }
 
@@ -86,8 +87,9 @@ std::string scenario_difference(const scenario::Scenario& a, const scenario::Sce
       .member("vehicle.overrides", a.vehicle.overrides, b.vehicle.overrides)
       .member("vehicle.model", a.vehicle.model, b.vehicle.model);
   if (d.first().empty()) {
-    const std::string v = vehicle_difference({a.vehicle.model, a.vehicle.params, a.vehicle.buildup},
-                                             {b.vehicle.model, b.vehicle.params, b.vehicle.buildup});
+    const std::string v =
+        vehicle_difference({a.vehicle.model, a.vehicle.params, a.vehicle.buildup, a.vehicle.shape},
+                           {b.vehicle.model, b.vehicle.params, b.vehicle.buildup, b.vehicle.shape});
     if (!v.empty()) return "vehicle." + v;
   }
   d.member("physics", a.physics, b.physics)
