@@ -300,7 +300,8 @@ struct Hud::Impl {
       const float swatch = 0.7F * f.regular->FontSize;
       const float mid = y + 0.5F * f.regular->FontSize;
       fixed->AddRectFilled(ImVec2(x0, mid - 0.5F * swatch), ImVec2(x0 + swatch, mid + 0.5F * swatch), colour);
-      const std::string name = fit_text(fleet.member(k).label, columns[1] - x0 - swatch - pad(), width_in(f.bold));
+      const std::string name =
+          fit_text(fleet.member(k).label, columns[1] - x0 - swatch - pad(), width_in(f.bold));
       fixed->AddText(f.bold, f.bold->FontSize, ImVec2(x0 + swatch + 0.5F * pad(), y), colour, name.c_str());
       changing->AddText(f.bold, f.bold->FontSize, ImVec2(columns[1], y), kValue,
                         number(now.z, 2, " m").c_str());

@@ -10,9 +10,9 @@
 
 namespace divesim::render {
 
-// The scene of a run of scenario: its vehicle's hull shape, its seabed when it has one (else the scene's visual floor) and the
-// waves of its [environment] (none in still water). nullptr, a replay without its scenario: a calm,
-// level surface over the visual floor.
+// The scene of a run of scenario: its vehicle's hull shape, its seabed when it has one (else the scene's
+// visual floor) and the waves of its [environment] (none in still water). nullptr, a replay without its
+// scenario: a calm, level surface over the visual floor.
 SceneOptions run_scene(const scenario::Scenario* scenario);
 
 // The video job `divesim render` starts from for a run of scenario: run_scene's scene, and otherwise
