@@ -43,7 +43,8 @@ void hsv(double r, double g, double b, double& hue, double& saturation, double& 
 
 PaintPixels paint_pixels(const Image& image, const float paint[3], int x0, int y0, int x1, int y1) {
   double paint_hue = 0, paint_s = 0, paint_v = 0;
-  hsv(paint[0], paint[1], paint[2], paint_hue, paint_s, paint_v);
+  hsv(static_cast<double>(paint[0]), static_cast<double>(paint[1]), static_cast<double>(paint[2]), paint_hue,
+      paint_s, paint_v);
   PaintPixels found;
   for (int y = std::max(y0, 0); y < std::min(y1, image.height); ++y) {
     for (int x = std::max(x0, 0); x < std::min(x1, image.width); ++x) {

@@ -107,7 +107,7 @@ TEST(TorpedoModel, TheBodyIsAsLongAndAsWideAsTheFileSaysWithTheProfilesVolume) {
   const int n = 20000;
   for (int i = 0; i < n; ++i) {
     const double x = -0.8 + 1.6 * (i + 0.5) / n;
-    const double r = myring_radius(shape, static_cast<float>(x));
+    const auto r = static_cast<double>(myring_radius(shape, static_cast<float>(x)));
     profile += std::numbers::pi * r * r * 1.6 / n;
   }
   const double polygon = 24.0 * std::sin(2.0 * std::numbers::pi / 24.0) / (2.0 * std::numbers::pi);
