@@ -14,5 +14,5 @@ add_library(divesim_gui STATIC
   panel_picture.cpp
   gui_app.cpp)
 target_include_directories(divesim_gui PUBLIC ${PROJECT_SOURCE_DIR}/engine)
-target_link_libraries(divesim_gui PUBLIC divesim_render divesim_sim glfw PRIVATE divesim_warnings)
+target_link_libraries(divesim_gui PUBLIC divesim_render divesim_run_video divesim_sim glfw PRIVATE divesim_warnings)
 set_target_properties(divesim_gui PROPERTIES POSITION_INDEPENDENT_CODE ON)  # in the divesim-graphics module too

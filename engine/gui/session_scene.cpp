@@ -2,20 +2,12 @@
 
 #include <algorithm>
 
-#include "world/environment.hpp"
+#include "render/run_video.hpp"
 
 namespace divesim::gui {
 
 render::SceneOptions scene_options_for(const LiveSession& session) {
-  const scenario::Scenario& s = session.scenario();
-  render::SceneOptions o;
-  o.seabed_depth_m = s.physics.seabed ? s.physics.seabed_depth : 0.0;
-  o.vehicle_shape = s.vehicle.shape;
-  if (const world::Environment* environment = session.simulation().surroundings().environment()) {
-    for (const world::WaveComponent& c : environment->waves().components())
-      o.waves.push_back({c.amplitude, c.omega, c.wavenumber, c.direction, c.phase});
-  }
-  return o;
+  return render::scene_of(session.scenario(), session.simulation().surroundings().environment());
 }
 
 bool same_surroundings(const render::SceneOptions& a, const render::SceneOptions& b) {

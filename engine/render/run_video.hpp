@@ -7,6 +7,7 @@
 #include "render/dive_video.hpp"
 #include "render/scene_renderer.hpp"
 #include "scenario/scenario.hpp"
+#include "world/environment.hpp"
 
 namespace divesim::render {
 
@@ -14,6 +15,9 @@ namespace divesim::render {
 // visual floor) and the waves of its [environment] (none in still water). nullptr, a replay without its
 // scenario: a calm, level surface over the visual floor.
 SceneOptions run_scene(const scenario::Scenario* scenario);
+// The same from the environment a run of scenario already built (nullptr: still water); the GUI's
+// live session passes its own, which follows the environment switch.
+SceneOptions scene_of(const scenario::Scenario& scenario, const world::Environment* environment);
 
 // The video job `divesim render` starts from for a run of scenario: run_scene's scene, and otherwise
 // DiveVideoJob's defaults (1280x720, 30 fps, the whole run at default_video_speed, chase camera; no
