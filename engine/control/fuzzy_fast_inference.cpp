@@ -95,6 +95,7 @@ void FuzzyFastInference::tabulate() {
   const double maximum = output_.getMaximum();
   const double dx = (maximum - minimum) / resolution;
   sample_x_.resize(static_cast<std::size_t>(std::max(resolution, 0)));
+  aggregated_.assign(sample_x_.size(), 0.0);
   for (int i = 0; i < resolution; ++i) sample_x_[static_cast<std::size_t>(i)] = minimum + (i + 0.5) * dx;
   table_.assign(output_.numberOfTerms(), {});
   support_.assign(table_.size(), {0, 0});
@@ -142,19 +143,27 @@ double FuzzyFastInference::evaluate(double first, double second, std::vector<dou
     if (!std::isfinite(minimum + maximum)) {
       result = fl::nan;
     } else {
-      // Samples where every active term is zero add exactly nothing to either sum, so the loop runs
-      // over the union of the active terms' supports only.
+      // The aggregated membership y at each sample, term by term over each term's own support:
+      // outside it the term adds max(y, min(0, activation)) == y. Samples where every active term
+      // is zero add exactly nothing to either sum, so the sums run over the union of the supports.
       std::size_t begin = sample_x_.size(), end = 0;
       for (const std::size_t t : active_terms_) {
         begin = std::min(begin, support_[t].first);
         end = std::max(end, support_[t].second);
       }
+      std::fill(aggregated_.begin() + static_cast<std::ptrdiff_t>(begin),
+                aggregated_.begin() + static_cast<std::ptrdiff_t>(end), 0.0);
+      for (const std::size_t t : active_terms_) {
+        const double* row = table_[t].data();
+        const double act = activation[t];
+        double* y = aggregated_.data();
+        for (std::size_t i = support_[t].first; i < support_[t].second; ++i)
+          y[i] = std::max(y[i], std::min(row[i], act));
+      }
       double area = 0.0, centroid = 0.0;
       for (std::size_t i = begin; i < end; ++i) {
-        double y = 0.0;
-        for (const std::size_t t : active_terms_) y = std::max(y, std::min(table_[t][i], activation[t]));
-        centroid += y * sample_x_[i];
-        area += y;
+        centroid += aggregated_[i] * sample_x_[i];
+        area += aggregated_[i];
       }
       result = centroid / area;
     }

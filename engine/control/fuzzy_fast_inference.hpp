@@ -58,6 +58,7 @@ class FuzzyFastInference {
   std::vector<double> first_membership_, second_membership_;
   std::vector<std::size_t> active_terms_;
   std::vector<double> sample_x_;                              // midpoint-rule abscissae
+  std::vector<double> aggregated_;                            // [sample] aggregated output membership
   std::vector<std::vector<double>> table_;                    // [output term][sample] membership
   std::vector<std::pair<std::size_t, std::size_t>> support_;  // [output term] nonzero samples [begin, end)
 };

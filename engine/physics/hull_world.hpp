@@ -35,8 +35,12 @@ class SeabedShape final : public btStaticPlaneShape {
 // The collision pass (box refresh, broadphase, narrowphase) is skipped while it cannot find
 // anything: the hull alone in the world, or no pair with the seabed and the hull's box above
 // skip_above_z (set below the seabed box's top by more than a tick's travel, so the pair still forms
-// on the tick it did). Callgrind, the 600 s fuzzy_mrac_10m run: 1290 -> 1200 M instructions, the
-// telemetry identical byte for byte.
+// on the tick it did). The island and constraint-solver passes are skipped while there is nothing
+// to solve (no contact manifold, no constraint): Bullet's sequential-impulse solver then only adds
+// each body's external impulse to its velocity, which solve_nothing() does with the solver's own
+// arithmetic. tests/unit/physics/test_lean_dynamics_world.cpp checks the hull moves bit for bit as
+// in a stock btDiscreteDynamicsWorld, far from the seabed and on it; callgrind of the 600 s
+// fuzzy_mrac_10m run gives the instructions each skip saves (valgrind --tool=callgrind divesim run).
 class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
  public:
   using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
@@ -53,8 +57,43 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
  protected:
   void predictUnconstraintMotion(btScalar /*dt*/) override {}
   void createPredictiveContacts(btScalar /*dt*/) override {}
+  void calculateSimulationIslands() override {
+    if (!nothing_to_solve()) btDiscreteDynamicsWorld::calculateSimulationIslands();
+  }
+  void solveConstraints(btContactSolverInfo& info) override {
+    if (nothing_to_solve())
+      solve_nothing(info.m_timeStep);
+    else
+      btDiscreteDynamicsWorld::solveConstraints(info);
+  }
 
  private:
+  // No contact manifold, no constraint, and only active dynamic bodies without Bullet's gyroscopic
+  // terms (which the solver would add): the solver pass would change nothing but the velocities.
+  bool nothing_to_solve() const {
+    if (getNumConstraints() != 0 || m_dispatcher1->getNumManifolds() != 0) return false;
+    constexpr int kGyroscopic = BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT |
+                                BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
+                                BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY;
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+      const btRigidBody& body = *m_nonStaticRigidBodies[i];
+      if (body.isKinematicObject() || !body.isActive() || (body.getFlags() & kGyroscopic) != 0) return false;
+    }
+    return true;
+  }
+  // What btSequentialImpulseConstraintSolver does to a body with nothing to solve: initSolverBody
+  // takes the velocity and the external impulse F m^-1 dt, T I_world^-1 dt; writeBackBodies adds
+  // the zero solver delta (which turns -0 into +0) and then the impulse.
+  void solve_nothing(btScalar dt) {
+    const btVector3 solver_delta(0, 0, 0);
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+      btRigidBody& body = *m_nonStaticRigidBodies[i];
+      const btVector3 force_impulse = body.getTotalForce() * body.getInvMass() * dt;
+      const btVector3 torque_impulse = body.getTotalTorque() * body.getInvInertiaTensorWorld() * dt;
+      body.setLinearVelocity((body.getLinearVelocity() + solver_delta) + force_impulse);
+      body.setAngularVelocity((body.getAngularVelocity() + solver_delta) + torque_impulse);
+    }
+  }
   bool collisions_impossible() const {
     if (getNumCollisionObjects() < 2) return true;
     if (watched_ == nullptr ||

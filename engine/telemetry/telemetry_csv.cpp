@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <limits>
@@ -91,27 +92,52 @@ std::uint32_t u32(std::size_t v) {
 // Below this many rows a second thread costs more than it saves.
 constexpr std::size_t kRowsWorthAThread = 2000;
 
+// The text of the last value written in one column. Most columns of a run repeat their previous
+// row (a depth-only dive leaves y, roll, yaw, the rudder and most rule firings unchanged), and the
+// text of a double depends on its bits alone, so a repeat copies the text instead of formatting it.
+class ColumnMemo {
+ public:
+  void append(std::string& text, double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    if (!known_ || bits != bits_) {
+      scratch_.clear();
+      common::append_number(scratch_, v);
+      bits_ = bits;
+      known_ = true;
+    }
+    text += scratch_;
+  }
+
+ private:
+  std::uint64_t bits_ = 0;
+  bool known_ = false;
+  std::string scratch_;
+};
+
 // Appends rows [begin, end) of t to text; with out set, writes text to it in blocks as it grows
 // (no string per value, no stream call per row) and leaves the last block written too.
 void append_rows(const Telemetry& t, std::size_t begin, std::size_t end, std::string& text,
                  std::ostream* out) {
   constexpr std::size_t kBlock = 1 << 16;
   text.reserve(out ? kBlock + 4096 : (end - begin) * 12 * (kFixed + t.signal_names.size()));
+  std::vector<ColumnMemo> memo(kFixed + kPropeller + t.signal_names.size());
   for (std::size_t row = begin; row < end; ++row) {
     const Sample& s = t.samples[row];
+    ColumnMemo* column = memo.data();
     for (std::size_t i = 0; i < kFixed; ++i) {
       if (i) text += ',';
-      common::append_number(text, s.*(kColumns[i].member));
+      (column++)->append(text, s.*(kColumns[i].member));
     }
     if (t.propeller) {
       for (const auto& c : kPropellerColumns) {
         text += ',';
-        common::append_number(text, s.*(c.member));
+        (column++)->append(text, s.*(c.member));
       }
     }
     for (const double v : s.signals) {
       text += ',';
-      common::append_number(text, v);
+      (column++)->append(text, v);
     }
     text += '\n';
     if (out && text.size() >= kBlock) {

@@ -8,6 +8,7 @@ divesim_gtest(test_physics
     test_plant_agreement.cpp
     test_open_loop.cpp
     test_seabed.cpp
+    test_lean_dynamics_world.cpp
     test_plant_factory.cpp
     test_thesis_tf_plant.cpp
     test_vehicle_model_plants.cpp
