@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Which 1 % coefficient changes the snapshot suite catches: every number of a vehicle file (default
 # assets/vehicles/infante.toml; each element of an array on its own) is raised by 1 % in a scratch copy
-# of the data, one at a time, and the snapshot comparison of every shipped scenario (ScenarioSnapshot
-# .TelemetryMatchesGolden and .MetricsMatchGolden, against the committed goldens) is run on that copy
-# through DIVESIM_DATA_DIR. The tree is never touched. Prints one markdown row per coefficient: caught
-# (by how many scenarios, the first few named) or not caught; a zero stays zero and is not run.
+# of the data, one at a time (the two names of an added-mass cross pair together), and the snapshot
+# comparison of every shipped scenario (ScenarioSnapshot.TelemetryMatchesGolden and
+# .MetricsMatchGolden, against the committed goldens) is run on that copy through DIVESIM_DATA_DIR.
+# The tree is never touched. Prints one markdown row per coefficient: caught (by how many scenarios,
+# the first few named) or not caught; a zero stays zero and is not run.
 #
 #   scripts/coefficient-sensitivity.sh                  every coefficient of infante.toml
 #   scripts/coefficient-sensitivity.sh roll.K_pp ...    only these (SECTION.KEY, or SECTION.KEY[i] for arrays)
@@ -44,6 +45,10 @@ edit() {
 import re, sys
 path, mode = sys.argv[1], sys.argv[2]
 target = sys.argv[3] if len(sys.argv) > 3 else None
+# The added-mass cross pairs are one value under two names (the reader refuses two): raised together.
+pairs = {"added_mass.Y_rdot": "added_mass.N_vdot", "added_mass.Z_qdot": "added_mass.M_wdot"}
+pairs.update({b: a for a, b in list(pairs.items())})
+targets = {target, pairs.get(target)} - {None}
 number = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 section, out = "", []
 for line in open(path).read().splitlines(keepends=True):
@@ -62,7 +67,7 @@ for line in open(path).read().splitlines(keepends=True):
         for name, v, index in names:
             if mode == "list":
                 print(f"{name}\t{v}")
-            elif name == target:
+            elif name in targets:
                 new = f"{float(v) * 1.01:.10g}" if float(v) != 0.0 else v
                 if index is None:
                     value = new
@@ -71,7 +76,8 @@ for line in open(path).read().splitlines(keepends=True):
                     parts[index] = new
                     value = "[" + ", ".join(parts) + "]"
                 line = m.group(1) + m.group(2) + m.group(3) + value + m.group(5)
-                print(f"{v} -> {new}", file=sys.stderr)
+                if name == target:
+                    print(f"{v} -> {new}", file=sys.stderr)
     out.append(line)
 if mode == "write":
     sys.stdout.write("".join(out))

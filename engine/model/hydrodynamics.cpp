@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "model/kinematics.hpp"
 
@@ -41,9 +43,16 @@ Mat6 build_added_mass(const HydroCoefficients& h) {
   a(3, 3) = -h.K_pdot;
   a(4, 4) = -h.M_qdot;
   a(5, 5) = -h.N_rdot;
-  // An ideal fluid gives a symmetric M_A; the vehicle file symmetrises the cross terms explicitly
-  // (model.md §1.3). Averaging here keeps M = M^T for files that do not.
-  return 0.5 * (a + a.transpose());
+  // An ideal fluid gives a symmetric M_A (docs/model.md §1.3); M = M^T is what makes the kinetic
+  // energy a quadratic form and acceleration()'s LDLT solve valid.
+  if (h.Y_rdot != h.N_vdot || h.Z_qdot != h.M_wdot) {
+    throw std::invalid_argument(
+        "added mass: the cross terms must be symmetric (Y_rdot = N_vdot and Z_qdot = "
+        "M_wdot, docs/model.md §1.3), got Y_rdot " +
+        std::to_string(h.Y_rdot) + ", N_vdot " + std::to_string(h.N_vdot) + ", Z_qdot " +
+        std::to_string(h.Z_qdot) + ", M_wdot " + std::to_string(h.M_wdot));
+  }
+  return a;
 }
 
 // The part of -C_A(nu_r) nu_r that is linear in u_r (forward speed times one other velocity). The

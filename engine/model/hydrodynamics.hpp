@@ -14,6 +14,8 @@ namespace divesim::model {
 // The coefficient-table model (INFANTE): one VehicleModel.
 class Hydrodynamics final : public VehicleModel {
  public:
+  // Throws std::invalid_argument when the added-mass cross terms are not symmetric (Y_rdot != N_vdot
+  // or Z_qdot != M_wdot): the vehicle file refuses such a table with the key named.
   explicit Hydrodynamics(const VehicleParams& params);
 
   std::string_view name() const override { return params_.name; }

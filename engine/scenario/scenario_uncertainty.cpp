@@ -85,11 +85,12 @@ UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& ve
   for (TableReader t : section.array_of_tables("perturbation")) {
     const auto p = parse_perturbation(t, names);
     if (!p) continue;
-    // Z_qdot and M_wdot are one parameter (docs/model.md §1.3): naming both counts as a duplicate.
-    const std::string id = p->parameter == "hydro.M_wdot" ? "hydro.Z_qdot" : p->parameter;
-    if (!seen.insert(id).second) {
-      t.error("parameter", "\"" + p->parameter +
-                               "\" is perturbed twice (hydro.Z_qdot and hydro.M_wdot are one parameter)");
+    // Each added-mass cross pair is one parameter (docs/model.md §1.3): naming both is a duplicate.
+    const std::string partner(world::linked_parameter(p->parameter));
+    if (!seen.insert(partner.empty() ? p->parameter : std::min(p->parameter, partner)).second) {
+      t.error("parameter",
+              "\"" + p->parameter + "\" is perturbed twice" +
+                  (partner.empty() ? "" : " (" + p->parameter + " and " + partner + " are one parameter)"));
       continue;
     }
     try {  // what only the nominal value can tell: a relative perturbation of a zero does nothing

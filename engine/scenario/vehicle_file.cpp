@@ -99,6 +99,22 @@ void check_physics(model::VehicleParams& p, TableReader mass, TableReader hydros
                                              common::format_number(p.delta_weight) +
                                              (overrides.delta_weight ? " (set by the scenario)" : ""));
   }
+  // An ideal fluid's added-mass matrix is symmetric (docs/model.md §1.3): each cross pair is one
+  // value, written under both names. A file that gives two is refused rather than silently changed.
+  bool symmetric = true;
+  const auto one_value = [&](const char* first, double a, const char* second, double b) {
+    if (a == b) return;
+    symmetric = false;
+    added_mass.error(
+        second, std::string("expected the value of ") + first + ", " + common::format_number(a) + ", got " +
+                    common::format_number(b) +
+                    ": the added-mass matrix of an ideal fluid is symmetric (docs/model.md §1.3); "
+                    "write one value under both names, e.g. their mean " +
+                    common::format_number(0.5 * (a + b)));
+  };
+  one_value("Y_rdot", p.hydro.Y_rdot, "N_vdot", p.hydro.N_vdot);
+  one_value("Z_qdot", p.hydro.Z_qdot, "M_wdot", p.hydro.M_wdot);
+  if (!symmetric) return;
   // The fluid can never make the body lighter than nothing: M_RB + M_A must be positive definite,
   // or the accelerations of the model are meaningless.
   const model::Hydrodynamics hydro(p);

@@ -91,7 +91,18 @@ const std::vector<Entry>& table() {
 }
 #undef DIVESIM_HYDRO
 
-constexpr std::string_view kZq = "hydro.Z_qdot", kMw = "hydro.M_wdot";
+// The added-mass cross pairs: one parameter each, under two names (docs/model.md §1.3).
+struct LinkedPair {
+  std::string_view first, second;
+};
+constexpr LinkedPair kLinkedPairs[] = {{"hydro.Y_rdot", "hydro.N_vdot"}, {"hydro.Z_qdot", "hydro.M_wdot"}};
+
+// The pair a parameter belongs to, or nullptr.
+const LinkedPair* linked_pair(std::string_view parameter) {
+  for (const LinkedPair& pair : kLinkedPairs)
+    if (parameter == pair.first || parameter == pair.second) return &pair;
+  return nullptr;
+}
 
 #define DIVESIM_BUILDUP(name, field, positive)                                   \
   BuildupEntry {                                                                 \
@@ -172,18 +183,21 @@ double draw(const Perturbation& p, Rng& rng) {
   }
   return 0.0;
 }
-// The checks and the draws, the same for both families (the header). Z_qdot and M_wdot are one
-// parameter of the coefficient table; the build-up family has no such pair.
+// The checks and the draws, the same for both families (the header). Each added-mass cross pair is
+// one parameter of the coefficient table; the build-up family has no such pair.
 template <typename Params>
 void validate_for(const UncertaintySpec& spec, const Params& nominal) {
   std::set<std::string> seen;
   for (const Perturbation& p : spec.perturbations) {
     const auto& e = find_entry<Params>(p.parameter);
-    const std::string key = (p.parameter == kMw) ? std::string(kZq) : p.parameter;
+    const LinkedPair* pair = linked_pair(p.parameter);
+    const std::string key(pair ? pair->first : p.parameter);
     if (!seen.insert(key).second)
-      throw std::invalid_argument(
-          "uncertainty: \"" + p.parameter + "\" is perturbed twice" +
-          (key == kZq ? " (Z_qdot and M_wdot are kept equal, perturb one of them)" : ""));
+      throw std::invalid_argument("uncertainty: \"" + p.parameter + "\" is perturbed twice" +
+                                  (pair ? " (" + std::string(pair->first.substr(6)) + " and " +
+                                              std::string(pair->second.substr(6)) +
+                                              " are kept equal, perturb one of them)"
+                                        : ""));
     if (!(p.amount >= 0.0) || !std::isfinite(p.amount))
       throw std::invalid_argument("uncertainty: \"" + p.parameter + "\": amount must be finite and >= 0");
     if (p.distribution == PerturbationDistribution::Normal &&
@@ -213,8 +227,8 @@ Params perturb_for(const Params& nominal, const UncertaintySpec& spec, Rng& rng,
       throw std::invalid_argument("uncertainty: \"" + p.parameter + "\" drawn as " + std::to_string(value) +
                                   " (must stay > 0); the perturbation is too wide");
     if constexpr (std::is_same_v<Params, VehicleParams>) {
-      if (p.parameter == kZq) out.hydro.M_wdot = value;
-      if (p.parameter == kMw) out.hydro.Z_qdot = value;
+      const std::string_view other = linked_parameter(p.parameter);
+      if (!other.empty()) find_entry<Params>(other).ref(out) = value;
     }
     if (applied) applied->push_back({p.parameter, nominal_value, value});
   }
@@ -222,6 +236,12 @@ Params perturb_for(const Params& nominal, const UncertaintySpec& spec, Rng& rng,
 }
 
 }  // namespace
+
+std::string_view linked_parameter(std::string_view parameter) {
+  const LinkedPair* pair = linked_pair(parameter);
+  if (!pair) return {};
+  return parameter == pair->first ? pair->second : pair->first;
+}
 
 std::vector<std::string> parameter_names() {
   return names_of<VehicleParams>();

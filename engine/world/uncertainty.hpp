@@ -12,8 +12,9 @@
 // parameters, and the model derives everything else from them (a perturbed hull.length changes the
 // spheroid's mass and added mass too), as the coefficient table's entries feed Hydrodynamics.
 //
-// Z_qdot and M_wdot are one parameter: an ideal fluid requires them equal (docs/model.md §1.3), so
-// perturbing either sets both to the same drawn value and naming both is an error.
+// Y_rdot and N_vdot are one parameter, and so are Z_qdot and M_wdot: an ideal fluid requires each
+// pair equal (docs/model.md §1.3), so perturbing either name sets both to the same drawn value and
+// naming both is an error.
 #pragma once
 
 #include <string>
@@ -53,6 +54,9 @@ struct AppliedPerturbation {
 
 // Every name perturb() accepts.
 std::vector<std::string> parameter_names();
+// The other name of an added-mass cross pair ("hydro.N_vdot" <-> "hydro.Y_rdot", "hydro.M_wdot" <->
+// "hydro.Z_qdot"), or "" for a parameter that is not in one.
+std::string_view linked_parameter(std::string_view parameter);
 // Throws std::invalid_argument for unknown names (with the nearest valid name), negative or
 // non-finite amounts, relative perturbations of a parameter that is 0 in `nominal` (they would do
 // nothing), duplicates and clip_sigmas outside (0, 10].

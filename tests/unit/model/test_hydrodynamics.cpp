@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 #include "model/hydrodynamics.hpp"
 #include "model/kinematics.hpp"
@@ -43,6 +44,15 @@ TEST(Hydrodynamics, MassMatrixIsSymmetricPositiveDefinite) {
   // The heave added mass is twice the body mass: the reason Bullet cannot carry it (design.md §4).
   EXPECT_NEAR(h.mass_matrix()(2, 2), 2234.5 + 4617.0, 1e-9);
   EXPECT_NEAR(h.mass_matrix()(2, 4), 1896.2, 1e-9);
+}
+
+TEST(Hydrodynamics, RefusesAnAddedMassThatIsNotSymmetric) {
+  VehicleParams p = testing::infante();
+  p.hydro.M_wdot = -2090.4;  // the thesis' value, with Z_qdot kept at the symmetric -1896.2
+  EXPECT_THROW(Hydrodynamics{p}, std::invalid_argument);
+  p = testing::infante();
+  p.hydro.N_vdot = 957.0;
+  EXPECT_THROW(Hydrodynamics{p}, std::invalid_argument);
 }
 
 TEST(Hydrodynamics, CoriolisMatricesAreSkewSymmetricAndDoNoWork) {

@@ -124,6 +124,21 @@ TEST(VehicleFile, RefusesAddedMassOfTheWrongSign) {
   EXPECT_TRUE(any_contains(m, "key 'added_mass.Z_wdot': expected a number <= 0 kg, got 4617")) << m[0];
 }
 
+TEST(VehicleFile, RefusesAddedMassCrossTermsThatAreNotOneValue) {
+  // The thesis' table has Z_qdot = -1701.9 and M_wdot = -2090.4; an ideal fluid gives one value, and
+  // the file is refused rather than averaged behind the user's back.
+  const auto heave = errors_of(infante_with("M_wdot", "-2090.4"));
+  ASSERT_EQ(heave.size(), 1u);
+  EXPECT_TRUE(
+      any_contains(heave, "key 'added_mass.M_wdot': expected the value of Z_qdot, -1896.2, got -2090.4"))
+      << heave[0];
+  EXPECT_TRUE(any_contains(heave, "e.g. their mean -1993.3")) << heave[0];
+  const auto sway = errors_of(infante_with("N_vdot", "957.0"));
+  ASSERT_EQ(sway.size(), 1u);
+  EXPECT_TRUE(any_contains(sway, "key 'added_mass.N_vdot': expected the value of Y_rdot, 571.95, got 957"))
+      << sway[0];
+}
+
 TEST(VehicleFile, RefusesAMassMatrixThatIsNotPositiveDefinite) {
   // Heave-pitch coupling larger than sqrt((m - Z_wdot)(I_y - M_qdot)) = 4821 kg m: det < 0.
   std::string text = infante_with("Z_qdot", "-9000.0");

@@ -181,6 +181,13 @@ TEST(EnvLoopSections, ErrorsNameTheKeyAndTheFix) {
   EXPECT_NE(error_of(closed_loop("[[uncertainty.perturbation]]\nparameter = \"hydro.M_wu\"\npercent = 5\n"))
                 .find("did you mean 'hydro.M_uw'"),
             std::string::npos);
+  const std::string pair_twice =
+      error_of(closed_loop("[[uncertainty.perturbation]]\nparameter = \"hydro.N_vdot\"\npercent = 5\n"
+                           "[[uncertainty.perturbation]]\nparameter = \"hydro.Y_rdot\"\npercent = 5\n"));
+  EXPECT_NE(pair_twice.find(
+                "\"hydro.Y_rdot\" is perturbed twice (hydro.Y_rdot and hydro.N_vdot are one parameter)"),
+            std::string::npos)
+      << pair_twice;
   EXPECT_NE(error_of(closed_loop("[[uncertainty.perturbation]]\nparameter = \"delta_weight\"\npercent = 5\n"))
                 .find("delta_weight"),
             std::string::npos);  // relative to a nominal 0: would do nothing

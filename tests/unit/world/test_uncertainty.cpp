@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/hydrodynamics.hpp"
 #include "model/remus100.hpp"
 #include "stats.hpp"
 #include "support/infante.hpp"
@@ -111,22 +112,33 @@ TEST(Uncertainty, EveryNamedParameterChangesExactlyItsField) {
     const std::vector<double> p = flatten(perturb(nominal, s, rng));
     int changed = 0;
     for (std::size_t i = 0; i < p.size(); ++i) changed += p[i] != base[i];
-    const bool linked = name == "hydro.Z_qdot" || name == "hydro.M_wdot";
+    const bool linked = !linked_parameter(name).empty();
     EXPECT_EQ(changed, linked ? 2 : 1) << name;
   }
 }
 
-TEST(Uncertainty, ZqdotAndMwdotStayEqual) {
-  UncertaintySpec s;
-  s.perturbations = {
-      {"hydro.M_wdot", PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0}};
-  Rng rng(2);
-  const model::VehicleParams p = perturb(infante(), s, rng);
-  EXPECT_EQ(p.hydro.Z_qdot, p.hydro.M_wdot);
-  EXPECT_NE(p.hydro.Z_qdot, infante().hydro.Z_qdot);
-  s.perturbations.push_back(
-      {"hydro.Z_qdot", PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0});
-  EXPECT_THROW(perturb(infante(), s, rng), std::invalid_argument);
+TEST(Uncertainty, EachAddedMassCrossPairStaysOneValue) {
+  EXPECT_EQ(linked_parameter("hydro.Z_qdot"), "hydro.M_wdot");
+  EXPECT_EQ(linked_parameter("hydro.M_wdot"), "hydro.Z_qdot");
+  EXPECT_EQ(linked_parameter("hydro.Y_rdot"), "hydro.N_vdot");
+  EXPECT_EQ(linked_parameter("hydro.N_vdot"), "hydro.Y_rdot");
+  EXPECT_EQ(linked_parameter("hydro.M_uw"), "");
+  const model::VehicleParams nominal = infante();
+  for (const std::string name : {"hydro.M_wdot", "hydro.Z_qdot", "hydro.N_vdot", "hydro.Y_rdot"}) {
+    UncertaintySpec s;
+    s.perturbations = {{name, PerturbationMode::Relative, PerturbationDistribution::Uniform, 30.0, 3.0}};
+    Rng rng(2);
+    const model::VehicleParams p = perturb(nominal, s, rng);
+    EXPECT_EQ(p.hydro.Z_qdot, p.hydro.M_wdot) << name;
+    EXPECT_EQ(p.hydro.Y_rdot, p.hydro.N_vdot) << name;
+    EXPECT_NO_THROW(model::Hydrodynamics{p}) << name;
+    const bool heave = name == "hydro.M_wdot" || name == "hydro.Z_qdot";
+    EXPECT_NE(heave ? p.hydro.Z_qdot : p.hydro.Y_rdot, heave ? nominal.hydro.Z_qdot : nominal.hydro.Y_rdot)
+        << name;
+    s.perturbations.push_back({std::string(linked_parameter(name)), PerturbationMode::Relative,
+                               PerturbationDistribution::Uniform, 30.0, 3.0});
+    EXPECT_THROW(perturb(nominal, s, rng), std::invalid_argument) << name << " and its pair";
+  }
 }
 
 // One uniform perturbation.
