@@ -13,7 +13,11 @@ option(DIVESIM_RENDER "Offscreen rendering with OSMesa (render command, plots, v
 option(DIVESIM_GUI "Interactive window with GLFW (gui command); needs DIVESIM_RENDER" ON)
 option(DIVESIM_TESTS "Build the GoogleTest suite" ON)
 option(DIVESIM_BENCH "Build the Google Benchmark programs under tests/bench" ON)
-option(DIVESIM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(DIVESIM_FUZZ "Build libFuzzer targets (needs clang; the asan preset builds them)" OFF)
+# The tests labelled slow (the shipped sweep's 160 runs of 600 s, tests/sweep). Off in the sanitizer
+# preset: there they would take 17 times their release time to re-run the sweep code that the sweep
+# tests already run under the sanitizers.
+option(DIVESIM_SLOW_TESTS "Register the tests labelled slow" ON)
 # The Python module (python/, docs/python.md). Off in the sanitizer presets: a sanitized extension
 # cannot be loaded into Debian's unsanitized python3.
 option(DIVESIM_PYTHON "Build the Python module divesim (pybind11, Debian's python3)" ON)

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Bounded libFuzzer runs (docs/reliability.md "Fuzzing") of the scenario, vehicle and telemetry readers
-# and of the simulation (fuzz_sim: any accepted scenario, run for a bounded time): builds the `fuzz`
-# preset (clang-14, ASan + UBSan) and runs each target, seeded from its committed corpus (the shipped
-# files of its kind, tests/fuzz/corpus/<target>/, tests/fuzz/regressions/<target>/). New corpus
-# entries stay under build/fuzz/corpus/ between runs. A crash fails the script, which prints the one
+# and of the simulation (fuzz_sim: any accepted scenario, run for a bounded time): builds the four
+# targets of the `asan` preset (clang-14, ASan + UBSan, libFuzzer's coverage in every library; a
+# no-op after the sanitizer build of scripts/ci.sh) and runs each target, seeded from its committed
+# corpus (the shipped files of its kind, tests/fuzz/corpus/<target>/,
+# tests/fuzz/regressions/<target>/). New corpus entries stay under build/asan/fuzz-corpus/ between runs. A crash fails the script, which prints the one
 # command that replays it; copy the crash-* file into tests/fuzz/regressions/<target>/
 # (tests/robustness replays it in every build) and fix the cause.
 #
@@ -29,8 +30,8 @@ else
   seed_from="not a git checkout"
 fi
 echo "ci-fuzz: seed $seed ($seed_from); ${#targets[@]} targets x $per_target s"
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --target "${targets[@]/#/fuzz_}" -j 2
+cmake --preset asan >/dev/null
+cmake --build --preset asan --target "${targets[@]/#/fuzz_}" -j 2
 
 seeds_scenario=(assets/scenarios)
 seeds_vehicle=(assets/vehicles)
@@ -38,15 +39,15 @@ seeds_telemetry=()
 seeds_sim=(assets/scenarios tests/fuzz/corpus/scenario)
 failed=0
 for target in "${targets[@]}"; do
-  work="build/fuzz/corpus/$target"
-  crashes="build/fuzz/crashes/$target"
+  work="build/asan/fuzz-corpus/$target"
+  crashes="build/asan/fuzz-crashes/$target"
   mkdir -p "$work" "$crashes"
   declare -n extra="seeds_$target"
   dirs=("$work" "${extra[@]}" "tests/fuzz/corpus/$target" "tests/fuzz/regressions/$target")
   existing=()
   for d in "${dirs[@]}"; do [ -d "$d" ] && existing+=("$d"); done
-  exe="build/fuzz/tests/fuzz/fuzz_$target"
-  log="build/fuzz/fuzz_$target.log"
+  exe="build/asan/tests/fuzz/fuzz_$target"
+  log="build/asan/fuzz_$target.log"
   echo "ci-fuzz: fuzz_$target for $per_target s"
   before=$(find "$crashes" -type f | wc -l)
   if ! DIVESIM_DATA_DIR="$PWD" "$exe" -max_total_time="$per_target" -seed="$seed" -timeout=10 \

@@ -58,9 +58,12 @@ elif preset == "norender":  # simulation only
 else:
     sys.exit(f"census: unknown preset '{preset}' (release, debug, asan, headless, norender)")
 # The Python module's tests: every preset but the sanitizer one, which builds no module (a sanitized
-# extension cannot be loaded into Debian's unsanitized python3).
+# extension cannot be loaded into Debian's unsanitized python3). The sanitizer preset also registers
+# no slow test (DIVESIM_SLOW_TESTS=OFF: the shipped sweep, whose code the sweep tests run there).
 if preset != "asan":
     labels = labels | {"python"}
+else:
+    labels = labels - {"slow"}
 
 with open(registered_path) as f:
     tests = json.load(f)["tests"]

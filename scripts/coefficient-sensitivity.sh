@@ -2,8 +2,8 @@
 # Which 1 % coefficient changes the snapshot suite catches: every number of a vehicle file (default
 # assets/vehicles/infante.toml; each element of an array on its own) is raised by 1 % in a scratch copy
 # of the data, one at a time (the two names of an added-mass cross pair together), and the snapshot
-# comparison of every shipped scenario (ScenarioSnapshot.TelemetryMatchesGolden and
-# .MetricsMatchGolden, against the committed goldens) is run on that copy through DIVESIM_DATA_DIR.
+# comparison of every shipped scenario (ScenarioSnapshot.MatchesGoldensAndRerunsByteIdentically: the
+# telemetry and metrics goldens) is run on that copy through DIVESIM_DATA_DIR.
 # The tree is never touched. Prints one markdown row per coefficient: caught (by how many scenarios,
 # the first few named) or not caught; a zero stays zero and is not run.
 #
@@ -35,7 +35,7 @@ ln -s "$PWD/shaders" "$scratch/shaders"
 original="$scratch/original.toml"
 cp "assets/$vehicle" "$original"
 
-filter='Shipped/ScenarioSnapshot.TelemetryMatchesGolden/*:Shipped/ScenarioSnapshot.MetricsMatchGolden/*'
+filter='Shipped/ScenarioSnapshot.MatchesGoldensAndRerunsByteIdentically/*'
 fast=()
 [[ "${DIVESIM_SENSITIVITY_FAST:-0}" == 1 ]] && fast=(--gtest_fail_fast)
 

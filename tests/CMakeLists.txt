@@ -53,7 +53,7 @@ foreach(dir unit/common unit/model unit/physics unit/control unit/sim unit/world
   endif()
   add_subdirectory(${dir})
 endforeach()
-# libFuzzer programs (clang only; the `fuzz` preset), not tests: scripts/ci-fuzz.sh runs them.
+# libFuzzer programs (clang only; the `asan` preset), not tests: scripts/ci-fuzz.sh runs them.
 if(DIVESIM_FUZZ)
   add_subdirectory(fuzz)
 endif()

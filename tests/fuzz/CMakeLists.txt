@@ -1,10 +1,10 @@
 # libFuzzer targets for the readers of files a person writes or a tool replays (scenario, vehicle
-# and telemetry CSV) and for the simulation an accepted scenario runs (sim). Configure with the
-# `fuzz` preset (clang, every target built with -fsanitize=fuzzer-no-link,address,undefined);
+# and telemetry CSV) and for the simulation an accepted scenario runs (sim). The `asan` preset builds
+# them (clang, every target compiled with -fsanitize=fuzzer-no-link,address,undefined);
 # scripts/ci-fuzz.sh runs each for a bounded time, seeded from tests/fuzz/corpus/<target>/ and
 # tests/fuzz/regressions/<target>/, both replayed by tests/robustness in every build.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "DIVESIM_FUZZ=ON needs clang (libFuzzer): configure with the `fuzz` preset")
+  message(FATAL_ERROR "DIVESIM_FUZZ=ON needs clang (libFuzzer): configure with the `asan` preset")
 endif()
 
 # The checks are split by library so the data-file targets need no physics (quicker to build).

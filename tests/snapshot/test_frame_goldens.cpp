@@ -19,7 +19,11 @@ namespace {
 
 class FrameSnapshot : public ::testing::TestWithParam<std::filesystem::path> {};
 
-TEST_P(FrameSnapshot, FramesMatchGolden) {
+// One test per scenario: one run, each planned frame compared with its golden, then drawn again in
+// the same renderer and from the telemetry as a replay sees it (written to CSV and read back, numbers
+// round-trip exactly, with the controller's presentation from the registry, as `divesim render
+// --from` fills it): both byte for byte the first.
+TEST_P(FrameSnapshot, FramesMatchGoldensAndRedrawByteIdentically) {
   const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
   const auto plans = frame_plan(scenario.duration);
   for (const auto& plan : plans) {
@@ -27,10 +31,15 @@ TEST_P(FrameSnapshot, FramesMatchGolden) {
     ASSERT_TRUE(std::filesystem::exists(golden)) << missing_golden(scenario.name, golden);
   }
   const SnapshotRun run = run_snapshot(scenario);
+  std::ostringstream csv;
+  telemetry::write_telemetry_csv(run.telemetry, csv);
+  telemetry::Telemetry replayed = telemetry::parse_telemetry_csv(csv.str(), scenario.name);
+  sim::describe_registered_controller(replayed);
   for (const auto& plan : plans) {
     const auto golden = golden_dir(scenario.name) / (plan.name + ".png");
     const RgbImage expected = read_png(golden);
     const RgbImage actual = render_golden_frame(scenario, run.telemetry, plan);
+    ASSERT_EQ(actual.rgb.size(), static_cast<std::size_t>(kFrameWidth * kFrameHeight * 3));
     const ImageDiff diff = compare_images(expected, actual, kFrameTolerance);
     if (!diff.passes(kFrameTolerance)) {
       ADD_FAILURE() << scenario.name << ": frame " << plan.name
@@ -38,26 +47,11 @@ TEST_P(FrameSnapshot, FramesMatchGolden) {
                     << keep_image_artifacts(scenario.name, plan.name, actual, expected, diff)
                     << update_hint();
     }
-  }
-}
-
-TEST_P(FrameSnapshot, SameSampleGivesByteIdenticalFrame) {
-  const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
-  const SnapshotRun run = run_snapshot(scenario);
-  // What a replay sees: the telemetry written to CSV and read back (numbers round-trip exactly), and
-  // the controller's presentation (explaining signals, flags, units) from the registry, as
-  // `divesim render --from` fills it.
-  std::ostringstream csv;
-  telemetry::write_telemetry_csv(run.telemetry, csv);
-  telemetry::Telemetry replayed = telemetry::parse_telemetry_csv(csv.str(), scenario.name);
-  sim::describe_registered_controller(replayed);
-  for (const auto& plan : frame_plan(scenario.duration)) {
-    const RgbImage first = render_golden_frame(scenario, run.telemetry, plan);
     const RgbImage again = render_golden_frame(scenario, run.telemetry, plan);
     const RgbImage from_csv = render_golden_frame(scenario, replayed, plan);
-    ASSERT_EQ(first.rgb.size(), static_cast<std::size_t>(kFrameWidth * kFrameHeight * 3));
-    EXPECT_TRUE(first.rgb == again.rgb) << scenario.name << " " << plan.name << ": a second render differs";
-    EXPECT_TRUE(first.rgb == from_csv.rgb) << scenario.name << " " << plan.name << ": the CSV replay differs";
+    EXPECT_TRUE(actual.rgb == again.rgb) << scenario.name << " " << plan.name << ": a second render differs";
+    EXPECT_TRUE(actual.rgb == from_csv.rgb)
+        << scenario.name << " " << plan.name << ": the CSV replay differs";
   }
 }
 

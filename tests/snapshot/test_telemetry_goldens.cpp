@@ -23,48 +23,44 @@ std::string csv_text(const telemetry::Telemetry& telemetry) {
 
 class ScenarioSnapshot : public ::testing::TestWithParam<std::filesystem::path> {};
 
-TEST_P(ScenarioSnapshot, TelemetryMatchesGolden) {
+// One test per scenario simulates it twice, independently, in one process: the first run is compared
+// with the golden telemetry and metrics, the second with the first byte for byte (any hidden state, a
+// shared generator, a static cache or the clock, would make it differ). Each check reports on its own.
+TEST_P(ScenarioSnapshot, MatchesGoldensAndRerunsByteIdentically) {
   const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
-  const auto golden = golden_dir(scenario.name) / "telemetry.csv";
-  ASSERT_TRUE(std::filesystem::exists(golden)) << missing_golden(scenario.name, golden);
+  const auto golden_csv = golden_dir(scenario.name) / "telemetry.csv";
+  const auto golden_metrics = golden_dir(scenario.name) / "metrics.csv";
+  ASSERT_TRUE(std::filesystem::exists(golden_csv)) << missing_golden(scenario.name, golden_csv);
+  ASSERT_TRUE(std::filesystem::exists(golden_metrics)) << missing_golden(scenario.name, golden_metrics);
 
-  const SnapshotRun run = run_snapshot(scenario);
-  const telemetry::Telemetry actual = golden_telemetry(run.telemetry, scenario.physics.output_rate);
-  const TelemetryDiff diff = compare_telemetry(telemetry::read_telemetry_csv(golden), actual);
-  if (!diff.ok()) {
-    ADD_FAILURE() << scenario.name << ": telemetry differs from its golden\n"
-                  << diff.summary()
-                  << keep_text_artifacts(scenario.name, "telemetry", ".csv", csv_text(actual), diff.csv(),
-                                         golden)
-                  << update_hint();
-  }
-}
-
-TEST_P(ScenarioSnapshot, MetricsMatchGolden) {
-  const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
-  const auto golden = golden_dir(scenario.name) / "metrics.csv";
-  ASSERT_TRUE(std::filesystem::exists(golden)) << missing_golden(scenario.name, golden);
-
-  const MetricsTable actual = metrics_table(run_snapshot(scenario).metrics);
-  const MetricsDiff diff = compare_metrics(read_metrics_csv(golden), actual);
-  if (!diff.ok()) {
-    ADD_FAILURE() << scenario.name << ": metrics differ from their golden\n"
-                  << diff.summary()
-                  << keep_text_artifacts(scenario.name, "metrics", ".csv", metrics_csv(actual),
-                                         diff.summary(), golden)
-                  << update_hint();
-  }
-}
-
-TEST_P(ScenarioSnapshot, SameScenarioAndSeedGiveByteIdenticalTelemetry) {
-  // Two independent simulations in one process: any hidden state (a shared generator, a static cache, the
-  // clock) would make the second run differ from the first.
-  const scenario::Scenario scenario = load_snapshot_scenario(GetParam());
   const SnapshotRun first = run_snapshot(scenario);
   const SnapshotRun second = run_snapshot(scenario);
+
+  const telemetry::Telemetry actual = golden_telemetry(first.telemetry, scenario.physics.output_rate);
+  const TelemetryDiff telemetry_diff = compare_telemetry(telemetry::read_telemetry_csv(golden_csv), actual);
+  if (!telemetry_diff.ok()) {
+    ADD_FAILURE() << scenario.name << ": telemetry differs from its golden\n"
+                  << telemetry_diff.summary()
+                  << keep_text_artifacts(scenario.name, "telemetry", ".csv", csv_text(actual),
+                                         telemetry_diff.csv(), golden_csv)
+                  << update_hint();
+  }
+
+  const MetricsTable metrics = metrics_table(first.metrics);
+  const MetricsDiff metrics_diff = compare_metrics(read_metrics_csv(golden_metrics), metrics);
+  if (!metrics_diff.ok()) {
+    ADD_FAILURE() << scenario.name << ": metrics differ from their golden\n"
+                  << metrics_diff.summary()
+                  << keep_text_artifacts(scenario.name, "metrics", ".csv", metrics_csv(metrics),
+                                         metrics_diff.summary(), golden_metrics)
+                  << update_hint();
+  }
+
   ASSERT_GT(first.telemetry.samples.size(), 1U);
-  EXPECT_EQ(csv_text(first.telemetry), csv_text(second.telemetry)) << scenario.name;
-  EXPECT_EQ(telemetry::metrics_json(first.metrics), telemetry::metrics_json(second.metrics)) << scenario.name;
+  EXPECT_EQ(csv_text(first.telemetry), csv_text(second.telemetry))
+      << scenario.name << ": a second run of the same scenario and seed gives other telemetry";
+  EXPECT_EQ(telemetry::metrics_json(first.metrics), telemetry::metrics_json(second.metrics))
+      << scenario.name << ": a second run of the same scenario and seed gives other metrics";
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ScenarioSnapshot, ::testing::ValuesIn(scenario_params()),

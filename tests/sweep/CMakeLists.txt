@@ -14,12 +14,14 @@ target_compile_definitions(test_sweep_cli PRIVATE DIVESIM_EXE="$<TARGET_FILE:div
 add_dependencies(test_sweep_cli divesim)
 
 # 160 runs of 600 s (the calm cases of the four adaptive/fixed controllers, all 20 plants), shared by
-# its three tests: one process, so they are run once (under the sanitizers that is 130 s, not 390 s).
-divesim_gtest(test_shipped_sweep ONE_PROCESS
-  SOURCES test_shipped_sweep.cpp
-  LIBS divesim_sweep
-  TIMEOUT 900
-  LABELS sweep slow)
+# its three tests: one process, so they are run once. Not in the sanitizer preset (DIVESIM_SLOW_TESTS).
+if(DIVESIM_SLOW_TESTS)
+  divesim_gtest(test_shipped_sweep ONE_PROCESS
+    SOURCES test_shipped_sweep.cpp
+    LIBS divesim_sweep
+    TIMEOUT 900
+    LABELS sweep slow)
+endif()
 
 # The Slurm batch scripts for real: a throwaway single-node cluster (slurm-wlm, munge), a job array
 # of 3 shards and the merge job, compared byte for byte with a single run. Skipped (exit 77) without

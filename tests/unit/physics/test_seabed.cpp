@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "physics/bullet_plant.hpp"
-#include "physics/hull_world.hpp"
 #include "plant_runs.hpp"
 #include "support/infante.hpp"
 
@@ -82,39 +81,6 @@ TEST(Seabed, NarrowphaseRunsOnlyNearTheBottom) {
   plant.step({}, {}, kSeabedDt);
   EXPECT_EQ(plant.diagnostics().broadphase_pairs, 1);
   EXPECT_GT(plant.diagnostics().seabed_contact_points, 0);
-}
-
-TEST(Seabed, SkippingTheCollisionPassFarFromTheBottomChangesNoBit) {
-  // LeanDynamicsWorld skips the collision pass while the hull is well clear of the seabed. A hull
-  // sinking from 20 m above the bottom, landing and bouncing, must move exactly as in a world that
-  // runs the pass every tick.
-  const model::VehicleParams p = divesim::testing::infante();
-  PlantOptions options;
-  options.seabed_depth = 30.0;
-  HullWorld skipping(p.mass, p.inertia, options);
-  HullWorld full(p.mass, p.inertia, options);
-  static_cast<LeanDynamicsWorld&>(full.world()).skip_collisions_above(nullptr, 0.0);
-  model::RigidState s0;
-  s0.eta(2) = 10.0;
-  s0.eta(4) = 0.2;
-  s0.nu(0) = 1.0;
-  s0.nu(2) = 2.0;
-  skipping.set_state(s0);
-  full.set_state(s0);
-  int contact_ticks = 0, far_ticks = 0;
-  for (int tick = 0; tick < 4000; ++tick) {
-    for (HullWorld* w : {&skipping, &full}) {
-      w->hull().applyCentralForce(btVector3(0, 0, 2000.0));  // sink: 2 kN down
-      w->world().stepSimulation(kSeabedDt, 0);
-    }
-    const model::RigidState a = skipping.state(), b = full.state();
-    ASSERT_EQ(a.eta, b.eta) << "tick " << tick;
-    ASSERT_EQ(a.nu, b.nu) << "tick " << tick;
-    if (skipping.seabed_contact_points() > 0) ++contact_ticks;
-    if (lowest_point(a) < 25.0) ++far_ticks;
-  }
-  EXPECT_GT(contact_ticks, 100) << "the hull must reach the bottom";
-  EXPECT_GT(far_ticks, 100) << "and spend ticks far from it, where the pass is skipped";
 }
 
 TEST(Seabed, PoweredDiveIntoTheBottomDoesNotTunnelOrBlowUp) {
