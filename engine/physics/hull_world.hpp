@@ -27,20 +27,20 @@ class SeabedShape final : public btStaticPlaneShape {
   double top_;  // NED z above which nothing can touch the seabed [m]
 };
 
-// btDiscreteDynamicsWorld without two per-tick passes this world never needs, each of which
-// integrates the transform once more (sin, cos, matrix -> quaternion, and pow for damping):
-// the damping/interpolation pass (damping is zero and no body has a motion state) and the CCD
-// predictive contacts (no body has a CCD threshold). The integration itself (integrateTransforms)
-// and the contact pipeline are Bullet's own. Callgrind, one hull tick: 5650 -> 4250 instructions.
-// The collision pass (box refresh, broadphase, narrowphase) is skipped while it cannot find
-// anything: the hull alone in the world, or no pair with the seabed and the hull's box above
-// skip_above_z (set below the seabed box's top by more than a tick's travel, so the pair still forms
-// on the tick it did). The island and constraint-solver passes are skipped while there is nothing
-// to solve (no contact manifold, no constraint): Bullet's sequential-impulse solver then only adds
-// each body's external impulse to its velocity, which solve_nothing() does with the solver's own
-// arithmetic. tests/unit/physics/test_lean_dynamics_world.cpp checks the hull moves bit for bit as
-// in a stock btDiscreteDynamicsWorld, far from the seabed and on it; callgrind of the 600 s
-// fuzzy_mrac_10m run gives the instructions each skip saves (valgrind --tool=callgrind divesim run).
+// btDiscreteDynamicsWorld without the per-tick passes that cannot change anything for the hull:
+// - the damping/interpolation pass (damping is zero and no body has a motion state) and the CCD
+//   predictive contacts (no body has a CCD threshold), each of which integrates the transform once
+//   more (sin, cos, matrix -> quaternion, and pow for damping);
+// - the collision pass (box refresh, broadphase, narrowphase) while it cannot find anything: the hull
+//   alone in the world, or no pair with the seabed and the hull's box above skip_above_z (set below
+//   the seabed box's top by more than a tick's travel, so the pair still forms on the tick it did);
+// - the island and constraint-solver passes while there is nothing to solve (no contact manifold, no
+//   constraint): Bullet's sequential-impulse solver then only adds each body's external impulse to
+//   its velocity, which solve_nothing() does with the solver's own arithmetic.
+// The integration itself (integrateTransforms) and the contact pipeline near the seabed are Bullet's
+// own. tests/unit/physics/test_lean_dynamics_world.cpp checks the hull moves bit for bit as in a
+// stock btDiscreteDynamicsWorld, far from the seabed and on it; `valgrind --tool=callgrind divesim
+// run` of a 600 s closed-loop dive shows what each skipped pass costs.
 class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
  public:
   using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;

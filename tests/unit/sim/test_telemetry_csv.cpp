@@ -124,6 +124,28 @@ TEST(TelemetryCsv, ALongRunIsWrittenInOrderWhateverThreadFormatsIt) {
   EXPECT_EQ(to_text(t), expected);
 }
 
+TEST(TelemetryCsv, AValueThatRepeatsItsColumnIsWrittenByItsOwnBits) {
+  // The writer copies the previous row's text when a column repeats its value bit for bit: +0 and
+  // -0 (equal, but spelt differently) and the NaNs must still be written each as itself.
+  telemetry::Telemetry t = example();
+  const double ys[] = {0.0, -0.0, -0.0, 0.0, 0.0};
+  const double thrusts[] = {1.5, 1.5, std::nan(""), -std::nan(""), 1.5};
+  for (std::size_t k = 0; k < t.samples.size(); ++k) {
+    t.samples[k].y = ys[k];
+    t.samples[k].thrust = thrusts[k];
+  }
+  const telemetry::Telemetry back = telemetry::parse_telemetry_csv(to_text(t), "t.csv");
+  ASSERT_EQ(back.samples.size(), t.samples.size());
+  for (std::size_t k = 0; k < t.samples.size(); ++k) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(back.samples[k].y), std::bit_cast<std::uint64_t>(ys[k]))
+        << "row " << k;
+    EXPECT_TRUE(same(back.samples[k].thrust, thrusts[k])) << "row " << k;
+  }
+  const std::string text = to_text(t);
+  EXPECT_NE(text.find("\n0.4,0.2,0,"), std::string::npos) << text;  // row 4 after the -0 rows
+  EXPECT_NE(text.find("\n0.1,0.05,-0,"), std::string::npos) << text;
+}
+
 TEST(TelemetryCsv, WriterRefusesAmbiguousNames) {
   telemetry::Telemetry t = example();
   t.signal_names[0] = "a,b";
