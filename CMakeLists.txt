@@ -15,8 +15,8 @@ option(DIVESIM_TESTS "Build the GoogleTest suite" ON)
 option(DIVESIM_BENCH "Build the Google Benchmark programs under tests/bench" ON)
 option(DIVESIM_FUZZ "Build libFuzzer targets (needs clang; the asan preset builds them)" OFF)
 # The tests labelled slow (the shipped sweep's 160 runs of 600 s, tests/sweep). Off in the sanitizer
-# preset: there they would take 17 times their release time to re-run the sweep code that the sweep
-# tests already run under the sanitizers.
+# preset: there they would re-run, many times slower, the sweep code that the sweep tests already run
+# under the sanitizers (docs/reliability.md).
 option(DIVESIM_SLOW_TESTS "Register the tests labelled slow" ON)
 # The Python module (python/, docs/python.md). Off in the sanitizer presets: a sanitized extension
 # cannot be loaded into Debian's unsanitized python3.

@@ -86,11 +86,8 @@ UncertaintyConfig parse_uncertainty(TableReader section, const VehicleConfig& ve
     const auto p = parse_perturbation(t, names);
     if (!p) continue;
     // Each added-mass cross pair is one parameter (docs/model.md §1.3): naming both is a duplicate.
-    const std::string partner(world::linked_parameter(p->parameter));
-    if (!seen.insert(partner.empty() ? p->parameter : std::min(p->parameter, partner)).second) {
-      t.error("parameter",
-              "\"" + p->parameter + "\" is perturbed twice" +
-                  (partner.empty() ? "" : " (" + p->parameter + " and " + partner + " are one parameter)"));
+    if (!seen.insert(world::perturbation_key(p->parameter)).second) {
+      t.error("parameter", world::perturbed_twice_message(p->parameter));
       continue;
     }
     try {  // what only the nominal value can tell: a relative perturbation of a zero does nothing

@@ -97,13 +97,6 @@ struct LinkedPair {
 };
 constexpr LinkedPair kLinkedPairs[] = {{"hydro.Y_rdot", "hydro.N_vdot"}, {"hydro.Z_qdot", "hydro.M_wdot"}};
 
-// The pair a parameter belongs to, or nullptr.
-const LinkedPair* linked_pair(std::string_view parameter) {
-  for (const LinkedPair& pair : kLinkedPairs)
-    if (parameter == pair.first || parameter == pair.second) return &pair;
-  return nullptr;
-}
-
 #define DIVESIM_BUILDUP(name, field, positive)                                   \
   BuildupEntry {                                                                 \
     name, [](ComponentBuildupParams& v) -> double& { return v.field; }, positive \
@@ -190,14 +183,8 @@ void validate_for(const UncertaintySpec& spec, const Params& nominal) {
   std::set<std::string> seen;
   for (const Perturbation& p : spec.perturbations) {
     const auto& e = find_entry<Params>(p.parameter);
-    const LinkedPair* pair = linked_pair(p.parameter);
-    const std::string key(pair ? pair->first : p.parameter);
-    if (!seen.insert(key).second)
-      throw std::invalid_argument("uncertainty: \"" + p.parameter + "\" is perturbed twice" +
-                                  (pair ? " (" + std::string(pair->first.substr(6)) + " and " +
-                                              std::string(pair->second.substr(6)) +
-                                              " are kept equal, perturb one of them)"
-                                        : ""));
+    if (!seen.insert(perturbation_key(p.parameter)).second)
+      throw std::invalid_argument("uncertainty: " + perturbed_twice_message(p.parameter));
     if (!(p.amount >= 0.0) || !std::isfinite(p.amount))
       throw std::invalid_argument("uncertainty: \"" + p.parameter + "\": amount must be finite and >= 0");
     if (p.distribution == PerturbationDistribution::Normal &&
@@ -238,9 +225,25 @@ Params perturb_for(const Params& nominal, const UncertaintySpec& spec, Rng& rng,
 }  // namespace
 
 std::string_view linked_parameter(std::string_view parameter) {
-  const LinkedPair* pair = linked_pair(parameter);
-  if (!pair) return {};
-  return parameter == pair->first ? pair->second : pair->first;
+  for (const LinkedPair& pair : kLinkedPairs) {
+    if (parameter == pair.first) return pair.second;
+    if (parameter == pair.second) return pair.first;
+  }
+  return {};
+}
+
+std::string perturbation_key(std::string_view parameter) {
+  const std::string_view partner = linked_parameter(parameter);
+  return std::string(partner.empty() ? parameter : std::min(parameter, partner));
+}
+
+std::string perturbed_twice_message(std::string_view parameter) {
+  const std::string_view partner = linked_parameter(parameter);
+  std::string message(1, '"');
+  message.append(parameter).append("\" is perturbed twice");
+  if (!partner.empty())
+    message.append(" (").append(parameter).append(" and ").append(partner).append(" are one parameter)");
+  return message;
 }
 
 std::vector<std::string> parameter_names() {

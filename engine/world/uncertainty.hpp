@@ -57,6 +57,11 @@ std::vector<std::string> parameter_names();
 // The other name of an added-mass cross pair ("hydro.N_vdot" <-> "hydro.Y_rdot", "hydro.M_wdot" <->
 // "hydro.Z_qdot"), or "" for a parameter that is not in one.
 std::string_view linked_parameter(std::string_view parameter);
+// What a spec may name once: the parameter, or for a cross pair the pair (either of its names gives
+// the same key).
+std::string perturbation_key(std::string_view parameter);
+// "\"<parameter>\" is perturbed twice", naming the pair when the parameter is in one.
+std::string perturbed_twice_message(std::string_view parameter);
 // Throws std::invalid_argument for unknown names (with the nearest valid name), negative or
 // non-finite amounts, relative perturbations of a parameter that is 0 in `nominal` (they would do
 // nothing), duplicates and clip_sigmas outside (0, 10].
