@@ -62,7 +62,6 @@ struct InitialState {
 // of vehicles that have one.
 struct ActuatorsConfig {
   control::ActuatorLimits limits;
-  bool propeller_written = false;     // [actuators.propeller] is in the file
   std::optional<double> initial_rpm;  // applied rpm at t = 0; absent = the first command
   bool operator==(const ActuatorsConfig&) const = default;
 };

@@ -46,7 +46,6 @@ ActuatorsConfig parse_actuators(TableReader s) {
   // Vehicles with a propeller (checked against the vehicle in scenario_file.cpp); max_rpm defaults to
   // the vehicle's own saturation there.
   TableReader propeller = s.section("propeller");
-  a.propeller_written = propeller.present();
   if (const auto max = propeller.optional_number("max_rpm", Range::open_closed(0, 1e5), "rpm"))
     a.limits.propeller.max_rpm = *max;
   a.limits.propeller.time_constant = propeller.number_or("time_constant_s", 0.0, Range::closed(0, 100), "s");

@@ -100,7 +100,7 @@ void check_vehicle_family(Scenario& s, TableReader root, const std::vector<Table
                                                  v.file.filename().string() + " needs \"bullet\" or \"rk4\"");
     }
   } else {
-    if (s.actuators.propeller_written) {
+    if (actuators.section("propeller").present()) {
       actuators.section("propeller")
           .table_error("table 'actuators.propeller': the vehicle (" + v.file.filename().string() +
                        ", model = \"" + v.model +
