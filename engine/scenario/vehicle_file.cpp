@@ -82,6 +82,24 @@ void read_fins(TableReader t, model::VehicleParams& p) {
   p.fins.stall_angle = common::deg_to_rad(t.number("stall_angle_deg", Range::open_closed(0, 90), "deg"));
 }
 
+// CG and CB lie within one vehicle length of the body origin (each component): a point further out
+// is a typing slip, and it would make m r^2 swamp the inertia about the CG in M_RB's rounding.
+model::Vec3 read_point_on_board(TableReader mass, std::string_view key, double length) {
+  const Range range = std::isfinite(length) && length > 0 ? Range::closed(-length, length) : Range::any();
+  return mass.vec3(key, range, "m (within one vehicle length of the body origin)");
+}
+
+// M_RB + M_A must be positive definite, or the accelerations of the model are meaningless.
+void check_mass_matrix(const model::Mat6& M, TableReader table, std::string_view hint) {
+  const Eigen::SelfAdjointEigenSolver<model::Mat6> eig(0.5 * (M + M.transpose()));
+  const double smallest = eig.eigenvalues().minCoeff();
+  if (!(smallest > 0)) {
+    table.table_error("table '" + table.path() +
+                      "': the mass matrix M_RB + M_A is not positive definite (smallest eigenvalue " +
+                      common::format_number(smallest) + "); " + std::string(hint));
+  }
+}
+
 // Checks that need several keys at once. Each names the key a user would edit.
 void check_physics(model::VehicleParams& p, TableReader mass, TableReader hydrostatics,
                    TableReader added_mass, const VehicleOverrides& overrides) {
@@ -115,18 +133,9 @@ void check_physics(model::VehicleParams& p, TableReader mass, TableReader hydros
   one_value("Y_rdot", p.hydro.Y_rdot, "N_vdot", p.hydro.N_vdot);
   one_value("Z_qdot", p.hydro.Z_qdot, "M_wdot", p.hydro.M_wdot);
   if (!symmetric) return;
-  // The fluid can never make the body lighter than nothing: M_RB + M_A must be positive definite,
-  // or the accelerations of the model are meaningless.
-  const model::Hydrodynamics hydro(p);
-  const Eigen::SelfAdjointEigenSolver<model::Mat6> eig(
-      0.5 * (hydro.mass_matrix() + hydro.mass_matrix().transpose()));
-  const double smallest = eig.eigenvalues().minCoeff();
-  if (!(smallest > 0)) {
-    added_mass.table_error("table '" + added_mass.path() +
-                           "': the mass matrix M_RB + M_A is not positive definite (smallest eigenvalue " +
-                           common::format_number(smallest) +
-                           "); check the signs of the added-mass derivatives");
-  }
+  // The fluid can never make the body lighter than nothing.
+  check_mass_matrix(model::Hydrodynamics(p).mass_matrix(), added_mass,
+                    "check the signs of the added-mass derivatives");
 }
 
 // The coefficient family (infante.toml): every key of model::VehicleParams.
@@ -147,8 +156,8 @@ model::VehicleParams read_coefficients(TomlDocument& doc, TableReader vehicle,
   TableReader mass = root.table("mass");
   p.mass = mass.number("mass_kg", Range::positive(), "kg");
   p.inertia = mass.vec3("inertia_kg_m2", Range::positive(), "kg m^2");
-  p.r_G = mass.vec3("r_G_m", Range::any(), "m");
-  p.r_B = mass.vec3("r_B_m", Range::any(), "m");
+  p.r_G = read_point_on_board(mass, "r_G_m", p.length);
+  p.r_B = read_point_on_board(mass, "r_B_m", p.length);
 
   TableReader hydrostatics = root.table("hydrostatics");
   p.gravity = hydrostatics.number("gravity_m_s2", Range::positive(), "m/s^2");
@@ -221,8 +230,8 @@ model::ComponentBuildupParams read_buildup(TomlDocument& doc, TableReader vehicl
   p.cross_flow_strips = static_cast<int>(hull.integer_or("cross_flow_strips", 20, 2, 1000));
 
   TableReader mass = root.table("mass");
-  p.r_G = mass.vec3("r_G_m", Range::any(), "m");
-  p.r_B = mass.vec3("r_B_m", Range::any(), "m");
+  p.r_G = read_point_on_board(mass, "r_G_m", p.length);
+  p.r_B = read_point_on_board(mass, "r_B_m", p.length);
 
   TableReader water = root.table("water");
   p.rho = water.number("density_kg_m3", Range::positive(), "kg/m^3");
@@ -292,6 +301,7 @@ model::ComponentBuildupParams read_buildup(TomlDocument& doc, TableReader vehicl
   // The model refuses what it cannot represent (a spheroid that is not prolate, CG not below CB, ...).
   try {
     const model::ComponentBuildup buildup(p);
+    check_mass_matrix(buildup.mass_matrix(), mass, "check the hull's dimensions and r_G_m");
     stand_in.mass = buildup.body_mass();
     stand_in.inertia = buildup.body_inertia();
     // The strip wave model's added mass of the whole hull (world/hull_strips.hpp): Imlay's, as the

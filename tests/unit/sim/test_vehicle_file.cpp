@@ -150,6 +150,29 @@ TEST(VehicleFile, RefusesAMassMatrixThatIsNotPositiveDefinite) {
       << m[0];
 }
 
+TEST(VehicleFile, RefusesACentreOfGravityOrBuoyancyBeyondTheVehiclesLength) {
+  // A CG 7.8e47 m below the hull made M_RB's m r^2 terms swamp the inertia about the CG, and the
+  // mass matrix lost its positive definiteness in the rounding; both families bound each component
+  // by the vehicle's length (INFANTE 4.215 m, REMUS 100 1.6 m).
+  const auto cg = errors_of(infante_with("r_G_m", "[0.0, 0.0, 7.8e47]"));
+  ASSERT_EQ(cg.size(), 1u);
+  EXPECT_TRUE(any_contains(cg,
+                           "key 'mass.r_G_m[2]': expected a number in [-4.215, 4.215] m (within one "
+                           "vehicle length of the body origin), got 7.8e+47"))
+      << cg[0];
+  const auto cb = errors_of(infante_with("r_B_m", "[-4.3, 0.0, 0.0]"));
+  ASSERT_EQ(cb.size(), 1u);
+  EXPECT_TRUE(any_contains(cb, "key 'mass.r_B_m[0]'")) << cb[0];
+  EXPECT_TRUE(errors_of(infante_with("r_B_m", "[-4.215, 0.0, -0.041]")).empty());
+
+  std::string remus = testing::read_file(common::data_path("assets/vehicles/remus100.toml"));
+  remus = std::regex_replace(remus, std::regex("(^|\n)r_G_m *= *[^#\n]*"), "$1r_G_m = [0.0, 0.0, 1.7]",
+                             std::regex_constants::format_first_only);
+  const auto buildup = errors_of(remus);
+  ASSERT_EQ(buildup.size(), 1u);
+  EXPECT_TRUE(any_contains(buildup, "key 'mass.r_G_m[2]': expected a number in [-1.6, 1.6] m")) << buildup[0];
+}
+
 TEST(VehicleFile, RefusesWeightImbalanceLargerThanTheWeight) {
   scenario::VehicleOverrides o;
   o.delta_weight = 30000.0;
