@@ -151,9 +151,9 @@ TEST(VehicleFile, RefusesAMassMatrixThatIsNotPositiveDefinite) {
 }
 
 TEST(VehicleFile, RefusesACentreOfGravityOrBuoyancyBeyondTheVehiclesLength) {
-  // A CG 7.8e47 m below the hull made M_RB's m r^2 terms swamp the inertia about the CG, and the
-  // mass matrix lost its positive definiteness in the rounding; both families bound each component
-  // by the vehicle's length (INFANTE 4.215 m, REMUS 100 1.6 m).
+  // A CG far outside the hull (7.8e47 m) makes M_RB's m r^2 terms swamp the inertia about the CG,
+  // and the mass matrix loses its positive definiteness in the rounding; both families bound each
+  // component by the vehicle's length (INFANTE 4.215 m, REMUS 100 1.6 m).
   const auto cg = errors_of(infante_with("r_G_m", "[0.0, 0.0, 7.8e47]"));
   ASSERT_EQ(cg.size(), 1u);
   EXPECT_TRUE(any_contains(cg,
