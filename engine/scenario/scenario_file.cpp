@@ -58,6 +58,7 @@ void check_across_sections(Scenario& s, TableReader root, TableReader initial, b
 void check_vehicle_family(Scenario& s, TableReader root, const std::vector<TableReader>& schedule_readers) {
   const VehicleConfig& v = s.vehicle;
   TableReader actuators = root.section("actuators");
+  TableReader propeller = actuators.section("propeller");
   if (v.buildup) {
     // A fin limit the scenario does not write is the common 25 deg actuator, unless the vehicle's fins
     // saturate earlier: then the vehicle's saturation.
@@ -73,10 +74,10 @@ void check_vehicle_family(Scenario& s, TableReader root, const std::vector<Table
     if (limits.max_rpm == 0.0) {
       limits.max_rpm = vehicle_max;
     } else if (limits.max_rpm > vehicle_max * (1 + 1e-12)) {
-      actuators.section("propeller")
-          .error("max_rpm", "expected at most the vehicle's propeller.max_rpm = " +
-                                common::format_number(vehicle_max) + " rpm (" + v.file.filename().string() +
-                                "), got " + common::format_number(limits.max_rpm));
+      propeller.error(
+          "max_rpm",
+          "expected at most the vehicle's propeller.max_rpm = " + common::format_number(vehicle_max) +
+              " rpm (" + v.file.filename().string() + "), got " + common::format_number(limits.max_rpm));
     }
     if (actuators.section("thrust").present()) {
       actuators.section("thrust").table_error(
@@ -100,11 +101,10 @@ void check_vehicle_family(Scenario& s, TableReader root, const std::vector<Table
                                                  v.file.filename().string() + " needs \"bullet\" or \"rk4\"");
     }
   } else {
-    if (actuators.section("propeller").present()) {
-      actuators.section("propeller")
-          .table_error("table 'actuators.propeller': the vehicle (" + v.file.filename().string() +
-                       ", model = \"" + v.model +
-                       "\") has no propeller in rpm; its thrust is set in [actuators.thrust]");
+    if (propeller.present()) {
+      propeller.table_error("table 'actuators.propeller': the vehicle (" + v.file.filename().string() +
+                            ", model = \"" + v.model +
+                            "\") has no propeller in rpm; its thrust is set in [actuators.thrust]");
     }
     for (std::size_t i = 0; i < s.schedule.size() && i < schedule_readers.size(); ++i) {
       if (s.schedule[i].propeller_rpm)

@@ -89,17 +89,6 @@ model::Vec3 read_point_on_board(TableReader mass, std::string_view key, double l
   return mass.vec3(key, range, "m (within one vehicle length of the body origin)");
 }
 
-// M_RB + M_A must be positive definite, or the accelerations of the model are meaningless.
-void check_mass_matrix(const model::Mat6& M, TableReader table, std::string_view hint) {
-  const Eigen::SelfAdjointEigenSolver<model::Mat6> eig(0.5 * (M + M.transpose()));
-  const double smallest = eig.eigenvalues().minCoeff();
-  if (!(smallest > 0)) {
-    table.table_error("table '" + table.path() +
-                      "': the mass matrix M_RB + M_A is not positive definite (smallest eigenvalue " +
-                      common::format_number(smallest) + "); " + std::string(hint));
-  }
-}
-
 // Checks that need several keys at once. Each names the key a user would edit.
 void check_physics(model::VehicleParams& p, TableReader mass, TableReader hydrostatics,
                    TableReader added_mass, const VehicleOverrides& overrides) {
@@ -133,9 +122,18 @@ void check_physics(model::VehicleParams& p, TableReader mass, TableReader hydros
   one_value("Y_rdot", p.hydro.Y_rdot, "N_vdot", p.hydro.N_vdot);
   one_value("Z_qdot", p.hydro.Z_qdot, "M_wdot", p.hydro.M_wdot);
   if (!symmetric) return;
-  // The fluid can never make the body lighter than nothing.
-  check_mass_matrix(model::Hydrodynamics(p).mass_matrix(), added_mass,
-                    "check the signs of the added-mass derivatives");
+  // The fluid can never make the body lighter than nothing: M_RB + M_A must be positive definite,
+  // or the accelerations of the model are meaningless.
+  const model::Hydrodynamics hydro(p);
+  const Eigen::SelfAdjointEigenSolver<model::Mat6> eig(
+      0.5 * (hydro.mass_matrix() + hydro.mass_matrix().transpose()));
+  const double smallest = eig.eigenvalues().minCoeff();
+  if (!(smallest > 0)) {
+    added_mass.table_error("table '" + added_mass.path() +
+                           "': the mass matrix M_RB + M_A is not positive definite (smallest eigenvalue " +
+                           common::format_number(smallest) +
+                           "); check the signs of the added-mass derivatives");
+  }
 }
 
 // The coefficient family (infante.toml): every key of model::VehicleParams.
@@ -301,7 +299,6 @@ model::ComponentBuildupParams read_buildup(TomlDocument& doc, TableReader vehicl
   // The model refuses what it cannot represent (a spheroid that is not prolate, CG not below CB, ...).
   try {
     const model::ComponentBuildup buildup(p);
-    check_mass_matrix(buildup.mass_matrix(), mass, "check the hull's dimensions and r_G_m");
     stand_in.mass = buildup.body_mass();
     stand_in.inertia = buildup.body_inertia();
     // The strip wave model's added mass of the whole hull (world/hull_strips.hpp): Imlay's, as the

@@ -134,14 +134,14 @@ TEST(TelemetryCsv, AValueThatRepeatsItsColumnIsWrittenByItsOwnBits) {
     t.samples[k].y = ys[k];
     t.samples[k].thrust = thrusts[k];
   }
-  const telemetry::Telemetry back = telemetry::parse_telemetry_csv(to_text(t), "t.csv");
+  const std::string text = to_text(t);
+  const telemetry::Telemetry back = telemetry::parse_telemetry_csv(text, "t.csv");
   ASSERT_EQ(back.samples.size(), t.samples.size());
   for (std::size_t k = 0; k < t.samples.size(); ++k) {
     EXPECT_EQ(std::bit_cast<std::uint64_t>(back.samples[k].y), std::bit_cast<std::uint64_t>(ys[k]))
         << "row " << k;
     EXPECT_TRUE(same(back.samples[k].thrust, thrusts[k])) << "row " << k;
   }
-  const std::string text = to_text(t);
   EXPECT_NE(text.find("\n0.4,0.2,0,"), std::string::npos) << text;  // row 4 after the -0 rows
   EXPECT_NE(text.find("\n0.1,0.05,-0,"), std::string::npos) << text;
 }
